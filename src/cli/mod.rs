@@ -1,0 +1,246 @@
+//! Command-line front end: parses arguments and prints; every capability is a library call.
+//!
+//! Each command family has its own file; this file only declares the argument grammar of the
+//! contract (`../shared/docs/contract.md` §1) and dispatches. Exit codes: 0 success, 1 a claim
+//! could not be certified or failed verification, 2 bad input.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+pub mod certify;
+pub mod degree;
+pub mod group;
+pub mod model_cmd;
+pub mod roots_cmd;
+pub mod simulate;
+pub mod verify_cmd;
+
+/// Exit code: success.
+pub const EXIT_OK: i32 = 0;
+/// Exit code: a claim could not be certified, or failed verification.
+pub const EXIT_NOT_CERTIFIED: i32 = 1;
+/// Exit code: bad input.
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "hopfcert",
+    version,
+    about = "Certified symmetric Hopf bifurcation in delay-differential multi-agent systems"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Inspect a model file (or the embedded default model).
+    #[command(subcommand)]
+    Model(ModelCommand),
+    /// Certify spectral claims about a model.
+    #[command(subcommand)]
+    Certify(CertifyCommand),
+    /// Re-check every claim of one or more certificates from their recorded data.
+    Verify(VerifyArgs),
+    /// Finite group theory: subgroups, characters.
+    #[command(subcommand)]
+    Group(GroupCommand),
+    /// Basic and twisted equivariant degrees.
+    #[command(subcommand)]
+    Degree(DegreeCommand),
+    /// Integrate the model's delay system.
+    Simulate(SimulateArgs),
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ModelCommand {
+    /// Show the model: kind, parameters and isotypic components.
+    Show(ModelShowArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ModelShowArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
+    pub model: Option<PathBuf>,
+    /// Print JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum CertifyCommand {
+    /// Critical points (α, β) of a component, with completeness of the list.
+    Critical(CriticalArgs),
+    /// Critical points with crossing directions and crossing numbers.
+    Crossing(CriticalArgs),
+    /// Stability of the consensus below the first critical α.
+    Stability(StabilityArgs),
+    /// Rigorous count of characteristic roots in a rectangle.
+    Roots(RootsArgs),
+    /// Every certification available on the model, in one certificate.
+    All(AllArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct CriticalArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    /// The first N critical points by increasing β.
+    #[arg(long, conflicts_with = "beta_max")]
+    pub count: Option<usize>,
+    /// Every critical point with β ≤ B.
+    #[arg(long)]
+    pub beta_max: Option<String>,
+    /// Certify every interval to at least D significant digits.
+    #[arg(long)]
+    pub digits: Option<u32>,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct StabilityArgs {
+    pub model: Option<PathBuf>,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct RootsArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    #[arg(long)]
+    pub alpha: String,
+    /// RE_MIN,RE_MAX,IM_MIN,IM_MAX
+    #[arg(long, allow_hyphen_values = true)]
+    pub rect: String,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct AllArgs {
+    pub model: Option<PathBuf>,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Print the certificate JSON on standard output instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct VerifyArgs {
+    /// Certificate files.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum GroupCommand {
+    /// Conjugacy classes of subgroups, normalizers, Weyl groups, table of marks.
+    Subgroups(GroupArgs),
+    /// The character table, with Frobenius–Schur indicators.
+    Characters(GroupArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct GroupArgs {
+    /// Z<n>, D<n>, S<n>, A<n>, Q8, products joined by x, or gens:(1,2,3);(1,2)
+    #[arg(long)]
+    pub group: String,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum DegreeCommand {
+    /// The basic degree deg_V in the Burnside ring A(Γ).
+    Basic(DegreeArgs),
+    /// The twisted basic degree deg_{V_{l,j}} in A₁ᵗ(Γ × S¹).
+    Twisted(DegreeArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct DegreeArgs {
+    #[arg(long)]
+    pub group: String,
+    /// Index of the irreducible character, in the order `group characters` prints.
+    #[arg(long)]
+    pub irrep: usize,
+    /// Fold l ≥ 1 (twisted only).
+    #[arg(long, default_value_t = 1)]
+    pub fold: u32,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub alpha: String,
+    #[arg(long)]
+    pub t_end: String,
+    #[arg(long)]
+    pub verified: bool,
+    /// const:X or const:X1,...,Xn
+    #[arg(long, allow_hyphen_values = true)]
+    pub history: Option<String>,
+    /// noise:EPS[:SEED]
+    #[arg(long)]
+    pub perturb: Option<String>,
+    #[arg(long)]
+    pub step: Option<String>,
+    #[arg(long)]
+    pub tol: Option<String>,
+    #[arg(long)]
+    pub dt: Option<String>,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
+
+/// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() {
+                EXIT_BAD_INPUT
+            } else {
+                EXIT_OK
+            };
+            let _ = e.print();
+            return code;
+        }
+    };
+    run(cli.command)
+}
+
+/// Dispatches a parsed command.
+pub fn run(command: Command) -> i32 {
+    match command {
+        Command::Model(ModelCommand::Show(a)) => model_cmd::show(a),
+        Command::Certify(c) => certify::run(c),
+        Command::Verify(a) => verify_cmd::run(a),
+        Command::Group(g) => group::run(g),
+        Command::Degree(d) => degree::run(d),
+        Command::Simulate(a) => simulate::run(a),
+    }
+}
+
+/// Prints `hopfcert: <msg>` on standard error and returns [`EXIT_BAD_INPUT`].
+pub fn bad_input(msg: impl std::fmt::Display) -> i32 {
+    eprintln!("hopfcert: error: {msg}");
+    EXIT_BAD_INPUT
+}

@@ -1,0 +1,1 @@
+//! degree stage (see ARCHITECTURE.md).

@@ -1,0 +1,1 @@
+//! groups stage (see ARCHITECTURE.md).

@@ -1,0 +1,1 @@
+//! interval stage (see ARCHITECTURE.md).

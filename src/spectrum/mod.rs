@@ -1,0 +1,1 @@
+//! spectrum stage (see ARCHITECTURE.md).
