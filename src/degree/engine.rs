@@ -1,0 +1,119 @@
+//! All degree data of one group in one place: table, subgroup classes, A(Γ), A₁ᵗ(Γ × S¹).
+
+use super::basic::basic_degree_of_character;
+use super::burnside::{BurnsideElement, BurnsideRing};
+use super::cyclo::Cyclo;
+use super::lattice::SubgroupClasses;
+use super::table::{GroupTable, Subgroup};
+use super::twisted::{fixed_dim, twisted_fixed_dim, TwistedElement, TwistedLattice, TwistedModule};
+use super::DegreeError;
+
+/// The degree engine of one finite group Γ.
+#[derive(Clone, Debug)]
+pub struct DegreeEngine {
+    pub table: GroupTable,
+    pub classes: SubgroupClasses,
+    pub ring: BurnsideRing,
+    pub module: TwistedModule,
+    /// Conjugacy class (numbered by first occurrence) of every element.
+    pub element_class: Vec<u32>,
+}
+
+impl DegreeEngine {
+    /// Builds everything from the group and one representative per conjugacy class of subgroups
+    /// (any order; they are sorted by order, ties kept in the given order). The second value maps
+    /// the engine's class index to the caller's index.
+    pub fn new(table: GroupTable, reps: Vec<Subgroup>) -> Result<(Self, Vec<usize>), DegreeError> {
+        let mut perm: Vec<usize> = (0..reps.len()).collect();
+        perm.sort_by_key(|&i| reps[i].order());
+        let mut slots: Vec<Option<Subgroup>> = reps.into_iter().map(Some).collect();
+        let sorted: Vec<Subgroup> = perm
+            .iter()
+            .map(|&i| slots[i].take().unwrap_or_else(|| unreachable!()))
+            .collect();
+        let classes = SubgroupClasses::new(&table, sorted)?;
+        let ring = BurnsideRing::new(classes.lattice_data())?;
+        let tl = TwistedLattice::new(&table, &classes)?;
+        let module = TwistedModule::new(tl)?;
+        let element_class = table.element_classes();
+        Ok((
+            DegreeEngine {
+                table,
+                classes,
+                ring,
+                module,
+                element_class,
+            },
+            perm,
+        ))
+    }
+
+    /// The exponent E of Γ; character values are taken in Z[ζ_E].
+    pub fn exponent(&self) -> u32 {
+        self.table.exponent()
+    }
+
+    /// A class function on elements from its values on conjugacy classes given by representatives
+    /// (element indices); errors if some element's class has no listed representative.
+    pub fn class_function(
+        &self,
+        reps: &[u32],
+        values: &[Cyclo],
+    ) -> Result<Vec<Cyclo>, DegreeError> {
+        if reps.len() != values.len() {
+            return Err(DegreeError::Shape(
+                "class representatives and values differ in length".into(),
+            ));
+        }
+        let e = self.exponent();
+        let mut by_class: Vec<Option<Cyclo>> = vec![None; self.table.order()];
+        for (&r, v) in reps.iter().zip(values) {
+            let v = if v.modulus() == e {
+                v.clone()
+            } else {
+                v.lift(e)?
+            };
+            by_class[self.element_class[r as usize] as usize] = Some(v);
+        }
+        self.element_class
+            .iter()
+            .map(|&c| {
+                by_class[c as usize].clone().ok_or_else(|| {
+                    DegreeError::Input("a conjugacy class has no character value".into())
+                })
+            })
+            .collect()
+    }
+
+    /// dim_C V_χ^H for every subgroup class.
+    pub fn fixed_dims(&self, chi: &[Cyclo]) -> Result<Vec<u64>, DegreeError> {
+        (0..self.classes.len())
+            .map(|h| fixed_dim(&self.classes, h, chi))
+            .collect()
+    }
+
+    /// The basic degree of the irreducible character χ (values on elements) with the given
+    /// Frobenius–Schur indicator: exact, the unit for indicator 0 or −1.
+    pub fn basic_degree(
+        &self,
+        chi: &[Cyclo],
+        indicator: i32,
+    ) -> Result<BurnsideElement, DegreeError> {
+        let dims = self.fixed_dims(chi)?;
+        basic_degree_of_character(&self.ring, indicator, &dims)
+    }
+
+    /// dim_C of the fixed space of every twisted class at fold l in V_{l,χ} = U_l ⊗ V_χ.
+    pub fn twisted_fixed_dims(&self, chi: &[Cyclo], fold: u32) -> Result<Vec<u64>, DegreeError> {
+        let tl = self.module.lattice();
+        (0..tl.len())
+            .map(|t| twisted_fixed_dim(tl, &self.classes, t, fold, chi, fold))
+            .collect()
+    }
+
+    /// The twisted basic degree deg_{V_{l,χ}} ∈ A₁ᵗ(Γ × S¹) at fold l (exact; error if not integral).
+    pub fn twisted_degree(&self, chi: &[Cyclo], fold: u32) -> Result<TwistedElement, DegreeError> {
+        let dims = self.twisted_fixed_dims(chi, fold)?;
+        self.module.twisted_degree(fold, &dims)
+    }
+}
