@@ -181,3 +181,47 @@ fn module_products_match_reference() {
         }
     }
 }
+
+#[test]
+fn engine_on_the_groups_stage_lattice_reproduces_reference() {
+    for name in FILES {
+        let r = build_with_lattice(name);
+        assert_eq!(
+            r.engine.classes.len(),
+            r.json["subgroup_classes"].as_array().unwrap().len(),
+            "{name}"
+        );
+        assert_eq!(
+            r.engine.module.rank() as u64,
+            r.json["twisted_classes_fold1"]["count"].as_u64().unwrap(),
+            "{name}"
+        );
+        for td in r.json["twisted_basic_degrees"].as_array().unwrap() {
+            let irr = td["irrep"].as_u64().unwrap() as usize - 1;
+            let fold = td["fold"].as_u64().unwrap() as u32;
+            let deg = r.engine.twisted_degree(&r.chars[irr], fold).unwrap();
+            let mut expect = vec![0i64; deg.coeffs.len()];
+            for t in td["terms"].as_array().unwrap() {
+                expect[r.twisted_class_of(t)] = t["coeff"].as_i64().unwrap();
+            }
+            assert_eq!(deg.coeffs, expect, "{name} irrep {} fold {fold}", irr + 1);
+        }
+        for (ci, bd) in r.json["basic_degrees"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let deg = r
+                .engine
+                .basic_degree(&r.chars[ci], r.indicators[ci])
+                .unwrap();
+            let mut expect = vec![0i64; deg.coeffs.len()];
+            for t in bd["terms"].as_array().unwrap() {
+                expect[r.class_map[t["class_index"].as_u64().unwrap() as usize - 1]] =
+                    t["coeff"].as_i64().unwrap();
+            }
+            assert_eq!(deg.coeffs, expect, "{name} irrep {}", ci + 1);
+        }
+    }
+}

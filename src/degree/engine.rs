@@ -7,6 +7,7 @@ use super::lattice::SubgroupClasses;
 use super::table::{GroupTable, Subgroup};
 use super::twisted::{fixed_dim, twisted_fixed_dim, TwistedElement, TwistedLattice, TwistedModule};
 use super::DegreeError;
+use crate::groups::{Lattice, PermGroup};
 
 /// The degree engine of one finite group Γ.
 #[derive(Clone, Debug)]
@@ -115,5 +116,30 @@ impl DegreeEngine {
     pub fn twisted_degree(&self, chi: &[Cyclo], fold: u32) -> Result<TwistedElement, DegreeError> {
         let dims = self.twisted_fixed_dims(chi, fold)?;
         self.module.twisted_degree(fold, &dims)
+    }
+}
+
+impl DegreeEngine {
+    /// The engine of a group of the groups stage with its subgroup lattice (classes in the
+    /// lattice's order, which is by order; engine class i = lattice class i).
+    pub fn from_lattice(g: &PermGroup, lattice: &Lattice) -> Result<Self, DegreeError> {
+        let table = GroupTable::from_perm_group(g)?;
+        let reps: Vec<Subgroup> = lattice
+            .classes
+            .iter()
+            .map(|c| {
+                table.subgroup_from(
+                    c.elements.iter(),
+                    c.generators.iter().map(|&x| x as u32).collect(),
+                )
+            })
+            .collect();
+        let (engine, perm) = DegreeEngine::new(table, reps)?;
+        if perm.iter().enumerate().any(|(i, &p)| i != p) {
+            return Err(DegreeError::Lattice(
+                "lattice classes are not sorted by order".into(),
+            ));
+        }
+        Ok(engine)
     }
 }

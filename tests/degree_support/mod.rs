@@ -70,7 +70,16 @@ pub fn gens_of(t: &GroupTable, v: &Value) -> Vec<u32> {
         .collect()
 }
 
+/// The engine built from the groups stage's own lattice of the reference generators.
+pub fn build_with_lattice(name: &str) -> Ref {
+    build_impl(name, true)
+}
+
 pub fn build(name: &str) -> Ref {
+    build_impl(name, false)
+}
+
+fn build_impl(name: &str, own_lattice: bool) -> Ref {
     let json = load(name);
     let degree = json["degree"].as_u64().unwrap() as usize;
     let gens: Vec<Vec<usize>> = json["generators"]
@@ -87,11 +96,41 @@ pub fn build(name: &str) -> Ref {
         .iter()
         .map(|c| table.closure(&gens_of(&table, &c["generators"])))
         .collect();
-    let (engine, perm) = DegreeEngine::new(table, reps).unwrap();
-    let mut class_map = vec![0; perm.len()];
-    for (mine, &theirs) in perm.iter().enumerate() {
-        class_map[theirs] = mine;
-    }
+    let (engine, class_map) = if own_lattice {
+        let spec = format!(
+            "gens:{}",
+            json["generators"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|g| g.as_str().unwrap())
+                .collect::<Vec<_>>()
+                .join(";")
+        );
+        let g = hopfcert::groups::parse_group_spec(&spec).unwrap();
+        let lat = hopfcert::groups::Lattice::new(&g);
+        let engine = DegreeEngine::from_lattice(&g, &lat).unwrap();
+        // match the reference classes by conjugacy
+        let map = json["subgroup_classes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| {
+                let h = engine
+                    .table
+                    .closure(&gens_of(&engine.table, &c["generators"]));
+                engine.classes.class_of(&h).unwrap()
+            })
+            .collect();
+        (engine, map)
+    } else {
+        let (engine, perm) = DegreeEngine::new(table, reps).unwrap();
+        let mut class_map = vec![0; perm.len()];
+        for (mine, &theirs) in perm.iter().enumerate() {
+            class_map[theirs] = mine;
+        }
+        (engine, class_map)
+    };
     let e = engine.exponent();
     let ct = &json["character_table"];
     let creps: Vec<u32> = ct["classes"]
