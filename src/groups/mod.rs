@@ -29,14 +29,19 @@
 
 pub mod bits;
 pub mod catalogue;
+pub mod characters;
 pub mod classes;
+pub mod cyclotomic;
 pub mod group;
+pub mod modp;
 pub mod perm;
 pub mod subgroups;
 
 pub use bits::Bits;
 pub use catalogue::parse_group_spec;
+pub use characters::{CharType, Character, CharacterTable, RealIrrep};
 pub use classes::ConjugacyClasses;
+pub use cyclotomic::{CycField, Cyclotomic};
 pub use group::{PermGroup, MAX_ORDER};
 pub use perm::Perm;
 pub use subgroups::{Lattice, SubgroupClass};

@@ -1,0 +1,537 @@
+//! The character table, exactly, by Dixon's method, verified by the orthogonality relations.
+//!
+//! Method: the class multiplication coefficients give commuting class matrices `M_i`; their
+//! common eigenvectors modulo a prime `p ≡ 1 (mod exp Γ)`, `p > |Γ|`, are the central characters
+//! `ω_χ`; `χ(1)` follows from the norm, `χ(g)` from `ω`; the exact value
+//! `χ(g) = Σ_k m_k ζ_o^k` (o = order of g) is lifted from the eigenvalue multiplicities `m_k`,
+//! integers in `[0, χ(1)]` recovered from their residues. The result is then checked exactly in
+//! `Q(ζ_e)`: row and column orthogonality, `Σ χ(1)² = |Γ|`; any failure is an error, never a table.
+//!
+//! Order of the classes: [`ConjugacyClasses`]. Order of the characters (GAP's, as in the
+//! reference files): the trivial character first, then by degree, then by the value lists in
+//! class order under GAP's order of cyclotomics ([`Cyclotomic::gap_cmp`]). `--irrep K` indexes it.
+
+use super::bits::Bits;
+use super::classes::ConjugacyClasses;
+use super::cyclotomic::{gap_cmp_forms, CycField, Cyclotomic};
+use super::modp::{is_prime, primitive_root, Fp};
+use super::{GroupError, PermGroup};
+use std::cmp::Ordering;
+
+/// Type of an irreducible character by its Frobenius–Schur indicator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CharType {
+    /// Indicator 1: afforded by a real representation.
+    Real,
+    /// Indicator 0: not real-valued.
+    Complex,
+    /// Indicator −1: real-valued, not afforded by a real representation.
+    Quaternionic,
+}
+
+impl CharType {
+    /// "real", "complex" or "quaternionic".
+    pub fn name(self) -> &'static str {
+        match self {
+            CharType::Real => "real",
+            CharType::Complex => "complex",
+            CharType::Quaternionic => "quaternionic",
+        }
+    }
+}
+
+/// One irreducible complex character.
+#[derive(Clone, Debug)]
+pub struct Character {
+    /// `χ(1)`.
+    pub degree: u64,
+    /// `χ(g_j)` on the classes, in class order, exact.
+    pub values: Vec<Cyclotomic>,
+    /// The Frobenius–Schur indicator (1, 0, −1).
+    pub indicator: i64,
+    /// Index of the complex conjugate character.
+    pub conjugate: usize,
+}
+
+impl Character {
+    /// Real, complex or quaternionic type.
+    pub fn char_type(&self) -> CharType {
+        match self.indicator {
+            1 => CharType::Real,
+            0 => CharType::Complex,
+            _ => CharType::Quaternionic,
+        }
+    }
+}
+
+/// An irreducible real representation, built from the complex irreducibles.
+#[derive(Clone, Debug)]
+pub struct RealIrrep {
+    /// The complex irreducible it comes from (the smaller index of χ, χ̄ for complex type).
+    pub irrep: usize,
+    /// Type of that complex irreducible.
+    pub kind: CharType,
+    /// Real dimension: χ(1) (real type) or 2χ(1) (complex, quaternionic).
+    pub dim: u64,
+    /// Its character: χ, χ + χ̄ or 2χ (real values, exact).
+    pub character: Vec<Cyclotomic>,
+}
+
+/// The character table of a finite group.
+#[derive(Clone, Debug)]
+pub struct CharacterTable {
+    /// The conjugacy classes (columns).
+    pub classes: ConjugacyClasses,
+    /// The irreducible characters (rows), in GAP's order.
+    pub characters: Vec<Character>,
+    /// The field `Q(ζ_e)`, e = exponent, in which all values lie.
+    pub field: CycField,
+    /// `|Γ|`.
+    pub group_order: u64,
+}
+
+impl CharacterTable {
+    /// The complete character table of `g`, exact and verified (see the module documentation).
+    /// `Err(Internal)` if a check fails (never a wrong table).
+    pub fn new(g: &PermGroup) -> Result<Self, GroupError> {
+        let cc = ConjugacyClasses::new(g);
+        let order = g.order() as u64;
+        let e = g.exponent();
+        let r = cc.len();
+        // prime p ≡ 1 mod e, p > |Γ|
+        let mut p = e + 1;
+        while !(p > order && is_prime(p)) {
+            p += e;
+        }
+        let f = Fp { p };
+        let z = f.pow(primitive_root(p), (p - 1) / e); // image of ζ_e
+        // class matrices: a[i][j][k] = #{(x, y) ∈ C_i × C_j : x y = z_k}
+        let mut mats = vec![vec![vec![0u64; r]; r]; r];
+        for k in 0..r {
+            let zk = cc.reps[k];
+            for x in 0..g.order() {
+                let y = g.mul(g.inv(x), zk);
+                mats[cc.class_of[x]][cc.class_of[y]][k] += 1;
+            }
+        }
+        let mats: Vec<Vec<Vec<u64>>> = mats
+            .into_iter()
+            .map(|m| m.into_iter().map(|row| row.into_iter().map(|x| x % p).collect()).collect())
+            .collect();
+        // split F_p^r into common eigenspaces (columns w with M_i w = ω_i w)
+        let mut spaces: Vec<Vec<Vec<u64>>> = vec![(0..r)
+            .map(|i| {
+                let mut v = vec![0u64; r];
+                v[i] = 1;
+                v
+            })
+            .collect()];
+        for m in mats.iter().skip(1) {
+            if spaces.iter().all(|s| s.len() == 1) {
+                break;
+            }
+            let mut next = Vec::new();
+            for basis in spaces {
+                if basis.len() == 1 {
+                    next.push(basis);
+                    continue;
+                }
+                next.extend(split(&f, m, basis)?);
+            }
+            spaces = next;
+        }
+        if spaces.len() != r || spaces.iter().any(|s| s.len() != 1) {
+            return Err(GroupError::Internal(format!(
+                "Dixon splitting mod {p} left {} spaces for {r} classes",
+                spaces.len()
+            )));
+        }
+        let fld = CycField::new(e);
+        let sizes: Vec<u64> = (0..r).map(|k| cc.size(k) as u64).collect();
+        let inv_class: Vec<usize> = (0..r).map(|k| cc.inverse_class(g, k)).collect();
+        // power maps: pw[j][l] = class of g_j^l
+        let pw: Vec<Vec<usize>> = (0..r)
+            .map(|j| (0..cc.orders[j]).map(|l| cc.power_map(g, j, l)).collect())
+            .collect();
+        let mut chars = Vec::new();
+        for s in &spaces {
+            let w = &s[0];
+            if w[0] == 0 {
+                return Err(GroupError::Internal("eigenvector vanishes at the identity".into()));
+            }
+            let iv = f.inv(w[0]);
+            let omega: Vec<u64> = w.iter().map(|&x| f.mul(x, iv)).collect();
+            // χ(1)² = |Γ| / Σ_j ω_j ω_{j*} / |C_j|
+            let mut sum = 0u64;
+            for j in 0..r {
+                let t = f.mul(f.mul(omega[j], omega[inv_class[j]]), f.inv(sizes[j] % p));
+                sum = f.add(sum, t);
+            }
+            let d2 = f.mul(order % p, f.inv(sum));
+            let d = (1..=order)
+                .take_while(|d| d * d <= order)
+                .find(|d| d * d % p == d2)
+                .ok_or_else(|| GroupError::Internal("no integer degree".into()))?;
+            let vals_p: Vec<u64> = (0..r)
+                .map(|j| f.mul(f.mul(d % p, omega[j]), f.inv(sizes[j] % p)))
+                .collect();
+            // lift each value from eigenvalue multiplicities
+            let mut values = Vec::with_capacity(r);
+            for j in 0..r {
+                let o = cc.orders[j];
+                let zo = f.pow(z, e / o);
+                let inv_o = f.inv(o % p);
+                let mut dense = vec![0i64; e as usize];
+                let mut total = 0u64;
+                for k in 0..o {
+                    let mut s = 0u64;
+                    for l in 0..o {
+                        let t = f.mul(vals_p[pw[j][l as usize]], f.pow(zo, (o - (k * l) % o) % o));
+                        s = f.add(s, t);
+                    }
+                    let m = f.mul(s, inv_o);
+                    if m > d {
+                        return Err(GroupError::Internal(format!(
+                            "eigenvalue multiplicity {m} > degree {d}"
+                        )));
+                    }
+                    total += m;
+                    dense[((e / o) * k) as usize] += m as i64;
+                }
+                if total != d {
+                    return Err(GroupError::Internal("multiplicities do not add up".into()));
+                }
+                values.push(fld.from_dense(&dense));
+            }
+            chars.push(Character {
+                degree: d,
+                values,
+                indicator: 0,
+                conjugate: 0,
+            });
+        }
+        // sort: trivial first, degree, value lists in GAP's order
+        let forms: Vec<Vec<(u64, Vec<i64>)>> = chars
+            .iter()
+            .map(|c| c.values.iter().map(|v| v.gap_normal_form()).collect())
+            .collect();
+        let trivial: Vec<bool> = chars
+            .iter()
+            .map(|c| c.values.iter().all(|v| v.as_integer() == Some(1)))
+            .collect();
+        let mut idx: Vec<usize> = (0..r).collect();
+        idx.sort_by(|&a, &b| {
+            trivial[b]
+                .cmp(&trivial[a])
+                .then(chars[a].degree.cmp(&chars[b].degree))
+                .then_with(|| {
+                    for j in 0..r {
+                        let (na, va) = &forms[a][j];
+                        let (nb, vb) = &forms[b][j];
+                        let o = gap_cmp_forms(*na, va, *nb, vb);
+                        if o != Ordering::Equal {
+                            return o;
+                        }
+                    }
+                    Ordering::Equal
+                })
+        });
+        let mut chars: Vec<Character> = idx.into_iter().map(|k| chars[k].clone()).collect();
+        // indicators and conjugates
+        let sq: Vec<usize> = (0..r).map(|j| pw[j][2 % pw[j].len()]).collect();
+        for a in 0..r {
+            let mut s = fld.int(0);
+            for j in 0..r {
+                s = fld.add(&s, &fld.scale(&chars[a].values[sq[j]], sizes[j] as i64));
+            }
+            let nu = s
+                .as_integer()
+                .filter(|&x| x % order as i64 == 0)
+                .map(|x| x / order as i64)
+                .filter(|x| (-1..=1).contains(x))
+                .ok_or_else(|| GroupError::Internal("indicator is not -1, 0 or 1".into()))?;
+            chars[a].indicator = nu;
+            let conj: Vec<Cyclotomic> = chars[a].values.iter().map(|v| fld.conj(v)).collect();
+            chars[a].conjugate = (0..r)
+                .find(|&b| chars[b].values == conj)
+                .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
+        }
+        let table = CharacterTable {
+            classes: cc,
+            characters: chars,
+            field: fld,
+            group_order: order,
+        };
+        table.verify()?;
+        Ok(table)
+    }
+
+    /// Checks exactly: r characters, `Σ χ(1)² = |Γ|`, row and column orthogonality, indicator
+    /// consistent with real values. `Err` names the failing relation.
+    pub fn verify(&self) -> Result<(), GroupError> {
+        let r = self.classes.len();
+        let fld = &self.field;
+        let n = self.group_order as i64;
+        if self.characters.len() != r {
+            return Err(GroupError::Internal("number of characters ≠ number of classes".into()));
+        }
+        let s: u64 = self.characters.iter().map(|c| c.degree * c.degree).sum();
+        if s != self.group_order {
+            return Err(GroupError::Internal(format!("Σ χ(1)² = {s} ≠ |Γ|")));
+        }
+        let conj: Vec<Vec<Cyclotomic>> = self
+            .characters
+            .iter()
+            .map(|c| c.values.iter().map(|v| fld.conj(v)).collect())
+            .collect();
+        let sizes: Vec<i64> = (0..r).map(|k| self.classes.size(k) as i64).collect();
+        for a in 0..r {
+            for b in a..r {
+                let mut acc = fld.int(0);
+                for j in 0..r {
+                    let t = fld.mul(&self.characters[a].values[j], &conj[b][j]);
+                    acc = fld.add(&acc, &fld.scale(&t, sizes[j]));
+                }
+                let want = if a == b { n } else { 0 };
+                if acc != fld.int(want) {
+                    return Err(GroupError::Internal(format!(
+                        "row orthogonality fails for characters {a}, {b}"
+                    )));
+                }
+            }
+        }
+        for j in 0..r {
+            for k in j..r {
+                let mut acc = fld.int(0);
+                for a in 0..r {
+                    let t = fld.mul(&self.characters[a].values[j], &conj[a][k]);
+                    acc = fld.add(&acc, &t);
+                }
+                let want = if j == k { n / sizes[j] } else { 0 };
+                if acc != fld.int(want) {
+                    return Err(GroupError::Internal(format!(
+                        "column orthogonality fails for classes {j}, {k}"
+                    )));
+                }
+            }
+        }
+        for (a, c) in self.characters.iter().enumerate() {
+            let real = c.conjugate == a;
+            if real != (c.indicator != 0) {
+                return Err(GroupError::Internal(format!(
+                    "indicator of character {a} contradicts its values"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The number of irreducible characters.
+    pub fn len(&self) -> usize {
+        self.characters.len()
+    }
+    /// Never true.
+    pub fn is_empty(&self) -> bool {
+        self.characters.is_empty()
+    }
+
+    /// `|H ∩ C_j|` for each class j, for a subgroup given by its elements.
+    pub fn class_counts(&self, h: &Bits) -> Vec<i64> {
+        let mut cnt = vec![0i64; self.classes.len()];
+        for x in h.iter() {
+            cnt[self.classes.class_of[x]] += 1;
+        }
+        cnt
+    }
+
+    /// `⟨ψ|_H, 1⟩_H = (1/|H|) Σ_{h∈H} ψ(h)` for a class function ψ (exact values); `Err` if the
+    /// result is not a non-negative integer (then ψ is not a character of H).
+    pub fn fixed_dim_of(&self, h: &Bits, psi: &[Cyclotomic]) -> Result<u64, GroupError> {
+        let fld = &self.field;
+        let cnt = self.class_counts(h);
+        let mut acc = fld.int(0);
+        for (j, &c) in cnt.iter().enumerate() {
+            if c != 0 {
+                acc = fld.add(&acc, &fld.scale(&psi[j], c));
+            }
+        }
+        let hn = h.count() as i64;
+        acc.as_integer()
+            .filter(|&x| x >= 0 && x % hn == 0)
+            .map(|x| (x / hn) as u64)
+            .ok_or_else(|| GroupError::Internal("fixed-point dimension is not an integer".into()))
+    }
+
+    /// `dim_C V_χ^H = (1/|H|) Σ_{h∈H} χ(h)` for the complex irreducible `irrep`, exactly.
+    pub fn fixed_dim(&self, h: &Bits, irrep: usize) -> Result<u64, GroupError> {
+        self.fixed_dim_of(h, &self.characters[irrep].values)
+    }
+
+    /// The irreducible real representations: one per real-type χ, per pair {χ, χ̄} of complex
+    /// type, per quaternionic χ; in the order of their (first) complex irreducible.
+    pub fn real_irreps(&self) -> Vec<RealIrrep> {
+        let fld = &self.field;
+        let mut out = Vec::new();
+        for (a, c) in self.characters.iter().enumerate() {
+            match c.char_type() {
+                CharType::Real => out.push(RealIrrep {
+                    irrep: a,
+                    kind: CharType::Real,
+                    dim: c.degree,
+                    character: c.values.clone(),
+                }),
+                CharType::Complex => {
+                    if c.conjugate > a {
+                        let other = &self.characters[c.conjugate];
+                        out.push(RealIrrep {
+                            irrep: a,
+                            kind: CharType::Complex,
+                            dim: 2 * c.degree,
+                            character: c
+                                .values
+                                .iter()
+                                .zip(&other.values)
+                                .map(|(x, y)| fld.add(x, y))
+                                .collect(),
+                        });
+                    }
+                }
+                CharType::Quaternionic => out.push(RealIrrep {
+                    irrep: a,
+                    kind: CharType::Quaternionic,
+                    dim: 2 * c.degree,
+                    character: c.values.iter().map(|x| fld.scale(x, 2)).collect(),
+                }),
+            }
+        }
+        out
+    }
+
+    /// `dim_R W^H` for the real irreducible `W` built from complex irreducible `irrep`
+    /// (its real character restricted to H, paired with 1), exactly.
+    pub fn fixed_dim_real(&self, h: &Bits, irrep: usize) -> Result<u64, GroupError> {
+        let ri = self
+            .real_irreps()
+            .into_iter()
+            .find(|w| w.irrep == irrep || self.characters[w.irrep].conjugate == irrep)
+            .ok_or_else(|| GroupError::Internal("no real irreducible".into()))?;
+        self.fixed_dim_of(h, &ri.character)
+    }
+
+    /// Inner product `⟨ψ, χ_a⟩ = (1/|Γ|) Σ_j |C_j| ψ_j conj(χ_a(g_j))` of a class function with
+    /// integer values (e.g. a permutation character) with each irreducible; `Err` if not integral.
+    pub fn decompose_integer_class_function(&self, psi: &[i64]) -> Result<Vec<i64>, GroupError> {
+        let fld = &self.field;
+        let n = self.group_order as i64;
+        let mut out = Vec::new();
+        for c in &self.characters {
+            let mut acc = fld.int(0);
+            for (j, v) in c.values.iter().enumerate() {
+                let w = fld.scale(&fld.conj(v), psi[j] * self.classes.size(j) as i64);
+                acc = fld.add(&acc, &w);
+            }
+            let m = acc
+                .as_integer()
+                .filter(|&x| x % n == 0)
+                .map(|x| x / n)
+                .ok_or_else(|| GroupError::Internal("multiplicity is not an integer".into()))?;
+            out.push(m);
+        }
+        Ok(out)
+    }
+}
+
+/// Splits the common eigenspace with basis `basis` (vectors in reduced echelon form) by the
+/// eigenspaces of `m` restricted to it.
+fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64>>>, GroupError> {
+    let d = basis.len();
+    let r = m.len();
+    let (basis, piv) = f.echelon(basis);
+    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]]
+    let mb: Vec<Vec<u64>> = basis
+        .iter()
+        .map(|b| {
+            (0..r)
+                .map(|i| {
+                    let mut s = 0u64;
+                    for (k, &bk) in b.iter().enumerate() {
+                        if bk != 0 {
+                            s = f.add(s, f.mul(m[i][k], bk));
+                        }
+                    }
+                    s
+                })
+                .collect()
+        })
+        .collect();
+    let a: Vec<Vec<u64>> = (0..d)
+        .map(|t| (0..d).map(|s| mb[s][piv[t]]).collect())
+        .collect();
+    let cp = f.charpoly(&a);
+    let roots = f.roots(&cp);
+    let mut out = Vec::new();
+    let mut total = 0;
+    for lam in roots {
+        let shifted: Vec<Vec<u64>> = (0..d)
+            .map(|t| {
+                (0..d)
+                    .map(|s| if s == t { f.sub(a[t][s], lam) } else { a[t][s] })
+                    .collect()
+            })
+            .collect();
+        let ns = f.nullspace(&shifted);
+        total += ns.len();
+        let vecs: Vec<Vec<u64>> = ns
+            .iter()
+            .map(|c| {
+                let mut v = vec![0u64; r];
+                for (s, &cs) in c.iter().enumerate() {
+                    if cs != 0 {
+                        for i in 0..r {
+                            v[i] = f.add(v[i], f.mul(cs, basis[s][i]));
+                        }
+                    }
+                }
+                v
+            })
+            .collect();
+        out.push(vecs);
+    }
+    if total != d {
+        return Err(GroupError::Internal(format!(
+            "class matrix is not diagonalizable mod {} (eigenspaces {total} of {d})",
+            f.p
+        )));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::groups::parse_group_spec;
+
+    fn table(spec: &str) -> CharacterTable {
+        CharacterTable::new(&parse_group_spec(spec).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a5_and_d5() {
+        let t = table("A5");
+        let degs: Vec<u64> = t.characters.iter().map(|c| c.degree).collect();
+        assert_eq!(degs, vec![1, 3, 3, 4, 5]);
+        let s: Vec<Vec<String>> = t
+            .characters
+            .iter()
+            .map(|c| c.values.iter().map(|v| v.to_gap_string()).collect())
+            .collect();
+        assert!(s.iter().flatten().any(|v| v == "-E(5)^2-E(5)^3"), "{s:?}");
+        let t = table("D5");
+        assert_eq!(t.len(), 4);
+        assert!(t.characters.iter().all(|c| c.indicator == 1));
+        let t = table("Q8");
+        assert_eq!(t.characters[4].indicator, -1);
+        let t = table("Z3");
+        assert_eq!(t.characters[1].indicator, 0);
+    }
+}
