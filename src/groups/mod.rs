@@ -29,14 +29,21 @@
 
 pub mod bits;
 pub mod catalogue;
+pub mod characters;
 pub mod classes;
+pub mod cyclotomic;
+pub mod decompose;
 pub mod group;
+pub mod modp;
 pub mod perm;
 pub mod subgroups;
 
 pub use bits::Bits;
 pub use catalogue::parse_group_spec;
+pub use characters::{CharType, Character, CharacterTable, RealIrrep};
 pub use classes::ConjugacyClasses;
+pub use cyclotomic::{CycField, Cyclotomic};
+pub use decompose::{decompose_network, DecomposedComponent};
 pub use group::{PermGroup, MAX_ORDER};
 pub use perm::Perm;
 pub use subgroups::{Lattice, SubgroupClass};
