@@ -11,6 +11,7 @@ pub mod burnside;
 pub mod cyclo;
 pub mod engine;
 pub mod lattice;
+pub mod names;
 pub mod table;
 pub mod twisted;
 
