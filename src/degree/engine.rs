@@ -7,7 +7,7 @@ use super::lattice::SubgroupClasses;
 use super::table::{GroupTable, Subgroup};
 use super::twisted::{fixed_dim, twisted_fixed_dim, TwistedElement, TwistedLattice, TwistedModule};
 use super::DegreeError;
-use crate::groups::{Lattice, PermGroup};
+use crate::groups::{CharacterTable, Lattice, PermGroup};
 
 /// The degree engine of one finite group Γ.
 #[derive(Clone, Debug)]
@@ -141,5 +141,40 @@ impl DegreeEngine {
             ));
         }
         Ok(engine)
+    }
+}
+
+impl DegreeEngine {
+    /// χ on every element (in Z[ζ_E]) for the irreducible `irrep` of the groups stage's character
+    /// table of the same group (same element numbering).
+    pub fn character(&self, ct: &CharacterTable, irrep: usize) -> Result<Vec<Cyclo>, DegreeError> {
+        let c = ct.characters.get(irrep).ok_or_else(|| {
+            DegreeError::Input(format!(
+                "irreducible {irrep} does not exist: the group has {} irreducible characters (0..{})",
+                ct.characters.len(),
+                ct.characters.len().saturating_sub(1)
+            ))
+        })?;
+        let e = self.exponent();
+        if ct.field.n != e as u64 || ct.classes.class_of.len() != self.table.order() {
+            return Err(DegreeError::Shape(
+                "character table of another group".into(),
+            ));
+        }
+        let vals: Vec<Cyclo> = c
+            .values
+            .iter()
+            .map(|v| {
+                let mut coeffs = v.c.clone();
+                coeffs.resize(e as usize, 0);
+                Cyclo { coeffs }
+            })
+            .collect();
+        Ok(ct
+            .classes
+            .class_of
+            .iter()
+            .map(|&k| vals[k].clone())
+            .collect())
     }
 }

@@ -12,6 +12,7 @@ pub mod cyclo;
 pub mod engine;
 pub mod lattice;
 pub mod names;
+pub mod report;
 pub mod table;
 pub mod twisted;
 
