@@ -233,3 +233,69 @@ mod tests {
         assert!(Cyclo::parse_gap("E(5)", 12).is_err());
     }
 }
+
+impl Cyclo {
+    /// self · other in Z[ζ_n] (same modulus), exact.
+    pub fn mul(&self, other: &Cyclo) -> Result<Cyclo, DegreeError> {
+        let n = self.coeffs.len();
+        if other.coeffs.len() != n {
+            return Err(DegreeError::Shape(
+                "multiplying cyclotomics of different moduli".into(),
+            ));
+        }
+        let mut out = Cyclo::zero(n as u32);
+        for (i, &a) in self.coeffs.iter().enumerate() {
+            if a == 0 {
+                continue;
+            }
+            for (j, &b) in other.coeffs.iter().enumerate() {
+                if b != 0 {
+                    let t = a.checked_mul(b).ok_or(DegreeError::Overflow)?;
+                    let k = (i + j) % n;
+                    out.coeffs[k] = out.coeffs[k].checked_add(t).ok_or(DegreeError::Overflow)?;
+                }
+            }
+        }
+        Ok(out)
+    }
+    /// self + other (same modulus), exact.
+    pub fn add(&self, other: &Cyclo) -> Result<Cyclo, DegreeError> {
+        let mut acc = self.clone();
+        other.add_scaled_rotated(&mut acc, 0, 1)?;
+        Ok(acc)
+    }
+    /// True if the number is zero (exact, by reduction modulo Φ_n).
+    pub fn is_zero(&self) -> bool {
+        self.reduced().iter().all(|&c| c == 0)
+    }
+    /// True if the number is real (exact: equal to its conjugate).
+    pub fn is_real(&self) -> bool {
+        let mut d = self.clone();
+        self.conj().add_scaled_rotated(&mut d, 0, -1).is_ok() && d.is_zero()
+    }
+    /// The sign of a real number: Some(1), Some(−1) or Some(0), certified (exact zero test, then a
+    /// floating-point value with a rigorous rounding-error bound); None if not real or undecided.
+    pub fn real_sign(&self) -> Option<i32> {
+        if !self.is_real() {
+            return None;
+        }
+        if self.is_zero() {
+            return Some(0);
+        }
+        let (re, _) = self.to_f64();
+        // each term c·cos(2πj/n) carries an error below |c|·1e-14 (cos and the product)
+        let bound: f64 = self
+            .coeffs
+            .iter()
+            .map(|&c| (c as f64).abs() * 1e-14)
+            .sum::<f64>()
+            + 1e-300;
+        if re > bound {
+            Some(1)
+        } else if re < -bound {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+}

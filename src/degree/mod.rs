@@ -8,8 +8,10 @@
 
 pub mod basic;
 pub mod burnside;
+pub mod classify;
 pub mod cyclo;
 pub mod engine;
+pub mod invariant;
 pub mod lattice;
 pub mod names;
 pub mod report;
