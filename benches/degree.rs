@@ -19,7 +19,9 @@ fn all_basic_and_twisted(spec: &str) -> usize {
     let g = GroupDegrees::from_spec(spec).unwrap();
     let n = g.characters.characters.len();
     let b: usize = (0..n).map(|k| g.basic(k).unwrap().terms().len()).sum();
-    b + (0..n).map(|k| g.twisted(k, 1).unwrap().terms().len()).sum::<usize>()
+    b + (0..n)
+        .map(|k| g.twisted(k, 1).unwrap().terms().len())
+        .sum::<usize>()
 }
 
 fn benches(c: &mut Criterion) {
