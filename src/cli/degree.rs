@@ -166,7 +166,7 @@ pub fn format_sum(terms: impl Iterator<Item = (i64, String)>) -> String {
         };
         if s.is_empty() {
             if c < 0 {
-                s.push_str("−");
+                s.push('−');
             }
         } else {
             s.push_str(&format!(" {sign} "));

@@ -8,6 +8,7 @@
 //!
 //! Classes are indexed 0..n in an order compatible with subconjugacy ((L) ≤ (H) implies index(L) ≤
 //! index(H)); sorting by order is such an order. The last class is (Γ), the unit.
+#![allow(clippy::needless_range_loop)] // triangular solves read best with indices
 
 use super::DegreeError;
 

@@ -146,6 +146,8 @@ impl SymmetricSystem {
     }
 }
 
+type ClusterKey = (bool, Option<(i64, u64)>, usize, i64);
+
 /// How one agent moves in the pattern.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AgentMotion {
@@ -372,7 +374,7 @@ impl SymmetricSystem {
         }
         // clusters: same phase and same amplitude class; the agents at rest together
         let mut clusters: Vec<Cluster> = Vec::new();
-        let mut keys: Vec<(bool, Option<(i64, u64)>, usize, i64)> = Vec::new();
+        let mut keys: Vec<ClusterKey> = Vec::new();
         for m in &agents {
             let key = (
                 m.at_rest,

@@ -204,36 +204,6 @@ fn poly_rem_monic(p: &[i64], q: &[i64]) -> Vec<i64> {
     r
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn cyclotomic_polynomials() {
-        assert_eq!(cyclotomic_polynomial(1), vec![-1, 1]);
-        assert_eq!(cyclotomic_polynomial(2), vec![1, 1]);
-        assert_eq!(cyclotomic_polynomial(4), vec![1, 0, 1]);
-        assert_eq!(cyclotomic_polynomial(6), vec![1, -1, 1]);
-        assert_eq!(cyclotomic_polynomial(12), vec![1, 0, -1, 0, 1]);
-    }
-
-    #[test]
-    fn integrality() {
-        // 1 + ζ3 + ζ3² = 0 ; ζ3 + ζ3² = −1 ; ζ4 is not an integer
-        let z = Cyclo::parse_gap("E(3)+E(3)^2", 12).unwrap();
-        assert_eq!(z.as_integer(), Some(-1));
-        let z = Cyclo::parse_gap("1+E(3)+E(3)^2", 3).unwrap();
-        assert_eq!(z.as_integer(), Some(0));
-        assert_eq!(Cyclo::parse_gap("E(4)", 4).unwrap().as_integer(), None);
-        assert_eq!(
-            Cyclo::parse_gap("-2*E(4)^2", 4).unwrap().as_integer(),
-            Some(2)
-        );
-        assert_eq!(Cyclo::parse_gap("-3", 1).unwrap().as_integer(), Some(-3));
-        assert!(Cyclo::parse_gap("E(5)", 12).is_err());
-    }
-}
-
 impl Cyclo {
     /// self · other in Z[ζ_n] (same modulus), exact.
     pub fn mul(&self, other: &Cyclo) -> Result<Cyclo, DegreeError> {
@@ -297,5 +267,35 @@ impl Cyclo {
         } else {
             None
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cyclotomic_polynomials() {
+        assert_eq!(cyclotomic_polynomial(1), vec![-1, 1]);
+        assert_eq!(cyclotomic_polynomial(2), vec![1, 1]);
+        assert_eq!(cyclotomic_polynomial(4), vec![1, 0, 1]);
+        assert_eq!(cyclotomic_polynomial(6), vec![1, -1, 1]);
+        assert_eq!(cyclotomic_polynomial(12), vec![1, 0, -1, 0, 1]);
+    }
+
+    #[test]
+    fn integrality() {
+        // 1 + ζ3 + ζ3² = 0 ; ζ3 + ζ3² = −1 ; ζ4 is not an integer
+        let z = Cyclo::parse_gap("E(3)+E(3)^2", 12).unwrap();
+        assert_eq!(z.as_integer(), Some(-1));
+        let z = Cyclo::parse_gap("1+E(3)+E(3)^2", 3).unwrap();
+        assert_eq!(z.as_integer(), Some(0));
+        assert_eq!(Cyclo::parse_gap("E(4)", 4).unwrap().as_integer(), None);
+        assert_eq!(
+            Cyclo::parse_gap("-2*E(4)^2", 4).unwrap().as_integer(),
+            Some(2)
+        );
+        assert_eq!(Cyclo::parse_gap("-3", 1).unwrap().as_integer(), Some(-3));
+        assert!(Cyclo::parse_gap("E(5)", 12).is_err());
     }
 }

@@ -7,6 +7,7 @@
 //! Two pairs are conjugate, (K^g, θ^g) with θ^g(y) = θ(g y g⁻¹); for every fold the classes, the
 //! partial order, n(·,·) and |W(H)/S¹| = |Stab_{N(K)}(θ)|/|K| are the same, so one list of classes
 //! (indexed by (K, θ)) serves every fold, and a module element records its fold.
+#![allow(clippy::needless_range_loop)] // triangular solves read best with indices
 
 use super::burnside::{exact_div, to_i64, BurnsideElement, BurnsideRing};
 use super::cyclo::Cyclo;
@@ -260,7 +261,7 @@ impl TwistedLattice {
         let back = conj_hom(table, theta, table.inv(*t));
         self.classes
             .iter()
-            .position(|c| c.subgroup_class == ci && c.orbit.iter().any(|o| *o == back))
+            .position(|c| c.subgroup_class == ci && c.orbit.contains(&back))
     }
 }
 
