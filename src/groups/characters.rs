@@ -103,21 +103,28 @@ impl CharacterTable {
         while !(p > order && is_prime(p)) {
             p += e;
         }
+        if p >= 1 << 25 {
+            return Err(GroupError::Internal(format!("Dixon prime {p} is too large")));
+        }
         let f = Fp { p };
         let z = f.pow(primitive_root(p), (p - 1) / e); // image of ζ_e
-        // class matrices: a[i][j][k] = #{(x, y) ∈ C_i × C_j : x y = z_k}
-        let mut mats = vec![vec![vec![0u64; r]; r]; r];
-        for k in 0..r {
-            let zk = cc.reps[k];
-            for x in 0..g.order() {
-                let y = g.mul(g.inv(x), zk);
-                mats[cc.class_of[x]][cc.class_of[y]][k] += 1;
+        // class matrix M_i[j][k] = #{(x, y) ∈ C_i × C_j : x y = z_k} mod p, built on demand
+        let class_matrix = |i: usize| -> Vec<Vec<u64>> {
+            let mut m = vec![vec![0u64; r]; r];
+            for k in 0..r {
+                let zk = cc.reps[k];
+                for &x in &cc.members[i] {
+                    let y = g.mul(g.inv(x), zk);
+                    m[cc.class_of[y]][k] += 1;
+                }
             }
-        }
-        let mats: Vec<Vec<Vec<u64>>> = mats
-            .into_iter()
-            .map(|m| m.into_iter().map(|row| row.into_iter().map(|x| x % p).collect()).collect())
-            .collect();
+            for row in m.iter_mut() {
+                for x in row.iter_mut() {
+                    *x %= p;
+                }
+            }
+            m
+        };
         // split F_p^r into common eigenspaces (columns w with M_i w = ω_i w)
         let mut spaces: Vec<Vec<Vec<u64>>> = vec![(0..r)
             .map(|i| {
@@ -126,10 +133,12 @@ impl CharacterTable {
                 v
             })
             .collect()];
-        for m in mats.iter().skip(1) {
+        for i in 1..r {
             if spaces.iter().all(|s| s.len() == 1) {
                 break;
             }
+            let m = class_matrix(i);
+            let m = &m;
             let mut next = Vec::new();
             for basis in spaces {
                 if basis.len() == 1 {
@@ -181,15 +190,23 @@ impl CharacterTable {
                 let o = cc.orders[j];
                 let zo = f.pow(z, e / o);
                 let inv_o = f.inv(o % p);
+                let zpow: Vec<u64> = (0..o).scan(1u64, |acc, _| {
+                    let cur = *acc;
+                    *acc = f.mul(*acc, zo);
+                    Some(cur)
+                }).collect();
+                let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
                 let mut dense = vec![0i64; e as usize];
                 let mut total = 0u64;
                 for k in 0..o {
+                    // s = Σ_l χ(g^l) ζ_o^{−kl}; terms < p² < 2⁴⁰, at most 5040 of them
                     let mut s = 0u64;
-                    for l in 0..o {
-                        let t = f.mul(vals_p[pw[j][l as usize]], f.pow(zo, (o - (k * l) % o) % o));
-                        s = f.add(s, t);
+                    let mut idx = 0u64; // −k·l mod o
+                    for &v in &vl {
+                        s += v * zpow[idx as usize];
+                        idx = if idx >= k { idx - k } else { idx + o - k };
                     }
-                    let m = f.mul(s, inv_o);
+                    let m = f.mul(s % p, inv_o);
                     if m > d {
                         return Err(GroupError::Internal(format!(
                             "eigenvalue multiplicity {m} > degree {d}"
@@ -239,6 +256,11 @@ impl CharacterTable {
         let mut chars: Vec<Character> = idx.into_iter().map(|k| chars[k].clone()).collect();
         // indicators and conjugates
         let sq: Vec<usize> = (0..r).map(|j| pw[j][2 % pw[j].len()]).collect();
+        let row_index: std::collections::HashMap<Vec<Cyclotomic>, usize> = chars
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (c.values.clone(), k))
+            .collect();
         for a in 0..r {
             let mut s = fld.int(0);
             for j in 0..r {
@@ -252,8 +274,8 @@ impl CharacterTable {
                 .ok_or_else(|| GroupError::Internal("indicator is not -1, 0 or 1".into()))?;
             chars[a].indicator = nu;
             let conj: Vec<Cyclotomic> = chars[a].values.iter().map(|v| fld.conj(v)).collect();
-            chars[a].conjugate = (0..r)
-                .find(|&b| chars[b].values == conj)
+            chars[a].conjugate = *row_index
+                .get(&conj)
                 .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
         }
         let table = CharacterTable {
@@ -266,9 +288,134 @@ impl CharacterTable {
         Ok(table)
     }
 
-    /// Checks exactly: r characters, `Σ χ(1)² = |Γ|`, row and column orthogonality, indicator
-    /// consistent with real values. `Err` names the failing relation.
+    /// Checks: r characters, `Σ χ(1)² = |Γ|`, the set of rows closed under Galois conjugation
+    /// (exactly), row and column orthogonality modulo a prime `p ≡ 1 (mod e)` larger than a bound
+    /// on every complex embedding of the orthogonality defects — which, with Galois closure,
+    /// proves them zero exactly (a defect S lies in every prime above p, so p^φ(e) divides its
+    /// norm, which is smaller than p^φ(e) in absolute value). `Err` names the failing relation.
     pub fn verify(&self) -> Result<(), GroupError> {
+        let r = self.classes.len();
+        let fld = &self.field;
+        let n = self.group_order;
+        let e = fld.n;
+        if self.characters.len() != r {
+            return Err(GroupError::Internal("number of characters ≠ number of classes".into()));
+        }
+        let s: u64 = self.characters.iter().map(|c| c.degree * c.degree).sum();
+        if s != n {
+            return Err(GroupError::Internal(format!("Σ χ(1)² = {s} ≠ |Γ|")));
+        }
+        // Galois closure under generators of (Z/e)^×
+        let rows: std::collections::HashMap<&Vec<Cyclotomic>, usize> = self
+            .characters
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (&c.values, k))
+            .collect();
+        let mut units: Vec<u64> = vec![1];
+        for t in 2..e.max(2) {
+            if super::perm::gcd(t, e) != 1 || units.contains(&t) {
+                continue;
+            }
+            for c in &self.characters {
+                let img: Vec<Cyclotomic> = c.values.iter().map(|v| fld.galois(v, t)).collect();
+                if !rows.contains_key(&img) {
+                    return Err(GroupError::Internal(format!(
+                        "the table is not closed under the Galois automorphism ζ ↦ ζ^{t}"
+                    )));
+                }
+            }
+            // extend the generated subgroup
+            let mut grp = units.clone();
+            let mut i = 0;
+            while i < grp.len() {
+                let x = grp[i] * t % e;
+                if !grp.contains(&x) {
+                    grp.push(x);
+                }
+                i += 1;
+            }
+            units = grp;
+        }
+        // bound on |σ(defect)| for every embedding σ
+        let l1 = |v: &Cyclotomic| v.c.iter().map(|x| x.unsigned_abs() as u128).sum::<u128>();
+        let lmax = self
+            .characters
+            .iter()
+            .flat_map(|c| c.values.iter().map(l1))
+            .max()
+            .unwrap_or(1);
+        let bound = (n as u128) * lmax * lmax + (r as u128) * lmax * lmax + (n as u128);
+        if bound >= (1u128 << 31) {
+            return self.verify_exact();
+        }
+        let mut p = (bound as u64 / e + 1) * e + 1;
+        while !is_prime(p) {
+            p += e;
+        }
+        let f = Fp { p };
+        let z = f.pow(primitive_root(p), (p - 1) / e);
+        let zp: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(z, k)).collect();
+        let zinv = f.pow(z, e - 1);
+        let zpi: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(zinv, k)).collect();
+        let embed = |v: &Cyclotomic, pw: &[u64]| -> u64 {
+            v.c.iter()
+                .zip(pw)
+                .fold(0u64, |acc, (&c, &w)| f.add(acc, f.mul(f.from_i64(c), w)))
+        };
+        let x: Vec<Vec<u64>> = self
+            .characters
+            .iter()
+            .map(|c| c.values.iter().map(|v| embed(v, &zp)).collect())
+            .collect();
+        let xc: Vec<Vec<u64>> = self
+            .characters
+            .iter()
+            .map(|c| c.values.iter().map(|v| embed(v, &zpi)).collect())
+            .collect();
+        let sizes: Vec<u64> = (0..r).map(|k| self.classes.size(k) as u64 % p).collect();
+        for a in 0..r {
+            let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
+            for b in a..r {
+                let mut acc = 0u64;
+                for j in 0..r {
+                    acc = (acc + xa[j] * xc[b][j]) % p;
+                }
+                let want = if a == b { n % p } else { 0 };
+                if acc != want {
+                    return Err(GroupError::Internal(format!(
+                        "row orthogonality fails for characters {a}, {b}"
+                    )));
+                }
+            }
+        }
+        for j in 0..r {
+            for k in j..r {
+                let mut acc = 0u64;
+                for a in 0..r {
+                    acc = (acc + x[a][j] * xc[a][k]) % p;
+                }
+                let want = if j == k { (n / self.classes.size(j) as u64) % p } else { 0 };
+                if acc != want {
+                    return Err(GroupError::Internal(format!(
+                        "column orthogonality fails for classes {j}, {k}"
+                    )));
+                }
+            }
+        }
+        for (a, c) in self.characters.iter().enumerate() {
+            if (c.conjugate == a) != (c.indicator != 0) {
+                return Err(GroupError::Internal(format!(
+                    "indicator of character {a} contradicts its values"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The same checks as [`verify`](Self::verify), by direct exact arithmetic in `Q(ζ_e)`
+    /// (slower; an independent code path used by the tests).
+    pub fn verify_exact(&self) -> Result<(), GroupError> {
         let r = self.classes.len();
         let fld = &self.field;
         let n = self.group_order as i64;
