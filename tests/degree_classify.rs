@@ -73,7 +73,9 @@ fn uav_v2_travelling_and_standing_waves() {
     );
 }
 
-fn clusters(c: &Classification, name: &str) -> Vec<(Vec<usize>, Option<(i64, u64)>, bool)> {
+type Clusters = Vec<(Vec<usize>, Option<(i64, u64)>, bool)>;
+
+fn clusters(c: &Classification, name: &str) -> Clusters {
     let o = c.orbit_types.iter().find(|o| o.name == name).unwrap();
     let p = o.pattern.as_ref().expect("maximal types carry a pattern");
     let mut v: Vec<_> = p
