@@ -1,0 +1,79 @@
+//! Isotypic components of a network model, and exact linear algebra to check listed ones.
+
+use super::{Component, Location, ModelError, Network};
+use rug::Rational;
+
+/// The `Gamma_0`-isotypic components of `R^n` for `network` (contract §2.2).
+///
+/// Not available yet: the decomposition belongs to the group stage, which replaces this body.
+/// Until then it returns [`ModelError::Unsupported`] and models must list `[[component]]`s.
+pub fn derive_components(network: &Network) -> Result<Vec<Component>, ModelError> {
+    let _ = network;
+    Err(ModelError::Unsupported {
+        at: Location {
+            origin: String::new(),
+            key: Some("network".into()),
+            line_col: None,
+        },
+        message:
+            "deriving isotypic components from [network] needs the group stage: not available \
+                  yet; list [[component]]s explicitly"
+                .into(),
+    })
+}
+
+/// `dim ker(C − mu·I)`, exactly (Gaussian elimination over the rationals). `c` must be square.
+pub fn nullity(c: &[Vec<Rational>], mu: &Rational) -> usize {
+    let n = c.len();
+    let mut m: Vec<Vec<Rational>> = c
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .map(|(k, x)| {
+                    if i == k {
+                        Rational::from(x - mu)
+                    } else {
+                        x.clone()
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let mut rank = 0;
+    for col in 0..n {
+        let Some(p) = (rank..n).find(|&r| m[r][col] != 0) else {
+            continue;
+        };
+        m.swap(rank, p);
+        let pivot = m[rank][col].clone();
+        for r in 0..n {
+            if r != rank && m[r][col] != 0 {
+                let f = Rational::from(&m[r][col] / &pivot);
+                for k in col..n {
+                    let t = Rational::from(&f * &m[rank][k]);
+                    m[r][k] -= t;
+                }
+            }
+        }
+        rank += 1;
+    }
+    n - rank
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nullity_of_small_matrices() {
+        let q = |x: i64| Rational::from(x);
+        let c = vec![vec![q(0), q(1)], vec![q(1), q(0)]];
+        assert_eq!(nullity(&c, &q(1)), 1);
+        assert_eq!(nullity(&c, &q(-1)), 1);
+        assert_eq!(nullity(&c, &q(0)), 0);
+        let z = vec![vec![q(0); 3]; 3];
+        assert_eq!(nullity(&z, &q(0)), 3);
+    }
+}
