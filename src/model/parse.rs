@@ -153,7 +153,11 @@ impl Ctx<'_> {
                 return Err(self.err(
                     key,
                     Some(node),
-                    format!("interval with lo = {lo} > hi = {hi}"),
+                    format!(
+                        "interval with lo = {} > hi = {}",
+                        exact_string(&lo),
+                        exact_string(&hi)
+                    ),
                 ));
             }
             return Ok(RatInterval::new(lo, hi));
@@ -175,7 +179,13 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     let cx = Ctx { text, origin };
     let root = tree::parse_document(text).map_err(|e| ModelError::Syntax {
         at: cx.at("", e.span().as_ref()),
-        message: e.message().trim().to_owned(),
+        message: e
+            .message()
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty())
+            .collect::<Vec<_>>()
+            .join("; "),
     })?;
     let top = cx.table("", &root)?;
     cx.check_keys("", top, TOP_KEYS)?;
@@ -384,7 +394,10 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
                 return Err(cx.err(
                     &join("parameters", k),
                     at(k),
-                    format!("{what} `{k}` = {v} is negative; delays must be ≥ 0"),
+                    format!(
+                        "{what} `{k}` = {} is negative; delays must be ≥ 0",
+                        exact_string(v)
+                    ),
                 ));
             }
         }
@@ -396,7 +409,7 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
                 return Err(cx.err(
                     &join("parameters", k),
                     at(k),
-                    format!("{what} `{k}` = {v} must be > 0"),
+                    format!("{what} `{k}` = {} must be > 0", exact_string(v)),
                 ));
             }
         }
@@ -417,8 +430,9 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
                         "parameters.gamma",
                         at("gamma"),
                         format!(
-                            "|gamma| = |{g}| ≥ 1: the difference operator x(t) − gamma·x(t − tau1) of the neutral kind \
-                             must be stable (|gamma| < 1, essential spectrum at Re λ = ln|gamma|/tau1 < 0)"
+                            "|gamma| = |{}| ≥ 1: the difference operator x(t) − gamma·x(t − tau1) of the neutral kind \
+                             must be stable (|gamma| < 1, essential spectrum at Re λ = ln|gamma|/tau1 < 0)",
+                            exact_string(g)
                         ),
                     ));
                 }
@@ -512,10 +526,10 @@ fn parse_network(cx: &Ctx, node: &Node) -> R<Network> {
                                 format_cycles(g),
                                 i + 1,
                                 k + 1,
-                                coupling[i][k],
+                                exact_string(&coupling[i][k]),
                                 g[i] + 1,
                                 g[k] + 1,
-                                coupling[g[i]][g[k]]
+                                exact_string(&coupling[g[i]][g[k]])
                             ),
                         ));
                     }
@@ -756,7 +770,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
         }
         ("exp", Some(tau)) => {
             if tau < 0 {
-                return Err(cx.err(&tkey, tau_node, format!("the delay tau = {tau} is negative; delays must be ≥ 0")));
+                return Err(cx.err(&tkey, tau_node, format!("the delay tau = {} is negative; delays must be ≥ 0", exact_string(&tau))));
             }
             Kernel::Exp { tau }
         }
@@ -765,7 +779,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
                 return Err(cx.err(
                     &tkey,
                     tau_node,
-                    format!("the window tau = {tau} of a \"phi\" kernel (1 − e^(−λτ))/λ must be > 0"),
+                    format!("the window tau = {} of a \"phi\" kernel (1 − e^(−λτ))/λ must be > 0", exact_string(&tau)),
                 ));
             }
             Kernel::Phi { tau }
