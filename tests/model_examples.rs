@@ -128,9 +128,9 @@ fn default_model_is_the_uav_octahedron() {
     );
     // C = (1/4)·adjacency of the octahedron: p_i, p_k adjacent iff not antipodal (1-3, 2-4, 5-6).
     let antipode = [2, 3, 0, 1, 5, 4];
-    for i in 0..6 {
+    for (i, &anti) in antipode.iter().enumerate() {
         for k in 0..6 {
-            let want = if i == k || antipode[i] == k {
+            let want = if i == k || anti == k {
                 q("0")
             } else {
                 q("1/4")
@@ -300,14 +300,76 @@ fn hayes() {
     assert_eq!(m.params.get("a"), Some(&q("-1")));
     let (a, b, tau) = (-1.0, -2.0, 1.0);
     check_formula(&m, |_, _, l| l - a - b * (-l * tau).exp());
-    // Its Lambert-W roots (W_0(−2e) − 1, branch 1; values from mpmath.lambertw, 20 digits).
+    // Its Lambert-W roots λ = a + W_k(bτ e^{−aτ})/τ = −1 + W_k(−2e), k = 0 and 1 (and their
+    // conjugates, k = −1, −2); 30 digits from mpmath.lambertw, checked at 200 bits.
     let f = m.charfn(&m.components[0]);
     for (re, im) in [
-        (-0.0924843222914664099, 1.99728269103946399),
-        (-1.36301983288197709, 7.80751891360058645),
+        (
+            "-0.0924843222914664099315978493292",
+            "1.99728269103946399490539807919",
+        ),
+        (
+            "-1.36301983288197709010923872863",
+            "7.8075189136005864481275331286",
+        ),
     ] {
-        assert!(eval(&f, 0.0, Complex64::new(re, im)).norm() < 1e-12);
-        assert!(eval(&f, 0.0, Complex64::new(re, -im)).norm() < 1e-12);
+        for sign in ["", "-"] {
+            let v = eval_mp(&f, "0", re, &format!("{sign}{im}"));
+            assert!(v < 1e-28, "|P({re} ± {im}i)| = {v}");
+        }
+    }
+    // A point that is not a root.
+    assert!(eval_mp(&f, "0", "-0.09", "2") > 1e-3);
+}
+
+/// |P(α, λ)| evaluated at 200 bits with MPFR (rug), a second oracle independent of `eval`.
+fn eval_mp(f: &CharFn, alpha: &str, re: &str, im: &str) -> f64 {
+    use rug::{Complex, Float};
+    const PREC: u32 = 200;
+    let fl = |s: &str| Float::with_val(PREC, Float::parse(s).unwrap());
+    let alpha = fl(alpha);
+    let l = Complex::with_val(PREC, (fl(re), fl(im)));
+    let mut sum = Complex::with_val(PREC, 0);
+    for t in &f.terms {
+        let mut c = Float::with_val(PREC, 0);
+        let mut pow = Float::with_val(PREC, 1);
+        for x in &t.coeff {
+            assert!(x.is_point());
+            c += Float::with_val(PREC, &x.lo) * &pow;
+            pow *= &alpha;
+        }
+        let kernel = match &t.kernel {
+            Kernel::One => Complex::with_val(PREC, 1),
+            Kernel::Exp { tau } => {
+                (Complex::with_val(PREC, -&l) * Float::with_val(PREC, tau)).exp()
+            }
+            Kernel::Phi { tau } => {
+                let e = (Complex::with_val(PREC, -&l) * Float::with_val(PREC, tau)).exp();
+                Complex::with_val(PREC, 1 - e) / &l
+            }
+        };
+        let mut lp = Complex::with_val(PREC, 1);
+        for _ in 0..t.power {
+            lp *= &l;
+        }
+        sum += lp * kernel * c;
+    }
+    sum.abs().real().to_f64()
+}
+
+#[test]
+fn wright_hopf_points_high_precision() {
+    // α = β = π/2 + 2kπ is an exact zero of λ + α e^{−λ} at λ = iβ (Wright).
+    use rug::float::Constant;
+    use rug::Float;
+    let m = load("wright.toml");
+    let f = m.charfn(&m.components[0]);
+    let pi = Float::with_val(200, Constant::Pi);
+    for k in 0..3 {
+        let w = Float::with_val(200, &pi / 2u32) + Float::with_val(200, &pi * (2 * k) as u32);
+        let s = w.to_string_radix(10, Some(60));
+        assert!(eval_mp(&f, &s, "0", &s) < 1e-40, "k = {k}");
+        assert!(eval_mp(&f, &s, "0.001", &s) > 1e-4);
     }
 }
 

@@ -47,13 +47,12 @@ pub fn nullity(c: &[Vec<Rational>], mu: &Rational) -> usize {
             continue;
         };
         m.swap(rank, p);
-        let pivot = m[rank][col].clone();
-        for r in 0..n {
-            if r != rank && m[r][col] != 0 {
-                let f = Rational::from(&m[r][col] / &pivot);
-                for k in col..n {
-                    let t = Rational::from(&f * &m[rank][k]);
-                    m[r][k] -= t;
+        let pivot_row = m[rank].clone();
+        for (r, row) in m.iter_mut().enumerate() {
+            if r != rank && row[col] != 0 {
+                let f = Rational::from(&row[col] / &pivot_row[col]);
+                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= Rational::from(&f * p);
                 }
             }
         }

@@ -133,7 +133,7 @@ pub fn exact_decimal(q: &Rational) -> Option<String> {
         return None;
     }
     let k = twos.max(fives);
-    let scaled = Integer::from(q.numer() * pow10(k)) / q.denom();
+    let scaled = (q.numer() * pow10(k)) / q.denom();
     Some(place_point(&scaled, k as i64))
 }
 
@@ -201,7 +201,7 @@ pub fn enclose_decimal(q: &Rational, digits: u32) -> (String, String) {
     }
     // Scale so that `digits` significant digits sit left of the point.
     let k = digits as i64 - 1 - e;
-    let scaled = Rational::from(q * ten_pow(k));
+    let scaled = q * ten_pow(k);
     let (fl, ce) = (
         Integer::from(scaled.floor_ref()),
         Integer::from(scaled.ceil_ref()),
