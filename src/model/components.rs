@@ -5,10 +5,22 @@ use rug::Rational;
 
 /// The `Gamma_0`-isotypic components of `R^n` for `network` (contract §2.2).
 ///
-/// Not available yet: the decomposition belongs to the group stage, which replaces this body.
-/// Until then it returns [`ModelError::Unsupported`] and models must list `[[component]]`s.
+/// Not available yet beyond one agent: the decomposition belongs to the group stage, which
+/// replaces this body. A one-agent network (a scalar equation) is the single component `V0` with
+/// `mu = C[1][1]`; otherwise this returns [`ModelError::Unsupported`] and models must list
+/// `[[component]]`s.
 pub fn derive_components(network: &Network) -> Result<Vec<Component>, ModelError> {
-    let _ = network;
+    if let (1, Some(c)) = (
+        network.agents,
+        network.coupling.first().and_then(|r| r.first()),
+    ) {
+        return Ok(vec![Component {
+            name: "V0".into(),
+            mu: crate::charfn::RatInterval::point(c.clone()),
+            dim: 1,
+            multiplicity: 1,
+        }]);
+    }
     Err(ModelError::Unsupported {
         at: Location {
             origin: String::new(),

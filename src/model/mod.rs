@@ -20,9 +20,11 @@ mod components;
 pub mod number;
 mod parse;
 pub mod perm;
+pub mod principal;
 mod tree;
 
 pub use components::{derive_components, nullity};
+pub use principal::{principal_part, PrincipalPart};
 
 /// The embedded default model (the dissertation's UAV octahedron, one axis), verbatim.
 pub const DEFAULT_MODEL_TOML: &str = include_str!("../../examples/uav_octahedron.toml");
@@ -523,6 +525,19 @@ impl Model {
             }
         }
         CharFn { terms }
+    }
+
+    /// The principal part of component `c`'s characteristic function (see [`principal_part`]);
+    /// for every parsed model it exists and is strongly stable (checked at parse time).
+    pub fn principal_part(&self, c: &Component) -> Result<PrincipalPart, String> {
+        principal_part(&self.charfn(c))
+    }
+
+    /// True if some component's characteristic function is of neutral type.
+    pub fn is_neutral(&self) -> bool {
+        self.components
+            .iter()
+            .any(|c| self.principal_part(c).is_ok_and(|p| p.is_neutral()))
     }
 
     /// The largest delay or window over all components' characteristic functions (0 if none).

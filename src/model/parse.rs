@@ -844,12 +844,9 @@ fn check_components_against_network(
     Ok(())
 }
 
-/// Neutral quasipolynomials must have a strongly stable difference operator; the memory kinds are
-/// checked in `parse_params` (|gamma| < 1).
+/// Every component's difference operator must be strongly stable (for the memory kinds this
+/// repeats the |gamma| < 1 check of `parse_params`, which gives the clearer message).
 fn check_difference_operator(cx: &Ctx, model: &Model, top: &BTreeMap<String, Node>) -> R<()> {
-    if model.kind != Kind::Quasipolynomial {
-        return Ok(());
-    }
     for c in &model.components {
         let f = model.charfn(c);
         let key = if model.component_terms.contains_key(&c.name) {
@@ -863,105 +860,9 @@ fn check_difference_operator(cx: &Ctx, model: &Model, top: &BTreeMap<String, Nod
             "term".to_owned()
         };
         let node = top.get("term");
-        if let Err(m) = principal_part_ok(&f) {
+        if let Err(m) = super::principal::principal_part(&f).and_then(|p| p.check_stable()) {
             return Err(cx.err(&key, node, format!("component `{}`: {m}", c.name)));
         }
-    }
-    Ok(())
-}
-
-/// Upper bound of |x| over a rational interval.
-fn mag(x: &RatInterval) -> Rational {
-    let a = Rational::from(x.lo.abs_ref());
-    let b = Rational::from(x.hi.abs_ref());
-    if a > b {
-        a
-    } else {
-        b
-    }
-}
-
-/// Lower bound of |x| over a rational interval.
-fn mig(x: &RatInterval) -> Rational {
-    if x.lo <= 0 && x.hi >= 0 {
-        Rational::new()
-    } else {
-        let a = Rational::from(x.lo.abs_ref());
-        let b = Rational::from(x.hi.abs_ref());
-        if a < b {
-            a
-        } else {
-            b
-        }
-    }
-}
-
-/// The principal part (the terms of highest effective λ-degree, a `phi` kernel counting one less)
-/// must have α-independent coefficients, a non-delayed part c0 ≠ 0, and delayed parts with
-/// Σ|c_k| < |c0| (Hale's strong stability of the difference operator; a sufficient condition).
-pub(crate) fn principal_part_ok(f: &CharFn) -> Result<(), String> {
-    let eff = |t: &Term| -> i64 {
-        t.power as i64
-            - if matches!(t.kernel, Kernel::Phi { .. }) {
-                1
-            } else {
-                0
-            }
-    };
-    let Some(top) = f.terms.iter().map(eff).max() else {
-        return Err("the characteristic function is identically zero".into());
-    };
-    let mut c0 = RatInterval::point(Rational::new());
-    let mut delayed: Vec<(Rational, RatInterval)> = Vec::new();
-    let mut add_delayed = |tau: &Rational, c: RatInterval| {
-        if *tau == 0 {
-            return Some(c);
-        }
-        match delayed.iter_mut().find(|(t, _)| t == tau) {
-            Some(e) => e.1 = add(&e.1, &c),
-            None => delayed.push((tau.clone(), c)),
-        }
-        None
-    };
-    for t in f.terms.iter().filter(|t| eff(t) == top) {
-        if t.coeff.len() > 1 {
-            return Err(format!(
-                "the coefficient of the highest power λ^{top} depends on α; hopfcert needs it constant \
-                 (so that the type — retarded or neutral — and the difference operator do not change with α)"
-            ));
-        }
-        let c = t.coeff[0].clone();
-        match &t.kernel {
-            Kernel::One => c0 = add(&c0, &c),
-            Kernel::Exp { tau } => {
-                if let Some(c) = add_delayed(tau, c) {
-                    c0 = add(&c0, &c);
-                }
-            }
-            Kernel::Phi { tau } => {
-                c0 = add(&c0, &c);
-                let _ = add_delayed(tau, neg(&c));
-            }
-        }
-    }
-    let m0 = mig(&c0);
-    if m0 == 0 {
-        return Err(format!(
-            "the highest power λ^{top} has no non-delayed part (advanced type, or its coefficient may vanish): \
-             the equation must be retarded or neutral"
-        ));
-    }
-    let s: Rational = delayed
-        .iter()
-        .map(|(_, c)| mag(c))
-        .fold(Rational::new(), |acc, x| acc + x);
-    if s >= m0 {
-        return Err(format!(
-            "the difference operator is not strongly stable: for the λ^{top} terms, Σ|c_k| over the delayed parts = {} ≥ |c0| = {} \
-             (neutral equations need Σ|c_k| < |c0|, e.g. |gamma| < 1)",
-            exact_string(&s),
-            exact_string(&m0)
-        ));
     }
     Ok(())
 }
