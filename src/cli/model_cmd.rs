@@ -9,15 +9,29 @@ pub fn show(args: ModelShowArgs) -> i32 {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };
-    if args.json {
+    let text = if args.json {
         match serde_json::to_string_pretty(&m.show_json()) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => s + "\n",
             Err(e) => return bad_input(format!("cannot write JSON: {e}")),
         }
     } else {
-        print!("{}", show_text(&m));
+        show_text(&m)
+    };
+    write_stdout(&text)
+}
+
+/// Writes `text` to standard output; a closed pipe (`| head`) is not an error.
+fn write_stdout(text: &str) -> i32 {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => EXIT_OK,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_OK,
+        Err(e) => {
+            eprintln!("hopfcert: error: cannot write to standard output: {e}");
+            EXIT_NOT_CERTIFIED
+        }
     }
-    EXIT_OK
 }
 
 /// The human-readable description of a model: header, parameters, network, component table and

@@ -178,14 +178,9 @@ pub fn enclose_decimal(q: &Rational, digits: u32) -> (String, String) {
     let digits = digits.max(1);
     // e = floor(log10 |q|), found exactly: 10^e ≤ |q| < 10^(e+1).
     let a = Rational::from(q.abs_ref());
-    let mut e: i64 = {
-        let f = a.to_f64();
-        if f.is_finite() && f > 0.0 {
-            f.log10().floor() as i64
-        } else {
-            0
-        }
-    };
+    // Start from the bit lengths (off by at most one or two), then correct exactly.
+    let bits = a.numer().significant_bits() as i64 - a.denom().significant_bits() as i64;
+    let mut e: i64 = (bits as f64 * std::f64::consts::LOG10_2).floor() as i64;
     let ten_pow = |e: i64| -> Rational {
         if e >= 0 {
             Rational::from(pow10(e as u32))
