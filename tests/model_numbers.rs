@@ -40,7 +40,7 @@ proptest! {
             prop_assert_eq!(&l, &h);
         } else {
             let w = Rational::from(&h - &l);
-            let rel = Rational::from(&w / Rational::from(x.abs_ref()));
+            let rel = &w / Rational::from(x.abs_ref());
             prop_assert!(rel.to_f64() <= 10f64.powi(1 - digits as i32) * 1.000001, "{} {} {}", lo, hi, digits);
             let sig = lo.trim_start_matches('-').trim_start_matches(['0', '.']).replace('.', "");
             prop_assert!(sig.trim_end_matches('0').len() <= digits as usize, "{}", lo);
