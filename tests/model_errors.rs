@@ -375,8 +375,8 @@ fn components_must_fit_the_network() {
     expect(
         &NET.replace("mu = \"-1/2\"", "mu = \"-1/3\""),
         &["dim ker(C − mu·I) = 0"],
-        None,
-        None,
+        Some("component[2].mu"),
+        Some(20),
     );
     // No components: derivation needs the group stage (for now).
     let e = expect(

@@ -830,9 +830,22 @@ fn check_components_against_network(
     for (mu, need, names) in by_mu {
         let have = nullity(&net.coupling, &mu);
         if have < need {
+            // Point at the `mu` of the first component that claims this eigenvalue.
+            let first = names.first().copied().unwrap_or("");
+            let idx = components.iter().position(|c| c.name == first).unwrap_or(0);
+            let mu_node = top
+                .get("component")
+                .and_then(|n| match &n.value {
+                    Value::Array(a) => a.get(idx),
+                    _ => None,
+                })
+                .and_then(|n| match &n.value {
+                    Value::Table(t) => t.get("mu"),
+                    _ => None,
+                });
             return Err(cx.err(
-                "component",
-                top.get("component"),
+                &format!("component[{}].mu", idx + 1),
+                mu_node.or(top.get("component")),
                 format!(
                     "component(s) {} claim mu = {} on a space of dimension {need}, but dim ker(C − mu·I) = {have}",
                     names.join(", "),
