@@ -198,3 +198,22 @@ fn scalar_network_is_one_component() {
     assert_eq!(m.components[0].name, "V0");
     assert_eq!(m.a_j(&m.components[0]), pt("1.3"));
 }
+
+#[test]
+fn listed_components_must_agree_with_the_derived_ones() {
+    // A one-agent network is decomposed without the group stage (V0, mu = C[1][1]), so the
+    // agreement check between listed and derived components is exercised here.
+    let base = "name = \"scalar\"\nkind = \"distributed\"\n[parameters]\na = \"1\"\nb = \"1\"\ntau = \"1\"\n[network]\nagents = 1\nsymmetry = [\"()\"]\ncoupling = [[\"0.3\"]]\n[[component]]\n";
+    model::parse_str(&format!("{base}name = \"V0\"\nmu = \"0.3\"\n"), "ok.toml").unwrap();
+    let e = model::parse_str(&format!("{base}name = \"W\"\nmu = \"0.3\"\n"), "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("do not agree") && e.contains("derived V0 (dim 1, multiplicity 1, mu 0.3)"),
+        "{e}"
+    );
+    let e = model::parse_str(&format!("{base}name = \"V0\"\nmu = \"0.2\"\n"), "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("dim ker"), "{e}");
+}

@@ -244,6 +244,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
 
     let mut components = Vec::new();
     let mut component_terms = BTreeMap::new();
+    let explicit = top.contains_key("component");
     if let Some(list) = top.get("component") {
         let arr = cx.array("component", list)?;
         let mut names = BTreeSet::new();
@@ -297,8 +298,14 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
             }
         }
     }
-    if let Some(net) = &network {
+    if let (Some(net), true) = (&network, explicit) {
         check_components_against_network(&cx, net, &components, top)?;
+        // Listed and derived components must agree (once the group stage derives them).
+        match derive_components(net) {
+            Ok(derived) => check_agreement(&cx, &components, &derived, top)?,
+            Err(ModelError::Unsupported { .. }) => {}
+            Err(e) => return Err(with_origin(e, &cx, top.get("network"))),
+        }
     }
 
     let model = Model {
@@ -855,6 +862,56 @@ fn check_components_against_network(
         }
     }
     Ok(())
+}
+
+/// The `[[component]]`s listed next to a `[network]` must be the ones derived from it: the same
+/// names, and for each the same dim and multiplicity and a `mu` that meets the derived enclosure.
+fn check_agreement(
+    cx: &Ctx,
+    listed: &[Component],
+    derived: &[Component],
+    top: &BTreeMap<String, Node>,
+) -> R<()> {
+    let show = |cs: &[Component]| -> String {
+        cs.iter()
+            .map(|c| {
+                format!(
+                    "{} (dim {}, multiplicity {}, mu {})",
+                    c.name,
+                    c.dim,
+                    c.multiplicity,
+                    if c.mu.is_point() {
+                        exact_string(&c.mu.lo)
+                    } else {
+                        format!("[{}, {}]", exact_string(&c.mu.lo), exact_string(&c.mu.hi))
+                    }
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let agree = listed.len() == derived.len()
+        && derived.iter().all(|d| {
+            listed.iter().any(|c| {
+                c.name == d.name
+                    && c.dim == d.dim
+                    && c.multiplicity == d.multiplicity
+                    && c.mu.lo <= d.mu.hi
+                    && d.mu.lo <= c.mu.hi
+            })
+        });
+    if agree {
+        return Ok(());
+    }
+    Err(cx.err(
+        "component",
+        top.get("component"),
+        format!(
+            "the listed components do not agree with the isotypic decomposition of [network]: listed {}; derived {}",
+            show(listed),
+            show(derived)
+        ),
+    ))
 }
 
 /// Every component's difference operator must be strongly stable (for the memory kinds this
