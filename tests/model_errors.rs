@@ -458,6 +458,19 @@ fn quasipolynomial_terms() {
         None,
         None,
     );
+    // A component's own term list is checked too, and the error points at it.
+    let own = "name = \"q\"\nkind = \"quasipolynomial\"\n[[component]]\nname = \"A\"\n[[component.term]]\ncoeff = \"1\"\npower = 1\n[[component.term]]\ncoeff = \"-mu\"\npower = 1\ntau = \"1\"\n";
+    model::parse_str(
+        &own.replace("name = \"A\"", "name = \"A\"\nmu = \"0.5\""),
+        "ok",
+    )
+    .unwrap();
+    expect(
+        &own.replace("name = \"A\"", "name = \"A\"\nmu = \"-1\""),
+        &["component `A`", "not strongly stable"],
+        Some("component[1].term"),
+        Some(6),
+    );
     expect(
         &SCALAR.replace("[[component]]", "[[term]]\ncoeff = \"1\"\n[[component]]"),
         &["belong to kind = \"quasipolynomial\""],

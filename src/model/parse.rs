@@ -917,19 +917,25 @@ fn check_agreement(
 /// Every component's difference operator must be strongly stable (for the memory kinds this
 /// repeats the |gamma| < 1 check of `parse_params`, which gives the clearer message).
 fn check_difference_operator(cx: &Ctx, model: &Model, top: &BTreeMap<String, Node>) -> R<()> {
-    for c in &model.components {
+    for (i, c) in model.components.iter().enumerate() {
         let f = model.charfn(c);
-        let key = if model.component_terms.contains_key(&c.name) {
-            let i = model
-                .components
-                .iter()
-                .position(|d| d.name == c.name)
-                .unwrap_or(0);
-            format!("component[{}].term", i + 1)
+        let (key, node) = if model.component_terms.contains_key(&c.name) {
+            let node = top
+                .get("component")
+                .and_then(|n| match &n.value {
+                    Value::Array(a) => a.get(i),
+                    _ => None,
+                })
+                .and_then(|n| match &n.value {
+                    Value::Table(t) => t.get("term"),
+                    _ => None,
+                });
+            (format!("component[{}].term", i + 1), node)
+        } else if top.contains_key("term") {
+            ("term".to_owned(), top.get("term"))
         } else {
-            "term".to_owned()
+            ("parameters".to_owned(), top.get("parameters"))
         };
-        let node = top.get("term");
         if let Err(m) = super::principal::principal_part(&f).and_then(|p| p.check_stable()) {
             return Err(cx.err(&key, node, format!("component `{}`: {m}", c.name)));
         }
