@@ -483,7 +483,7 @@ fn quasipolynomial_terms() {
 fn unknown_nonlinearity() {
     expect(
         &format!("{SCALAR}[nonlinearity]\nf = \"sigmoid\"\n"),
-        &["unknown function `sigmoid`", "tanh, linear"],
+        &["unknown function `sigmoid`", "tanh, linear, sin, atan"],
         Some("nonlinearity.f"),
         Some(11),
     );

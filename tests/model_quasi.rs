@@ -217,3 +217,35 @@ fn listed_components_must_agree_with_the_derived_ones() {
         .to_string();
     assert!(e.contains("dim ker"), "{e}");
 }
+
+#[test]
+fn nonlinearities() {
+    use hopfcert::model::OddFn;
+    let base = "name = \"s\"\nkind = \"neutral\"\n[parameters]\na = \"1\"\nb = \"1\"\ngamma = \"0.5\"\ntau1 = \"1\"\ntau2 = \"1\"\n[[component]]\nname = \"V0\"\nmu = \"0\"\n";
+    let m = model::parse_str(base, "s.toml").unwrap();
+    assert_eq!(
+        (m.nonlinearity.f, m.nonlinearity.h, m.nonlinearity.g),
+        (OddFn::Tanh, OddFn::Tanh, OddFn::Tanh)
+    );
+    let m = model::parse_str(
+        &format!("{base}[nonlinearity]\nf = \"linear\"\nh = \"sin\"\ng = \"arctan\"\n"),
+        "s.toml",
+    )
+    .unwrap();
+    assert_eq!(
+        (m.nonlinearity.f, m.nonlinearity.h, m.nonlinearity.g),
+        (OddFn::Linear, OddFn::Sin, OddFn::Atan)
+    );
+    // Each is odd with slope 1 at 0.
+    for f in OddFn::ALL {
+        assert_eq!(f.eval_f64(0.0), 0.0);
+        assert_eq!(f.deriv_f64(0.0), 1.0);
+        for x in [0.3, 1.7, -2.5] {
+            assert!((f.eval_f64(-x) + f.eval_f64(x)).abs() < 1e-15);
+            let h = 1e-6;
+            let num = (f.eval_f64(x + h) - f.eval_f64(x - h)) / (2.0 * h);
+            assert!((num - f.deriv_f64(x)).abs() < 1e-8, "{f:?} at {x}");
+        }
+        assert_eq!(OddFn::from_name(f.as_str()), Some(f));
+    }
+}

@@ -166,21 +166,32 @@ pub struct Component {
 /// (`f(x) = F(b x)`, `h(x) = F(C x)`, `g(x) = F(γ x)`). Used by `simulate` only.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum OddFn {
+    /// `tanh u` (the default).
     Tanh,
+    /// `u`.
     Linear,
+    /// `sin u`.
+    Sin,
+    /// `atan u` (also spelled `"arctan"` in files).
+    Atan,
 }
 
 impl OddFn {
     /// All odd functions a model file may name.
-    pub const ALL: [OddFn; 2] = [OddFn::Tanh, OddFn::Linear];
+    pub const ALL: [OddFn; 4] = [OddFn::Tanh, OddFn::Linear, OddFn::Sin, OddFn::Atan];
     /// The spelling in model files.
     pub fn as_str(self) -> &'static str {
         match self {
             OddFn::Tanh => "tanh",
             OddFn::Linear => "linear",
+            OddFn::Sin => "sin",
+            OddFn::Atan => "atan",
         }
     }
     pub fn from_name(s: &str) -> Option<OddFn> {
+        if s == "arctan" {
+            return Some(OddFn::Atan);
+        }
         OddFn::ALL.into_iter().find(|k| k.as_str() == s)
     }
     /// `F(x)` in double precision (non-rigorous; for simulation).
@@ -188,6 +199,8 @@ impl OddFn {
         match self {
             OddFn::Tanh => x.tanh(),
             OddFn::Linear => x,
+            OddFn::Sin => x.sin(),
+            OddFn::Atan => x.atan(),
         }
     }
     /// `F'(x)` in double precision (non-rigorous; for simulation).
@@ -198,6 +211,8 @@ impl OddFn {
                 1.0 - t * t
             }
             OddFn::Linear => 1.0,
+            OddFn::Sin => x.cos(),
+            OddFn::Atan => 1.0 / (1.0 + x * x),
         }
     }
 }
