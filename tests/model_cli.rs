@@ -94,6 +94,20 @@ fn show_examples() {
         assert_eq!(t.status.code(), Some(0));
         assert!(stdout(&t).contains(kind));
     }
+    let t = stdout(&run(&["model", "show", "examples/markets_momentum.toml"]));
+    assert!(
+        t.contains("neutral; essential spectrum at Re λ = ln(0.2)/0.5 ≈ -3.218876"),
+        "{t}"
+    );
+    for (file, ty) in [
+        ("examples/qpmr_benchmark.toml", "neutral"),
+        ("examples/wright.toml", "retarded"),
+        ("examples/markets_chartists.toml", "retarded"),
+    ] {
+        let j: serde_json::Value =
+            serde_json::from_str(&stdout(&run(&["model", "show", file, "--json"]))).unwrap();
+        assert_eq!(j["components"][0]["type"], ty, "{file}");
+    }
     let o = run(&["model", "show", "examples/markets_momentum.toml", "--json"]);
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(

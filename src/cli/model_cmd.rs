@@ -115,8 +115,32 @@ pub fn show_text(m: &Model) -> String {
             c.name,
             format_charfn(&m.charfn(c))
         ));
+        out.push_str(&format!("      {}\n", type_text(m, c)));
     }
     out
+}
+
+/// "retarded", or "neutral" with the (approximate, display-only) line of its essential spectrum
+/// when the principal part has a single delay.
+fn type_text(m: &Model, c: &model::Component) -> String {
+    match m.principal_part(c) {
+        Ok(p) if p.is_neutral() => {
+            if let [(tau, ck)] = p.delayed.as_slice() {
+                // |c_k| / |c0|, an upper bound when the coefficients are enclosures.
+                let ratio = model::principal::mag(ck) / model::principal::mig(&p.c0);
+                format!(
+                    "neutral; essential spectrum at Re λ = ln({})/{} ≈ {:.6}",
+                    exact_string(&ratio),
+                    exact_string(tau),
+                    ratio.to_f64().ln() / tau.to_f64()
+                )
+            } else {
+                "neutral (strongly stable difference operator)".to_owned()
+            }
+        }
+        Ok(_) => "retarded".to_owned(),
+        Err(e) => format!("type unknown: {e}"),
+    }
 }
 
 fn interval_text(x: &crate::charfn::RatInterval) -> String {

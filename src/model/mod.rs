@@ -583,6 +583,11 @@ impl Model {
                     "multiplicity": c.multiplicity,
                     "mu": number::interval_decimal(&c.mu, JSON_DIGITS),
                     "a_j": number::interval_decimal(&self.a_j(c), JSON_DIGITS),
+                    "type": match self.principal_part(c) {
+                        Ok(p) if p.is_neutral() => "neutral",
+                        Ok(_) => "retarded",
+                        Err(_) => "unknown",
+                    },
                 })
             })
             .collect();
