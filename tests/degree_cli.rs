@@ -114,3 +114,60 @@ fn bad_input_exits_2_with_a_message() {
     assert_eq!(code, 2);
     assert!(err.contains("W7"), "{err}");
 }
+
+/// `degree classify` on the embedded UAV model at the first V2 critical point (α₀ from the
+/// errata's "Holds" list; crossing number −1): ω_G, maximal types and their patterns.
+#[test]
+fn classify_embedded_uav_model() {
+    let (code, out, err) = run(&[
+        "degree",
+        "classify",
+        "--alpha",
+        "6.0109295",
+        "--crossing",
+        "V2:1:-1",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let cl = &v["classification"];
+    assert_eq!(cl["invariant_known"], true);
+    let types = cl["orbit_types"].as_array().unwrap();
+    assert_eq!(types.len(), 4);
+    let maximal: Vec<&Value> = types.iter().filter(|t| t["maximal"] == true).collect();
+    assert_eq!(maximal.len(), 3);
+    assert!(maximal.iter().all(|t| t["pattern"]["clusters"].is_array()));
+    for c in v["components"].as_array().unwrap() {
+        assert_eq!(c["zero_mode"], "positive");
+    }
+    let (code, out, _) = run(&[
+        "degree",
+        "classify",
+        "--alpha",
+        "6.0109295",
+        "--crossing",
+        "V2:1:-1",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("{2,4}: phase shift 1/3 period"), "{out}");
+    let (code, _, err) = run(&[
+        "degree",
+        "classify",
+        "--alpha",
+        "6",
+        "--crossing",
+        "V9:1:-1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("V9"), "{err}");
+    let (code, _, err) = run(&[
+        "degree",
+        "classify",
+        "--alpha",
+        "6",
+        "--crossing",
+        "V2:0:-1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("mode K"), "{err}");
+}

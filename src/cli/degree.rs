@@ -9,7 +9,157 @@ pub fn run(args: DegreeCommand) -> i32 {
     match args {
         DegreeCommand::Basic(a) => basic(&a),
         DegreeCommand::Twisted(a) => twisted(&a),
+        DegreeCommand::Classify(a) => classify(&a),
     }
+}
+
+/// Parses `NAME:K:T`.
+fn parse_crossing(s: &str) -> Result<(String, u32, i64), String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "--crossing {s}: expected NAME:K:T (component, mode k ≥ 1, crossing number)"
+        ));
+    }
+    let k: u32 = parts[1]
+        .parse()
+        .ok()
+        .filter(|&k| k >= 1)
+        .ok_or_else(|| format!("--crossing {s}: the mode K must be an integer ≥ 1"))?;
+    let t: i64 = parts[2]
+        .parse()
+        .map_err(|_| format!("--crossing {s}: the crossing number T must be an integer"))?;
+    Ok((parts[0].to_string(), k, t))
+}
+
+fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
+    use crate::model::number::parse_exact;
+    let (lo, hi) = match s.split_once(',') {
+        Some((a, b)) => (a, b),
+        None => (s, s),
+    };
+    let lo = parse_exact(lo).map_err(|e| format!("--alpha {s}: {e}"))?;
+    let hi = parse_exact(hi).map_err(|e| format!("--alpha {s}: {e}"))?;
+    if lo > hi || lo < 0 {
+        return Err(format!("--alpha {s}: need 0 ≤ LO ≤ HI"));
+    }
+    Ok((lo, hi))
+}
+
+fn classify(a: &ClassifyArgs) -> i32 {
+    use crate::degree::classify::SymmetricSystem;
+    use crate::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
+    let model = match crate::model::load_or_default(a.model.as_deref()) {
+        Ok(m) => m,
+        Err(e) => return bad_input(e),
+    };
+    let Some(net) = model.network.as_ref() else {
+        return bad_input(format!(
+            "model {}: the classification needs a [network] (the symmetry of the agents)",
+            model.name
+        ));
+    };
+    let (alo, ahi) = match parse_alpha(&a.alpha) {
+        Ok(x) => x,
+        Err(e) => return bad_input(e),
+    };
+    let mut given = Vec::new();
+    for c in &a.crossings {
+        match parse_crossing(c) {
+            Ok(x) => given.push(x),
+            Err(e) => return bad_input(e),
+        }
+    }
+    for (name, _, _) in &given {
+        if let Err(e) = model.component(name) {
+            return bad_input(format!("--crossing: {e}"));
+        }
+    }
+    let sys = match SymmetricSystem::new(net.agents, &net.generators) {
+        Ok(s) => s,
+        Err(e) => return internal(e),
+    };
+    let mut comps = Vec::new();
+    for c in &model.components {
+        let k: Option<usize> = c.name.strip_prefix('V').and_then(|s| s.parse().ok());
+        let Some(irrep) = k.and_then(|k| sys.antipodal_irrep.get(k).copied()) else {
+            return bad_input(format!(
+                "component {} is not named V<k> after an irreducible of Γ0",
+                c.name
+            ));
+        };
+        let f = model.charfn(c);
+        comps.push(ComponentCrossings {
+            component: c.name.clone(),
+            irrep,
+            multiplicity: c.multiplicity as u32,
+            zero_mode: zero_mode_sign(&f, &alo, &ahi),
+            crossings: given
+                .iter()
+                .filter(|(n, _, _)| *n == c.name)
+                .map(|(_, k, t)| (*k, *t))
+                .collect(),
+        });
+    }
+    let cp = CriticalPointCrossings { components: comps };
+    let cl = match sys.classify(&cp, a.kappa) {
+        Ok(c) => c,
+        Err(e) => return internal(e),
+    };
+    if a.json {
+        let doc = json!({
+            "model": model.name,
+            "group": sys.degrees.group_json(),
+            "alpha": a.alpha,
+            "kappa": a.kappa,
+            "components": cp.components,
+            "classification": cl,
+        });
+        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        return EXIT_OK;
+    }
+    println!(
+        "model {}: Γ = Γ0 × Z2 of order {}, α₀ = {}",
+        model.name,
+        sys.degrees.group.order(),
+        a.alpha
+    );
+    for c in &cp.components {
+        println!(
+            "  {}: zero mode P(α₀, 0) {:?}, crossings {:?}",
+            c.component, c.zero_mode, c.crossings
+        );
+    }
+    if !cl.invariant_known {
+        println!("ω_G is not determined (a zero-mode sign is unknown); orbit types below are those of the reduced invariant");
+    }
+    println!(
+        "ω_G = {}",
+        format_sum(cl.orbit_types.iter().map(|o| (o.coeff, o.name.clone())))
+    );
+    println!(
+        "reduced (κ = {}) = {}",
+        cl.kappa,
+        format_sum(cl.reduced_terms.iter().map(|(_, n, c)| (*c, n.clone())))
+    );
+    for o in &cl.orbit_types {
+        let dims: Vec<String> = o
+            .fixed_dims
+            .iter()
+            .map(|(n, d)| format!("dim_C {n}^H = {d}"))
+            .collect();
+        println!(
+            "  {:>3} ({}){}  {}",
+            o.coeff,
+            o.name,
+            if o.maximal { "  maximal" } else { "" },
+            dims.join(", ")
+        );
+        if let Some(p) = &o.pattern {
+            println!("        pattern: {}", p.text);
+        }
+    }
+    EXIT_OK
 }
 
 fn load(a: &DegreeArgs) -> Result<GroupDegrees, i32> {

@@ -167,6 +167,25 @@ pub enum DegreeCommand {
     Basic(DegreeArgs),
     /// The twisted basic degree deg_{V_{l,j}} in A₁ᵗ(Γ × S¹).
     Twisted(DegreeArgs),
+    /// ω_G at a critical point of a network model, its orbit types and oscillation patterns.
+    Classify(ClassifyArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ClassifyArgs {
+    /// Model file with a [network] (the embedded UAV octahedron when left out).
+    pub model: Option<PathBuf>,
+    /// The critical α₀ (decimal, rational, or LO,HI): decides the zero-mode signs P_j(α₀, 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub alpha: String,
+    /// NAME:K:T — crossing number T of component NAME at mode K (repeat for resonances).
+    #[arg(long = "crossing", required = true, allow_hyphen_values = true)]
+    pub crossings: Vec<String>,
+    /// κ of the fixed-point reduction ⟨(e, −1, e^{iπ/κ})⟩.
+    #[arg(long, default_value_t = 1)]
+    pub kappa: u32,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

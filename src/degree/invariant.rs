@@ -189,3 +189,58 @@ pub fn reduced_invariant(
         zero_mode_factor: g.engine.ring.unit(),
     })
 }
+
+/// The sign of P(α, 0) for every α in [alpha_lo, alpha_hi] (0 ≤ alpha_lo ≤ alpha_hi), decided exactly
+/// from the terms of the characteristic function: at λ = 0 only the terms of power 0 survive, with
+/// kernels 1 ↦ 1, e^{−λτ} ↦ 1, (1 − e^{−λτ})/λ ↦ τ. Rigorous (exact rational interval arithmetic);
+/// `Unknown` if the enclosure of P(α, 0) contains 0.
+pub fn zero_mode_sign(
+    f: &crate::charfn::CharFn,
+    alpha_lo: &rug::Rational,
+    alpha_hi: &rug::Rational,
+) -> ZeroModeSign {
+    use crate::charfn::Kernel;
+    use rug::Rational;
+    let mut lo = Rational::new();
+    let mut hi = Rational::new();
+    if *alpha_lo < 0 || alpha_lo > alpha_hi {
+        return ZeroModeSign::Unknown;
+    }
+    for t in &f.terms {
+        if t.power != 0 {
+            continue;
+        }
+        let k0 = match &t.kernel {
+            Kernel::One | Kernel::Exp { .. } => Rational::from(1),
+            Kernel::Phi { tau } => tau.clone(),
+        };
+        for (m, c) in t.coeff.iter().enumerate() {
+            // α^m ∈ [alpha_lo^m, alpha_hi^m] for α ≥ 0; times [c.lo, c.hi] · k0 (k0 ≥ 0)
+            let (mut plo, mut phi) = (Rational::from(1), Rational::from(1));
+            for _ in 0..m {
+                plo *= alpha_lo;
+                phi *= alpha_hi;
+            }
+            let cands = [
+                Rational::from(&c.lo * &plo),
+                Rational::from(&c.lo * &phi),
+                Rational::from(&c.hi * &plo),
+                Rational::from(&c.hi * &phi),
+            ];
+            let mn = cands.iter().min().cloned().unwrap_or_default();
+            let mx = cands.iter().max().cloned().unwrap_or_default();
+            if k0 < 0 {
+                return ZeroModeSign::Unknown;
+            }
+            lo += mn * &k0;
+            hi += mx * &k0;
+        }
+    }
+    if lo > 0 {
+        ZeroModeSign::Positive
+    } else if hi < 0 {
+        ZeroModeSign::Negative
+    } else {
+        ZeroModeSign::Unknown
+    }
+}
