@@ -1,7 +1,57 @@
-//! Claim types of this stage (placeholder until the stage's owner defines them).
+//! Claim type of the degree stage: the local bifurcation invariant ω_G at a critical point, its
+//! orbit types and the fixed-point-reduced invariant, with everything needed to re-check them.
 
+use crate::degree::invariant::ZeroModeSign;
 use serde::{Deserialize, Serialize};
 
-/// Placeholder; replaced by the stage's owner.
+/// A decimal interval `["LO", "HI"]` (exact decimals, `LO ≤ HI`).
+pub type DecInterval = [String; 2];
+
+/// One twisted orbit type with its coefficient (contract §3 term fields plus fold and maximality).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct DegreeClaim {}
+pub struct DegreeTermRecord {
+    pub fold: u32,
+    pub coeff: i64,
+    pub name: String,
+    /// |K| (the order of the subgroup of Γ).
+    pub order: usize,
+    pub generators: Vec<String>,
+    pub kernel_generators: Vec<String>,
+    pub image_order: u32,
+    /// θ on `generators`: θ(g) = exp(2πik/m), m = `image_order`.
+    pub theta: Vec<u32>,
+    pub weyl_order_over_s1: u64,
+    pub maximal: bool,
+}
+
+/// One Γ-isotypic component at the critical point.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct ComponentRecord {
+    pub component: String,
+    /// Index of the irreducible χ_k ⊗ sign of Γ = Γ0 × Z2 (order of `group characters`).
+    pub irrep: usize,
+    pub multiplicity: u32,
+    /// The sign of P_j(α, 0) for every α in `alpha`.
+    pub zero_mode: ZeroModeSign,
+    /// (k, t_{k,j}) for every mode k with a root at i k β₀.
+    pub crossings: Vec<(u32, i64)>,
+}
+
+/// Claim: at the critical point (`component`, `n`) with α₀ ∈ `alpha`, given the recorded crossing
+/// numbers, ω_G = Π_j δ_j Σ t_{k,j} deg_{V_{k,j}} has exactly the terms `invariant` (when
+/// `invariant_known`), and the reduced invariant for κ has exactly the terms `reduced`. Each term
+/// with a non-zero coefficient guarantees a branch of periodic solutions with at least that
+/// symmetry.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct DegreeClaim {
+    pub component: String,
+    pub n: usize,
+    pub alpha: DecInterval,
+    /// Generators of Γ = Γ0 × Z2 on agents 1..n and the antipodal pair n+1, n+2.
+    pub group_generators: Vec<String>,
+    pub components: Vec<ComponentRecord>,
+    pub kappa: u32,
+    pub invariant_known: bool,
+    pub invariant: Vec<DegreeTermRecord>,
+    pub reduced: Vec<DegreeTermRecord>,
+}

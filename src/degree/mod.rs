@@ -8,6 +8,7 @@
 
 pub mod basic;
 pub mod burnside;
+pub mod claim;
 pub mod classify;
 pub mod cyclo;
 pub mod engine;
