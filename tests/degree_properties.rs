@@ -194,3 +194,57 @@ fn folding_maps_fold_one_degrees_to_fold_k_degrees() {
         }
     }
 }
+
+/// Over catalogue groups with the groups stage's own character tables: deg_V² = (Γ) and marks
+/// (−1)^{dim V^H} for real type, the unit otherwise; every twisted degree (folds 1, 2) is integral,
+/// its twisted marks are the fixed dimensions, and Ψ_2 maps fold 1 to fold 2; deg_W acts on
+/// twisted degrees as an involution.
+#[test]
+fn degree_properties_over_catalogue_groups() {
+    use hopfcert::degree::report::GroupDegrees;
+    for spec in ["Z2", "Z6", "S3", "D4", "D5", "Q8", "A4", "D6", "S3xZ2", "S4", "A4xZ2", "Q8xZ2", "Z3xS3", "A5"] {
+        let g = GroupDegrees::from_spec(spec).unwrap();
+        let ring = &g.engine.ring;
+        let m = &g.engine.module;
+        let n = g.characters.characters.len();
+        for k in 0..n {
+            let d = g.basic(k).unwrap();
+            assert_eq!(ring.mul(&d, &d).unwrap(), ring.unit(), "{spec} χ{k}");
+            let chi = g.engine.character(&g.characters, k).unwrap();
+            if g.characters.characters[k].indicator == 1 {
+                let dims = g.engine.fixed_dims(&chi).unwrap();
+                let marks = ring.marks(&d).unwrap();
+                for h in 0..ring.rank() {
+                    assert_eq!(marks[h], if dims[h] % 2 == 0 { 1 } else { -1 }, "{spec} χ{k}");
+                }
+            } else {
+                assert_eq!(d, ring.unit(), "{spec} χ{k}");
+            }
+            let t1 = g.twisted(k, 1).unwrap();
+            let dims = g.engine.twisted_fixed_dims(&chi, 1).unwrap();
+            let marks = m.marks(&t1).unwrap();
+            assert!(marks.iter().zip(&dims).all(|(a, &b)| *a == b as i64), "{spec} χ{k}");
+            assert_eq!(m.psi(2, &t1).unwrap(), g.twisted(k, 2).unwrap(), "{spec} χ{k}");
+            for w in 0..n {
+                let dw = g.basic(w).unwrap();
+                let once = m.act(ring, &dw, &t1).unwrap();
+                assert_eq!(m.act(ring, &dw, &once).unwrap(), t1, "{spec} deg_{w} involution");
+            }
+        }
+    }
+}
+
+/// S5 × Z2 (issue benchmark group): all basic and fold-1 twisted basic degrees exist (every
+/// division exact), and the product of all basic degrees has marks ±1.
+#[test]
+fn s5_x_z2_degrees() {
+    use hopfcert::degree::report::GroupDegrees;
+    let g = GroupDegrees::from_spec("S5xZ2").unwrap();
+    let ring = &g.engine.ring;
+    let mut p = ring.unit();
+    for k in 0..g.characters.characters.len() {
+        p = ring.mul(&p, &g.basic(k).unwrap()).unwrap();
+        assert!(!g.twisted(k, 1).unwrap().terms().is_empty());
+    }
+    assert!(ring.marks(&p).unwrap().iter().all(|m| m.abs() == 1));
+}
