@@ -1,7 +1,7 @@
 //! Canonical, unambiguous names of subgroup classes of Γ and of twisted classes of Γ × S¹.
 //!
 //! Subgroups of Γ0 get structure names in the dissertation's style: Z_n (cyclic), D1 (an involution
-//! that is neither central nor a power of a larger cyclic subgroup), V4 (normal Klein four) or D2
+//! that is neither central nor a square), V4 (normal Klein four) or D2
 //! (non-normal Klein four), D_n (dihedral of order 2n), Q8, A4, S4, A5, S5, products of cyclic
 //! groups for other abelian groups, and `G<order>` otherwise. When Γ = Γ0 × Z2 with an antipodal
 //! central involution c (the last generator), a subgroup H with projection H0 ≤ Γ0 and
@@ -210,11 +210,9 @@ pub fn structure_name(t: &GroupTable, h: &Subgroup, ambient: &Subgroup) -> Strin
         if n == 2 {
             let s = el[1];
             let central = ambient.elems.iter().all(|&g| t.mul(g, s) == t.mul(s, g));
-            let power = ambient
-                .elems
-                .iter()
-                .any(|&g| ord(g) > 2 && ord(g) % 2 == 0 && pow(t, g, ord(g) / 2) == s);
-            return if central || power {
+            // a rotation by π: central, or the square of an element of order 4
+            let square = ambient.elems.iter().any(|&g| t.mul(g, g) == s);
+            return if central || square {
                 "Z2".into()
             } else {
                 "D1".into()
@@ -269,14 +267,6 @@ pub fn structure_name(t: &GroupTable, h: &Subgroup, ambient: &Subgroup) -> Strin
         }
     }
     format!("G{n}")
-}
-
-fn pow(t: &GroupTable, g: u32, k: usize) -> u32 {
-    let mut r = 0;
-    for _ in 0..k {
-        r = t.mul(r, g);
-    }
-    r
 }
 
 /// The invariant-factor name Z_{d1}×Z_{d2}×… (d_i | d_{i+1} from the right) of an abelian group.
