@@ -5,6 +5,30 @@
 //! Every integer here is exact (checked `i64` arithmetic; an overflow is an error, never a wrap) and
 //! every division in a recurrence is checked to be exact: a non-integral quotient is reported as
 //! [`DegreeError::NotIntegral`], never rounded.
+//!
+//! # Map (flat modules)
+//! - [`burnside`]: `LatticeData` (orders, Weyl orders, n(L,H)) → `BurnsideRing` (`marks`,
+//!   `from_marks`, `mul`, `add`, `scale`, `pow`, `unit`, `basis`), elements `BurnsideElement`.
+//! - [`basic`]: `basic_degree(ring, dim_R V^H)`, `basic_degree_of_character(ring, indicator, dims)`.
+//! - [`table`]: `GroupTable` (from `groups::PermGroup`, same element numbering), `Subgroup`.
+//! - [`lattice`]: `SubgroupClasses` (representatives, normalizers, conjugates, `n_lh`,
+//!   `lattice_data`, `class_of`).
+//! - [`cyclo`]: `Cyclo`, exact Z[ζ_n] with integrality and sign decisions.
+//! - [`twisted`]: twisted classes (K, θ) of Γ × S¹ (`TwistedLattice`: classes, n(·,·),
+//!   |W/S¹|, `class_of`), the module `TwistedModule` (`marks`, `from_marks`, `twisted_degree`,
+//!   `act` = A(Γ)-action, `psi` = Ψ_k), `twisted_fixed_dim`, `fixed_dim`.
+//! - [`engine`]: `DegreeEngine` (all of the above for one group; `from_lattice`, `character`,
+//!   `basic_degree`, `twisted_degree`).
+//! - [`names`]: `Names` (canonical unique names; amalgamated notation for Γ0 × Z2),
+//!   `detect_antipodal`.
+//! - [`report`]: `GroupDegrees` (spec → group, lattice, characters, engine, names; JSON terms).
+//! - [`invariant`]: crossing-number input (`CriticalPointCrossings`), `local_invariant` (ω_G),
+//!   `reduced_invariant`, `zero_mode_factor`, `zero_mode_sign` (exact, from the characteristic
+//!   function at λ = 0).
+//! - [`classify`]: `SymmetricSystem` (Γ0 × Z2 of a network), `classify` (orbit types, maximal
+//!   ones, fixed dimensions, oscillation patterns).
+//! - [`claim`]: the certificate's `DegreeClaim`: `degree_claim` builds it, `check_claim`
+//!   re-checks it through twisted marks.
 
 pub mod basic;
 pub mod burnside;
