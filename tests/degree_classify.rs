@@ -221,3 +221,46 @@ fn resonant_modes_and_fixed_point_reduction() {
         .iter()
         .any(|o| o.fold == 2 && o.name.starts_with("Z4^{Z2}")));
 }
+
+/// A component of complex type (Z3 ring, the 2-dimensional real irreducible χ1 + χ̄1): its
+/// complexification has two constituents, and ω has the two rotating waves, one per direction.
+#[test]
+fn complex_type_component_gives_both_rotating_waves() {
+    let sys = SymmetricSystem::new(3, &[vec![1, 2, 0]]).unwrap();
+    let cp = CriticalPointCrossings {
+        components: vec![
+            ComponentCrossings {
+                component: "V0".into(),
+                irrep: sys.antipodal_irrep[0],
+                multiplicity: 1,
+                zero_mode: ZeroModeSign::Positive,
+                crossings: vec![],
+            },
+            ComponentCrossings {
+                component: "V1".into(),
+                irrep: sys.antipodal_irrep[1],
+                multiplicity: 1,
+                zero_mode: ZeroModeSign::Positive,
+                crossings: vec![(1, -1)],
+            },
+        ],
+    };
+    let c = sys.classify(&cp, 1).unwrap();
+    assert_eq!(c.orbit_types.len(), 2);
+    let mut lags: Vec<(i64, u64)> = c
+        .orbit_types
+        .iter()
+        .map(|o| {
+            assert!(o.maximal && o.coeff == -1);
+            let p = o.pattern.as_ref().unwrap();
+            p.agents
+                .iter()
+                .find(|a| a.agent == 2)
+                .unwrap()
+                .phase
+                .unwrap()
+        })
+        .collect();
+    lags.sort();
+    assert_eq!(lags, vec![(-1, 3), (1, 3)]);
+}

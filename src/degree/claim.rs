@@ -311,12 +311,14 @@ fn check_terms(
                     .map(|(_, x)| *x)
                     .sum();
                 if tk != 0 {
-                    let chi = eng
-                        .character(&g.characters, comp.irrep)
-                        .map_err(|x| x.to_string())?;
-                    let d = twisted_fixed_dim(tl, &eng.classes, l, fold, &chi, fold)
-                        .map_err(|x| x.to_string())?;
-                    want += tk * d as i64;
+                    for psi in super::invariant::constituents(g, comp.irrep) {
+                        let chi = eng
+                            .character(&g.characters, psi)
+                            .map_err(|x| x.to_string())?;
+                        let d = twisted_fixed_dim(tl, &eng.classes, l, fold, &chi, fold)
+                            .map_err(|x| x.to_string())?;
+                        want += tk * d as i64;
+                    }
                 }
             }
             if zero_mode {

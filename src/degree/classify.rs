@@ -474,11 +474,18 @@ impl SymmetricSystem {
                 if tk == 0 {
                     continue;
                 }
-                let chi = g.engine.character(&g.characters, c.irrep)?;
-                let d = twisted_fixed_dim(tl, &g.engine.classes, t, fold, &chi, fold)?;
-                fixed_dims.push((c.component.clone(), d * c.multiplicity as u64));
-                if maximal && pattern.is_none() && d > 0 {
-                    pattern = self.pattern(&c.component, c.irrep, t, fold)?;
+                let mut d_all = 0;
+                for psi in super::invariant::constituents(g, c.irrep) {
+                    let chi = g.engine.character(&g.characters, psi)?;
+                    d_all += twisted_fixed_dim(tl, &g.engine.classes, t, fold, &chi, fold)?;
+                }
+                fixed_dims.push((c.component.clone(), d_all * c.multiplicity as u64));
+                if maximal && pattern.is_none() && d_all > 0 {
+                    for psi in super::invariant::constituents(g, c.irrep) {
+                        if pattern.is_none() {
+                            pattern = self.pattern(&c.component, psi, t, fold)?;
+                        }
+                    }
                 }
             }
             out.push(OrbitType {

@@ -2,7 +2,8 @@
 //! numbers given as input (the spectral stage computes them).
 //!
 //! ω_G(α₀, β₀) = Π_j δ_j · Σ_{k,j} t_{k,j} deg_{V_{k,j}}, where j runs over the Γ-isotypic
-//! components of the state space, k over every mode with a root at i k β₀ on some component
+//! components of the state space (for a component of complex or quaternionic type, deg_{V_{k,j}}
+//! is the sum over the constituents of its complexification, see [`constituents`]), k over every mode with a root at i k β₀ on some component
 //! (resonances included), and δ_j = (deg_{V_j})^{m_j} if the zero-mode operator on the component
 //! reverses orientation (P_j(α₀, 0) < 0), the unit (Γ) if P_j(α₀, 0) > 0. The sign must be known
 //! for every component: an unknown sign makes ω unknown, never assumed.
@@ -76,6 +77,19 @@ impl Invariant {
     }
 }
 
+/// The complex irreducibles of the complexified real irreducible of `irrep`, with multiplicity:
+/// [χ] for real type, [χ, χ̄] for complex type, [χ, χ] for quaternionic type. The mode-k part
+/// {c cos kt + d sin kt} of a real component is U_k ⊗ (W ⊗ C), so a crossing number t on the
+/// component contributes t·deg_{V_{k,ψ}} for each constituent ψ.
+pub fn constituents(g: &GroupDegrees, irrep: usize) -> Vec<usize> {
+    let c = &g.characters.characters[irrep];
+    match c.indicator {
+        1 => vec![irrep],
+        0 => vec![irrep, c.conjugate],
+        _ => vec![irrep, irrep],
+    }
+}
+
 fn folds_of(
     cp: &CriticalPointCrossings,
     keep: impl Fn(u32) -> bool,
@@ -117,16 +131,18 @@ fn twisted_sum(
             if t == 0 {
                 continue;
             }
-            let d = g.twisted(c.irrep, k)?;
-            let scaled = TwistedElement {
-                fold: k,
-                coeffs: d
-                    .coeffs
-                    .iter()
-                    .map(|&x| x.checked_mul(t).ok_or(DegreeError::Overflow))
-                    .collect::<Result<_, _>>()?,
-            };
-            acc = m.add(&acc, &scaled)?;
+            for psi in constituents(g, c.irrep) {
+                let d = g.twisted(psi, k)?;
+                let scaled = TwistedElement {
+                    fold: k,
+                    coeffs: d
+                        .coeffs
+                        .iter()
+                        .map(|&x| x.checked_mul(t).ok_or(DegreeError::Overflow))
+                        .collect::<Result<_, _>>()?,
+                };
+                acc = m.add(&acc, &scaled)?;
+            }
         }
         parts.push(acc);
     }
