@@ -108,7 +108,7 @@ impl BurnsideElement {
     }
 }
 
-/// The Burnside ring A(Γ), with the table of marks M[L][H] = n(L,H)|W(H)| precomputed.
+/// The Burnside ring A(Γ), with the table of marks M(L,H) = n(L,H)|W(H)| precomputed.
 #[derive(Clone, Debug)]
 pub struct BurnsideRing {
     data: LatticeData,
@@ -145,7 +145,7 @@ impl BurnsideRing {
     pub fn data(&self) -> &LatticeData {
         &self.data
     }
-    /// The table of marks, M[L][H] = n(L,H)|W(H)|.
+    /// The table of marks, M(L,H) = n(L,H)|W(H)|.
     pub fn table_of_marks(&self) -> &[Vec<i64>] {
         &self.marks
     }

@@ -6,7 +6,7 @@
 //! The state space is R^n with Γ0 permuting agents ((γ·x)_{γ(i)} = x_i) and the antipodal Z2
 //! acting as −Id; Γ = Γ0 × Z2 is built on n + 2 points (agents 1..n, the antipodal pair n+1, n+2).
 //! A mode-k solution is x(t) = Re(w e^{ikt}), w ∈ C^n; the twisted group K^{θ,k} fixes it iff
-//! θ(γ)ρ(γ)w = w for all γ ∈ K. A fixed vector is computed exactly in Z[ζ_E] as
+//! θ(γ)ρ(γ)w = w for all γ ∈ K. A fixed vector is computed exactly in `Z[ζ_E]` as
 //! w = P_θ P_χ v (P_χ = Σ_g conj χ(g) ρ(g), P_θ = Σ_{γ∈K} θ(γ) ρ(γ), v a fixed integer vector), and
 //! each agent's motion x_a(t) = |w_a| cos(kt + arg w_a) is read off exactly: at rest (w_a = 0), or
 //! a phase shift j/E of the period relative to the first moving agent (w_a·conj(w_r)·ζ^{−j} > 0,
@@ -26,7 +26,7 @@ pub struct SymmetricSystem {
     pub agents: usize,
     /// Degrees of Γ = Γ0 × Z2 on n + 2 points.
     pub degrees: GroupDegrees,
-    /// Γ0 on the n agents and its character table (component V<k> is Γ0's irreducible k).
+    /// Γ0 on the n agents and its character table (component `V<k>` is Γ0's irreducible k).
     pub gamma0: PermGroup,
     pub gamma0_characters: CharacterTable,
     /// For each irreducible k of Γ0, the irreducible χ_k ⊗ sign of Γ (index in Γ's table).

@@ -1,4 +1,4 @@
-//! Exact elements of the cyclotomic ring Z[ζ_n], ζ_n = exp(2πi/n), enough to evaluate character
+//! Exact elements of the cyclotomic ring `Z[ζ_n]`, ζ_n = exp(2πi/n), enough to evaluate character
 //! sums such as Σ_k χ(k) θ(k) exactly and to decide whether they are rational integers.
 //!
 //! An element is stored as Σ_j c_j ζ_n^j (j = 0..n−1); this representation is not unique, so
@@ -6,20 +6,20 @@
 
 use super::DegreeError;
 
-/// Σ_j coeffs[j] ζ_n^j with n = coeffs.len().
+/// Σ_j coeffs_j ζ_n^j with n = coeffs.len().
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Cyclo {
     pub coeffs: Vec<i64>,
 }
 
 impl Cyclo {
-    /// Zero in Z[ζ_n].
+    /// Zero in `Z[ζ_n]`.
     pub fn zero(n: u32) -> Self {
         Cyclo {
             coeffs: vec![0; n.max(1) as usize],
         }
     }
-    /// The integer c in Z[ζ_n].
+    /// The integer c in `Z[ζ_n]`.
     pub fn integer(n: u32, c: i64) -> Self {
         let mut z = Cyclo::zero(n);
         z.coeffs[0] = c;
@@ -29,7 +29,7 @@ impl Cyclo {
     pub fn modulus(&self) -> u32 {
         self.coeffs.len() as u32
     }
-    /// The same number in Z[ζ_m] for a multiple m of n (errors otherwise).
+    /// The same number in `Z[ζ_m]` for a multiple m of n (errors otherwise).
     pub fn lift(&self, m: u32) -> Result<Cyclo, DegreeError> {
         let n = self.modulus();
         if m % n != 0 {
@@ -94,7 +94,7 @@ impl Cyclo {
     }
 
     /// Parses GAP cyclotomic notation: sums of terms `c`, `c*E(n)^k`, `E(n)`, `-E(n)^k`, … into
-    /// Z[ζ_m] for a given m that every E(n) divides (error otherwise or on bad syntax).
+    /// `Z[ζ_m]` for a given m that every E(n) divides (error otherwise or on bad syntax).
     pub fn parse_gap(s: &str, m: u32) -> Result<Cyclo, DegreeError> {
         let bad = |msg: &str| DegreeError::Input(format!("cyclotomic '{s}': {msg}"));
         let t: String = s.chars().filter(|c| !c.is_whitespace()).collect();
@@ -205,7 +205,7 @@ fn poly_rem_monic(p: &[i64], q: &[i64]) -> Vec<i64> {
 }
 
 impl Cyclo {
-    /// self · other in Z[ζ_n] (same modulus), exact.
+    /// self · other in `Z[ζ_n]` (same modulus), exact.
     pub fn mul(&self, other: &Cyclo) -> Result<Cyclo, DegreeError> {
         let n = self.coeffs.len();
         if other.coeffs.len() != n {

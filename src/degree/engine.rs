@@ -49,7 +49,7 @@ impl DegreeEngine {
         ))
     }
 
-    /// The exponent E of Γ; character values are taken in Z[ζ_E].
+    /// The exponent E of Γ; character values are taken in `Z[ζ_E]`.
     pub fn exponent(&self) -> u32 {
         self.table.exponent()
     }
@@ -145,7 +145,7 @@ impl DegreeEngine {
 }
 
 impl DegreeEngine {
-    /// χ on every element (in Z[ζ_E]) for the irreducible `irrep` of the groups stage's character
+    /// χ on every element (in `Z[ζ_E]`) for the irreducible `irrep` of the groups stage's character
     /// table of the same group (same element numbering).
     pub fn character(&self, ct: &CharacterTable, irrep: usize) -> Result<Vec<Cyclo>, DegreeError> {
         let c = ct.characters.get(irrep).ok_or_else(|| {

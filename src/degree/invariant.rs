@@ -78,7 +78,7 @@ impl Invariant {
 }
 
 /// The complex irreducibles of the complexified real irreducible of `irrep`, with multiplicity:
-/// [χ] for real type, [χ, χ̄] for complex type, [χ, χ] for quaternionic type. The mode-k part
+/// (χ) for real type, (χ, χ̄) for complex type, (χ, χ) for quaternionic type. The mode-k part
 /// {c cos kt + d sin kt} of a real component is U_k ⊗ (W ⊗ C), so a crossing number t on the
 /// component contributes t·deg_{V_{k,ψ}} for each constituent ψ.
 pub fn constituents(g: &GroupDegrees, irrep: usize) -> Vec<usize> {

@@ -13,7 +13,7 @@
 //! - [`table`]: `GroupTable` (from `groups::PermGroup`, same element numbering), `Subgroup`.
 //! - [`lattice`]: `SubgroupClasses` (representatives, normalizers, conjugates, `n_lh`,
 //!   `lattice_data`, `class_of`).
-//! - [`cyclo`]: `Cyclo`, exact Z[ζ_n] with integrality and sign decisions.
+//! - [`cyclo`]: `Cyclo`, exact `Z[ζ_n]` with integrality and sign decisions.
 //! - [`twisted`]: twisted classes (K, θ) of Γ × S¹ (`TwistedLattice`: classes, n(·,·),
 //!   |W/S¹|, `class_of`), the module `TwistedModule` (`marks`, `from_marks`, `twisted_degree`,
 //!   `act` = A(Γ)-action, `psi` = Ψ_k), `twisted_fixed_dim`, `fixed_dim`.

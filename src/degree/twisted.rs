@@ -3,7 +3,7 @@
 //!
 //! A twisted subgroup is K^{θ,l} = {(γ, z) ∈ K × S¹ : θ(γ) = z^l} for a subgroup K ≤ Γ, a
 //! homomorphism θ: K → S¹ and a fold l ≥ 1. Homomorphisms are stored exactly as maps K → Z_E
-//! (E = exponent of Γ, θ(k) = exp(2πi·θ[k]/E)), one value per element of Γ (`u32::MAX` off K).
+//! (E = exponent of Γ, θ(k) = exp(2πi·θ_k/E)), one value per element of Γ (`u32::MAX` off K).
 //! Two pairs are conjugate, (K^g, θ^g) with θ^g(y) = θ(g y g⁻¹); for every fold the classes, the
 //! partial order, n(·,·) and |W(H)/S¹| = |Stab_{N(K)}(θ)|/|K| are the same, so one list of classes
 //! (indexed by (K, θ)) serves every fold, and a module element records its fold.
@@ -24,7 +24,7 @@ pub const OFF: u32 = u32::MAX;
 pub struct TwistedClass {
     /// Index of the class of K in [`SubgroupClasses`].
     pub subgroup_class: usize,
-    /// θ on the representative K: θ(k) = exp(2πi·theta[k]/E); `OFF` outside K.
+    /// θ on the representative K: θ(k) = exp(2πi·theta_k/E); `OFF` outside K.
     pub theta: Vec<u32>,
     /// m = |θ(K)|.
     pub image_order: u32,
@@ -341,7 +341,7 @@ impl TwistedElement {
     }
 }
 
-/// The module A₁ᵗ(G) over A(Γ), with the twisted marks M[L][T] = n(L,T)|W(T)/S¹|.
+/// The module A₁ᵗ(G) over A(Γ), with the twisted marks M(L,T) = n(L,T)|W(T)/S¹|.
 #[derive(Clone, Debug)]
 pub struct TwistedModule {
     lattice: TwistedLattice,
@@ -504,7 +504,7 @@ impl TwistedModule {
 
 /// dim_C of the fixed space of K^{θ,l} (class `t` at fold `l`) in U_{l'} ⊗ V_χ, where (γ, z) acts by
 /// z^{l'} ρ_χ(γ): zero unless l | l', else ⟨χ|_K, conj(θ^{l'/l})⟩_K = (1/|K|) Σ_k χ(k) θ(k)^{l'/l}.
-/// `chi[g]` is χ at element g in Z[ζ_E]. Exact; errors if the sum is not a non-negative integer
+/// `chi` at g is χ at element g in `Z[ζ_E]`. Exact; errors if the sum is not a non-negative integer
 /// multiple of |K| (then `chi` is not a character).
 pub fn twisted_fixed_dim(
     lattice: &TwistedLattice,
