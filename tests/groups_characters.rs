@@ -19,7 +19,10 @@ const FILES: [&str; 8] = [
 ];
 
 fn load(name: &str) -> Value {
-    let path = format!("{}/tests/data/groups/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/tests/data/groups/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
@@ -55,7 +58,11 @@ fn character_tables_match_reference() {
             .collect();
         for (i, c) in rcl.iter().enumerate() {
             let k = cmap[i];
-            assert_eq!(t.classes.size(k) as u64, c["size"].as_u64().unwrap(), "{name} class {i}");
+            assert_eq!(
+                t.classes.size(k) as u64,
+                c["size"].as_u64().unwrap(),
+                "{name} class {i}"
+            );
             assert_eq!(t.classes.orders[k], c["element_order"].as_u64().unwrap());
             // same representative and order as GAP's
             assert_eq!(k, i, "{name}: class order");
@@ -84,14 +91,17 @@ fn character_tables_match_reference() {
                 .iter()
                 .map(|x| x.as_str().unwrap().to_string())
                 .collect();
-            let b = ours
-                .iter()
-                .position(|o| *o == vals)
-                .unwrap_or_else(|| panic!("{name}: reference character {a} {vals:?} not found in {ours:?}"));
+            let b = ours.iter().position(|o| *o == vals).unwrap_or_else(|| {
+                panic!("{name}: reference character {a} {vals:?} not found in {ours:?}")
+            });
             assert_eq!(b, a, "{name}: character order");
             let ch = &t.characters[b];
             assert_eq!(ch.degree, c["degree"].as_u64().unwrap());
-            assert_eq!(ch.indicator, c["indicator"].as_i64().unwrap(), "{name} indicator {a}");
+            assert_eq!(
+                ch.indicator,
+                c["indicator"].as_i64().unwrap(),
+                "{name} indicator {a}"
+            );
             assert_eq!(ch.char_type().name(), c["type"].as_str().unwrap());
             assert_eq!(ch.conjugate as u64 + 1, c["conjugate"].as_u64().unwrap());
             for (i, f) in c["values_float"].as_array().unwrap().iter().enumerate() {
@@ -133,7 +143,11 @@ fn character_tables_match_reference() {
             // "realification (character 2χ)": the realification of the 2-dimensional complex
             // irreducible of Q8 is R^4 = H, whose fixed space under H = 1 has dimension 4, not 2.
             // So for quaternionic type we check 2 × the listed value (what the note describes).
-            let factor = if b["indicator"].as_i64().unwrap() == -1 { 2 } else { 1 };
+            let factor = if b["indicator"].as_i64().unwrap() == -1 {
+                2
+            } else {
+                1
+            };
             for (j, x) in b["dim_R_fixed"].as_array().unwrap().iter().enumerate() {
                 assert_eq!(
                     t.fixed_dim_real(&subs[j], a).unwrap(),
@@ -144,7 +158,12 @@ fn character_tables_match_reference() {
         }
         // the state-space (permutation) representation
         let ss = &v["state_space_representation"];
-        let chi: Vec<i64> = ss["character"].as_array().unwrap().iter().map(|x| x.as_i64().unwrap()).collect();
+        let chi: Vec<i64> = ss["character"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_i64().unwrap())
+            .collect();
         let mut psi = vec![0i64; t.classes.len()];
         for (i, &c) in chi.iter().enumerate() {
             psi[cmap[i]] = c;

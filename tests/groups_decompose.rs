@@ -62,10 +62,17 @@ fn uav_octahedron() {
 
 #[test]
 fn cube_markets() {
-    let gens = [images("(1,5,7,3)(2,6,8,4)", 8), images("(1,3,4,2)(5,7,8,6)", 8)];
+    let gens = [
+        images("(1,5,7,3)(2,6,8,4)", 8),
+        images("(1,3,4,2)(5,7,8,6)", 8),
+    ];
     let cs = [q("0"), q("0.15"), q("0.05"), q("0.01")];
     let c: Vec<Vec<Rational>> = (0..8u32)
-        .map(|i| (0..8u32).map(|k| cs[(i ^ k).count_ones() as usize].clone()).collect())
+        .map(|i| {
+            (0..8u32)
+                .map(|k| cs[(i ^ k).count_ones() as usize].clone())
+                .collect()
+        })
         .collect();
     let d = decompose_network(8, &gens, &c).unwrap();
     let a = q("0.5");
@@ -85,14 +92,25 @@ fn cube_markets() {
     // V3 is the rotation representation: χ = 1 on the 90° rotations (class of (1,5,7,3)(2,6,8,4))
     let g = parse_group_spec("gens:(1,5,7,3)(2,6,8,4);(1,3,4,2)(5,7,8,6)").unwrap();
     let t = CharacterTable::new(&g).unwrap();
-    let r = g.index_of(&Perm::parse_cycles("(1,5,7,3)(2,6,8,4)", 8).unwrap()).unwrap();
-    assert_eq!(t.characters[3].values[t.classes.class_of[r]].as_integer(), Some(1));
-    assert_eq!(t.characters[4].values[t.classes.class_of[r]].as_integer(), Some(-1));
+    let r = g
+        .index_of(&Perm::parse_cycles("(1,5,7,3)(2,6,8,4)", 8).unwrap())
+        .unwrap();
+    assert_eq!(
+        t.characters[3].values[t.classes.class_of[r]].as_integer(),
+        Some(1)
+    );
+    assert_eq!(
+        t.characters[4].values[t.classes.class_of[r]].as_integer(),
+        Some(-1)
+    );
 }
 
 #[test]
 fn one_agent_is_a_scalar_equation() {
     let d = decompose_network(1, &[], &[vec![q("0")]]).unwrap();
     assert_eq!(d.len(), 1);
-    assert_eq!((d[0].name.as_str(), d[0].dim, d[0].multiplicity), ("V0", 1, 1));
+    assert_eq!(
+        (d[0].name.as_str(), d[0].dim, d[0].multiplicity),
+        ("V0", 1, 1)
+    );
 }

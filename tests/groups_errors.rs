@@ -10,7 +10,10 @@ fn err(spec: &str) -> String {
 #[test]
 fn bad_specs_name_the_culprit() {
     let e = err("gens:(1,2,3);(1,2,2)");
-    assert!(e.contains("generator 2") && e.contains("point 2 occurs twice"), "{e}");
+    assert!(
+        e.contains("generator 2") && e.contains("point 2 occurs twice"),
+        "{e}"
+    );
     let e = err("gens:(1,0)");
     assert!(e.contains("point 0"), "{e}");
     let e = err("gens:(1,2");
@@ -48,7 +51,10 @@ fn bad_networks_name_the_culprit() {
     let e = decompose_network(3, &[vec![0, 1, 3]], &vec![vec![zero.clone(); 3]; 3])
         .unwrap_err()
         .to_string();
-    assert!(e.contains("symmetry generator 1") && e.contains("out of range"), "{e}");
+    assert!(
+        e.contains("symmetry generator 1") && e.contains("out of range"),
+        "{e}"
+    );
     // wrong length
     let e = decompose_network(3, &[vec![1, 0]], &vec![vec![zero.clone(); 3]; 3])
         .unwrap_err()
@@ -57,17 +63,29 @@ fn bad_networks_name_the_culprit() {
     // coupling that breaks the symmetry: names generator and entries
     let mut c = vec![vec![zero.clone(); 3]; 3];
     c[0][1] = one.clone();
-    let e = decompose_network(3, &[vec![1, 2, 0]], &c).unwrap_err().to_string();
-    assert!(e.contains("generator 1 (1,2,3)") && e.contains("C[1,2] = 1"), "{e}");
-    // a ragged coupling matrix
-    let e = decompose_network(2, &[], &[vec![zero.clone(), zero.clone()], vec![zero.clone()]])
+    let e = decompose_network(3, &[vec![1, 2, 0]], &c)
         .unwrap_err()
         .to_string();
+    assert!(
+        e.contains("generator 1 (1,2,3)") && e.contains("C[1,2] = 1"),
+        "{e}"
+    );
+    // a ragged coupling matrix
+    let e = decompose_network(
+        2,
+        &[],
+        &[vec![zero.clone(), zero.clone()], vec![zero.clone()]],
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("row 2 has 1 entries"), "{e}");
 }
 
 fn hopfcert(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hopfcert")).args(args).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+        .args(args)
+        .output()
+        .unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),

@@ -5,8 +5,22 @@ use proptest::prelude::*;
 use std::sync::OnceLock;
 
 const SPECS: [&str; 16] = [
-    "Z1", "Z6", "Z2xZ4", "D5", "D6", "S3", "S4", "A4", "A5", "Q8", "S3xZ3", "D4xZ2", "Q8xZ3",
-    "A4xZ2", "Z3xZ3xZ2", "gens:(1,2,3,4,5);(1,2)(3,5)",
+    "Z1",
+    "Z6",
+    "Z2xZ4",
+    "D5",
+    "D6",
+    "S3",
+    "S4",
+    "A4",
+    "A5",
+    "Q8",
+    "S3xZ3",
+    "D4xZ2",
+    "Q8xZ3",
+    "A4xZ2",
+    "Z3xZ3xZ2",
+    "gens:(1,2,3,4,5);(1,2)(3,5)",
 ];
 
 struct Data {

@@ -19,7 +19,10 @@ const FILES: [&str; 8] = [
 ];
 
 fn load(name: &str) -> Value {
-    let path = format!("{}/tests/data/groups/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/tests/data/groups/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
@@ -41,7 +44,8 @@ fn subgroup_elems(g: &PermGroup, gens: &Value) -> hopfcert::groups::Bits {
         .iter()
         .map(|s| {
             let p = Perm::parse_cycles(s.as_str().unwrap(), g.degree()).unwrap();
-            g.index_of(&p).expect("reference generator lies in the group")
+            g.index_of(&p)
+                .expect("reference generator lies in the group")
         })
         .collect();
     g.closure(&idx)
@@ -70,7 +74,11 @@ fn lattices_match_reference() {
     for name in FILES {
         let v = load(name);
         let g = group_of(&v);
-        assert_eq!(g.order() as u64, v["order"].as_u64().unwrap(), "{name} order");
+        assert_eq!(
+            g.order() as u64,
+            v["order"].as_u64().unwrap(),
+            "{name} order"
+        );
         let lat = Lattice::new(&g);
         let map = match_classes(&g, &lat, &v);
         let refs = v["subgroup_classes"].as_array().unwrap();
@@ -78,11 +86,18 @@ fn lattices_match_reference() {
             let ours = &lat.classes[map[i]];
             let key = |k: &str| c[k].as_u64().unwrap() as usize;
             assert_eq!(ours.order, key("order"), "{name} class {i} order");
-            assert_eq!(ours.normalizer_order, key("normalizer_order"), "{name} class {i}");
+            assert_eq!(
+                ours.normalizer_order,
+                key("normalizer_order"),
+                "{name} class {i}"
+            );
             assert_eq!(ours.weyl_order, key("weyl_order"), "{name} class {i}");
             assert_eq!(ours.class_size, key("class_size"), "{name} class {i}");
             // our representative and order convention are the reference's
-            assert_eq!(map[i], i, "{name}: class order differs from the reference convention");
+            assert_eq!(
+                map[i], i,
+                "{name}: class order differs from the reference convention"
+            );
         }
         let nlh = v["nLH"].as_array().unwrap();
         let tom = v["table_of_marks"].as_array().unwrap();

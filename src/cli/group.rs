@@ -68,7 +68,10 @@ fn subgroups(a: &GroupArgs) -> i32 {
     };
     let lat = Lattice::new(&g);
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&subgroups_json(&g, &lat, &a.group)).unwrap());
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&subgroups_json(&g, &lat, &a.group)).unwrap()
+        );
         return EXIT_OK;
     }
     println!(
@@ -85,7 +88,11 @@ fn subgroups(a: &GroupArgs) -> i32 {
         "#", "|H|", "|N(H)|", "|W(H)|", "conj"
     );
     for (k, c) in lat.classes.iter().enumerate() {
-        let gens: Vec<String> = c.generators.iter().map(|&x| g.element(x).to_string()).collect();
+        let gens: Vec<String> = c
+            .generators
+            .iter()
+            .map(|&x| g.element(x).to_string())
+            .collect();
         let gens = if gens.is_empty() {
             "()".to_string()
         } else {
@@ -179,7 +186,10 @@ fn characters(a: &GroupArgs) -> i32 {
         }
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&characters_json(&g, &t, &a.group)).unwrap());
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&characters_json(&g, &t, &a.group)).unwrap()
+        );
         return EXIT_OK;
     }
     println!(

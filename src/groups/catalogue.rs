@@ -19,7 +19,10 @@ fn factor(name: &str) -> Result<(usize, Vec<Perm>), GroupError> {
             "(1,3,2,4)(5,7,6,8)", // left multiplication by i on 1,-1,i,-i,j,-j,k,-k
             "(1,5,2,6)(3,8,4,7)", // by j
         ];
-        let gens = g.iter().map(|s| Perm::parse_cycles(s, 8)).collect::<Result<_, _>>()?;
+        let gens = g
+            .iter()
+            .map(|s| Perm::parse_cycles(s, 8))
+            .collect::<Result<_, _>>()?;
         return Ok((8, gens));
     }
     let mut chars = name.chars();
@@ -47,15 +50,14 @@ fn factor(name: &str) -> Result<(usize, Vec<Perm>), GroupError> {
         }
         'D' => match n {
             1 => Ok((2, vec![cyc(vec![1, 2], 2)])),
-            2 => Ok((
-                4,
-                vec![cyc(vec![1, 2], 4), cyc(vec![3, 4], 4)],
-            )),
+            2 => Ok((4, vec![cyc(vec![1, 2], 4), cyc(vec![3, 4], 4)])),
             _ => {
                 // rotation (1,...,n); reflection i -> n+2-i fixing 1
                 let r = cyc((1..=n).collect(), n);
-                let cycles: Vec<Vec<usize>> =
-                    (2..).take_while(|&i| i < n + 2 - i).map(|i| vec![i, n + 2 - i]).collect();
+                let cycles: Vec<Vec<usize>> = (2..)
+                    .take_while(|&i| i < n + 2 - i)
+                    .map(|i| vec![i, n + 2 - i])
+                    .collect();
                 let s = Perm::from_cycles(&cycles, n, name)?;
                 Ok((n, vec![r, s]))
             }
@@ -113,9 +115,8 @@ fn parse_gens(rest: &str) -> Result<PermGroup, GroupError> {
     let mut lists = Vec::new();
     for (k, s) in rest.split(';').enumerate() {
         let s = s.trim();
-        let cycles = parse_cycle_lists(s).map_err(|e| {
-            GroupError::Spec(format!("generator {} of gens:{rest}: {e}", k + 1))
-        })?;
+        let cycles = parse_cycle_lists(s)
+            .map_err(|e| GroupError::Spec(format!("generator {} of gens:{rest}: {e}", k + 1)))?;
         lists.push((s.to_string(), cycles));
     }
     let degree = lists
@@ -125,16 +126,19 @@ fn parse_gens(rest: &str) -> Result<PermGroup, GroupError> {
         .max()
         .unwrap_or(1)
         .max(1);
-    if lists.iter().flat_map(|(_, c)| c.iter().flatten()).any(|&p| p == 0) {
+    if lists
+        .iter()
+        .flat_map(|(_, c)| c.iter().flatten())
+        .any(|&p| p == 0)
+    {
         return Err(GroupError::Spec(format!(
             "gens:{rest}: point 0 is out of range (points are 1..n)"
         )));
     }
     let mut gens = Vec::new();
     for (k, (s, c)) in lists.iter().enumerate() {
-        let p = Perm::from_cycles(c, degree, s).map_err(|e| {
-            GroupError::Spec(format!("generator {} of gens:{rest}: {e}", k + 1))
-        })?;
+        let p = Perm::from_cycles(c, degree, s)
+            .map_err(|e| GroupError::Spec(format!("generator {} of gens:{rest}: {e}", k + 1)))?;
         gens.push(p);
     }
     PermGroup::new(degree, gens)

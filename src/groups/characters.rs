@@ -11,6 +11,9 @@
 //! reference files): the trivial character first, then by degree, then by the value lists in
 //! class order under GAP's order of cyclotomics ([`Cyclotomic::gap_cmp`]). `--irrep K` indexes it.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::bits::Bits;
 use super::classes::ConjugacyClasses;
 use super::cyclotomic::{gap_cmp_forms, CycField, Cyclotomic};
@@ -104,11 +107,13 @@ impl CharacterTable {
             p += e;
         }
         if p >= 1 << 25 {
-            return Err(GroupError::Internal(format!("Dixon prime {p} is too large")));
+            return Err(GroupError::Internal(format!(
+                "Dixon prime {p} is too large"
+            )));
         }
         let f = Fp { p };
         let z = f.pow(primitive_root(p), (p - 1) / e); // image of ζ_e
-        // class matrix M_i[j][k] = #{(x, y) ∈ C_i × C_j : x y = z_k} mod p, built on demand
+                                                       // class matrix M_i[j][k] = #{(x, y) ∈ C_i × C_j : x y = z_k} mod p, built on demand
         let class_matrix = |i: usize| -> Vec<Vec<u64>> {
             let mut m = vec![vec![0u64; r]; r];
             for k in 0..r {
@@ -166,7 +171,9 @@ impl CharacterTable {
         for s in &spaces {
             let w = &s[0];
             if w[0] == 0 {
-                return Err(GroupError::Internal("eigenvector vanishes at the identity".into()));
+                return Err(GroupError::Internal(
+                    "eigenvector vanishes at the identity".into(),
+                ));
             }
             let iv = f.inv(w[0]);
             let omega: Vec<u64> = w.iter().map(|&x| f.mul(x, iv)).collect();
@@ -190,11 +197,13 @@ impl CharacterTable {
                 let o = cc.orders[j];
                 let zo = f.pow(z, e / o);
                 let inv_o = f.inv(o % p);
-                let zpow: Vec<u64> = (0..o).scan(1u64, |acc, _| {
-                    let cur = *acc;
-                    *acc = f.mul(*acc, zo);
-                    Some(cur)
-                }).collect();
+                let zpow: Vec<u64> = (0..o)
+                    .scan(1u64, |acc, _| {
+                        let cur = *acc;
+                        *acc = f.mul(*acc, zo);
+                        Some(cur)
+                    })
+                    .collect();
                 let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
                 let mut dense = vec![0i64; e as usize];
                 let mut total = 0u64;
@@ -299,7 +308,9 @@ impl CharacterTable {
         let n = self.group_order;
         let e = fld.n;
         if self.characters.len() != r {
-            return Err(GroupError::Internal("number of characters ≠ number of classes".into()));
+            return Err(GroupError::Internal(
+                "number of characters ≠ number of classes".into(),
+            ));
         }
         let s: u64 = self.characters.iter().map(|c| c.degree * c.degree).sum();
         if s != n {
@@ -395,7 +406,11 @@ impl CharacterTable {
                 for a in 0..r {
                     acc = (acc + x[a][j] * xc[a][k]) % p;
                 }
-                let want = if j == k { (n / self.classes.size(j) as u64) % p } else { 0 };
+                let want = if j == k {
+                    (n / self.classes.size(j) as u64) % p
+                } else {
+                    0
+                };
                 if acc != want {
                     return Err(GroupError::Internal(format!(
                         "column orthogonality fails for classes {j}, {k}"
@@ -420,7 +435,9 @@ impl CharacterTable {
         let fld = &self.field;
         let n = self.group_order as i64;
         if self.characters.len() != r {
-            return Err(GroupError::Internal("number of characters ≠ number of classes".into()));
+            return Err(GroupError::Internal(
+                "number of characters ≠ number of classes".into(),
+            ));
         }
         let s: u64 = self.characters.iter().map(|c| c.degree * c.degree).sum();
         if s != self.group_order {

@@ -4,6 +4,9 @@
 //! then the least element (lexicographic on images). The representative is the least element
 //! of the class, so class 0 is the identity.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::PermGroup;
 
 /// The conjugacy classes of a group.

@@ -8,11 +8,16 @@
 //! cyclotomics (used to sort characters): rationals first by value, then by conductor, then
 //! lexicographically by the Zumbroich coefficient vector indexed by exponent `0..N−1`.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use std::cmp::Ordering;
 
 /// Euler's φ.
 pub fn euler_phi(n: u64) -> u64 {
-    factor(n).iter().fold(1, |acc, &(p, a)| acc * (p - 1) * p.pow(a - 1))
+    factor(n)
+        .iter()
+        .fold(1, |acc, &(p, a)| acc * (p - 1) * p.pow(a - 1))
 }
 
 /// Prime factorisation `[(p, a)]`, increasing p.
@@ -288,7 +293,10 @@ pub fn gap_normal_form(n: u64, dense: &[i64]) -> (u64, Vec<i64>) {
         let mut changed = false;
         for (p, a) in factor(n) {
             if a >= 2 {
-                if v.iter().enumerate().all(|(k, &x)| x == 0 || k as u64 % p == 0) {
+                if v.iter()
+                    .enumerate()
+                    .all(|(k, &x)| x == 0 || k as u64 % p == 0)
+                {
                     let m = n / p;
                     let mut w = vec![0i64; m as usize];
                     for (k, &x) in v.iter().enumerate() {
@@ -375,7 +383,11 @@ fn zumbroich_convert(n: u64, v: &mut [i64]) {
             } else {
                 // u = c·p^{a−1} + w with w balanced mod p^{a−1}; basis iff c ≠ 0
                 let w = u % top;
-                let w_bal = if w > top / 2 { w as i64 - top as i64 } else { w as i64 };
+                let w_bal = if w > top / 2 {
+                    w as i64 - top as i64
+                } else {
+                    w as i64
+                };
                 let c = ((u as i64 - w_bal).rem_euclid(pa as i64) as u64) / top;
                 if c == 0 {
                     v[k] = 0;
@@ -455,7 +467,10 @@ mod tests {
         assert_eq!(f15.root(1).to_gap_string(), "E(15)");
         // Q(ζ_8): sqrt(2) = ζ8 − ζ8³ = E(8)-E(8)^3
         let f8 = CycField::new(8);
-        assert_eq!(f8.sub(&f8.root(1), &f8.root(3)).to_gap_string(), "E(8)-E(8)^3");
+        assert_eq!(
+            f8.sub(&f8.root(1), &f8.root(3)).to_gap_string(),
+            "E(8)-E(8)^3"
+        );
         // ζ_9^3 = E(3); ζ_9 = E(9)? (1 is not a basis exponent of 9: basis 2..7)
         let f9 = CycField::new(9);
         assert_eq!(f9.root(3).to_gap_string(), "E(3)");

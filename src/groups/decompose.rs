@@ -12,6 +12,9 @@
 //! Checks, exactly: C commutes with every generator (`C[g(i)][g(j)] = C[i][j]`), and (C4): on
 //! each component C acts as a scalar, `C P_W = μ_W P_W`, with `μ_W = tr(C P_W) / dim V_W`.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::characters::{CharType, CharacterTable, RealIrrep};
 use super::cyclotomic::Cyclotomic;
 use super::{GroupError, Perm, PermGroup};
@@ -50,7 +53,9 @@ pub fn decompose_network(
 ) -> Result<Vec<DecomposedComponent>, GroupError> {
     let n = agents;
     if n == 0 {
-        return Err(GroupError::Network("a network needs at least one agent".into()));
+        return Err(GroupError::Network(
+            "a network needs at least one agent".into(),
+        ));
     }
     if coupling.len() != n {
         return Err(GroupError::Network(format!(
@@ -76,9 +81,8 @@ pub fn decompose_network(
                 g.len()
             )));
         }
-        let p = Perm::from_images(g.clone()).map_err(|e| {
-            GroupError::Network(format!("symmetry generator {}: {e}", k + 1))
-        })?;
+        let p = Perm::from_images(g.clone())
+            .map_err(|e| GroupError::Network(format!("symmetry generator {}: {e}", k + 1)))?;
         perms.push(p);
     }
     // C commutes with every generator
@@ -116,14 +120,21 @@ pub fn decompose_network(
         .map(|row| {
             row.iter()
                 .map(|x| {
-                    let v = Integer::from(x.numer() * Integer::from(&den / x.denom()));
+                    let v = x.numer() * Integer::from(&den / x.denom());
                     v.to_i64()
                 })
                 .collect::<Option<Vec<i64>>>()
         })
         .collect::<Option<Vec<_>>>()
-        .ok_or_else(|| GroupError::Network("coupling entries are too large for the exact check".into()))?;
-    let cmax = cint.iter().flatten().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
+        .ok_or_else(|| {
+            GroupError::Network("coupling entries are too large for the exact check".into())
+        })?;
+    let cmax = cint
+        .iter()
+        .flatten()
+        .map(|x| x.unsigned_abs())
+        .max()
+        .unwrap_or(0) as u128;
     let bound = cmax.max(1) * (n as u128) * (g.order() as u128).pow(2) * (n as u128) * 4;
     if bound > (1u128 << 60) {
         return Err(GroupError::Network(
@@ -139,7 +150,9 @@ pub fn decompose_network(
     let mut out = Vec::new();
     let mut total_dim = 0usize;
     for w in t.real_irreps() {
-        let RealIrrep { irrep, kind, dim, .. } = w;
+        let RealIrrep {
+            irrep, kind, dim, ..
+        } = w;
         let chi = &t.characters[irrep];
         let m_c = mult[irrep];
         if m_c == 0 {
@@ -148,7 +161,10 @@ pub fn decompose_network(
         let m = match kind {
             CharType::Quaternionic => {
                 if m_c % 2 != 0 {
-                    return Err(GroupError::Internal("odd multiplicity of a quaternionic irreducible in a real representation".into()));
+                    return Err(GroupError::Internal(
+                        "odd multiplicity of a quaternionic irreducible in a real representation"
+                            .into(),
+                    ));
                 }
                 m_c / 2
             }
@@ -176,8 +192,9 @@ pub fn decompose_network(
         }
         let tr_p: i64 = {
             let s = (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]));
-            s.as_integer()
-                .ok_or_else(|| GroupError::Internal("trace of a projector is not an integer".into()))?
+            s.as_integer().ok_or_else(|| {
+                GroupError::Internal("trace of a projector is not an integer".into())
+            })?
         };
         // C'P'
         let mut cp = vec![vec![zero.clone(); n]; n];
@@ -231,7 +248,9 @@ pub fn decompose_network(
         };
         let dimv = (dim as usize) * m;
         if Integer::from(dimv) * Integer::from(g.order()) != Integer::from(tr_p) * chi.degree {
-            return Err(GroupError::Internal(format!("dimension of {name} is inconsistent")));
+            return Err(GroupError::Internal(format!(
+                "dimension of {name} is inconsistent"
+            )));
         }
         total_dim += dimv;
         out.push(DecomposedComponent {
@@ -270,7 +289,9 @@ fn enclose_real(z: &Cyclotomic) -> Result<Interval, GroupError> {
         im += cv * ang.sin();
     }
     if !im.contains(0.0) {
-        return Err(GroupError::Internal("coupling eigenvalue is not real".into()));
+        return Err(GroupError::Internal(
+            "coupling eigenvalue is not real".into(),
+        ));
     }
     Ok(re)
 }
@@ -284,8 +305,14 @@ mod tests {
     }
 
     fn octahedron() -> (Vec<Vec<usize>>, Vec<Vec<Rational>>) {
-        let g1 = Perm::parse_cycles("(1,5,3,6)", 6).unwrap().images().to_vec();
-        let g2 = Perm::parse_cycles("(2,6,4,5)", 6).unwrap().images().to_vec();
+        let g1 = Perm::parse_cycles("(1,5,3,6)", 6)
+            .unwrap()
+            .images()
+            .to_vec();
+        let g2 = Perm::parse_cycles("(2,6,4,5)", 6)
+            .unwrap()
+            .images()
+            .to_vec();
         let rows = [
             ["0", "1/4", "0", "1/4", "1/4", "1/4"],
             ["1/4", "0", "1/4", "0", "1/4", "1/4"],
@@ -294,7 +321,10 @@ mod tests {
             ["1/4", "1/4", "1/4", "1/4", "0", "0"],
             ["1/4", "1/4", "1/4", "1/4", "0", "0"],
         ];
-        let c = rows.iter().map(|r| r.iter().map(|s| q(s)).collect()).collect();
+        let c = rows
+            .iter()
+            .map(|r| r.iter().map(|s| q(s)).collect())
+            .collect();
         (vec![g1, g2], c)
     }
 
@@ -344,7 +374,10 @@ mod tests {
         let d = decompose_network(5, &g, &c).unwrap();
         assert_eq!(d.len(), 3);
         assert_eq!(d[0].mu, RatInterval::point(q("2")));
-        let want = [2.0 * (2.0 * std::f64::consts::PI / 5.0).cos(), 2.0 * (4.0 * std::f64::consts::PI / 5.0).cos()];
+        let want = [
+            2.0 * (2.0 * std::f64::consts::PI / 5.0).cos(),
+            2.0 * (4.0 * std::f64::consts::PI / 5.0).cos(),
+        ];
         let mut got: Vec<f64> = d[1..].iter().map(|x| x.mu.lo.to_f64()).collect();
         got.sort_by(|a, b| b.partial_cmp(a).unwrap());
         for (w, x) in want.iter().zip(&d[1..]) {

@@ -4,6 +4,9 @@
 //! permutations), so element 0 is the identity and "the least element" of a set is its smallest
 //! index. Every algorithm of this stage works on element indices through the table.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::bits::Bits;
 use super::perm::Perm;
 use super::GroupError;
@@ -51,9 +54,7 @@ impl PermGroup {
                 let y = elements[i].then(g);
                 if !seen.contains_key(&y) {
                     if elements.len() >= MAX_ORDER {
-                        return Err(GroupError::TooLarge {
-                            limit: MAX_ORDER,
-                        });
+                        return Err(GroupError::TooLarge { limit: MAX_ORDER });
                     }
                     seen.insert(y.clone(), ());
                     elements.push(y);

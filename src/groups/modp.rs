@@ -1,5 +1,8 @@
 //! Linear algebra over a prime field F_p (p < 2³¹), for Dixon's character table method.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 /// Arithmetic modulo a prime p < 2³¹.
 #[derive(Clone, Copy, Debug)]
 pub struct Fp {

@@ -53,7 +53,11 @@ impl Perm {
     }
 
     /// The permutation with the given cycles (points `1..n`) on `degree` points.
-    pub fn from_cycles(cycles: &[Vec<usize>], degree: usize, text: &str) -> Result<Self, GroupError> {
+    pub fn from_cycles(
+        cycles: &[Vec<usize>],
+        degree: usize,
+        text: &str,
+    ) -> Result<Self, GroupError> {
         let mut images: Vec<usize> = (0..degree).collect();
         let mut used = vec![false; degree];
         for cyc in cycles {
@@ -200,7 +204,11 @@ pub fn parse_cycle_lists(text: &str) -> Result<Vec<Vec<usize>>, GroupError> {
     let mut i = 0;
     while i < s.len() {
         if s[i] != '(' {
-            return Err(bad(format!("expected `(` at character {}, found `{}`", i + 1, s[i])));
+            return Err(bad(format!(
+                "expected `(` at character {}, found `{}`",
+                i + 1,
+                s[i]
+            )));
         }
         i += 1;
         let mut cyc = Vec::new();

@@ -10,6 +10,9 @@
 //! Order of the classes (the GAP reference convention): by order, ties broken by the sorted
 //! element list of the representative, which is the conjugate with the least sorted element list.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::bits::Bits;
 use super::PermGroup;
 use std::collections::HashMap;
@@ -205,11 +208,7 @@ impl Lattice {
         below
             .iter()
             .copied()
-            .filter(|&l| {
-                !below
-                    .iter()
-                    .any(|&m| m != l && self.is_subconjugate(l, m))
-            })
+            .filter(|&l| !below.iter().any(|&m| m != l && self.is_subconjugate(l, m)))
             .collect()
     }
 }
