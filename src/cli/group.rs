@@ -28,6 +28,7 @@ fn group_json(g: &PermGroup, spec: &str) -> Value {
 /// The JSON document of `group subgroups` (contract §3 plus class sizes, the subconjugacy
 /// order, n(L,H) and the table of marks; indices are 0-based positions in `classes`).
 pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
+    let hasse = lat.hasse();
     let classes: Vec<Value> = lat
         .classes
         .iter()
@@ -40,12 +41,11 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
                 "normalizer_order": c.normalizer_order,
                 "weyl_order": c.weyl_order,
                 "class_size": c.class_size,
-                "maximal_subclasses": lat.maximal_below(k),
-                "contained_in": lat.strictly_above(k),
+                "maximal_subclasses": hasse[k],
             })
         })
         .collect();
-    json!({
+    let mut doc = json!({
         "group": group_json(g, spec),
         "order": g.order(),
         "class_count": lat.len(),
@@ -55,11 +55,29 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
             "classes": "sorted by order, then by the sorted element list of the representative (the conjugate with the lexicographically least sorted element list); 0 is the trivial subgroup, the last is the group",
             "nLH": "nLH[l][h] = n(L,H) = number of subgroups in the class of H containing the representative L",
             "table_of_marks": "table_of_marks[l][h] = |(G/H)^L| = n(L,H)|W(H)| (row = acting subgroup)",
+            "sparse": "above 400 classes, nLH and table_of_marks are replaced by nLH_and_marks_sparse: [l, h, n(L,H), m(L,H)] for every non-zero entry",
         },
-        "nLH": lat.nlh,
-        "table_of_marks": lat.table_of_marks(),
-    })
+    });
+    if lat.len() <= DENSE_LIMIT {
+        doc["nLH"] = json!(lat.nlh);
+        doc["table_of_marks"] = json!(lat.table_of_marks());
+    } else {
+        // large lattices: only the non-zero entries, as [l, h, n(L,H), m(L,H)]
+        let mut sparse = Vec::new();
+        for l in 0..lat.len() {
+            for h in 0..lat.len() {
+                if lat.n(l, h) > 0 {
+                    sparse.push(json!([l, h, lat.n(l, h), lat.mark(l, h)]));
+                }
+            }
+        }
+        doc["nLH_and_marks_sparse"] = json!(sparse);
+    }
+    doc
 }
+
+/// Above this many classes, `nLH` and the marks are written sparsely.
+const DENSE_LIMIT: usize = 400;
 
 fn subgroups(a: &GroupArgs) -> i32 {
     let g = match load(a) {

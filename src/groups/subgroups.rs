@@ -200,15 +200,40 @@ impl Lattice {
             .filter(|&h| h != l && self.is_subconjugate(l, h))
             .collect()
     }
-    /// The maximal classes strictly below `(H)` (the Hasse diagram).
+    /// The maximal classes strictly below `(H)` (the Hasse diagram of the subconjugacy order).
     pub fn maximal_below(&self, h: usize) -> Vec<usize> {
-        let below: Vec<usize> = (0..self.len())
-            .filter(|&l| l != h && self.is_subconjugate(l, h))
+        self.hasse()[h].clone()
+    }
+
+    /// For every class `(H)`, the maximal classes strictly below it (the Hasse diagram).
+    pub fn hasse(&self) -> Vec<Vec<usize>> {
+        let r = self.len();
+        // above[l] = {m : (L) < (M)} as a bitset over classes
+        let above: Vec<Bits> = (0..r)
+            .map(|l| {
+                let mut b = Bits::new(r);
+                for m in 0..r {
+                    if m != l && self.nlh[l][m] > 0 {
+                        b.insert(m);
+                    }
+                }
+                b
+            })
             .collect();
-        below
-            .iter()
-            .copied()
-            .filter(|&l| !below.iter().any(|&m| m != l && self.is_subconjugate(l, m)))
+        (0..r)
+            .map(|h| {
+                let mut below = Bits::new(r);
+                for l in 0..r {
+                    if l != h && self.nlh[l][h] > 0 {
+                        below.insert(l);
+                    }
+                }
+                // l is maximal below h iff nothing strictly between: above(l) ∩ below(h) = ∅
+                below
+                    .iter()
+                    .filter(|&l| above[l].and(&below).count() == 0)
+                    .collect()
+            })
             .collect()
     }
 }
