@@ -75,3 +75,10 @@ fn lattice_invariants() {
         }
     }
 }
+
+/// n = 7 as well (OEIS A000638: 96, A005432: 11300): the largest symmetric group handled.
+#[test]
+fn symmetric_group_7() {
+    let l = lattice("S7");
+    assert_eq!((l.len(), l.subgroup_count()), (96, 11300));
+}

@@ -4,6 +4,18 @@ use super::*;
 use crate::groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
 use serde_json::{json, Value};
 
+/// `println!` that ignores a closed standard output (e.g. piped into `head`).
+macro_rules! outln {
+    () => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout());
+    }};
+    ($($t:tt)+) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)+);
+    }};
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(args: GroupCommand) -> i32 {
     match args {
@@ -86,13 +98,13 @@ fn subgroups(a: &GroupArgs) -> i32 {
     };
     let lat = Lattice::new(&g);
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&subgroups_json(&g, &lat, &a.group)).unwrap()
         );
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "group {} of order {} on {} points: {} conjugacy classes of subgroups, {} subgroups",
         a.group,
         g.order(),
@@ -100,10 +112,14 @@ fn subgroups(a: &GroupArgs) -> i32 {
         lat.len(),
         lat.subgroup_count()
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:>4} {:>6} {:>6} {:>6} {:>6}  generators",
-        "#", "|H|", "|N(H)|", "|W(H)|", "conj"
+        "#",
+        "|H|",
+        "|N(H)|",
+        "|W(H)|",
+        "conj"
     );
     for (k, c) in lat.classes.iter().enumerate() {
         let gens: Vec<String> = c
@@ -116,20 +132,25 @@ fn subgroups(a: &GroupArgs) -> i32 {
         } else {
             gens.join(", ")
         };
-        println!(
+        outln!(
             "{:>4} {:>6} {:>6} {:>6} {:>6}  {}",
-            k, c.order, c.normalizer_order, c.weyl_order, c.class_size, gens
+            k,
+            c.order,
+            c.normalizer_order,
+            c.weyl_order,
+            c.class_size,
+            gens
         );
     }
     if lat.len() <= 40 {
-        println!();
-        println!("table of marks m(L, H) = |(G/H)^L| (row L, column H):");
+        outln!();
+        outln!("table of marks m(L, H) = |(G/H)^L| (row L, column H):");
         for (l, row) in lat.table_of_marks().iter().enumerate() {
             let cells: Vec<String> = row
                 .iter()
                 .map(|&m| if m == 0 { ".".into() } else { m.to_string() })
                 .collect();
-            println!("{:>4}: {}", l, cells.join(" "));
+            outln!("{:>4}: {}", l, cells.join(" "));
         }
     }
     EXIT_OK
@@ -204,29 +225,29 @@ fn characters(a: &GroupArgs) -> i32 {
         }
     };
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&characters_json(&g, &t, &a.group)).unwrap()
         );
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "group {} of order {}: {} classes, character table (exact, verified by orthogonality)",
         a.group,
         g.order(),
         t.classes.len()
     );
-    println!();
-    println!("classes:");
+    outln!();
+    outln!("classes:");
     for k in 0..t.classes.len() {
-        println!(
+        outln!(
             "  c{k}: order {:>3}, size {:>5}, representative {}",
             t.classes.orders[k],
             t.classes.size(k),
             g.element(t.classes.reps[k])
         );
     }
-    println!();
+    outln!();
     let strs: Vec<Vec<String>> = t
         .characters
         .iter()
@@ -245,7 +266,7 @@ fn characters(a: &GroupArgs) -> i32 {
     for (j, w) in width.iter().enumerate() {
         head.push_str(&format!("  {:>w$}", format!("c{j}"), w = w));
     }
-    println!("{head}");
+    outln!("{head}");
     for (k, c) in t.characters.iter().enumerate() {
         let ind = match c.indicator {
             1 => "+",
@@ -256,9 +277,9 @@ fn characters(a: &GroupArgs) -> i32 {
         for (j, w) in width.iter().enumerate() {
             line.push_str(&format!("  {:>w$}", strs[k][j], w = w));
         }
-        println!("{line}");
+        outln!("{line}");
     }
-    println!();
-    println!("ind: Frobenius-Schur indicator (+ real, o complex, - quaternionic)");
+    outln!();
+    outln!("ind: Frobenius-Schur indicator (+ real, o complex, - quaternionic)");
     EXIT_OK
 }

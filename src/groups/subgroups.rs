@@ -57,18 +57,21 @@ impl Lattice {
     pub fn new(g: &PermGroup) -> Self {
         let n = g.order();
         // cyclic subgroups of prime-power order
-        let mut cyclic: Vec<(usize, Bits)> = Vec::new();
+        // cyc_id[x] = the index in `cyclic` of ⟨x⟩ (for x of prime-power order)
+        let mut cyclic: Vec<usize> = Vec::new();
+        let mut cyc_id = vec![usize::MAX; n];
         {
-            let mut seen: HashMap<Bits, ()> = HashMap::new();
+            let mut seen: HashMap<Bits, usize> = HashMap::new();
             for x in 1..n {
                 if !is_prime_power(g.element_order(x)) {
                     continue;
                 }
                 let c = g.closure(&[x]);
-                if !seen.contains_key(&c) {
-                    seen.insert(c.clone(), ());
-                    cyclic.push((x, c));
-                }
+                let id = *seen.entry(c).or_insert_with(|| {
+                    cyclic.push(x);
+                    cyclic.len() - 1
+                });
+                cyc_id[x] = id;
             }
         }
         let mut lookup: HashMap<Bits, usize> = HashMap::new();
@@ -79,16 +82,22 @@ impl Lattice {
         while next < found.len() {
             let (h, hgens) = (found[next].0.clone(), found[next].1.clone());
             next += 1;
-            for (x, _c) in &cyclic {
-                if h.contains(*x) {
+            // ⟨H, x^m⟩ = ⟨H, x⟩^m for m ∈ N(H): one cyclic subgroup per N(H)-orbit suffices
+            let norm: Vec<usize> = g.normalizer(&h, &hgens).iter().collect();
+            let mut done = vec![false; cyclic.len()];
+            for (c, &x) in cyclic.iter().enumerate() {
+                if done[c] || h.contains(x) {
                     continue;
                 }
-                let j = g.join_element(&h, *x);
+                for &m in &norm {
+                    done[cyc_id[g.conj(x, m)]] = true;
+                }
+                let j = g.join_element(&h, x);
                 if lookup.contains_key(&j) {
                     continue;
                 }
                 let mut jg = hgens.clone();
-                jg.push(*x);
+                jg.push(x);
                 add_class(g, &mut lookup, &mut found, j, jg);
             }
         }
