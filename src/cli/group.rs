@@ -4,6 +4,18 @@ use super::*;
 use crate::groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
 use serde_json::{json, Value};
 
+/// `println!` that ignores a closed standard output (e.g. piped into `head`).
+macro_rules! outln {
+    () => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout());
+    }};
+    ($($t:tt)+) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)+);
+    }};
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(args: GroupCommand) -> i32 {
     match args {
@@ -28,6 +40,7 @@ fn group_json(g: &PermGroup, spec: &str) -> Value {
 /// The JSON document of `group subgroups` (contract §3 plus class sizes, the subconjugacy
 /// order, n(L,H) and the table of marks; indices are 0-based positions in `classes`).
 pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
+    let hasse = lat.hasse();
     let classes: Vec<Value> = lat
         .classes
         .iter()
@@ -40,12 +53,11 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
                 "normalizer_order": c.normalizer_order,
                 "weyl_order": c.weyl_order,
                 "class_size": c.class_size,
-                "maximal_subclasses": lat.maximal_below(k),
-                "contained_in": lat.strictly_above(k),
+                "maximal_subclasses": hasse[k],
             })
         })
         .collect();
-    json!({
+    let mut doc = json!({
         "group": group_json(g, spec),
         "order": g.order(),
         "class_count": lat.len(),
@@ -55,11 +67,29 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
             "classes": "sorted by order, then by the sorted element list of the representative (the conjugate with the lexicographically least sorted element list); 0 is the trivial subgroup, the last is the group",
             "nLH": "nLH[l][h] = n(L,H) = number of subgroups in the class of H containing the representative L",
             "table_of_marks": "table_of_marks[l][h] = |(G/H)^L| = n(L,H)|W(H)| (row = acting subgroup)",
+            "sparse": "above 400 classes, nLH and table_of_marks are replaced by nLH_and_marks_sparse: [l, h, n(L,H), m(L,H)] for every non-zero entry",
         },
-        "nLH": lat.nlh,
-        "table_of_marks": lat.table_of_marks(),
-    })
+    });
+    if lat.len() <= DENSE_LIMIT {
+        doc["nLH"] = json!(lat.nlh);
+        doc["table_of_marks"] = json!(lat.table_of_marks());
+    } else {
+        // large lattices: only the non-zero entries, as [l, h, n(L,H), m(L,H)]
+        let mut sparse = Vec::new();
+        for l in 0..lat.len() {
+            for h in 0..lat.len() {
+                if lat.n(l, h) > 0 {
+                    sparse.push(json!([l, h, lat.n(l, h), lat.mark(l, h)]));
+                }
+            }
+        }
+        doc["nLH_and_marks_sparse"] = json!(sparse);
+    }
+    doc
 }
+
+/// Above this many classes, `nLH` and the marks are written sparsely.
+const DENSE_LIMIT: usize = 400;
 
 fn subgroups(a: &GroupArgs) -> i32 {
     let g = match load(a) {
@@ -68,10 +98,13 @@ fn subgroups(a: &GroupArgs) -> i32 {
     };
     let lat = Lattice::new(&g);
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&subgroups_json(&g, &lat, &a.group)).unwrap());
+        outln!(
+            "{}",
+            serde_json::to_string_pretty(&subgroups_json(&g, &lat, &a.group)).unwrap()
+        );
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "group {} of order {} on {} points: {} conjugacy classes of subgroups, {} subgroups",
         a.group,
         g.order(),
@@ -79,32 +112,45 @@ fn subgroups(a: &GroupArgs) -> i32 {
         lat.len(),
         lat.subgroup_count()
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:>4} {:>6} {:>6} {:>6} {:>6}  generators",
-        "#", "|H|", "|N(H)|", "|W(H)|", "conj"
+        "#",
+        "|H|",
+        "|N(H)|",
+        "|W(H)|",
+        "conj"
     );
     for (k, c) in lat.classes.iter().enumerate() {
-        let gens: Vec<String> = c.generators.iter().map(|&x| g.element(x).to_string()).collect();
+        let gens: Vec<String> = c
+            .generators
+            .iter()
+            .map(|&x| g.element(x).to_string())
+            .collect();
         let gens = if gens.is_empty() {
             "()".to_string()
         } else {
             gens.join(", ")
         };
-        println!(
+        outln!(
             "{:>4} {:>6} {:>6} {:>6} {:>6}  {}",
-            k, c.order, c.normalizer_order, c.weyl_order, c.class_size, gens
+            k,
+            c.order,
+            c.normalizer_order,
+            c.weyl_order,
+            c.class_size,
+            gens
         );
     }
     if lat.len() <= 40 {
-        println!();
-        println!("table of marks m(L, H) = |(G/H)^L| (row L, column H):");
+        outln!();
+        outln!("table of marks m(L, H) = |(G/H)^L| (row L, column H):");
         for (l, row) in lat.table_of_marks().iter().enumerate() {
             let cells: Vec<String> = row
                 .iter()
                 .map(|&m| if m == 0 { ".".into() } else { m.to_string() })
                 .collect();
-            println!("{:>4}: {}", l, cells.join(" "));
+            outln!("{:>4}: {}", l, cells.join(" "));
         }
     }
     EXIT_OK
@@ -179,26 +225,29 @@ fn characters(a: &GroupArgs) -> i32 {
         }
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&characters_json(&g, &t, &a.group)).unwrap());
+        outln!(
+            "{}",
+            serde_json::to_string_pretty(&characters_json(&g, &t, &a.group)).unwrap()
+        );
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "group {} of order {}: {} classes, character table (exact, verified by orthogonality)",
         a.group,
         g.order(),
         t.classes.len()
     );
-    println!();
-    println!("classes:");
+    outln!();
+    outln!("classes:");
     for k in 0..t.classes.len() {
-        println!(
+        outln!(
             "  c{k}: order {:>3}, size {:>5}, representative {}",
             t.classes.orders[k],
             t.classes.size(k),
             g.element(t.classes.reps[k])
         );
     }
-    println!();
+    outln!();
     let strs: Vec<Vec<String>> = t
         .characters
         .iter()
@@ -217,7 +266,7 @@ fn characters(a: &GroupArgs) -> i32 {
     for (j, w) in width.iter().enumerate() {
         head.push_str(&format!("  {:>w$}", format!("c{j}"), w = w));
     }
-    println!("{head}");
+    outln!("{head}");
     for (k, c) in t.characters.iter().enumerate() {
         let ind = match c.indicator {
             1 => "+",
@@ -228,9 +277,9 @@ fn characters(a: &GroupArgs) -> i32 {
         for (j, w) in width.iter().enumerate() {
             line.push_str(&format!("  {:>w$}", strs[k][j], w = w));
         }
-        println!("{line}");
+        outln!("{line}");
     }
-    println!();
-    println!("ind: Frobenius-Schur indicator (+ real, o complex, - quaternionic)");
+    outln!();
+    outln!("ind: Frobenius-Schur indicator (+ real, o complex, - quaternionic)");
     EXIT_OK
 }

@@ -10,6 +10,9 @@
 //! Order of the classes (the GAP reference convention): by order, ties broken by the sorted
 //! element list of the representative, which is the conjugate with the least sorted element list.
 
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::bits::Bits;
 use super::PermGroup;
 use std::collections::HashMap;
@@ -54,18 +57,21 @@ impl Lattice {
     pub fn new(g: &PermGroup) -> Self {
         let n = g.order();
         // cyclic subgroups of prime-power order
-        let mut cyclic: Vec<(usize, Bits)> = Vec::new();
+        // cyc_id[x] = the index in `cyclic` of ⟨x⟩ (for x of prime-power order)
+        let mut cyclic: Vec<usize> = Vec::new();
+        let mut cyc_id = vec![usize::MAX; n];
         {
-            let mut seen: HashMap<Bits, ()> = HashMap::new();
+            let mut seen: HashMap<Bits, usize> = HashMap::new();
             for x in 1..n {
                 if !is_prime_power(g.element_order(x)) {
                     continue;
                 }
                 let c = g.closure(&[x]);
-                if !seen.contains_key(&c) {
-                    seen.insert(c.clone(), ());
-                    cyclic.push((x, c));
-                }
+                let id = *seen.entry(c).or_insert_with(|| {
+                    cyclic.push(x);
+                    cyclic.len() - 1
+                });
+                cyc_id[x] = id;
             }
         }
         let mut lookup: HashMap<Bits, usize> = HashMap::new();
@@ -76,16 +82,22 @@ impl Lattice {
         while next < found.len() {
             let (h, hgens) = (found[next].0.clone(), found[next].1.clone());
             next += 1;
-            for (x, _c) in &cyclic {
-                if h.contains(*x) {
+            // ⟨H, x^m⟩ = ⟨H, x⟩^m for m ∈ N(H): one cyclic subgroup per N(H)-orbit suffices
+            let norm: Vec<usize> = g.normalizer(&h, &hgens).iter().collect();
+            let mut done = vec![false; cyclic.len()];
+            for (c, &x) in cyclic.iter().enumerate() {
+                if done[c] || h.contains(x) {
                     continue;
                 }
-                let j = g.join_element(&h, *x);
+                for &m in &norm {
+                    done[cyc_id[g.conj(x, m)]] = true;
+                }
+                let j = g.join_element(&h, x);
                 if lookup.contains_key(&j) {
                     continue;
                 }
                 let mut jg = hgens.clone();
-                jg.push(*x);
+                jg.push(x);
                 add_class(g, &mut lookup, &mut found, j, jg);
             }
         }
@@ -197,18 +209,39 @@ impl Lattice {
             .filter(|&h| h != l && self.is_subconjugate(l, h))
             .collect()
     }
-    /// The maximal classes strictly below `(H)` (the Hasse diagram).
+    /// The maximal classes strictly below `(H)` (the Hasse diagram of the subconjugacy order).
     pub fn maximal_below(&self, h: usize) -> Vec<usize> {
-        let below: Vec<usize> = (0..self.len())
-            .filter(|&l| l != h && self.is_subconjugate(l, h))
+        self.hasse()[h].clone()
+    }
+
+    /// For every class `(H)`, the maximal classes strictly below it (the Hasse diagram).
+    pub fn hasse(&self) -> Vec<Vec<usize>> {
+        let r = self.len();
+        // above[l] = {m : (L) < (M)} as a bitset over classes
+        let above: Vec<Bits> = (0..r)
+            .map(|l| {
+                let mut b = Bits::new(r);
+                for m in 0..r {
+                    if m != l && self.nlh[l][m] > 0 {
+                        b.insert(m);
+                    }
+                }
+                b
+            })
             .collect();
-        below
-            .iter()
-            .copied()
-            .filter(|&l| {
-                !below
+        (0..r)
+            .map(|h| {
+                let mut below = Bits::new(r);
+                for l in 0..r {
+                    if l != h && self.nlh[l][h] > 0 {
+                        below.insert(l);
+                    }
+                }
+                // l is maximal below h iff nothing strictly between: above(l) ∩ below(h) = ∅
+                below
                     .iter()
-                    .any(|&m| m != l && self.is_subconjugate(l, m))
+                    .filter(|&l| above[l].and(&below).count() == 0)
+                    .collect()
             })
             .collect()
     }
