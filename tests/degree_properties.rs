@@ -3,6 +3,7 @@
 //! (−1)^{dim V^H}, and Ψ_k maps fold-1 degrees to the fold-k degrees computed from scratch over
 //! the fold-1 and fold-k classes together (reference groups: tests/data/degree/, copied from
 //! /work/shared/reference/groups/).
+#![allow(clippy::needless_range_loop)]
 
 mod degree_support;
 use degree_support::*;
@@ -202,7 +203,10 @@ fn folding_maps_fold_one_degrees_to_fold_k_degrees() {
 #[test]
 fn degree_properties_over_catalogue_groups() {
     use hopfcert::degree::report::GroupDegrees;
-    for spec in ["Z2", "Z6", "S3", "D4", "D5", "Q8", "A4", "D6", "S3xZ2", "S4", "A4xZ2", "Q8xZ2", "Z3xS3", "A5"] {
+    for spec in [
+        "Z2", "Z6", "S3", "D4", "D5", "Q8", "A4", "D6", "S3xZ2", "S4", "A4xZ2", "Q8xZ2", "Z3xS3",
+        "A5",
+    ] {
         let g = GroupDegrees::from_spec(spec).unwrap();
         let ring = &g.engine.ring;
         let m = &g.engine.module;
@@ -215,7 +219,11 @@ fn degree_properties_over_catalogue_groups() {
                 let dims = g.engine.fixed_dims(&chi).unwrap();
                 let marks = ring.marks(&d).unwrap();
                 for h in 0..ring.rank() {
-                    assert_eq!(marks[h], if dims[h] % 2 == 0 { 1 } else { -1 }, "{spec} χ{k}");
+                    assert_eq!(
+                        marks[h],
+                        if dims[h] % 2 == 0 { 1 } else { -1 },
+                        "{spec} χ{k}"
+                    );
                 }
             } else {
                 assert_eq!(d, ring.unit(), "{spec} χ{k}");
@@ -223,12 +231,23 @@ fn degree_properties_over_catalogue_groups() {
             let t1 = g.twisted(k, 1).unwrap();
             let dims = g.engine.twisted_fixed_dims(&chi, 1).unwrap();
             let marks = m.marks(&t1).unwrap();
-            assert!(marks.iter().zip(&dims).all(|(a, &b)| *a == b as i64), "{spec} χ{k}");
-            assert_eq!(m.psi(2, &t1).unwrap(), g.twisted(k, 2).unwrap(), "{spec} χ{k}");
+            assert!(
+                marks.iter().zip(&dims).all(|(a, &b)| *a == b as i64),
+                "{spec} χ{k}"
+            );
+            assert_eq!(
+                m.psi(2, &t1).unwrap(),
+                g.twisted(k, 2).unwrap(),
+                "{spec} χ{k}"
+            );
             for w in 0..n {
                 let dw = g.basic(w).unwrap();
                 let once = m.act(ring, &dw, &t1).unwrap();
-                assert_eq!(m.act(ring, &dw, &once).unwrap(), t1, "{spec} deg_{w} involution");
+                assert_eq!(
+                    m.act(ring, &dw, &once).unwrap(),
+                    t1,
+                    "{spec} deg_{w} involution"
+                );
             }
         }
     }

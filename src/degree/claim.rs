@@ -301,7 +301,7 @@ fn check_terms(
             .module
             .marks(&super::twisted::TwistedElement { fold, coeffs: c })
             .map_err(|x| x.to_string())?;
-        for l in 0..tl.len() {
+        for (l, &mark) in marks.iter().enumerate() {
             let mut want: i64 = 0;
             for comp in &cp.components {
                 let tk: i64 = comp
@@ -338,11 +338,11 @@ fn check_terms(
                     }
                 }
             }
-            if marks[l] != want {
+            if mark != want {
                 return Err(format!(
                     "fold {fold}: the twisted mark at class {} is {} but the degree requires {want}",
                     g.names.twisted(l, fold),
-                    marks[l]
+                    mark
                 ));
             }
         }
