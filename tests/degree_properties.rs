@@ -267,3 +267,22 @@ fn s5_x_z2_degrees() {
     }
     assert!(ring.marks(&p).unwrap().iter().all(|m| m.abs() == 1));
 }
+
+/// The product by marks equals the product from its definition (double cosets) for every pair of
+/// basis elements, over several groups.
+#[test]
+fn marks_product_equals_double_coset_product() {
+    for (name, e) in engines() {
+        if e.table.order() > 48 {
+            continue;
+        }
+        let r = &e.ring;
+        for h in 0..r.rank() {
+            for k in h..r.rank() {
+                let by_marks = r.mul(&r.basis(h), &r.basis(k)).unwrap();
+                let by_def = e.classes.double_coset_product(&e.table, h, k).unwrap();
+                assert_eq!(by_marks.coeffs, by_def, "{name}: ({h})·({k})");
+            }
+        }
+    }
+}

@@ -121,3 +121,48 @@ impl SubgroupClasses {
         }
     }
 }
+
+impl SubgroupClasses {
+    /// The product (H)·(K) in A(Γ) from its definition, independently of marks: Γ/H × Γ/K splits
+    /// into one orbit per double coset H g K, with isotropy H ∩ gKg⁻¹; returns the coefficient of
+    /// every class (exact). Cost O(|Γ|·|H|·|K|).
+    pub fn double_coset_product(
+        &self,
+        table: &GroupTable,
+        h: usize,
+        k: usize,
+    ) -> Result<Vec<i64>, DegreeError> {
+        let n = table.order();
+        let hh = &self.reps[h];
+        let kk = &self.reps[k];
+        let mut seen = vec![false; n];
+        let mut out = vec![0i64; self.len()];
+        for g in 0..n as u32 {
+            if seen[g as usize] {
+                continue;
+            }
+            // mark the double coset H g K
+            for &x in &hh.elems {
+                let xg = table.mul(x, g);
+                for &y in &kk.elems {
+                    seen[table.mul(xg, y) as usize] = true;
+                }
+            }
+            // isotropy H ∩ g K g⁻¹
+            let gi = table.inv(g);
+            let mut elems = Vec::new();
+            for &y in &kk.elems {
+                let c = table.mul(table.mul(g, y), gi);
+                if hh.contains(c) {
+                    elems.push(c);
+                }
+            }
+            let s = table.subgroup_from(elems.iter().map(|&x| x as usize), vec![]);
+            let cls = self.class_of(&s).ok_or_else(|| {
+                DegreeError::Lattice("an intersection of subgroups is in no class".into())
+            })?;
+            out[cls] += 1;
+        }
+        Ok(out)
+    }
+}
