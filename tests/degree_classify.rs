@@ -264,3 +264,29 @@ fn complex_type_component_gives_both_rotating_waves() {
     lags.sort();
     assert_eq!(lags, vec![(-1, 3), (1, 3)]);
 }
+
+/// Containment across folds: K^{θ,1} ≤ L^{ψ,2} iff ψ|_K = θ² — the fold-1 class of (K, θ) lies
+/// in the fold-2 class of (K, θ²) and never the other way round.
+#[test]
+fn containment_across_folds() {
+    use hopfcert::degree::invariant::strictly_below;
+    let sys = uav();
+    let g = &sys.degrees;
+    let tl = g.engine.module.lattice();
+    let e = tl.exponent;
+    for s in 0..tl.len() {
+        let c = &tl.classes[s];
+        let k = &g.engine.classes.reps[c.subgroup_class];
+        let sq: Vec<u32> = c
+            .theta
+            .iter()
+            .map(|&v| if v == u32::MAX { v } else { (2 * v) % e })
+            .collect();
+        let t = tl
+            .class_of(&g.engine.table, &g.engine.classes, k, &sq)
+            .unwrap();
+        assert!(strictly_below(g, (1, s), (2, t)));
+        assert!(!strictly_below(g, (2, t), (1, s)));
+        assert!(!strictly_below(g, (1, s), (1, s)));
+    }
+}

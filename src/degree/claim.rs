@@ -22,6 +22,7 @@ fn records(sys: &SymmetricSystem, inv: &Invariant) -> Vec<DegreeTermRecord> {
     let g = &sys.degrees;
     let tl = g.engine.module.lattice();
     let terms = inv.terms();
+    let maxi = super::invariant::maximal_terms(&sys.degrees, inv);
     terms
         .iter()
         .map(|&(fold, t, coeff)| {
@@ -35,9 +36,7 @@ fn records(sys: &SymmetricSystem, inv: &Invariant) -> Vec<DegreeTermRecord> {
                     })
                     .unwrap_or_default()
             };
-            let maximal = !terms
-                .iter()
-                .any(|&(f2, u, _)| f2 == fold && u != t && tl.nlh[t][u] != 0);
+            let maximal = maxi.contains(&(fold, t));
             DegreeTermRecord {
                 fold,
                 coeff,

@@ -457,11 +457,10 @@ impl SymmetricSystem {
         let inv = omega.unwrap_or_else(|| reduced.clone());
         let tl = g.engine.module.lattice();
         let terms = inv.terms();
+        let maxi = super::invariant::maximal_terms(g, &inv);
         let mut out = Vec::new();
         for &(fold, t, coeff) in &terms {
-            let maximal = !terms
-                .iter()
-                .any(|&(f2, u, _)| f2 == fold && u != t && tl.nlh[t][u] != 0);
+            let maximal = maxi.contains(&(fold, t));
             let mut fixed_dims = Vec::new();
             let mut pattern = None;
             for c in &cp.components {

@@ -260,3 +260,48 @@ pub fn zero_mode_sign(
         ZeroModeSign::Unknown
     }
 }
+
+/// Whether the twisted class `s` at fold `a` is contained, up to conjugacy, in a different class
+/// `t` at fold `b`: K^{θ,a} ≤ L^{ψ,b} iff a | b and ψ|_K = θ^{b/a} (up to conjugacy), i.e.
+/// n((K, θ^{b/a}), (L, ψ)) ≠ 0 (exact).
+pub fn strictly_below(g: &GroupDegrees, (a, s): (u32, usize), (b, t): (u32, usize)) -> bool {
+    if (a, s) == (b, t) || a == 0 || b % a != 0 {
+        return false;
+    }
+    let tl = g.engine.module.lattice();
+    let q = b / a;
+    let s2 = if q == 1 {
+        Some(s)
+    } else {
+        let c = &tl.classes[s];
+        let e = tl.exponent;
+        let th: Vec<u32> = c
+            .theta
+            .iter()
+            .map(|&v| {
+                if v == super::twisted::OFF {
+                    v
+                } else {
+                    ((v as u64 * q as u64) % e as u64) as u32
+                }
+            })
+            .collect();
+        let k = &g.engine.classes.reps[c.subgroup_class];
+        tl.class_of(&g.engine.table, &g.engine.classes, k, &th)
+    };
+    s2.is_some_and(|s2| tl.nlh[s2][t] != 0 && !(s2 == t && a == b))
+}
+
+/// The terms of `inv` that are maximal among its non-zero terms (across folds).
+pub fn maximal_terms(g: &GroupDegrees, inv: &Invariant) -> Vec<(u32, usize)> {
+    let terms = inv.terms();
+    terms
+        .iter()
+        .filter(|&&(a, s, _)| {
+            !terms
+                .iter()
+                .any(|&(b, t, _)| strictly_below(g, (a, s), (b, t)))
+        })
+        .map(|&(a, s, _)| (a, s))
+        .collect()
+}
