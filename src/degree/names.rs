@@ -144,6 +144,12 @@ fn product_name(t: &GroupTable, h: &Subgroup, c: u32, g0: &Subgroup) -> String {
         vec![],
     );
     let n0 = structure_name(t, &h0, g0);
+    // a compound name takes its decoration outside parentheses: (S4×Z2)^p
+    let n0 = if n0.contains('×') {
+        format!("({n0})")
+    } else {
+        n0
+    };
     if h1.order() == h0.order() {
         return if h.contains(c) { format!("{n0}^p") } else { n0 };
     }
@@ -265,6 +271,36 @@ pub fn structure_name(t: &GroupTable, h: &Subgroup, ambient: &Subgroup) -> Strin
                 }
             }
         }
+    }
+    // the full symmetric or alternating group on the points it moves
+    let deg = t.degree();
+    let moved = (0..deg)
+        .filter(|&p| el.iter().any(|&x| t.perm(x)[p] as usize != p))
+        .count();
+    let fact: usize = (1..=moved).product();
+    if moved >= 2 && n == fact {
+        return format!("S{moved}");
+    }
+    let even = |x: u32| {
+        let p = t.perm(x);
+        let mut seen = vec![false; p.len()];
+        let mut transpositions = 0;
+        for s in 0..p.len() {
+            let mut len = 0;
+            let mut y = s;
+            while !seen[y] {
+                seen[y] = true;
+                y = p[y] as usize;
+                len += 1;
+            }
+            if len > 0 {
+                transpositions += len - 1;
+            }
+        }
+        transpositions % 2 == 0
+    };
+    if moved >= 3 && 2 * n == fact && el.iter().all(|&x| even(x)) {
+        return format!("A{moved}");
     }
     format!("G{n}")
 }
