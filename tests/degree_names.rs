@@ -86,3 +86,39 @@ fn uav_v0_and_v3_fold_one_as_corrected_in_the_errata() {
     v3.sort();
     assert_eq!(terms(6), v3);
 }
+
+/// Unique names over catalogue groups too (subgroup classes, and twisted classes at folds 1, 3).
+#[test]
+fn names_are_unique_in_catalogue_groups() {
+    use hopfcert::degree::report::GroupDegrees;
+    for spec in [
+        "Z4",
+        "Z6",
+        "D4",
+        "D6",
+        "Q8",
+        "A4",
+        "S4",
+        "Z3xZ3",
+        "S4xZ2",
+        "A5",
+        "S5xZ2",
+        "Z2xZ2xZ2xZ2",
+    ] {
+        let g = GroupDegrees::from_spec(spec).unwrap();
+        let set: HashSet<&String> = g.names.classes.iter().collect();
+        assert_eq!(
+            set.len(),
+            g.names.classes.len(),
+            "{spec}: {:?}",
+            g.names.classes
+        );
+        for fold in [1, 3] {
+            let tw: Vec<String> = (0..g.engine.module.rank())
+                .map(|t| g.names.twisted(t, fold))
+                .collect();
+            let set: HashSet<&String> = tw.iter().collect();
+            assert_eq!(set.len(), tw.len(), "{spec}");
+        }
+    }
+}

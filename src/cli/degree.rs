@@ -4,6 +4,18 @@ use super::*;
 use crate::degree::report::GroupDegrees;
 use serde_json::json;
 
+/// `println!` that ignores a closed standard output (e.g. piped into `head`).
+macro_rules! outln {
+    () => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout());
+    }};
+    ($($t:tt)+) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)+);
+    }};
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(args: DegreeCommand) -> i32 {
     match args {
@@ -115,29 +127,31 @@ fn classify(a: &ClassifyArgs) -> i32 {
             "components": cp.components,
             "classification": cl,
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "model {}: Γ = Γ0 × Z2 of order {}, α₀ = {}",
         model.name,
         sys.degrees.group.order(),
         a.alpha
     );
     for c in &cp.components {
-        println!(
+        outln!(
             "  {}: zero mode P(α₀, 0) {:?}, crossings {:?}",
-            c.component, c.zero_mode, c.crossings
+            c.component,
+            c.zero_mode,
+            c.crossings
         );
     }
     if !cl.invariant_known {
-        println!("ω_G is not determined (a zero-mode sign is unknown); orbit types below are those of the reduced invariant");
+        outln!("ω_G is not determined (a zero-mode sign is unknown); orbit types below are those of the reduced invariant");
     }
-    println!(
+    outln!(
         "ω_G = {}",
         format_sum(cl.orbit_types.iter().map(|o| (o.coeff, o.name.clone())))
     );
-    println!(
+    outln!(
         "reduced (κ = {}) = {}",
         cl.kappa,
         format_sum(cl.reduced_terms.iter().map(|(_, n, c)| (*c, n.clone())))
@@ -148,7 +162,7 @@ fn classify(a: &ClassifyArgs) -> i32 {
             .iter()
             .map(|(n, d)| format!("dim_C {n}^H = {d}"))
             .collect();
-        println!(
+        outln!(
             "  {:>3} ({}){}  {}",
             o.coeff,
             o.name,
@@ -156,7 +170,7 @@ fn classify(a: &ClassifyArgs) -> i32 {
             dims.join(", ")
         );
         if let Some(p) = &o.pattern {
-            println!("        pattern: {}", p.text);
+            outln!("        pattern: {}", p.text);
         }
     }
     EXIT_OK
@@ -197,10 +211,10 @@ fn basic(a: &DegreeArgs) -> i32 {
             "type": char_type(&g, a.irrep),
             "terms": terms,
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "basic degree of irreducible {} ({} type, dimension {}) of {} (order {}) in A(Γ):",
         a.irrep,
         char_type(&g, a.irrep),
@@ -208,7 +222,7 @@ fn basic(a: &DegreeArgs) -> i32 {
         a.group,
         g.group.order()
     );
-    println!(
+    outln!(
         "  deg_V = {}",
         format_sum(terms.iter().map(|t| (
             t["coeff"].as_i64().unwrap_or(0),
@@ -249,10 +263,10 @@ fn twisted(a: &DegreeArgs) -> i32 {
                 "name": "Z_{ml}^{Z_l} x^{ker theta} H (amalgamated notation); [k] separates classes the notation alone does not"
             }
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
         return EXIT_OK;
     }
-    println!(
+    outln!(
         "twisted basic degree of V_{{{},{}}} = U_{} ⊗ V_χ{} ({} type, dimension {}) of {} × S¹ (|Γ| = {}) in A₁ᵗ:",
         a.fold,
         a.irrep,
@@ -263,20 +277,24 @@ fn twisted(a: &DegreeArgs) -> i32 {
         a.group,
         g.group.order()
     );
-    println!(
+    outln!(
         "  deg = {}",
         format_sum(terms.iter().map(|t| (
             t["coeff"].as_i64().unwrap_or(0),
             t["name"].as_str().unwrap_or("").to_string()
         )))
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:>6}  {:>5} {:>3} {:>8}  {:<9} name",
-        "coeff", "|H|", "m", "|W/S¹|", "maximal"
+        "coeff",
+        "|H|",
+        "m",
+        "|W/S¹|",
+        "maximal"
     );
     for t in &terms {
-        println!(
+        outln!(
             "{:>6}  {:>5} {:>3} {:>8}  {:<9} {}",
             t["coeff"].as_i64().unwrap_or(0),
             t["order"].as_u64().unwrap_or(0),

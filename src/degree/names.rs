@@ -9,8 +9,8 @@
 //! for [H0 : H'] = 2: H0^z (dihedral, H' cyclic), H0^d (H0 = D_{2n}, H' named D_n), H0^d̂ (the other
 //! dihedral index-2 subgroup), H0^- (the index-2 subgroup is unique up to conjugacy), else
 //! H0^{H'}. A twisted class K^{θ,l} with |θ(K)| = m is written Z_{ml}^{Z_l} ×^{ker θ} K.
-//! Where names still coincide, classes in the same name get an index `[1]`, `[2]`, … in class
-//! order, so no two classes of one group share a name.
+//! Where names still coincide, subgroup classes get an index `[1]`, `[2]`, … in class order, and
+//! twisted classes a suffix ` #1`, ` #2`, …, so no two classes of one group share a name.
 
 use super::engine::DegreeEngine;
 use super::table::{GroupTable, Subgroup};
@@ -63,10 +63,17 @@ impl Names {
             .map(|(m, a, b, _)| format!("{m}|{a}|{b}"))
             .collect();
         let idx = disambiguate(&keys);
+        // classes the notation cannot separate (e.g. θ and θ̄ on one K) get " #k"
         let twisted_suffix = idx
             .iter()
             .zip(&keys)
-            .map(|(d, k)| d[k.len()..].to_string())
+            .map(|(d, k)| {
+                let tail = &d[k.len()..];
+                match tail.strip_prefix('[').and_then(|x| x.strip_suffix(']')) {
+                    Some(i) => format!(" #{i}"),
+                    None => String::new(),
+                }
+            })
             .collect();
         Names {
             classes,
