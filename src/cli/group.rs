@@ -169,16 +169,27 @@ pub fn characters_json(g: &PermGroup, t: &CharacterTable, spec: &str) -> Value {
             })
         })
         .collect();
+    let mut memo: std::collections::HashMap<crate::groups::Cyclotomic, (String, Value)> =
+        std::collections::HashMap::new();
+    let mut show = |v: &crate::groups::Cyclotomic| -> (String, Value) {
+        memo.entry(v.clone())
+            .or_insert_with(|| {
+                let (re, im) = v.to_f64();
+                (v.to_gap_string(), json!([re, im]))
+            })
+            .clone()
+    };
     let chars: Vec<Value> = t
         .characters
         .iter()
         .enumerate()
         .map(|(k, c)| {
+            let shown: Vec<(String, Value)> = c.values.iter().map(&mut show).collect();
             json!({
                 "index": k,
                 "degree": c.degree,
-                "values": c.values.iter().map(|v| v.to_gap_string()).collect::<Vec<_>>(),
-                "values_float": c.values.iter().map(|v| { let (re, im) = v.to_f64(); json!([re, im]) }).collect::<Vec<_>>(),
+                "values": shown.iter().map(|x| x.0.clone()).collect::<Vec<_>>(),
+                "values_float": shown.iter().map(|x| x.1.clone()).collect::<Vec<_>>(),
                 "indicator": c.indicator,
                 "type": c.char_type().name(),
                 "conjugate": c.conjugate,

@@ -161,6 +161,8 @@ impl CharacterTable {
             )));
         }
         let fld = CycField::new(e);
+        let roots = fld.all_roots();
+        let zlog: std::collections::HashMap<u64, u64> = (0..e).map(|k| (f.pow(z, k), k)).collect();
         let sizes: Vec<u64> = (0..r).map(|k| cc.size(k) as u64).collect();
         let inv_class: Vec<usize> = (0..r).map(|k| cc.inverse_class(g, k)).collect();
         // power maps: pw[j][l] = class of g_j^l
@@ -191,6 +193,28 @@ impl CharacterTable {
             let vals_p: Vec<u64> = (0..r)
                 .map(|j| f.mul(f.mul(d % p, omega[j]), f.inv(sizes[j] % p)))
                 .collect();
+            // a linear character takes root-of-unity values: read them off the residues
+            if d == 1 {
+                let mut values = Vec::with_capacity(r);
+                for (j, &v) in vals_p.iter().enumerate() {
+                    let k = *zlog.get(&v).ok_or_else(|| {
+                        GroupError::Internal("linear character value is not a root of unity".into())
+                    })?;
+                    if k % (e / cc.orders[j]) != 0 {
+                        return Err(GroupError::Internal(
+                            "linear character value of wrong order".into(),
+                        ));
+                    }
+                    values.push(roots[k as usize].clone());
+                }
+                chars.push(Character {
+                    degree: 1,
+                    values,
+                    indicator: 0,
+                    conjugate: 0,
+                });
+                continue;
+            }
             // lift each value from eigenvalue multiplicities
             let mut values = Vec::with_capacity(r);
             for j in 0..r {
@@ -205,7 +229,7 @@ impl CharacterTable {
                     })
                     .collect();
                 let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
-                let mut dense = vec![0i64; e as usize];
+                let mut value = fld.int(0);
                 let mut total = 0u64;
                 for k in 0..o {
                     // s = Σ_l χ(g^l) ζ_o^{−kl}; terms < p² < 2⁴⁰, at most 5040 of them
@@ -222,12 +246,15 @@ impl CharacterTable {
                         )));
                     }
                     total += m;
-                    dense[((e / o) * k) as usize] += m as i64;
+                    if m > 0 {
+                        let root = &roots[((e / o) * k) as usize];
+                        value = fld.add(&value, &fld.scale(root, m as i64));
+                    }
                 }
                 if total != d {
                     return Err(GroupError::Internal("multiplicities do not add up".into()));
                 }
-                values.push(fld.from_dense(&dense));
+                values.push(value);
             }
             chars.push(Character {
                 degree: d,
@@ -237,9 +264,20 @@ impl CharacterTable {
             });
         }
         // sort: trivial first, degree, value lists in GAP's order
-        let forms: Vec<Vec<(u64, Vec<i64>)>> = chars
+        let mut memo: std::collections::HashMap<Cyclotomic, std::rc::Rc<(u64, Vec<i64>)>> =
+            std::collections::HashMap::new();
+        let forms: Vec<Vec<std::rc::Rc<(u64, Vec<i64>)>>> = chars
             .iter()
-            .map(|c| c.values.iter().map(|v| v.gap_normal_form()).collect())
+            .map(|c| {
+                c.values
+                    .iter()
+                    .map(|v| {
+                        memo.entry(v.clone())
+                            .or_insert_with(|| std::rc::Rc::new(v.gap_normal_form()))
+                            .clone()
+                    })
+                    .collect()
+            })
             .collect();
         let trivial: Vec<bool> = chars
             .iter()
@@ -252,8 +290,8 @@ impl CharacterTable {
                 .then(chars[a].degree.cmp(&chars[b].degree))
                 .then_with(|| {
                     for j in 0..r {
-                        let (na, va) = &forms[a][j];
-                        let (nb, vb) = &forms[b][j];
+                        let (na, va) = &*forms[a][j];
+                        let (nb, vb) = &*forms[b][j];
                         let o = gap_cmp_forms(*na, va, *nb, vb);
                         if o != Ordering::Equal {
                             return o;
@@ -328,8 +366,14 @@ impl CharacterTable {
             if super::perm::gcd(t, e) != 1 || units.contains(&t) {
                 continue;
             }
+            let mut memo: std::collections::HashMap<&Cyclotomic, Cyclotomic> =
+                std::collections::HashMap::new();
             for c in &self.characters {
-                let img: Vec<Cyclotomic> = c.values.iter().map(|v| fld.galois(v, t)).collect();
+                let img: Vec<Cyclotomic> = c
+                    .values
+                    .iter()
+                    .map(|v| memo.entry(v).or_insert_with(|| fld.galois(v, t)).clone())
+                    .collect();
                 if !rows.contains_key(&img) {
                     return Err(GroupError::Internal(format!(
                         "the table is not closed under the Galois automorphism ζ ↦ ζ^{t}"
@@ -611,26 +655,29 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
     let d = basis.len();
     let r = m.len();
     let (basis, piv) = f.echelon(basis);
-    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]]
-    let mb: Vec<Vec<u64>> = basis
+    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]]: only the pivot rows of M are needed
+    let rows: Vec<Vec<(usize, u64)>> = piv
         .iter()
-        .map(|b| {
-            (0..r)
-                .map(|i| {
-                    let mut s = 0u64;
-                    for (k, &bk) in b.iter().enumerate() {
-                        if bk != 0 {
-                            s = f.add(s, f.mul(m[i][k], bk));
-                        }
-                    }
-                    s
-                })
+        .map(|&i| {
+            m[i].iter()
+                .enumerate()
+                .filter(|(_, &x)| x != 0)
+                .map(|(k, &x)| (k, x))
                 .collect()
         })
         .collect();
     let a: Vec<Vec<u64>> = (0..d)
-        .map(|t| (0..d).map(|s| mb[s][piv[t]]).collect())
+        .map(|t| {
+            (0..d)
+                .map(|s| {
+                    rows[t]
+                        .iter()
+                        .fold(0u64, |acc, &(k, x)| (acc + x * basis[s][k]) % f.p)
+                })
+                .collect()
+        })
         .collect();
+    let _ = r;
     let cp = f.charpoly(&a);
     let roots = f.roots(&cp);
     let mut out = Vec::new();

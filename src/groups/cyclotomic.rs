@@ -135,6 +135,30 @@ impl CycField {
         d[(k % self.n) as usize] = 1;
         self.from_dense(&d)
     }
+    /// `ζ · a` (a shift and one reduction step).
+    pub fn mul_zeta(&self, a: &Cyclotomic) -> Cyclotomic {
+        let phi = self.phi;
+        let mut c = vec![0i64; phi];
+        c[1..phi].copy_from_slice(&a.c[..phi - 1]);
+        let top = a.c[phi - 1];
+        if top != 0 {
+            for j in 0..phi {
+                c[j] -= top * self.poly[j];
+            }
+        }
+        Cyclotomic { n: self.n, c }
+    }
+    /// All powers `ζ^0, …, ζ^{n−1}`, reduced.
+    pub fn all_roots(&self) -> Vec<Cyclotomic> {
+        let mut out = Vec::with_capacity(self.n as usize);
+        let mut cur = self.int(1);
+        for _ in 0..self.n {
+            let next = self.mul_zeta(&cur);
+            out.push(cur);
+            cur = next;
+        }
+        out
+    }
     /// `a + b`.
     pub fn add(&self, a: &Cyclotomic, b: &Cyclotomic) -> Cyclotomic {
         Cyclotomic {
