@@ -20,6 +20,10 @@ use super::cyclotomic::{gap_cmp_forms, CycField, Cyclotomic};
 use super::modp::{is_prime, primitive_root, Fp};
 use super::{GroupError, PermGroup};
 use std::cmp::Ordering;
+use std::rc::Rc;
+
+/// A GAP normal form: conductor and Zumbroich coefficients.
+type NormalForm = (u64, Vec<i64>);
 
 /// Type of an irreducible character by its Frobenius–Schur indicator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -264,16 +268,16 @@ impl CharacterTable {
             });
         }
         // sort: trivial first, degree, value lists in GAP's order
-        let mut memo: std::collections::HashMap<Cyclotomic, std::rc::Rc<(u64, Vec<i64>)>> =
+        let mut memo: std::collections::HashMap<Cyclotomic, Rc<NormalForm>> =
             std::collections::HashMap::new();
-        let forms: Vec<Vec<std::rc::Rc<(u64, Vec<i64>)>>> = chars
+        let forms: Vec<Vec<Rc<NormalForm>>> = chars
             .iter()
             .map(|c| {
                 c.values
                     .iter()
                     .map(|v| {
                         memo.entry(v.clone())
-                            .or_insert_with(|| std::rc::Rc::new(v.gap_normal_form()))
+                            .or_insert_with(|| Rc::new(v.gap_normal_form()))
                             .clone()
                     })
                     .collect()
