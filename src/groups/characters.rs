@@ -538,6 +538,28 @@ impl CharacterTable {
         Ok(())
     }
 
+    /// `Some((k, m))` with `v = exp(2πi k/m)`, `0 ≤ k < m`, gcd(k, m) = 1 (m = 1 for v = 1),
+    /// if `v` is a root of unity in the table's field; `None` otherwise. Exact.
+    pub fn as_root_of_unity(&self, v: &Cyclotomic) -> Option<(u64, u64)> {
+        let e = self.field.n;
+        let mut cur = self.field.int(1);
+        for k in 0..e {
+            if &cur == v {
+                let d = super::perm::gcd(k, e);
+                return Some((k / d, e / d));
+            }
+            cur = self.field.mul_zeta(&cur);
+        }
+        None
+    }
+
+    /// Indices of the linear (degree-1) characters, i.e. the homomorphisms Γ → S¹.
+    pub fn linear_characters(&self) -> Vec<usize> {
+        (0..self.len())
+            .filter(|&a| self.characters[a].degree == 1)
+            .collect()
+    }
+
     /// The number of irreducible characters.
     pub fn len(&self) -> usize {
         self.characters.len()
@@ -728,6 +750,27 @@ mod tests {
 
     fn table(spec: &str) -> CharacterTable {
         CharacterTable::new(&parse_group_spec(spec).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn roots_of_unity() {
+        let t = table("Z6");
+        let lin = t.linear_characters();
+        assert_eq!(lin.len(), 6);
+        let g = parse_group_spec("Z6").unwrap();
+        let x = g
+            .index_of(&crate::groups::Perm::parse_cycles("(1,2,3,4,5,6)", 6).unwrap())
+            .unwrap();
+        let mut got: Vec<(u64, u64)> = lin
+            .iter()
+            .map(|&a| {
+                t.as_root_of_unity(&t.characters[a].values[t.classes.class_of[x]])
+                    .unwrap()
+            })
+            .collect();
+        got.sort();
+        assert_eq!(got, vec![(0, 1), (1, 2), (1, 3), (1, 6), (2, 3), (5, 6)]);
+        assert_eq!(t.as_root_of_unity(&t.field.int(2)), None);
     }
 
     #[test]

@@ -289,6 +289,22 @@ impl PermGroup {
         PermGroup::new(self.degree, g)
     }
 
+    /// The subgroup with elements `h` as a group of its own, with `map[k]` = the index in
+    /// `self` of the subgroup's element `k`.
+    pub fn subgroup_with_map(&self, h: &Bits) -> Result<(PermGroup, Vec<usize>), GroupError> {
+        let gens = self.small_generating_set(h);
+        let sub = self.subgroup(&gens)?;
+        let map = sub
+            .elements()
+            .iter()
+            .map(|p| {
+                self.index_of(p)
+                    .expect("subgroup element lies in the group")
+            })
+            .collect();
+        Ok((sub, map))
+    }
+
     /// A short generating set of the subgroup `h`: greedily picks the element of largest order
     /// not yet generated, then drops redundant generators.
     pub fn small_generating_set(&self, h: &Bits) -> Vec<usize> {

@@ -1,31 +1,62 @@
 //! Finite permutation groups, conjugacy classes of subgroups, table of marks, characters, and the
 //! isotypic decomposition of a model's network. Everything is exact: integers are `u64`/`usize`
-//! with checked arithmetic where they can grow, character values are cyclotomic integers.
+//! (overflow checks are on in every profile), character values are cyclotomic integers.
+//!
+//! # Conventions (fixed; the GAP reference files use the same)
+//! - Permutations act on the right (GAP): `a.then(b)` = first a, then b; `conj(x, g)` = g⁻¹xg.
+//!   Cycle strings are on points 1..n, the identity is `()`.
+//! - Elements of a [`PermGroup`] are indexed `0..order` in lexicographic order of their image
+//!   lists (GAP's order of permutations): 0 is the identity, the least element of a set is its
+//!   smallest index. Subgroups are [`Bits`] over these indices.
+//! - Element classes ([`ConjugacyClasses`]): by element order, then size, then least element;
+//!   the representative is the least element (class 0 = identity).
+//! - Subgroup classes ([`Lattice`]): by order, then the sorted element list of the
+//!   representative, which is the conjugate with the least sorted element list (class 0 = 1,
+//!   last = Γ). On every reference group this is exactly the reference files' numbering.
+//! - Characters ([`CharacterTable`]): trivial first, then by degree, then by the value lists in
+//!   class order under GAP's order of cyclotomics; `--irrep K` is an index into this order.
+//!   Values print in GAP notation (`E(5)^2+E(5)^3`, `-E(3)^2`).
 //!
 //! # API (used by `degree` and `model`)
-//! - [`Perm`]: a permutation by 0-based images; `Display` prints GAP cycle notation on 1..n.
-//!   `Perm::parse_cycles("(1,2,3)", n)`, `Perm::from_images(vec)`, `then` (GAP product: first
-//!   self, then other), `inverse`, `order`.
-//! - [`PermGroup`]: elements enumerated and indexed `0..order` in lexicographic order of images
-//!   (0 = identity), with a multiplication table: `order()`, `element(k)`, `index_of(&p)`,
-//!   `mul(a, b)`, `inv(a)`, `conj(x, g)` (= g⁻¹xg), `pow(a, k)`, `element_order(a)`,
-//!   `closure(&gens) -> Bits`, `join_element(&h, x)`, `normalizer(&h, &gens)`, `centralizer(x)`,
-//!   `conjugate_set(&h, g)`, `subgroup(&gens) -> PermGroup` (a subgroup as a group of its own),
-//!   `small_generating_set(&h)`. Limit: order ≤ [`MAX_ORDER`].
+//! - [`Perm`]: `parse_cycles(text, n)`, `from_images(vec)` (0-based), `then`, `inverse`,
+//!   `order`, `apply`, `cycles`, `fixed_points`; `Display` = GAP cycle notation.
+//! - [`PermGroup::new`]`(degree, gens) -> Result<PermGroup, GroupError>` (order ≤ [`MAX_ORDER`]);
+//!   `order()`, `degree()`, `generators()`, `generator_indices()`, `element(k)`, `index_of(&p)`,
+//!   `mul(a, b)`, `inv(a)`, `conj(x, g)`, `pow(a, k)`, `element_order(a)`, `exponent()`,
+//!   `closure(&gens) -> Bits`, `join_element(&h, x)`, `normalizer(&h, &gens)`,
+//!   `centralizer(x)`, `conjugate_set(&h, g)`, `is_subgroup(&set)`, `small_generating_set(&h)`,
+//!   `subgroup(&gens) -> PermGroup`, `subgroup_with_map(&h) -> (PermGroup, Vec<usize>)`
+//!   (the subgroup as a group of its own; `map[k]` = parent index of its element k).
 //! - [`parse_group_spec`]`(&str) -> Result<PermGroup, GroupError>`: the contract's `--group SPEC`.
-//! - [`Bits`]: a subgroup (or any set of elements) as a bitset over element indices.
-//! - [`ConjugacyClasses::new`]`(&g)`: classes of elements (ordered by element order, size, least
-//!   element; representative = least element), `class_of`, `members`, `reps`, power maps.
-//! - [`Lattice::new`]`(&g)`: conjugacy classes of subgroups ([`SubgroupClass`]: `order`,
-//!   `generators`, `elements`, `normalizer`, `normalizer_order`, `weyl_order`, `class_size`,
-//!   `conjugates`), in the reference files' order (by order, then sorted element list of the
-//!   representative, which is the conjugate with the least sorted element list; class 0 is the
-//!   trivial group, the last class is Γ). `n(l, h)` = n(L,H), `is_subconjugate(l, h)`,
-//!   `mark(l, h)` = |(Γ/H)^L|, `table_of_marks()`, `class_of(&bits)` (the class of any subgroup),
-//!   `strictly_above(l)`, `maximal_below(h)`.
-//! - [`CharacterTable::new`]`(&g)`: exact character table ([`Cyclotomic`] values), class sizes,
-//!   Frobenius–Schur indicators, real irreducibles, `fixed_dim(&h_elements, irrep)`.
-//! - [`decompose_network`]: the isotypic decomposition of a `[network]` model.
+//! - [`Bits`]: `insert`, `contains`, `count`, `iter`, `is_subset`, `and`, `cmp_sorted_list`.
+//! - [`ConjugacyClasses::new`]`(&g)`: `class_of[g]`, `members[k]`, `reps[k]`, `orders[k]`,
+//!   `size(k)`, `power_map(&g, k, e)`, `inverse_class(&g, k)`.
+//! - [`Lattice::new`]`(&g)`: `classes: Vec<`[`SubgroupClass`]`>` (`order`, `generators`
+//!   (element indices), `elements`, `normalizer`, `normalizer_order`, `weyl_order`,
+//!   `class_size`, `conjugates` — every subgroup of the class, representative first);
+//!   `n(l, h)` = n(L,H) = #{H' ∈ (H) : L ≤ H'}; `is_subconjugate(l, h)`; `mark(l, h)` =
+//!   |(Γ/H)^L| = n(L,H)|W(H)|; `table_of_marks()`; `class_of(&bits) -> Option<usize>` (the
+//!   class of ANY subgroup, by exact lookup); `strictly_above(l)`; `maximal_below(h)`, `hasse()`;
+//!   `subgroup_count()`.
+//! - [`CharacterTable::new`]`(&g) -> Result<CharacterTable, GroupError>`: `classes`,
+//!   `characters: Vec<`[`Character`]`>` (`degree`, `values: Vec<`[`Cyclotomic`]`>`,
+//!   `indicator`, `conjugate`, `char_type()`), `field` ([`CycField`], Q(ζ_exponent)),
+//!   `fixed_dim(&h, irrep)` = dim_C V_χ^H, `fixed_dim_real(&h, irrep)` = dim_R W^H of the real
+//!   irreducible built from χ, `fixed_dim_of(&h, &psi)`, `real_irreps()` ([`RealIrrep`]),
+//!   `linear_characters()`, `as_root_of_unity(&v) -> Option<(k, m)>`,
+//!   `decompose_integer_class_function(&psi)`, `verify()`, `verify_exact()`.
+//! - [`Cyclotomic`]: `to_gap_string()`, `to_f64()`, `as_integer()`, `gap_cmp`; arithmetic via
+//!   its [`CycField`] (`add`, `sub`, `mul`, `scale`, `conj`, `galois`, `root`, `int`).
+//! - [`decompose_network`]`(agents, generators, coupling) -> Result<Vec<`[`DecomposedComponent`]`>,
+//!   GroupError>`: `name` (`V<irrep>`), `irrep`, `dim`, `multiplicity`, `mu` (RatInterval:
+//!   a point when rational), `mu_exact`, `kind`.
+//!
+//! # Algorithms
+//! Elements by closure with a multiplication table built from the BFS tree (no hashing per
+//! product). Subgroups by cyclic extension: joins of class representatives with cyclic
+//! subgroups of prime-power order (one per N(H)-orbit), told apart exactly by element bitsets
+//! (`subgroups.rs`). Characters by Dixon's method modulo a prime, lifted to exact cyclotomics
+//! and verified (`characters.rs`).
 
 pub mod bits;
 pub mod catalogue;
