@@ -132,3 +132,30 @@ fn commands_print_contract_json() {
     assert_eq!(code, 0);
     assert!(out.contains("X.4"), "{out}");
 }
+
+#[test]
+fn oversized_inputs_are_refused() {
+    let (code, _, err) = hopfcert(&["group", "characters", "--group", "Z1000"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("character table is too large"), "{err}");
+    let g = parse_group_spec("Z2xZ2xZ2xZ2xZ2xZ2").unwrap();
+    let e = hopfcert::groups::Lattice::with_limit(&g, 100)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("more than 100 subgroups"), "{e}");
+}
+
+#[test]
+fn centralizers_and_classes() {
+    for spec in ["S5", "D6xZ2", "Q8xZ3"] {
+        let g = parse_group_spec(spec).unwrap();
+        let cc = hopfcert::groups::ConjugacyClasses::new(&g);
+        let total: usize = (0..cc.len()).map(|k| cc.size(k)).sum();
+        assert_eq!(total, g.order());
+        for k in 0..cc.len() {
+            let c = g.centralizer(cc.reps[k]).count();
+            assert_eq!(c * cc.size(k), g.order(), "{spec}: |C(x)| |x^G| = |G|");
+            assert_eq!(g.element_order(cc.reps[k]), g.element(cc.reps[k]).order());
+        }
+    }
+}

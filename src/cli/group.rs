@@ -88,6 +88,9 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
     doc
 }
 
+/// `group subgroups` refuses groups with more subgroups than this.
+const MAX_SUBGROUPS: usize = 100_000;
+
 /// Above this many classes, `nLH` and the marks are written sparsely.
 const DENSE_LIMIT: usize = 400;
 
@@ -96,7 +99,10 @@ fn subgroups(a: &GroupArgs) -> i32 {
         Ok(g) => g,
         Err(c) => return c,
     };
-    let lat = Lattice::new(&g);
+    let lat = match Lattice::with_limit(&g, MAX_SUBGROUPS) {
+        Ok(l) => l,
+        Err(e) => return bad_input(format!("--group {}: {e}", a.group)),
+    };
     if a.json {
         outln!(
             "{}",
@@ -230,6 +236,9 @@ fn characters(a: &GroupArgs) -> i32 {
     };
     let t = match CharacterTable::new(&g) {
         Ok(t) => t,
+        Err(e @ crate::groups::GroupError::TableTooLarge { .. }) => {
+            return bad_input(format!("--group {}: {e}", a.group))
+        }
         Err(e) => {
             eprintln!("hopfcert: error: {e}");
             return EXIT_NOT_CERTIFIED;

@@ -25,6 +25,9 @@ use std::rc::Rc;
 /// A GAP normal form: conductor and Zumbroich coefficients.
 type NormalForm = (u64, Vec<i64>);
 
+/// The largest table stored: classes² · φ(exponent) integer coefficients.
+pub const MAX_STORED_COEFFICIENTS: usize = 25_000_000;
+
 /// Type of an irreducible character by its Frobenius–Schur indicator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CharType {
@@ -105,6 +108,14 @@ impl CharacterTable {
         let order = g.order() as u64;
         let e = g.exponent();
         let r = cc.len();
+        let phi = super::cyclotomic::euler_phi(e) as usize;
+        if r.saturating_mul(r).saturating_mul(phi) > MAX_STORED_COEFFICIENTS {
+            return Err(GroupError::TableTooLarge {
+                classes: r,
+                conductor: e,
+                limit: MAX_STORED_COEFFICIENTS,
+            });
+        }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
         while !(p > order && is_prime(p)) {

@@ -102,6 +102,16 @@ pub enum GroupError {
     /// The group is larger than this implementation handles.
     #[error("the group has more than {limit} elements (the limit of this implementation)")]
     TooLarge { limit: usize },
+    /// The subgroup lattice is larger than the given limit.
+    #[error("the group has more than {limit} subgroups (the limit of this command)")]
+    TooManySubgroups { limit: usize },
+    /// The character table is larger than this implementation stores.
+    #[error("the character table is too large ({classes} classes, values in Q(E({conductor}))): more than {limit} stored coefficients")]
+    TableTooLarge {
+        classes: usize,
+        conductor: u64,
+        limit: usize,
+    },
     /// A network whose coupling matrix breaks the symmetry or assumption (C4).
     #[error("network: {0}")]
     Network(String),

@@ -14,7 +14,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::bits::Bits;
-use super::PermGroup;
+use super::{GroupError, PermGroup};
 use std::collections::HashMap;
 
 /// One conjugacy class of subgroups.
@@ -55,6 +55,13 @@ pub struct Lattice {
 impl Lattice {
     /// All conjugacy classes of subgroups of `g`, exactly (see the module documentation).
     pub fn new(g: &PermGroup) -> Self {
+        Self::with_limit(g, usize::MAX).expect("no limit")
+    }
+
+    /// As [`new`](Self::new), but `Err(TooManySubgroups)` as soon as more than `max_subgroups`
+    /// subgroups have been found (for user input: the number of subgroups can explode, e.g.
+    /// 2^k-groups).
+    pub fn with_limit(g: &PermGroup, max_subgroups: usize) -> Result<Self, GroupError> {
         let n = g.order();
         // cyclic subgroups of prime-power order
         // cyc_id[x] = the index in `cyclic` of ⟨x⟩ (for x of prime-power order)
@@ -99,6 +106,11 @@ impl Lattice {
                 let mut jg = hgens.clone();
                 jg.push(x);
                 add_class(g, &mut lookup, &mut found, j, jg);
+                if lookup.len() > max_subgroups {
+                    return Err(GroupError::TooManySubgroups {
+                        limit: max_subgroups,
+                    });
+                }
             }
         }
         // representatives: least sorted element list; sort classes
@@ -156,12 +168,12 @@ impl Lattice {
                     .count() as u64;
             }
         }
-        Lattice {
+        Ok(Lattice {
             classes,
             nlh,
             lookup,
             group_order: n,
-        }
+        })
     }
 
     /// The number of conjugacy classes of subgroups.
