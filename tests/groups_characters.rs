@@ -178,3 +178,60 @@ fn character_tables_match_reference() {
         assert_eq!(m, want, "{name}: state space multiplicities");
     }
 }
+
+fn table_strings(spec: &str) -> (Vec<String>, Vec<Vec<String>>, Vec<i64>) {
+    let g = hopfcert::groups::parse_group_spec(spec).unwrap();
+    let t = CharacterTable::new(&g).unwrap();
+    let reps = t
+        .classes
+        .reps
+        .iter()
+        .map(|&x| g.element(x).to_string())
+        .collect();
+    let vals = t
+        .characters
+        .iter()
+        .map(|c| c.values.iter().map(|v| v.to_gap_string()).collect())
+        .collect();
+    let ind = t.characters.iter().map(|c| c.indicator).collect();
+    (reps, vals, ind)
+}
+
+/// A5 and D5 (order 10): E(5)-sums, as GAP writes them (GAP's CharacterTable("A5"):
+/// 3-dimensional characters [3, -1, 0, -E(5)-E(5)^4, -E(5)^2-E(5)^3] and its Galois conjugate;
+/// D10: [2, 0, E(5)^2+E(5)^3, E(5)+E(5)^4] and its conjugate), in our class order.
+#[test]
+fn a5_and_d5_exact() {
+    let (reps, vals, ind) = table_strings("A5");
+    assert_eq!(
+        reps,
+        ["()", "(2,3)(4,5)", "(3,4,5)", "(1,2,3,4,5)", "(1,2,3,5,4)"]
+    );
+    let want: Vec<Vec<&str>> = vec![
+        vec!["1", "1", "1", "1", "1"],
+        vec!["3", "-1", "0", "-E(5)-E(5)^4", "-E(5)^2-E(5)^3"],
+        vec!["3", "-1", "0", "-E(5)^2-E(5)^3", "-E(5)-E(5)^4"],
+        vec!["4", "0", "1", "-1", "-1"],
+        vec!["5", "1", "-1", "0", "0"],
+    ];
+    assert_eq!(vals, want);
+    assert_eq!(ind, [1, 1, 1, 1, 1]);
+    let (reps, vals, _) = table_strings("D5");
+    assert_eq!(reps, ["()", "(2,5)(3,4)", "(1,2,3,4,5)", "(1,3,5,2,4)"]);
+    let want: Vec<Vec<&str>> = vec![
+        vec!["1", "1", "1", "1"],
+        vec!["1", "-1", "1", "1"],
+        vec!["2", "0", "E(5)^2+E(5)^3", "E(5)+E(5)^4"],
+        vec!["2", "0", "E(5)+E(5)^4", "E(5)^2+E(5)^3"],
+    ];
+    assert_eq!(vals, want);
+    // Z4: complex type, values ±E(4); Q8xZ3: quaternionic and complex characters
+    let (_, vals, ind) = table_strings("Z4");
+    assert!(vals.iter().flatten().any(|v| v == "E(4)"));
+    assert!(vals.iter().flatten().any(|v| v == "-E(4)"));
+    // order: trivial, then [1,-1,-E(4),E(4)] < [1,-1,E(4),-E(4)] < [1,1,-1,-1] (rationals first)
+    assert_eq!(ind, [1, 0, 0, 1]);
+    let (_, _, ind) = table_strings("Q8xZ3");
+    assert_eq!(ind.iter().filter(|&&x| x == -1).count(), 1);
+    assert_eq!(ind.iter().filter(|&&x| x == 0).count(), 10);
+}

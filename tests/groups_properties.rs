@@ -143,3 +143,37 @@ proptest! {
         );
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// GAP's normal form preserves the value: writing the Zumbroich coefficients back as
+    /// Σ z_k ζ_N^k in Q(ζ_n) gives the original number; an element built in a subfield Q(ζ_m)
+    /// has conductor dividing m; rationals print as integers.
+    #[test]
+    fn normal_form_round_trip(ni in 0usize..12, coeffs in prop::collection::vec(-3i64..4, 1..40), sub in 0usize..4) {
+        let ns = [3u64, 4, 5, 7, 8, 9, 12, 15, 16, 20, 24, 60];
+        let n = ns[ni];
+        let f = hopfcert::groups::CycField::new(n);
+        let divisors: Vec<u64> = (1..=n).filter(|d| n % d == 0).collect();
+        let m = divisors[sub % divisors.len()];
+        // an element of Q(ζ_m) ⊂ Q(ζ_n)
+        let mut dense = vec![0i64; n as usize];
+        for (k, &c) in coeffs.iter().enumerate() {
+            dense[((k as u64 % m) * (n / m)) as usize] += c;
+        }
+        let x = f.from_dense(&dense);
+        let (cond, z) = x.gap_normal_form();
+        prop_assert_eq!(n % cond, 0);
+        prop_assert_eq!(m % cond, 0, "conductor {} does not divide {}", cond, m);
+        prop_assert!(cond % 4 != 2);
+        let mut back = vec![0i64; n as usize];
+        for (k, &c) in z.iter().enumerate() {
+            back[(k as u64 * (n / cond)) as usize % n as usize] += c;
+        }
+        prop_assert_eq!(f.from_dense(&back), x.clone());
+        if let Some(q) = x.as_integer() {
+            prop_assert_eq!(x.to_gap_string(), q.to_string());
+        }
+    }
+}
