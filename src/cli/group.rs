@@ -88,6 +88,9 @@ pub fn subgroups_json(g: &PermGroup, lat: &Lattice, spec: &str) -> Value {
     doc
 }
 
+/// `group subgroups` refuses groups with more subgroups than this.
+const MAX_SUBGROUPS: usize = 100_000;
+
 /// Above this many classes, `nLH` and the marks are written sparsely.
 const DENSE_LIMIT: usize = 400;
 
@@ -96,7 +99,10 @@ fn subgroups(a: &GroupArgs) -> i32 {
         Ok(g) => g,
         Err(c) => return c,
     };
-    let lat = Lattice::new(&g);
+    let lat = match Lattice::with_limit(&g, MAX_SUBGROUPS) {
+        Ok(l) => l,
+        Err(e) => return bad_input(format!("--group {}: {e}", a.group)),
+    };
     if a.json {
         outln!(
             "{}",
@@ -169,16 +175,27 @@ pub fn characters_json(g: &PermGroup, t: &CharacterTable, spec: &str) -> Value {
             })
         })
         .collect();
+    let mut memo: std::collections::HashMap<crate::groups::Cyclotomic, (String, Value)> =
+        std::collections::HashMap::new();
+    let mut show = |v: &crate::groups::Cyclotomic| -> (String, Value) {
+        memo.entry(v.clone())
+            .or_insert_with(|| {
+                let (re, im) = v.to_f64();
+                (v.to_gap_string(), json!([re, im]))
+            })
+            .clone()
+    };
     let chars: Vec<Value> = t
         .characters
         .iter()
         .enumerate()
         .map(|(k, c)| {
+            let shown: Vec<(String, Value)> = c.values.iter().map(&mut show).collect();
             json!({
                 "index": k,
                 "degree": c.degree,
-                "values": c.values.iter().map(|v| v.to_gap_string()).collect::<Vec<_>>(),
-                "values_float": c.values.iter().map(|v| { let (re, im) = v.to_f64(); json!([re, im]) }).collect::<Vec<_>>(),
+                "values": shown.iter().map(|x| x.0.clone()).collect::<Vec<_>>(),
+                "values_float": shown.iter().map(|x| x.1.clone()).collect::<Vec<_>>(),
                 "indicator": c.indicator,
                 "type": c.char_type().name(),
                 "conjugate": c.conjugate,
@@ -219,6 +236,9 @@ fn characters(a: &GroupArgs) -> i32 {
     };
     let t = match CharacterTable::new(&g) {
         Ok(t) => t,
+        Err(e @ crate::groups::GroupError::TableTooLarge { .. }) => {
+            return bad_input(format!("--group {}: {e}", a.group))
+        }
         Err(e) => {
             eprintln!("hopfcert: error: {e}");
             return EXIT_NOT_CERTIFIED;

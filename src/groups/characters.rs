@@ -20,6 +20,13 @@ use super::cyclotomic::{gap_cmp_forms, CycField, Cyclotomic};
 use super::modp::{is_prime, primitive_root, Fp};
 use super::{GroupError, PermGroup};
 use std::cmp::Ordering;
+use std::rc::Rc;
+
+/// A GAP normal form: conductor and Zumbroich coefficients.
+type NormalForm = (u64, Vec<i64>);
+
+/// The largest table stored: classes² · φ(exponent) integer coefficients.
+pub const MAX_STORED_COEFFICIENTS: usize = 25_000_000;
 
 /// Type of an irreducible character by its Frobenius–Schur indicator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -101,6 +108,14 @@ impl CharacterTable {
         let order = g.order() as u64;
         let e = g.exponent();
         let r = cc.len();
+        let phi = super::cyclotomic::euler_phi(e) as usize;
+        if r.saturating_mul(r).saturating_mul(phi) > MAX_STORED_COEFFICIENTS {
+            return Err(GroupError::TableTooLarge {
+                classes: r,
+                conductor: e,
+                limit: MAX_STORED_COEFFICIENTS,
+            });
+        }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
         while !(p > order && is_prime(p)) {
@@ -161,6 +176,8 @@ impl CharacterTable {
             )));
         }
         let fld = CycField::new(e);
+        let roots = fld.all_roots();
+        let zlog: std::collections::HashMap<u64, u64> = (0..e).map(|k| (f.pow(z, k), k)).collect();
         let sizes: Vec<u64> = (0..r).map(|k| cc.size(k) as u64).collect();
         let inv_class: Vec<usize> = (0..r).map(|k| cc.inverse_class(g, k)).collect();
         // power maps: pw[j][l] = class of g_j^l
@@ -191,6 +208,28 @@ impl CharacterTable {
             let vals_p: Vec<u64> = (0..r)
                 .map(|j| f.mul(f.mul(d % p, omega[j]), f.inv(sizes[j] % p)))
                 .collect();
+            // a linear character takes root-of-unity values: read them off the residues
+            if d == 1 {
+                let mut values = Vec::with_capacity(r);
+                for (j, &v) in vals_p.iter().enumerate() {
+                    let k = *zlog.get(&v).ok_or_else(|| {
+                        GroupError::Internal("linear character value is not a root of unity".into())
+                    })?;
+                    if k % (e / cc.orders[j]) != 0 {
+                        return Err(GroupError::Internal(
+                            "linear character value of wrong order".into(),
+                        ));
+                    }
+                    values.push(roots[k as usize].clone());
+                }
+                chars.push(Character {
+                    degree: 1,
+                    values,
+                    indicator: 0,
+                    conjugate: 0,
+                });
+                continue;
+            }
             // lift each value from eigenvalue multiplicities
             let mut values = Vec::with_capacity(r);
             for j in 0..r {
@@ -205,7 +244,7 @@ impl CharacterTable {
                     })
                     .collect();
                 let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
-                let mut dense = vec![0i64; e as usize];
+                let mut value = fld.int(0);
                 let mut total = 0u64;
                 for k in 0..o {
                     // s = Σ_l χ(g^l) ζ_o^{−kl}; terms < p² < 2⁴⁰, at most 5040 of them
@@ -222,12 +261,15 @@ impl CharacterTable {
                         )));
                     }
                     total += m;
-                    dense[((e / o) * k) as usize] += m as i64;
+                    if m > 0 {
+                        let root = &roots[((e / o) * k) as usize];
+                        value = fld.add(&value, &fld.scale(root, m as i64));
+                    }
                 }
                 if total != d {
                     return Err(GroupError::Internal("multiplicities do not add up".into()));
                 }
-                values.push(fld.from_dense(&dense));
+                values.push(value);
             }
             chars.push(Character {
                 degree: d,
@@ -237,9 +279,20 @@ impl CharacterTable {
             });
         }
         // sort: trivial first, degree, value lists in GAP's order
-        let forms: Vec<Vec<(u64, Vec<i64>)>> = chars
+        let mut memo: std::collections::HashMap<Cyclotomic, Rc<NormalForm>> =
+            std::collections::HashMap::new();
+        let forms: Vec<Vec<Rc<NormalForm>>> = chars
             .iter()
-            .map(|c| c.values.iter().map(|v| v.gap_normal_form()).collect())
+            .map(|c| {
+                c.values
+                    .iter()
+                    .map(|v| {
+                        memo.entry(v.clone())
+                            .or_insert_with(|| Rc::new(v.gap_normal_form()))
+                            .clone()
+                    })
+                    .collect()
+            })
             .collect();
         let trivial: Vec<bool> = chars
             .iter()
@@ -252,8 +305,8 @@ impl CharacterTable {
                 .then(chars[a].degree.cmp(&chars[b].degree))
                 .then_with(|| {
                     for j in 0..r {
-                        let (na, va) = &forms[a][j];
-                        let (nb, vb) = &forms[b][j];
+                        let (na, va) = &*forms[a][j];
+                        let (nb, vb) = &*forms[b][j];
                         let o = gap_cmp_forms(*na, va, *nb, vb);
                         if o != Ordering::Equal {
                             return o;
@@ -328,8 +381,14 @@ impl CharacterTable {
             if super::perm::gcd(t, e) != 1 || units.contains(&t) {
                 continue;
             }
+            let mut memo: std::collections::HashMap<&Cyclotomic, Cyclotomic> =
+                std::collections::HashMap::new();
             for c in &self.characters {
-                let img: Vec<Cyclotomic> = c.values.iter().map(|v| fld.galois(v, t)).collect();
+                let img: Vec<Cyclotomic> = c
+                    .values
+                    .iter()
+                    .map(|v| memo.entry(v).or_insert_with(|| fld.galois(v, t)).clone())
+                    .collect();
                 if !rows.contains_key(&img) {
                     return Err(GroupError::Internal(format!(
                         "the table is not closed under the Galois automorphism ζ ↦ ζ^{t}"
@@ -490,6 +549,28 @@ impl CharacterTable {
         Ok(())
     }
 
+    /// `Some((k, m))` with `v = exp(2πi k/m)`, `0 ≤ k < m`, gcd(k, m) = 1 (m = 1 for v = 1),
+    /// if `v` is a root of unity in the table's field; `None` otherwise. Exact.
+    pub fn as_root_of_unity(&self, v: &Cyclotomic) -> Option<(u64, u64)> {
+        let e = self.field.n;
+        let mut cur = self.field.int(1);
+        for k in 0..e {
+            if &cur == v {
+                let d = super::perm::gcd(k, e);
+                return Some((k / d, e / d));
+            }
+            cur = self.field.mul_zeta(&cur);
+        }
+        None
+    }
+
+    /// Indices of the linear (degree-1) characters, i.e. the homomorphisms Γ → S¹.
+    pub fn linear_characters(&self) -> Vec<usize> {
+        (0..self.len())
+            .filter(|&a| self.characters[a].degree == 1)
+            .collect()
+    }
+
     /// The number of irreducible characters.
     pub fn len(&self) -> usize {
         self.characters.len()
@@ -611,26 +692,29 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
     let d = basis.len();
     let r = m.len();
     let (basis, piv) = f.echelon(basis);
-    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]]
-    let mb: Vec<Vec<u64>> = basis
+    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]]: only the pivot rows of M are needed
+    let rows: Vec<Vec<(usize, u64)>> = piv
         .iter()
-        .map(|b| {
-            (0..r)
-                .map(|i| {
-                    let mut s = 0u64;
-                    for (k, &bk) in b.iter().enumerate() {
-                        if bk != 0 {
-                            s = f.add(s, f.mul(m[i][k], bk));
-                        }
-                    }
-                    s
-                })
+        .map(|&i| {
+            m[i].iter()
+                .enumerate()
+                .filter(|(_, &x)| x != 0)
+                .map(|(k, &x)| (k, x))
                 .collect()
         })
         .collect();
     let a: Vec<Vec<u64>> = (0..d)
-        .map(|t| (0..d).map(|s| mb[s][piv[t]]).collect())
+        .map(|t| {
+            (0..d)
+                .map(|s| {
+                    rows[t]
+                        .iter()
+                        .fold(0u64, |acc, &(k, x)| (acc + x * basis[s][k]) % f.p)
+                })
+                .collect()
+        })
         .collect();
+    let _ = r;
     let cp = f.charpoly(&a);
     let roots = f.roots(&cp);
     let mut out = Vec::new();
@@ -677,6 +761,27 @@ mod tests {
 
     fn table(spec: &str) -> CharacterTable {
         CharacterTable::new(&parse_group_spec(spec).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn roots_of_unity() {
+        let t = table("Z6");
+        let lin = t.linear_characters();
+        assert_eq!(lin.len(), 6);
+        let g = parse_group_spec("Z6").unwrap();
+        let x = g
+            .index_of(&crate::groups::Perm::parse_cycles("(1,2,3,4,5,6)", 6).unwrap())
+            .unwrap();
+        let mut got: Vec<(u64, u64)> = lin
+            .iter()
+            .map(|&a| {
+                t.as_root_of_unity(&t.characters[a].values[t.classes.class_of[x]])
+                    .unwrap()
+            })
+            .collect();
+        got.sort();
+        assert_eq!(got, vec![(0, 1), (1, 2), (1, 3), (1, 6), (2, 3), (5, 6)]);
+        assert_eq!(t.as_root_of_unity(&t.field.int(2)), None);
     }
 
     #[test]
