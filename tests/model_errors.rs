@@ -325,7 +325,14 @@ fn symmetry_generators() {
         Some("network.symmetry[1]"),
         None,
     );
-    model::parse_str(&NET.replace("(1,2,3)", "()"), "ok").unwrap();
+    // The identity generator leaves the trivial group: R^3 is one trivial component of
+    // multiplicity 3 on which C is no scalar, so assumption (C4) fails, named as such.
+    expect(
+        &NET.replace("(1,2,3)", "()"),
+        &["(C4)", "V0"],
+        Some("network"),
+        None,
+    );
     // A generator that does not preserve C.
     let skew = NET.replace("[\"0\", \"1/2\", \"1/2\"]", "[\"0\", \"1/3\", \"1/2\"]");
     expect(
@@ -378,14 +385,10 @@ fn components_must_fit_the_network() {
         Some("component[2].mu"),
         Some(20),
     );
-    // No components: derivation needs the group stage (for now).
-    let e = expect(
-        NET.split("[[component]]").next().unwrap(),
-        &["needs the group stage", "list [[component]]s explicitly"],
-        Some("network"),
-        Some(7),
-    );
-    assert!(matches!(e, ModelError::Unsupported { .. }));
+    // No components listed: the group stage derives them from the network (Z3 on the triangle).
+    let m = model::parse_str(NET.split("[[component]]").next().unwrap(), "ok").unwrap();
+    let names: Vec<_> = m.components.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["V0", "V1"], "{:?}", m.components);
 }
 
 #[test]

@@ -5,33 +5,29 @@ use rug::Rational;
 
 /// The `Gamma_0`-isotypic components of `R^n` for `network` (contract §2.2).
 ///
-/// Not available yet beyond one agent: the decomposition belongs to the group stage, which
-/// replaces this body. A one-agent network (a scalar equation) is the single component `V0` with
-/// `mu = C[1][1]`; otherwise this returns [`ModelError::Unsupported`] and models must list
-/// `[[component]]`s.
+/// Computed exactly by the group stage ([`crate::groups::decompose_network`]): every component
+/// with its irreducible type, dimension, multiplicity and coupling eigenvalue μ_j (exact when
+/// rational, else a rational enclosure). Errors when C breaks the symmetry or assumption (C4).
 pub fn derive_components(network: &Network) -> Result<Vec<Component>, ModelError> {
-    if let (1, Some(c)) = (
-        network.agents,
-        network.coupling.first().and_then(|r| r.first()),
-    ) {
-        return Ok(vec![Component {
-            name: "V0".into(),
-            mu: crate::charfn::RatInterval::point(c.clone()),
-            dim: 1,
-            multiplicity: 1,
-        }]);
-    }
-    Err(ModelError::Unsupported {
-        at: Location {
-            origin: String::new(),
-            key: Some("network".into()),
-            line_col: None,
-        },
-        message:
-            "deriving isotypic components from [network] needs the group stage: not available \
-                  yet; list [[component]]s explicitly"
-                .into(),
-    })
+    let derived =
+        crate::groups::decompose_network(network.agents, &network.generators, &network.coupling)
+            .map_err(|e| ModelError::Invalid {
+                at: Location {
+                    origin: String::new(),
+                    key: Some("network".into()),
+                    line_col: None,
+                },
+                message: e.to_string(),
+            })?;
+    Ok(derived
+        .into_iter()
+        .map(|c| Component {
+            name: c.name,
+            mu: c.mu,
+            dim: c.dim,
+            multiplicity: c.multiplicity,
+        })
+        .collect())
 }
 
 /// `dim ker(C − mu·I)`, exactly (Gaussian elimination over the rationals). `c` must be square.
