@@ -245,10 +245,18 @@ fn twisted(a: &DegreeArgs) -> i32 {
         Err(e) => return internal(e),
     };
     let maximal = g.maximal_terms(&d);
+    let dims = g
+        .engine
+        .character(&g.characters, a.irrep)
+        .and_then(|chi| g.engine.twisted_fixed_dims(&chi, a.fold))
+        .unwrap_or_default();
     let mut terms = g.twisted_terms_json(&d);
     for t in terms.iter_mut() {
         let idx = t["twisted_class"].as_u64().unwrap_or(0) as usize;
         t["maximal"] = json!(maximal.contains(&idx));
+        if let Some(dc) = dims.get(idx) {
+            t["dim_C_fixed"] = json!(dc);
+        }
     }
     if a.json {
         let doc = json!({
