@@ -1,3 +1,7 @@
-//! Characteristic functions: the term language (`terms`) and its evaluation.
+//! Characteristic functions: the term language (`terms`), its evaluation (`eval`) and the
+//! builders of the contract's model kinds (`kinds`).
+pub mod eval;
+pub mod kinds;
 pub mod terms;
+pub use eval::{Compiled, DegreeInfo, Principal};
 pub use terms::{CharFn, Kernel, RatInterval, Term};

@@ -1,0 +1,468 @@
+//! The real scalar abstraction: inari `Interval` (rigorous, f64), `MpInterval` (rigorous, MPFR)
+//! and plain `f64` (NON-rigorous, for search and guesses only).
+//!
+//! Semantics (written once here): for a rigorous type, every operation returns a set that
+//! contains the exact result of the operation applied to every choice of points of its
+//! operands. For `f64` the same functions return a floating-point approximation and guarantee
+//! nothing; `RealScalar::RIGOROUS` tells them apart.
+
+use std::fmt::Debug;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use inari::Interval;
+use rug::float::Round;
+use rug::{Float, Rational};
+
+use crate::charfn::RatInterval;
+
+/// Real numbers or real intervals that the generic numerical methods run on.
+pub trait RealScalar:
+    Clone
+    + Debug
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// `true` iff every operation encloses the exact result (false only for `f64`).
+    const RIGOROUS: bool;
+
+    /// Contains every rational of `q` (outward rounded at `prec` bits; `prec` ignored for f64 types).
+    fn from_rat(q: &RatInterval, prec: u32) -> Self;
+    /// Contains the exact rational `q` (outward rounded at `prec` bits).
+    fn from_rational(q: &Rational, prec: u32) -> Self;
+    /// Exactly the double `x` (every double is representable at `prec ≥ 53`); `x` must be finite.
+    fn from_f64(x: f64, prec: u32) -> Self;
+    /// Contains the integer `n`.
+    fn from_i64(n: i64, prec: u32) -> Self;
+    /// The hull of the doubles `lo` and `hi` (order irrelevant); finite inputs.
+    fn from_f64_bounds(lo: f64, hi: f64, prec: u32) -> Self;
+    /// Exactly 0.
+    fn zero(prec: u32) -> Self {
+        Self::from_f64(0.0, prec)
+    }
+    /// Exactly 1.
+    fn one(prec: u32) -> Self {
+        Self::from_f64(1.0, prec)
+    }
+    /// Contains π.
+    fn pi(prec: u32) -> Self;
+    /// The whole real line (for f64: NaN, "no information").
+    fn entire(prec: u32) -> Self;
+    /// The set `[-r, r]` (r ≥ 0, rounded up); for f64 just 0 (a search type has no width).
+    fn symmetric(r: f64, prec: u32) -> Self;
+    /// The working precision in bits (53 for the f64 types).
+    fn prec(&self) -> u32;
+
+    /// A lower bound of the set (rounded down to a double).
+    fn inf_f64(&self) -> f64;
+    /// An upper bound of the set (rounded up to a double).
+    fn sup_f64(&self) -> f64;
+    /// A point of the set (its midpoint up to rounding), as an exact point interval.
+    fn mid(&self) -> Self;
+    /// A double near the midpoint (not a bound of anything).
+    fn mid_f64(&self) -> f64;
+    /// An upper bound of the radius (half width), rounded up.
+    fn rad_f64(&self) -> f64;
+    /// An upper bound of the width, rounded up.
+    fn wid_f64(&self) -> f64 {
+        let r = self.rad_f64();
+        let w = r * 2.0;
+        if w.is_finite() {
+            w
+        } else {
+            f64::INFINITY
+        }
+    }
+    /// An upper bound of `max |x|` over the set.
+    fn mag_f64(&self) -> f64;
+    /// A lower bound of `min |x|` over the set (0 when it contains 0).
+    fn mig_f64(&self) -> f64;
+
+    /// Contains both sets (their convex hull).
+    fn hull(&self, other: &Self) -> Self;
+    /// Contains every point common to both sets; `None` if the intersection is empty.
+    fn intersect(&self, other: &Self) -> Option<Self>;
+    /// `true` only if `self ⊆ other` is proven.
+    fn subset(&self, other: &Self) -> bool;
+    /// `true` only if `self` lies in the interior of `other` (proven).
+    fn interior(&self, other: &Self) -> bool;
+    /// `false` only if 0 is proven not to belong to the set.
+    fn contains_zero(&self) -> bool;
+    /// `Some(1)` if every point is proven > 0, `Some(-1)` if every point is proven < 0, `None` otherwise
+    /// (for f64: the sign of the number, `None` for 0 — not a proof).
+    fn sign(&self) -> Option<i8>;
+    /// `true` if the set is a single point.
+    fn is_point(&self) -> bool;
+
+    /// Contains `x²` for every x in the set.
+    fn sqr(&self) -> Self;
+    /// Contains `|x|`.
+    fn abs(&self) -> Self;
+    /// Contains `√x` for every x ≥ 0 in the set (negative points are ignored).
+    fn sqrt(&self) -> Self;
+    /// Contains `eˣ`.
+    fn exp(&self) -> Self;
+    /// Contains `ln x` for every x > 0 in the set; the whole line if the set has no positive point.
+    fn ln(&self) -> Self;
+    /// Contains `sin x`.
+    fn sin(&self) -> Self;
+    /// Contains `cos x`.
+    fn cos(&self) -> Self;
+    /// Contains `sinh x`.
+    fn sinh(&self) -> Self;
+    /// Contains `cosh x`.
+    fn cosh(&self) -> Self;
+    /// Contains `xⁿ`.
+    fn powi(&self, n: u32) -> Self;
+    /// Contains `1/x` (the whole line if the set contains 0).
+    fn recip(&self) -> Self {
+        Self::one(self.prec()) / self.clone()
+    }
+
+    /// Decimal strings `[LO, HI]` with `LO ≤ every point ≤ HI` that parse back exactly
+    /// (for f64 types: shortest round-trip form of each endpoint, which is exact).
+    fn to_decimal_pair(&self) -> [String; 2];
+    /// `true` only if the set is proven to determine its value to `digits` significant decimal
+    /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
+    fn certified_to_digits(&self, digits: u32) -> bool;
+}
+
+/// The largest double `≤ q`.
+pub fn rat_down(q: &Rational) -> f64 {
+    Float::with_val_round(53, q, Round::Down)
+        .0
+        .to_f64_round(Round::Down)
+}
+
+/// The smallest double `≥ q`.
+pub fn rat_up(q: &Rational) -> f64 {
+    Float::with_val_round(53, q, Round::Up)
+        .0
+        .to_f64_round(Round::Up)
+}
+
+/// The interval `[lo, hi]` of doubles; the whole line if either bound is NaN; panics never.
+pub(crate) fn ival(lo: f64, hi: f64) -> Interval {
+    let lo = if lo.is_nan() { f64::NEG_INFINITY } else { lo };
+    let hi = if hi.is_nan() { f64::INFINITY } else { hi };
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+    // inari rejects [+inf,+inf] and [-inf,-inf]; widen those to a half line.
+    let lo = if lo == f64::INFINITY { f64::MAX } else { lo };
+    let hi = if hi == f64::NEG_INFINITY {
+        f64::MIN
+    } else {
+        hi
+    };
+    Interval::try_from((lo, hi)).unwrap_or(Interval::ENTIRE)
+}
+
+/// `true` only if `hi − lo ≤ 10^(−digits) · min(|lo|, |hi|)` and `lo, hi` have the same strict sign
+/// (exact rational check).
+pub(crate) fn rel_width_ok(lo: &Rational, hi: &Rational, digits: u32) -> bool {
+    let zero = Rational::new();
+    if !((*lo > zero && *hi > zero) || (*lo < zero && *hi < zero)) {
+        return false;
+    }
+    let mig = if *lo > zero {
+        lo.clone()
+    } else {
+        Rational::from(-hi)
+    };
+    let w = Rational::from(hi - lo);
+    let ten = rug::Integer::from(rug::Integer::u_pow_u(10, digits));
+    w * Rational::from(ten) <= mig
+}
+
+impl RealScalar for Interval {
+    const RIGOROUS: bool = true;
+
+    fn from_rat(q: &RatInterval, _prec: u32) -> Self {
+        ival(rat_down(&q.lo), rat_up(&q.hi))
+    }
+    fn from_rational(q: &Rational, _prec: u32) -> Self {
+        ival(rat_down(q), rat_up(q))
+    }
+    fn from_f64(x: f64, _prec: u32) -> Self {
+        ival(x, x)
+    }
+    fn from_i64(n: i64, _prec: u32) -> Self {
+        let q = Rational::from(n);
+        ival(rat_down(&q), rat_up(&q))
+    }
+    fn from_f64_bounds(lo: f64, hi: f64, _prec: u32) -> Self {
+        ival(lo, hi)
+    }
+    fn pi(_prec: u32) -> Self {
+        Interval::PI
+    }
+    fn entire(_prec: u32) -> Self {
+        Interval::ENTIRE
+    }
+    fn recip(&self) -> Self {
+        if self.contains(0.0) {
+            Interval::ENTIRE
+        } else {
+            Interval::recip(*self)
+        }
+    }
+    fn symmetric(r: f64, _prec: u32) -> Self {
+        let r = r.abs();
+        ival(-r, r)
+    }
+    fn prec(&self) -> u32 {
+        53
+    }
+    fn inf_f64(&self) -> f64 {
+        self.inf()
+    }
+    fn sup_f64(&self) -> f64 {
+        self.sup()
+    }
+    fn mid(&self) -> Self {
+        let m = Interval::mid(*self);
+        ival(m, m)
+    }
+    fn mid_f64(&self) -> f64 {
+        Interval::mid(*self)
+    }
+    fn rad_f64(&self) -> f64 {
+        self.rad()
+    }
+    fn mag_f64(&self) -> f64 {
+        self.mag()
+    }
+    fn mig_f64(&self) -> f64 {
+        self.mig()
+    }
+    fn hull(&self, other: &Self) -> Self {
+        self.convex_hull(*other)
+    }
+    fn intersect(&self, other: &Self) -> Option<Self> {
+        let x = self.intersection(*other);
+        if x.is_empty() {
+            None
+        } else {
+            Some(x)
+        }
+    }
+    fn subset(&self, other: &Self) -> bool {
+        Interval::subset(*self, *other)
+    }
+    fn interior(&self, other: &Self) -> bool {
+        Interval::interior(*self, *other)
+    }
+    fn contains_zero(&self) -> bool {
+        self.contains(0.0)
+    }
+    fn sign(&self) -> Option<i8> {
+        if self.inf() > 0.0 {
+            Some(1)
+        } else if self.sup() < 0.0 {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+    fn is_point(&self) -> bool {
+        self.is_singleton()
+    }
+    fn sqr(&self) -> Self {
+        Interval::sqr(*self)
+    }
+    fn abs(&self) -> Self {
+        Interval::abs(*self)
+    }
+    fn sqrt(&self) -> Self {
+        if self.sup() < 0.0 {
+            ival(0.0, 0.0)
+        } else {
+            Interval::sqrt(*self)
+        }
+    }
+    fn exp(&self) -> Self {
+        Interval::exp(*self)
+    }
+    fn ln(&self) -> Self {
+        if self.sup() <= 0.0 {
+            Interval::ENTIRE
+        } else {
+            Interval::ln(*self)
+        }
+    }
+    fn sin(&self) -> Self {
+        Interval::sin(*self)
+    }
+    fn cos(&self) -> Self {
+        Interval::cos(*self)
+    }
+    fn sinh(&self) -> Self {
+        Interval::sinh(*self)
+    }
+    fn cosh(&self) -> Self {
+        Interval::cosh(*self)
+    }
+    fn powi(&self, n: u32) -> Self {
+        match i32::try_from(n) {
+            Ok(k) => Interval::powi(*self, k),
+            Err(_) => {
+                // n ≥ 2^31: x^n = (x^(n/2))^2 · x^(n mod 2)
+                let h = RealScalar::powi(self, n / 2);
+                let s = Interval::sqr(h);
+                if n % 2 == 1 {
+                    s * *self
+                } else {
+                    s
+                }
+            }
+        }
+    }
+    fn to_decimal_pair(&self) -> [String; 2] {
+        [f64_decimal(self.inf()), f64_decimal(self.sup())]
+    }
+    fn certified_to_digits(&self, digits: u32) -> bool {
+        let (lo, hi) = (self.inf(), self.sup());
+        match (Rational::from_f64(lo), Rational::from_f64(hi)) {
+            (Some(l), Some(h)) => rel_width_ok(&l, &h, digits),
+            _ => false,
+        }
+    }
+}
+
+/// The shortest decimal that parses back to exactly `x` (plain notation, no exponent);
+/// `"inf"`/`"-inf"` for infinities.
+pub fn f64_decimal(x: f64) -> String {
+    if x.is_infinite() {
+        if x > 0.0 {
+            "inf".to_string()
+        } else {
+            "-inf".to_string()
+        }
+    } else if x == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{x}")
+    }
+}
+
+/// NON-rigorous: plain doubles, for exploration and starting guesses only. No function on this
+/// impl guarantees anything; `sign` and `contains_zero` just look at the number.
+impl RealScalar for f64 {
+    const RIGOROUS: bool = false;
+
+    fn from_rat(q: &RatInterval, _prec: u32) -> Self {
+        let m: Rational = Rational::from(&q.lo + &q.hi) / 2u32;
+        m.to_f64()
+    }
+    fn from_rational(q: &Rational, _prec: u32) -> Self {
+        q.to_f64()
+    }
+    fn from_f64(x: f64, _prec: u32) -> Self {
+        x
+    }
+    fn from_i64(n: i64, _prec: u32) -> Self {
+        n as f64
+    }
+    fn from_f64_bounds(lo: f64, hi: f64, _prec: u32) -> Self {
+        0.5 * (lo + hi)
+    }
+    fn pi(_prec: u32) -> Self {
+        std::f64::consts::PI
+    }
+    fn entire(_prec: u32) -> Self {
+        f64::NAN
+    }
+    fn symmetric(_r: f64, _prec: u32) -> Self {
+        0.0
+    }
+    fn prec(&self) -> u32 {
+        53
+    }
+    fn inf_f64(&self) -> f64 {
+        *self
+    }
+    fn sup_f64(&self) -> f64 {
+        *self
+    }
+    fn mid(&self) -> Self {
+        *self
+    }
+    fn mid_f64(&self) -> f64 {
+        *self
+    }
+    fn rad_f64(&self) -> f64 {
+        0.0
+    }
+    fn mag_f64(&self) -> f64 {
+        f64::abs(*self)
+    }
+    fn mig_f64(&self) -> f64 {
+        f64::abs(*self)
+    }
+    fn hull(&self, other: &Self) -> Self {
+        0.5 * (self + other)
+    }
+    fn intersect(&self, _other: &Self) -> Option<Self> {
+        Some(*self)
+    }
+    fn subset(&self, _other: &Self) -> bool {
+        false
+    }
+    fn interior(&self, _other: &Self) -> bool {
+        false
+    }
+    fn contains_zero(&self) -> bool {
+        *self == 0.0
+    }
+    fn sign(&self) -> Option<i8> {
+        if *self > 0.0 {
+            Some(1)
+        } else if *self < 0.0 {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+    fn is_point(&self) -> bool {
+        true
+    }
+    fn sqr(&self) -> Self {
+        self * self
+    }
+    fn abs(&self) -> Self {
+        f64::abs(*self)
+    }
+    fn sqrt(&self) -> Self {
+        f64::sqrt(f64::max(*self, 0.0))
+    }
+    fn exp(&self) -> Self {
+        f64::exp(*self)
+    }
+    fn ln(&self) -> Self {
+        f64::ln(*self)
+    }
+    fn sin(&self) -> Self {
+        f64::sin(*self)
+    }
+    fn cos(&self) -> Self {
+        f64::cos(*self)
+    }
+    fn sinh(&self) -> Self {
+        f64::sinh(*self)
+    }
+    fn cosh(&self) -> Self {
+        f64::cosh(*self)
+    }
+    fn powi(&self, n: u32) -> Self {
+        f64::powf(*self, n as f64)
+    }
+    fn to_decimal_pair(&self) -> [String; 2] {
+        [f64_decimal(*self), f64_decimal(*self)]
+    }
+    fn certified_to_digits(&self, _digits: u32) -> bool {
+        false
+    }
+}
