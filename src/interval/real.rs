@@ -123,8 +123,9 @@ pub trait RealScalar:
         Self::one(self.prec()) / self.clone()
     }
 
-    /// Decimal strings `[LO, HI]` with `LO ≤ every point ≤ HI` that parse back exactly
-    /// (for f64 types: shortest round-trip form of each endpoint, which is exact).
+    /// Decimal strings `[LO, HI]` with `LO ≤ every point ≤ HI` read as exact rationals. For the
+    /// f64 types each string also parses (as f64) back to exactly its endpoint; it is the
+    /// shortest round-trip form when that lies on the safe side (see `f64_decimal_directed`).
     fn to_decimal_pair(&self) -> [String; 2];
     /// `true` only if the set is proven to determine its value to `digits` significant decimal
     /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
@@ -321,7 +322,10 @@ impl RealScalar for Interval {
         }
     }
     fn to_decimal_pair(&self) -> [String; 2] {
-        [f64_decimal(self.inf()), f64_decimal(self.sup())]
+        [
+            f64_decimal_directed(self.inf(), Round::Down),
+            f64_decimal_directed(self.sup(), Round::Up),
+        ]
     }
     fn certified_to_digits(&self, digits: u32) -> bool {
         let (lo, hi) = (self.inf(), self.sup());
@@ -333,7 +337,8 @@ impl RealScalar for Interval {
 }
 
 /// The shortest decimal that parses back to exactly `x` (plain notation, no exponent);
-/// `"inf"`/`"-inf"` for infinities.
+/// `"inf"`/`"-inf"` for infinities. The string read as a rational may differ from `x`; use
+/// `f64_decimal_directed` for interval endpoints.
 pub fn f64_decimal(x: f64) -> String {
     if x.is_infinite() {
         if x > 0.0 {
@@ -346,6 +351,34 @@ pub fn f64_decimal(x: f64) -> String {
     } else {
         format!("{x}")
     }
+}
+
+/// A decimal string `s` for the double `x` that is safe as an interval endpoint both ways:
+/// `s` parsed as an f64 gives exactly `x`, and `s` read as an exact rational is `≤ x`
+/// (`Round::Down`) or `≥ x` (`Round::Up`). The shortest round-trip form when it qualifies,
+/// else the shortest directed rounding (16..=20 significant digits) that still round-trips,
+/// else the exact decimal of `x`.
+pub fn f64_decimal_directed(x: f64, r: Round) -> String {
+    let s = f64_decimal(x);
+    let Some(q) = Rational::from_f64(x) else {
+        return s;
+    };
+    if let Some(v) = super::mp::parse_decimal(&s) {
+        let ok = match r {
+            Round::Up => v >= q,
+            _ => v <= q,
+        };
+        if ok {
+            return s;
+        }
+    }
+    for sig in 16..=20 {
+        let d = super::mp::rational_decimal(&q, sig, r);
+        if d.parse::<f64>().ok() == Some(x) {
+            return d;
+        }
+    }
+    super::mp::rational_decimal(&q, 800, r)
 }
 
 /// NON-rigorous: plain doubles, for exploration and starting guesses only. No function on this

@@ -1,0 +1,102 @@
+//! Property tests of the double-precision complex intervals: for random boxes and a random
+//! point inside, the exact value (MPFR at 256 bits) lies in the enclosure.
+//! 100 000 cases per operation (`HOPFCERT_PROPTEST_CASES` for more).
+
+mod interval_common;
+use interval_common::*;
+
+use hopfcert::interval::*;
+use proptest::prelude::*;
+use rug::Complex;
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn add_sub(a in side(1e3), b in side(1e3), c in side(1e3), d in side(1e3)) {
+        let (z, zv) = cbox(a, b);
+        let (w, wv) = cbox(c, d);
+        prop_assert!(in_c(&(z + w), &Complex::with_val(REF, &zv + &wv)));
+        prop_assert!(in_c(&(z - w), &Complex::with_val(REF, &zv - &wv)));
+        prop_assert!(in_c(&(-z), &Complex::with_val(REF, -&zv)));
+    }
+
+    #[test]
+    fn mul(a in side(1e3), b in side(1e3), c in side(1e3), d in side(1e3)) {
+        let (z, zv) = cbox(a, b);
+        let (w, wv) = cbox(c, d);
+        prop_assert!(in_c(&(z * w), &Complex::with_val(REF, &zv * &wv)));
+        prop_assert!(in_c(&z.sqr(), &Complex::with_val(REF, zv.square_ref())));
+    }
+
+    #[test]
+    fn div(a in side(1e3), b in side(1e3), c in side(10.0), d in side(10.0)) {
+        let (z, zv) = cbox(a, b);
+        let (w, wv) = cbox(c, d);
+        let q = z / w;
+        if !w.contains_zero() {
+            prop_assert!(z.checked_div(&w).is_some());
+            prop_assert!(in_c(&q, &Complex::with_val(REF, &zv / &wv)));
+        } else {
+            prop_assert!(z.checked_div(&w).is_none());
+            prop_assert!(q.re.is_entire() && q.im.is_entire());
+        }
+    }
+
+    #[test]
+    fn exp(a in side(50.0), b in side(1e3)) {
+        let (z, zv) = cbox(a, b);
+        prop_assert!(in_c(&z.exp(), &Complex::with_val(REF, zv.exp_ref())));
+    }
+
+    #[test]
+    fn sin_cos(a in side(1e3), b in side(30.0)) {
+        let (z, zv) = cbox(a, b);
+        prop_assert!(in_c(&z.sin(), &Complex::with_val(REF, zv.sin_ref())));
+        prop_assert!(in_c(&z.cos(), &Complex::with_val(REF, zv.cos_ref())));
+    }
+
+    #[test]
+    fn powi(a in side(3.0), b in side(3.0), n in 0u32..12) {
+        let (z, zv) = cbox(a, b);
+        let exact = Complex::with_val(REF, rug::ops::Pow::pow(&zv, n));
+        prop_assert!(in_c(&z.powi(n), &exact));
+    }
+
+    #[test]
+    fn scale_abs(a in side(1e3), b in side(1e3), c in side(1e3)) {
+        let (z, zv) = cbox(a, b);
+        let (r, rv) = real_of(c);
+        prop_assert!(in_c(&z.scale(&r), &Complex::with_val(REF, &zv * &rv)));
+        let abs = rug::Float::with_val(REF, zv.abs_ref());
+        prop_assert!(in_real(&z.abs(), &abs));
+        prop_assert!(z.mag() >= abs && z.mig() <= abs);
+    }
+
+    /// φ, φ′, φ″ on boxes around random points, including boxes straddling 0.
+    #[test]
+    fn phi_jet_contains(a in side(12.0), b in side(60.0)) {
+        let (z, zv) = cbox(a, b);
+        let r = phi_ref(&zv);
+        let [v, d1, d2] = phi_jet(&z);
+        prop_assert!(in_c(&v, &r[0]), "phi {:?} {:?} {}", z, v, r[0]);
+        prop_assert!(in_c(&d1, &r[1]), "phi' {:?} {:?} {}", z, d1, r[1]);
+        prop_assert!(in_c(&d2, &r[2]), "phi'' {:?} {:?} {}", z, d2, r[2]);
+    }
+
+    /// Boxes near 0 (the series path and its switch to the direct formula).
+    #[test]
+    fn phi_near_zero(a in side(1.5), b in side(1.5)) {
+        let (z, zv) = cbox(a, b);
+        let r = phi_ref(&zv);
+        let [v, d1, d2] = phi_jet(&z);
+        prop_assert!(in_c(&v, &r[0]));
+        prop_assert!(in_c(&d1, &r[1]));
+        prop_assert!(in_c(&d2, &r[2]));
+        // tight: width ≤ 2 · input width · sup|φ′| (+ rounding), |φ′| ≤ max(1, e^{−Re z})/2
+        let w = z.width_f64();
+        let bound = (-z.re.inf()).exp().max(1.0);
+        prop_assert!(v.width_f64() <= 2.0 * w * bound + 1e-13, "{} vs {}", v.width_f64(), w);
+        prop_assert!(d1.width_f64() <= 2.0 * w * bound + 1e-13, "{} vs {}", d1.width_f64(), w);
+    }
+}
