@@ -91,23 +91,26 @@ impl<R: RealScalar> CRect<R> {
     /// Contains `e^z` (`e^x cos y + i e^x sin y`; each part is the exact range up to rounding).
     pub fn exp(&self) -> Self {
         let e = self.re.exp();
+        let (s, c) = self.im.sin_cos();
         CRect {
-            re: e.clone() * self.im.cos(),
-            im: e * self.im.sin(),
+            re: e.clone() * c,
+            im: e * s,
         }
     }
     /// Contains `sin z = sin x cosh y + i cos x sinh y`.
     pub fn sin(&self) -> Self {
+        let (s, c) = self.re.sin_cos();
         CRect {
-            re: self.re.sin() * self.im.cosh(),
-            im: self.re.cos() * self.im.sinh(),
+            re: s * self.im.cosh(),
+            im: c * self.im.sinh(),
         }
     }
     /// Contains `cos z = cos x cosh y − i sin x sinh y`.
     pub fn cos(&self) -> Self {
+        let (s, c) = self.re.sin_cos();
         CRect {
-            re: self.re.cos() * self.im.cosh(),
-            im: -(self.re.sin() * self.im.sinh()),
+            re: c * self.im.cosh(),
+            im: -(s * self.im.sinh()),
         }
     }
     /// Contains `|z|²`.

@@ -103,12 +103,13 @@ fn direct<C: ComplexScalar>(z: &C, k: usize) -> Option<Vec<C>> {
     }
     let p = z.prec();
     let e = (-z.clone()).exp();
+    let inv = C::one(p).checked_div(z)?;
     let mut out = Vec::with_capacity(k + 1);
-    out.push((C::one(p) - e.clone()).checked_div(z)?);
+    out.push((C::one(p) - e.clone()) * inv.clone());
     for j in 0..k {
         let sgn_e = if j % 2 == 0 { e.clone() } else { -e.clone() };
         let prev = out[j].scale(&C::Real::from_i64(j as i64 + 1, p));
-        out.push((sgn_e - prev).checked_div(z)?);
+        out.push((sgn_e - prev) * inv.clone());
     }
     Some(out)
 }
@@ -123,7 +124,6 @@ fn meet<C: ComplexScalar>(a: C, b: &C) -> C {
 
 /// Enclosures of φ⁽ʲ⁾ on Z, j = 0..=k, without the centred form.
 fn raw<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
-    let bound = integral_bound(z, k);
     let mig = z.mig_f64();
     let mag = z.mag_f64();
     let enc = if mig >= 1.0 {
@@ -134,12 +134,16 @@ fn raw<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
         direct(z, k)
     };
     match enc {
-        Some(v) => v
-            .into_iter()
-            .zip(bound.iter())
-            .map(|(a, b)| meet(a, b))
-            .collect(),
-        None => bound,
+        // narrow boxes: the integral bound cannot improve the result
+        Some(v) if z.rad_f64() <= 1.0 / 64.0 => v,
+        Some(v) => {
+            let bound = integral_bound(z, k);
+            v.into_iter()
+                .zip(bound.iter())
+                .map(|(a, b)| meet(a, b))
+                .collect()
+        }
+        None => integral_bound(z, k),
     }
 }
 

@@ -183,35 +183,74 @@ impl MpInterval {
         ]
     }
 
-    /// Sine by midpoint and Lipschitz bound: contains `sin x` for every x in the set, since
-    /// `|sin x − sin m| ≤ |x − m| ≤ rad`.
-    fn sin_cos(&self, cos: bool) -> Self {
+    /// `[prev(v), next(v)]` at the precision of `v`: contains the exact value whose correct
+    /// rounding to nearest is `v`.
+    fn ulp_hull(v: Float) -> Self {
+        if v.is_nan() {
+            return MpInterval::entire(v.prec());
+        }
+        let mut lo = v.clone();
+        let mut hi = v;
+        lo.next_down();
+        hi.next_up();
+        MpInterval::from_raw(lo, hi)
+    }
+
+    /// Contains `(sin x, cos x)`: one correctly rounded MPFR `sin_cos` at the midpoint m and the
+    /// Taylor bound `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos), `|h| ≤ r`;
+    /// `[-1, 1]` for wide or unbounded sets.
+    fn sin_cos_pair(&self) -> (Self, Self) {
         let p = self.precision();
         let one = Float::with_val(p, 1);
         let unit = MpInterval::from_raw(-one.clone(), one);
         if !self.is_bounded() {
-            return unit;
+            return (unit.clone(), unit);
         }
         let r = self.rad_float();
         if r > 4 {
-            return unit;
+            return (unit.clone(), unit);
         }
         let m = self.mid_float();
-        let (lo, hi) = if cos {
-            (
-                rnd(p, m.cos_ref(), Round::Down),
-                rnd(p, m.cos_ref(), Round::Up),
-            )
-        } else {
-            (
-                rnd(p, m.sin_ref(), Round::Down),
-                rnd(p, m.sin_ref(), Round::Up),
-            )
-        };
-        let lo = rnd(p, &lo - &r, Round::Down);
-        let hi = rnd(p, &hi + &r, Round::Up);
-        let x = MpInterval::from_raw(lo, hi);
-        x.intersect(&unit).unwrap_or(unit)
+        let mut sv = Float::with_val(p, &m);
+        let mut cv = Float::new(p);
+        sv.sin_cos_mut(&mut cv);
+        let (s, c) = (Self::ulp_hull(sv), Self::ulp_hull(cv));
+        if r == 0 {
+            return (s, c);
+        }
+        let h = MpInterval::from_raw(-r.clone(), r.clone());
+        let q = rnd(p, rnd(p, r.square_ref(), Round::Up) / 2u32, Round::Up);
+        let q = MpInterval::from_raw(-q.clone(), q);
+        let sin = &(&s + &(&c * &h)) + &q;
+        let cos = &(&c - &(&s * &h)) + &q;
+        (
+            sin.intersect(&unit).unwrap_or(unit.clone()),
+            cos.intersect(&unit).unwrap_or(unit),
+        )
+    }
+
+    /// Contains `eˣ`: for radius `r ≤ 2^-10` one correctly rounded MPFR `exp` at the midpoint
+    /// times `[1 − r, 1 + r + r²]`; otherwise both endpoints with directed rounding.
+    fn exp_impl(&self) -> Self {
+        let p = self.precision();
+        if self.is_bounded() {
+            let r = self.rad_float();
+            if r <= Float::with_val(p, Float::u_exp(1, -10)) {
+                let m = self.mid_float();
+                let e = Self::ulp_hull(Float::with_val(p, m.exp_ref()));
+                if r == 0 {
+                    return e;
+                }
+                let lo = rnd(p, 1 - &r, Round::Down);
+                let r2 = rnd(p, r.square_ref(), Round::Up);
+                let hi = rnd(p, rnd(p, 1 + &r, Round::Up) + &r2, Round::Up);
+                return &e * &MpInterval::from_raw(lo, hi);
+            }
+        }
+        MpInterval::from_raw(
+            rnd(p, self.lo.exp_ref(), Round::Down),
+            rnd(p, self.hi.exp_ref(), Round::Up),
+        )
     }
 }
 
@@ -590,11 +629,7 @@ impl RealScalar for MpInterval {
         MpInterval::from_raw(lo, rnd(p, self.hi.sqrt_ref(), Round::Up))
     }
     fn exp(&self) -> Self {
-        let p = self.precision();
-        MpInterval::from_raw(
-            rnd(p, self.lo.exp_ref(), Round::Down),
-            rnd(p, self.hi.exp_ref(), Round::Up),
-        )
+        self.exp_impl()
     }
     fn ln(&self) -> Self {
         let p = self.precision();
@@ -609,10 +644,13 @@ impl RealScalar for MpInterval {
         MpInterval::from_raw(lo, rnd(p, self.hi.ln_ref(), Round::Up))
     }
     fn sin(&self) -> Self {
-        self.sin_cos(false)
+        self.sin_cos_pair().0
     }
     fn cos(&self) -> Self {
-        self.sin_cos(true)
+        self.sin_cos_pair().1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        self.sin_cos_pair()
     }
     fn sinh(&self) -> Self {
         let p = self.precision();

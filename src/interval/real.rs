@@ -112,6 +112,10 @@ pub trait RealScalar:
     fn sin(&self) -> Self;
     /// Contains `cos x`.
     fn cos(&self) -> Self;
+    /// Contains `(sin x, cos x)` (one evaluation where the type allows).
+    fn sin_cos(&self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// Contains `sinh x`.
     fn sinh(&self) -> Self;
     /// Contains `cosh x`.
@@ -191,6 +195,10 @@ impl RealScalar for Interval {
         ival(x, x)
     }
     fn from_i64(n: i64, _prec: u32) -> Self {
+        if n.unsigned_abs() <= 1 << 53 {
+            let x = n as f64; // exact
+            return ival(x, x);
+        }
         let q = Rational::from(n);
         ival(rat_down(&q), rat_up(&q))
     }
@@ -285,7 +293,7 @@ impl RealScalar for Interval {
         }
     }
     fn exp(&self) -> Self {
-        Interval::exp(*self)
+        fast_exp(*self)
     }
     fn ln(&self) -> Self {
         if self.sup() <= 0.0 {
@@ -295,10 +303,13 @@ impl RealScalar for Interval {
         }
     }
     fn sin(&self) -> Self {
-        Interval::sin(*self)
+        fast_sin_cos(*self).0
     }
     fn cos(&self) -> Self {
-        Interval::cos(*self)
+        fast_sin_cos(*self).1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        fast_sin_cos(*self)
     }
     fn sinh(&self) -> Self {
         Interval::sinh(*self)
@@ -334,6 +345,88 @@ impl RealScalar for Interval {
             _ => false,
         }
     }
+}
+
+/// Below this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
+/// the midpoint and a Taylor remainder; wider intervals use inari's exact-range functions.
+const NARROW: f64 = 1.0 / 64.0;
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<(Float, Float)> =
+        std::cell::RefCell::new((Float::new(53), Float::new(53)));
+}
+
+/// `[prev(v), next(v)]`: contains the exact value whose correct rounding (to nearest) is `v`.
+fn ulp_hull(v: f64) -> Interval {
+    if v.is_nan() {
+        return Interval::ENTIRE;
+    }
+    ival(v.next_down(), v.next_up())
+}
+
+/// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
+fn point_exp(m: f64) -> Interval {
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, _) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.exp_mut();
+        ulp_hull(a.to_f64())
+    })
+}
+
+/// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
+fn point_sin_cos(m: f64) -> (Interval, Interval) {
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, b) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.sin_cos_mut(b);
+        (ulp_hull(a.to_f64()), ulp_hull(b.to_f64()))
+    })
+}
+
+/// Contains `eˣ` for all x in `x`. Narrow intervals: `e^{m+h} ∈ e^m·[1 − r, 1 + r + r²]` for
+/// `|h| ≤ r ≤ 1` (as `e^{−r} ≥ 1 − r` and `e^r ≤ 1 + r + r²`).
+fn fast_exp(x: Interval) -> Interval {
+    if x.is_empty() {
+        return x;
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if !(r <= NARROW) || m.abs() > 700.0 {
+        return Interval::exp(x);
+    }
+    if r == 0.0 {
+        return point_exp(m);
+    }
+    let rr = ival(r, r);
+    let one = ival(1.0, 1.0);
+    let lo = (one - rr).inf();
+    let hi = (one + rr + Interval::sqr(rr)).sup();
+    point_exp(m) * ival(lo, hi)
+}
+
+/// Contains `(sin x, cos x)` for all x in `x`. Narrow intervals: Taylor at the midpoint with
+/// Lagrange remainder, `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos).
+fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
+    if x.is_empty() {
+        return (x, x);
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if !(r <= NARROW) {
+        return (Interval::sin(x), Interval::cos(x));
+    }
+    let (s, c) = point_sin_cos(m);
+    if r == 0.0 {
+        return (s, c);
+    }
+    let h = ival(-r, r);
+    let q = (Interval::sqr(ival(r, r)) * ival(0.5, 0.5)).sup();
+    let q = ival(-q, q);
+    let unit = ival(-1.0, 1.0);
+    let sin = (s + c * h + q).intersection(unit);
+    let cos = (c - s * h + q).intersection(unit);
+    (sin, cos)
 }
 
 /// The shortest decimal that parses back to exactly `x` (plain notation, no exponent);
