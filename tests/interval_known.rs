@@ -23,7 +23,7 @@ fn euler_identity() {
     assert!(z.width_f64() < 1e-15);
     let p = 200;
     let zm = MpCInterval::new(MpInterval::zero(p), MpInterval::pi(p)).exp();
-    assert!(zm.re.contains_zero() == false);
+    assert!(!zm.re.contains_zero());
     let one = MpInterval::one(p);
     assert!((zm.re.clone() + one).contains_zero());
     assert!(zm.im.contains_zero());

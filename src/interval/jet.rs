@@ -34,8 +34,16 @@ impl<C: ComplexScalar> Jet<C> {
         }
     }
 
+    /// Contains the jet of `P·Q` (Leibniz rule) when `self`, `o` contain those of P, Q.
+    pub fn product(&self, o: &Self) -> Self {
+        self.mul_impl(o)
+    }
+}
+
+impl<C: ComplexScalar> std::ops::Add for Jet<C> {
+    type Output = Self;
     /// Contains the jet of `P + Q` when `self`, `other` contain those of P, Q.
-    pub fn add(self, other: Self) -> Self {
+    fn add(self, other: Self) -> Self {
         Jet {
             v: self.v + other.v,
             d_l: self.d_l + other.d_l,
@@ -46,8 +54,10 @@ impl<C: ComplexScalar> Jet<C> {
         }
     }
 
-    /// Contains the jet of `P·Q` (Leibniz rule) when `self`, `other` contain those of P, Q.
-    pub fn mul(&self, o: &Self) -> Self {
+}
+
+impl<C: ComplexScalar> Jet<C> {
+    fn mul_impl(&self, o: &Self) -> Self {
         let (a, b) = (self, o);
         Jet {
             v: a.v.clone() * b.v.clone(),

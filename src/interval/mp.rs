@@ -280,7 +280,7 @@ pub fn rational_decimal(q: &Rational, sig: u32, r: Round) -> String {
     }
     // k digits after the decimal point
     let k = sig - 1 - e;
-    let scaled = Rational::from(q * pow10(k));
+    let scaled: Rational = q * pow10(k);
     let n = match r {
         Round::Up => scaled.ceil().numer().clone(),
         Round::Down => scaled.floor().numer().clone(),

@@ -361,7 +361,25 @@ fn ulp_hull(v: f64) -> Interval {
     if v.is_nan() {
         return Interval::ENTIRE;
     }
-    ival(v.next_down(), v.next_up())
+    ival(next_down(v), next_up(v))
+}
+
+/// The next double above `x` (`x` for +∞ and NaN).
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        x
+    } else if x == 0.0 {
+        f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        f64::from_bits(x.to_bits() - 1)
+    }
+}
+
+/// The next double below `x`.
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
 }
 
 /// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
@@ -393,7 +411,7 @@ fn fast_exp(x: Interval) -> Interval {
         return x;
     }
     let (m, r) = (Interval::mid(x), x.rad());
-    if !(r <= NARROW) || m.abs() > 700.0 {
+    if r.is_nan() || r > NARROW || m.abs() > 700.0 {
         return Interval::exp(x);
     }
     if r == 0.0 {
@@ -413,7 +431,7 @@ fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
         return (x, x);
     }
     let (m, r) = (Interval::mid(x), x.rad());
-    if !(r <= NARROW) {
+    if r.is_nan() || r > NARROW {
         return (Interval::sin(x), Interval::cos(x));
     }
     let (s, c) = point_sin_cos(m);
