@@ -53,7 +53,6 @@ impl<C: ComplexScalar> std::ops::Add for Jet<C> {
             d_aa: self.d_aa + other.d_aa,
         }
     }
-
 }
 
 impl<C: ComplexScalar> Jet<C> {

@@ -24,7 +24,9 @@ pub use complex::{CInterval, CRect, MpCInterval};
 pub use inari::Interval;
 pub use jet::Jet;
 pub use kernel::{phi, phi_derivs, phi_jet};
-pub use mp::{bits_for_digits, float_decimal, parse_decimal, rational_decimal, MpInterval};
+pub use mp::{
+    bits_for_digits, float_decimal, parse_decimal, parse_decimal_pair, rational_decimal, MpInterval,
+};
 pub use num_complex::Complex64;
 pub use real::{f64_decimal, f64_decimal_directed, rat_down, rat_up, RealScalar};
 pub use scalar::ComplexScalar;

@@ -338,8 +338,8 @@ pub fn float_decimal(x: &Float, sig: u32, r: Round) -> String {
     }
 }
 
-/// Parses a decimal string (`-12.5`, `3`, `1.5e-3`, `"inf"`, `"-inf"` are rejected) into the
-/// exact rational it denotes; `None` if it is not a finite decimal.
+/// Parses a decimal string (`-12.5`, `3`, `.5`, `1.5e-3`; `"inf"`, `"nan"` are rejected) into
+/// the exact rational it denotes; `None` if it is not a finite decimal.
 pub fn parse_decimal(s: &str) -> Option<Rational> {
     let s = s.trim();
     let (mant, exp) = match s.find(['e', 'E']) {
@@ -376,6 +376,16 @@ pub fn parse_decimal(s: &str) -> Option<Rational> {
         q = -q;
     }
     Some(q)
+}
+
+/// Parses a contract interval `["LO", "HI"]` into the exact rational interval it denotes;
+/// `None` if either string is not a finite decimal or `LO > HI`.
+pub fn parse_decimal_pair(lo: &str, hi: &str) -> Option<RatInterval> {
+    let (l, h) = (parse_decimal(lo)?, parse_decimal(hi)?);
+    if l > h {
+        return None;
+    }
+    Some(RatInterval { lo: l, hi: h })
 }
 
 impl Add for MpInterval {
