@@ -140,3 +140,26 @@ proptest! {
         prop_assert!(parse_decimal(&lo).unwrap() <= q && parse_decimal(&hi).unwrap() >= q);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: (cases() / 5).max(100), ..config() })]
+
+    /// Boxes near 0 at high precision: the series path with its remainder bound (a fifth of
+    /// the cases: ~0.3 ms each at 220 bits; φ on MP boxes is also in `mpc_phi_jet`).
+    #[test]
+    fn mpc_phi_near_zero(a in mp_side(1.2), b in mp_side(1.2), prec in 53u32..=220) {
+        let (x, xv) = mk(a, prec);
+        let (y, yv) = mk(b, prec);
+        let z = MpCInterval::new(x, y);
+        let zv = Complex::with_val(w(prec), (xv, yv));
+        let r = phi_ref(&zv);
+        let [v, d1, d2] = phi_jet(&z);
+        prop_assert!(in_mpc(&v, &r[0]), "{:?} {:?} {}", z, v, r[0]);
+        prop_assert!(in_mpc(&d1, &r[1]));
+        prop_assert!(in_mpc(&d2, &r[2]));
+        // tight at high precision: width ≤ 2·(input width)·max(1, e^{−Re z}) + 2^(−prec+8)
+        let bound = (-z.re.inf_f64()).exp().max(1.0);
+        let slack = 2f64.powi(-(prec as i32) + 8);
+        prop_assert!(v.rad_f64() <= 2.0 * z.rad_f64() * bound + slack, "{} {}", v.rad_f64(), z.rad_f64());
+    }
+}

@@ -28,6 +28,7 @@ impl RatInterval {
         assert!(lo <= hi, "RatInterval: lo > hi");
         RatInterval { lo, hi }
     }
+    /// `true` iff `lo == hi` (an exact number).
     pub fn is_point(&self) -> bool {
         self.lo == self.hi
     }

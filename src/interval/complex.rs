@@ -55,8 +55,8 @@ impl<R: RealScalar> CRect<R> {
     /// Contains `r·z` for all r in `r`, z in `self`.
     pub fn scale(&self, r: &R) -> Self {
         CRect {
-            re: self.re.clone() * r.clone(),
-            im: self.im.clone() * r.clone(),
+            re: self.re.mul_ref(r),
+            im: self.im.mul_ref(r),
         }
     }
     /// Contains `z²` (tighter than `z·z`: uses x² − y² and 2xy).
@@ -65,7 +65,7 @@ impl<R: RealScalar> CRect<R> {
         let two = R::from_i64(2, p);
         CRect {
             re: self.re.sqr() - self.im.sqr(),
-            im: two * self.re.clone() * self.im.clone(),
+            im: two.mul_ref(&self.re).mul_ref(&self.im),
         }
     }
     /// Contains `zⁿ` (binary powering; `z⁰ = 1` exactly).
@@ -154,8 +154,8 @@ impl<R: RealScalar> CRect<R> {
         }
         let (a, b, c, d) = (&self.re, &self.im, &rhs.re, &rhs.im);
         let den = rhs.norm_sqr();
-        let re = (a.clone() * c.clone() + b.clone() * d.clone()) / den.clone();
-        let im = (b.clone() * c.clone() - a.clone() * d.clone()) / den;
+        let re = a.mul_ref(c).add_ref(&b.mul_ref(d)) / den.clone();
+        let im = b.mul_ref(c).sub_ref(&a.mul_ref(d)) / den;
         Some(CRect { re, im })
     }
     /// The rectangle containing both (componentwise hull).
@@ -290,10 +290,17 @@ impl<R: RealScalar> Mul for CRect<R> {
     type Output = Self;
     /// Contains `z·w = (ac − bd) + i(ad + bc)`.
     fn mul(self, rhs: Self) -> Self {
-        let (a, b, c, d) = (self.re, self.im, rhs.re, rhs.im);
+        (&self).mul_rect(&rhs)
+    }
+}
+
+impl<R: RealScalar> CRect<R> {
+    /// Contains `z·w` (by reference).
+    pub fn mul_rect(&self, rhs: &Self) -> Self {
+        let (a, b, c, d) = (&self.re, &self.im, &rhs.re, &rhs.im);
         CRect {
-            re: a.clone() * c.clone() - b.clone() * d.clone(),
-            im: a * d + b * c,
+            re: a.mul_ref(c).sub_ref(&b.mul_ref(d)),
+            im: a.mul_ref(d).add_ref(&b.mul_ref(c)),
         }
     }
 }
@@ -322,7 +329,20 @@ macro_rules! ref_ops {
         }
     )*};
 }
-ref_ops!(Add add, Sub sub, Mul mul, Div div);
+ref_ops!(Add add, Sub sub, Div div);
+
+impl<'a, R: RealScalar> Mul<&'a CRect<R>> for &'a CRect<R> {
+    type Output = CRect<R>;
+    fn mul(self, rhs: &'a CRect<R>) -> CRect<R> {
+        self.mul_rect(rhs)
+    }
+}
+impl<'a, R: RealScalar> Mul<&'a CRect<R>> for CRect<R> {
+    type Output = CRect<R>;
+    fn mul(self, rhs: &'a CRect<R>) -> CRect<R> {
+        self.mul_rect(rhs)
+    }
+}
 
 impl<R: RealScalar> Neg for &CRect<R> {
     type Output = CRect<R>;

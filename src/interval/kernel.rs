@@ -13,6 +13,11 @@
 //! `φ⁽ʲ⁾(m) + φ⁽ʲ⁺¹⁾(Z)·(Z − m)` (mean value theorem on the segment, which lies in the convex
 //! box), so the width is about `width(Z) · |φ⁽ʲ⁺¹⁾|` as Newton/Krawczyk need.
 
+use std::any::{Any, TypeId};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
 use super::real::RealScalar;
 use super::scalar::ComplexScalar;
 
@@ -41,6 +46,59 @@ fn integral_bound<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
         .collect()
 }
 
+/// Interval enclosures of the Taylor coefficients `(−1)^{n+j}/(n!(n+j+1))`, j = 0..=k,
+/// n < N, and of `1/N!`, cached per thread by (type, precision, N, k).
+struct Table<R> {
+    c: Vec<Vec<R>>,
+    inv_fact_n: R,
+}
+
+thread_local! {
+    static TABLES: RefCell<HashMap<(TypeId, u32, usize, usize), Rc<dyn Any>>> =
+        RefCell::new(HashMap::new());
+}
+
+fn table<R: RealScalar>(p: u32, n_terms: usize, k: usize) -> Rc<Table<R>> {
+    let key = (TypeId::of::<R>(), p, n_terms, k);
+    if let Some(t) = TABLES.with(|m| m.borrow().get(&key).cloned()) {
+        if let Ok(t) = t.downcast::<Table<R>>() {
+            return t;
+        }
+    }
+    let mut inv_fact: Vec<R> = Vec::with_capacity(n_terms + 1);
+    inv_fact.push(R::one(p));
+    for n in 1..=n_terms {
+        let prev = inv_fact[n - 1].clone();
+        inv_fact.push(prev / R::from_i64(n as i64, p));
+    }
+    let c = (0..=k)
+        .map(|j| {
+            (0..n_terms)
+                .map(|n| {
+                    let c = inv_fact[n].clone() / R::from_i64((n + j + 1) as i64, p);
+                    if (n + j) % 2 == 1 {
+                        -c
+                    } else {
+                        c
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let t = Rc::new(Table {
+        c,
+        inv_fact_n: inv_fact[n_terms].clone(),
+    });
+    TABLES.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() > 512 {
+            m.clear();
+        }
+        m.insert(key, t.clone() as Rc<dyn Any>);
+    });
+    t
+}
+
 /// Taylor enclosure of φ⁽ʲ⁾ on Z for j = 0..=k; requires `mag(Z)` finite.
 fn taylor<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
     let p = z.prec();
@@ -58,40 +116,28 @@ fn taylor<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
         n_terms += 1;
     }
     let n_terms = n_terms.max(2);
-    // 1/n! for n = 0..=n_terms
-    let mut inv_fact: Vec<C::Real> = Vec::with_capacity(n_terms + 1);
-    inv_fact.push(C::Real::one(p));
-    for n in 1..=n_terms {
-        let prev = inv_fact[n - 1].clone();
-        inv_fact.push(prev / C::Real::from_i64(n as i64, p));
-    }
+    let tab = table::<C::Real>(p, n_terms, k);
     // tail bound r^N/N! / (1 − r/(N+1)), rigorous in R
     let rr = C::Real::from_f64(r, p);
     let ratio = rr.clone() / C::Real::from_i64(n_terms as i64 + 1, p);
     let denom = C::Real::one(p) - ratio;
-    let tail = (rr.powi(n_terms as u32) * inv_fact[n_terms].clone()) / denom;
+    let tail = (rr.powi(n_terms as u32) * tab.inv_fact_n.clone()) / denom;
     let tail_sup = tail.sup_f64();
     let rem = if tail_sup.is_finite() {
-        let s = C::Real::symmetric(tail_sup, p);
-        C::new(s.clone(), s)
+        C::Real::symmetric(tail_sup, p)
     } else {
-        C::entire(p)
+        C::Real::entire(p)
     };
     (0..=k)
         .map(|j| {
-            let coeff = |n: usize| -> C::Real {
-                let c = inv_fact[n].clone() / C::Real::from_i64((n + j + 1) as i64, p);
-                if (n + j) % 2 == 1 {
-                    -c
-                } else {
-                    c
-                }
-            };
-            let mut s = C::from_real(coeff(n_terms - 1));
+            let c = &tab.c[j];
+            let mut s = C::from_real(c[n_terms - 1].clone());
             for n in (0..n_terms - 1).rev() {
-                s = s * z.clone() + C::from_real(coeff(n));
+                s = s.mul_ref(z).add_real(&c[n]);
             }
-            s + rem.clone()
+            let s = s.add_real(&rem);
+            let im = s.im() + rem.clone();
+            C::new(s.re(), im)
         })
         .collect()
 }

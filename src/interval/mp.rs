@@ -550,6 +550,15 @@ impl RealScalar for MpInterval {
     fn entire(prec: u32) -> Self {
         MpInterval::entire(prec)
     }
+    fn mul_ref(&self, y: &Self) -> Self {
+        self * y
+    }
+    fn add_ref(&self, y: &Self) -> Self {
+        self + y
+    }
+    fn sub_ref(&self, y: &Self) -> Self {
+        self - y
+    }
     fn inf_f64(&self) -> f64 {
         self.lo.to_f64_round(Round::Down)
     }

@@ -17,7 +17,8 @@ use crate::charfn::RatInterval;
 
 /// Real numbers or real intervals that the generic numerical methods run on.
 pub trait RealScalar:
-    Clone
+    'static
+    + Clone
     + Debug
     + Send
     + Sync
@@ -56,6 +57,22 @@ pub trait RealScalar:
     fn symmetric(r: f64, prec: u32) -> Self;
     /// The working precision in bits (53 for the f64 types).
     fn prec(&self) -> u32;
+    /// Contains `x·y` (by reference; avoids clones for MPFR types).
+    fn mul_ref(&self, y: &Self) -> Self {
+        self.clone() * y.clone()
+    }
+    /// Contains `x + y` (by reference).
+    fn add_ref(&self, y: &Self) -> Self {
+        self.clone() + y.clone()
+    }
+    /// Contains `x − y` (by reference).
+    fn sub_ref(&self, y: &Self) -> Self {
+        self.clone() - y.clone()
+    }
+    /// Contains `self + [−r, r]` (ε-inflation; for f64 the number itself).
+    fn inflate(&self, r: f64) -> Self {
+        self.clone() + Self::symmetric(r, self.prec())
+    }
 
     /// A lower bound of the set (rounded down to a double).
     fn inf_f64(&self) -> f64;

@@ -77,9 +77,21 @@ pub trait ComplexScalar:
     fn im(&self) -> Self::Real;
     /// Working precision in bits (53 for the f64 types).
     fn prec(&self) -> u32;
+    /// Contains the rectangle widened by `r` on every side (ε-inflation; Complex64: itself).
+    fn inflate(&self, r: f64) -> Self {
+        Self::new(self.re().inflate(r), self.im().inflate(r))
+    }
 
     /// Contains `r·z`.
     fn scale(&self, r: &Self::Real) -> Self;
+    /// Contains `z·w` (by reference; avoids clones for MPFR types).
+    fn mul_ref(&self, w: &Self) -> Self {
+        self.clone() * w.clone()
+    }
+    /// Contains `z + r` for a real `r`.
+    fn add_real(&self, r: &Self::Real) -> Self {
+        Self::new(self.re() + r.clone(), self.im())
+    }
     /// Exactly `i·z`.
     fn mul_i(&self) -> Self;
     /// Exactly `z̄`.
@@ -138,6 +150,15 @@ impl<R: RealScalar> ComplexScalar for CRect<R> {
     }
     fn scale(&self, r: &R) -> Self {
         CRect::scale(self, r)
+    }
+    fn mul_ref(&self, w: &Self) -> Self {
+        self.mul_rect(w)
+    }
+    fn add_real(&self, r: &R) -> Self {
+        CRect {
+            re: self.re.add_ref(r),
+            im: self.im.clone(),
+        }
     }
     fn mul_i(&self) -> Self {
         CRect::mul_i(self)
