@@ -290,7 +290,7 @@ impl<R: RealScalar> Mul for CRect<R> {
     type Output = Self;
     /// Contains `z·w = (ac − bd) + i(ad + bc)`.
     fn mul(self, rhs: Self) -> Self {
-        (&self).mul_rect(&rhs)
+        self.mul_rect(&rhs)
     }
 }
 

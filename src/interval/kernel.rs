@@ -53,9 +53,11 @@ struct Table<R> {
     inv_fact_n: R,
 }
 
+/// (scalar type, precision, N, k)
+type TableKey = (TypeId, u32, usize, usize);
+
 thread_local! {
-    static TABLES: RefCell<HashMap<(TypeId, u32, usize, usize), Rc<dyn Any>>> =
-        RefCell::new(HashMap::new());
+    static TABLES: RefCell<HashMap<TableKey, Rc<dyn Any>>> = RefCell::new(HashMap::new());
 }
 
 fn table<R: RealScalar>(p: u32, n_terms: usize, k: usize) -> Rc<Table<R>> {
