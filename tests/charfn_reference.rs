@@ -21,8 +21,11 @@ fn pt(s: &str) -> RatInterval {
     RatInterval::point(q(s))
 }
 
-/// (kind, label, P_j, [(beta, alpha)]) for every component of every application.
-fn cases() -> Vec<(String, String, CharFn, Vec<(Rational, Rational)>)> {
+/// (kind, label, P_j, [(beta, alpha)])
+type Case = (String, String, CharFn, Vec<(Rational, Rational)>);
+
+/// Every component of every application.
+fn cases() -> Vec<Case> {
     let v: Value = serde_json::from_str(DATA).unwrap();
     let mut out = Vec::new();
     for app in v["apps"].as_array().unwrap() {
@@ -67,8 +70,8 @@ fn cases() -> Vec<(String, String, CharFn, Vec<(Rational, Rational)>)> {
 
 /// The rational interval `x·(1 + shift ± rad)` (exact).
 fn around(x: &Rational, shift: &Rational, rad: &Rational) -> RatInterval {
-    let lo = Rational::from(x * Rational::from(1 + Rational::from(shift - rad)));
-    let hi = Rational::from(x * Rational::from(1 + Rational::from(shift + rad)));
+    let lo: Rational = x * (1 + Rational::from(shift - rad));
+    let hi: Rational = x * (1 + Rational::from(shift + rad));
     RatInterval::new(lo, hi)
 }
 
