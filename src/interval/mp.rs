@@ -718,3 +718,57 @@ impl RealScalar for MpInterval {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn format_scaled_cases() {
+        assert_eq!(format_scaled(&Integer::from(12345), 2), "123.45");
+        assert_eq!(format_scaled(&Integer::from(-5), 3), "-0.005");
+        assert_eq!(format_scaled(&Integer::from(120), 1), "12");
+        assert_eq!(format_scaled(&Integer::from(7), -3), "7000");
+        assert_eq!(format_scaled(&Integer::from(0), 4), "0");
+    }
+
+    #[test]
+    fn rational_decimal_directed() {
+        let q = Rational::from((2, 3));
+        assert_eq!(rational_decimal(&q, 5, Round::Down), "0.66666");
+        assert_eq!(rational_decimal(&q, 5, Round::Up), "0.66667");
+        let m = Rational::from((-2, 3));
+        assert_eq!(rational_decimal(&m, 5, Round::Down), "-0.66667");
+        assert_eq!(rational_decimal(&m, 5, Round::Up), "-0.66666");
+        // exact powers of ten sit on the boundary of the exponent estimate
+        assert_eq!(
+            rational_decimal(&Rational::from(1000), 3, Round::Down),
+            "1000"
+        );
+        assert_eq!(
+            rational_decimal(&Rational::from((1, 1000)), 3, Round::Up),
+            "0.001"
+        );
+        assert_eq!(rational_decimal(&Rational::from(999), 2, Round::Up), "1000");
+    }
+
+    #[test]
+    fn mid_and_rad_enclose() {
+        let x = MpInterval::from_f64_bounds(1.0, 1.0 + 1e-15, 64);
+        let m = x.mid_float();
+        assert!(&m >= x.lo() && &m <= x.hi());
+        let r = x.rad_float();
+        assert!(Float::with_val(200, &m - &r) <= *x.lo());
+        assert!(Float::with_val(200, &m + &r) >= *x.hi());
+        assert_eq!(MpInterval::entire(64).mid_float(), 0);
+    }
+
+    #[test]
+    fn nan_widens_to_entire() {
+        let e = MpInterval::entire(64);
+        let z = MpInterval::zero(64);
+        let p = &e * &z; // 0·∞ forms
+        assert!(p.contains_zero());
+        assert!(!(&e / &z).is_bounded());
+    }
+}

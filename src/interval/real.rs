@@ -627,3 +627,58 @@ impl RealScalar for f64 {
         false
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn next_up_down() {
+        assert!(next_up(1.0) > 1.0 && next_down(1.0) < 1.0);
+        assert_eq!(next_up(0.0), f64::from_bits(1));
+        assert_eq!(next_down(0.0), -f64::from_bits(1));
+        assert_eq!(next_up(-1.0), -next_down(1.0));
+        assert_eq!(next_up(f64::INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn directed_rational_conversion() {
+        let q = Rational::from((1, 10));
+        assert!(rat_down(&q) < rat_up(&q));
+        assert_eq!(
+            Rational::from_f64(rat_down(&q)).unwrap().cmp(&q),
+            std::cmp::Ordering::Less
+        );
+        let h = Rational::from((1, 2));
+        assert_eq!(rat_down(&h), 0.5);
+        assert_eq!(rat_up(&h), 0.5);
+    }
+
+    #[test]
+    fn directed_f64_decimals() {
+        let x = 0.1f64; // 0.1000000000000000055511151231257827…
+        let up = f64_decimal_directed(x, Round::Up);
+        assert_eq!(up, "0.10000000000000001");
+        assert!(super::super::mp::parse_decimal(&up).unwrap() >= Rational::from_f64(x).unwrap());
+        let lo = f64_decimal_directed(x, Round::Down);
+        assert_eq!(lo, "0.1");
+        for s in [f64_decimal_directed(x, Round::Up), lo] {
+            assert_eq!(s.parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn rel_width() {
+        let one = Rational::from(1);
+        let a = Rational::from((1001, 1000));
+        assert!(rel_width_ok(&one, &a, 3) && !rel_width_ok(&one, &a, 4));
+        assert!(!rel_width_ok(&Rational::from(-1), &one, 0));
+    }
+
+    #[test]
+    fn ival_never_panics() {
+        assert!(ival(f64::NAN, 1.0).is_entire() || ival(f64::NAN, 1.0).inf() == f64::NEG_INFINITY);
+        assert!(!ival(f64::INFINITY, f64::INFINITY).is_empty());
+        assert!(ival(2.0, 1.0).contains(1.5));
+    }
+}
