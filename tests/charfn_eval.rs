@@ -118,6 +118,15 @@ fn certified_digits() {
     assert!(!(third.clone() - third.clone()).certified_to_digits(1)); // contains 0
     let wide = MpInterval::from_f64_bounds(1.0, 1.0 + 1e-10, p);
     assert!(wide.certified_to_digits(9) && !wide.certified_to_digits(11));
+    assert_eq!(wide.certified_digits(), 9);
+    assert!(third.certified_digits() >= 55);
+    assert_eq!(Interval::PI.certified_digits(), 15);
+    assert_eq!((third.clone() - third.clone()).certified_digits(), 0);
+    let [lo, hi] = Interval::PI.to_decimal_pair_sig(5);
+    assert_eq!((lo.as_str(), hi.as_str()), ("3.1415", "3.1416"));
+    let [lo, hi] = MpInterval::pi(p).to_decimal_pair_sig(40);
+    assert_eq!(lo, "3.141592653589793238462643383279502884197");
+    assert_eq!(hi, "3.141592653589793238462643383279502884198");
 }
 
 proptest! {

@@ -711,6 +711,9 @@ impl RealScalar for MpInterval {
         let sig = (self.precision() as f64 * std::f64::consts::LOG10_2).ceil() as u32 + 2;
         self.to_decimal_pair_digits(sig)
     }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        self.to_decimal_pair_digits(sig)
+    }
     fn certified_to_digits(&self, digits: u32) -> bool {
         match (self.lo.to_rational(), self.hi.to_rational()) {
             (Some(l), Some(h)) => rel_width_ok(&l, &h, digits),

@@ -151,6 +151,32 @@ pub trait RealScalar:
     /// `true` only if the set is proven to determine its value to `digits` significant decimal
     /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
     fn certified_to_digits(&self, digits: u32) -> bool;
+    /// The largest D ≤ 10 000 with `certified_to_digits(D)` (0 if not even one digit is certified).
+    fn certified_digits(&self) -> u32 {
+        if !self.certified_to_digits(0) {
+            return 0;
+        }
+        let (w, m) = (self.wid_f64(), self.mig_f64());
+        let est = if w > 0.0 && m > 0.0 {
+            (m / w).log10().floor().clamp(0.0, 10_000.0) as u32
+        } else {
+            0
+        };
+        let mut d = est.saturating_sub(1);
+        while d > 0 && !self.certified_to_digits(d) {
+            d -= 1;
+        }
+        while d < 10_000 && self.certified_to_digits(d + 1) {
+            d += 1;
+        }
+        d
+    }
+    /// `[LO, HI]` decimal strings with at most `sig` significant digits (at least 1), LO rounded
+    /// down and HI rounded up, so `LO ≤ every point ≤ HI` as exact rationals.
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        let _ = sig;
+        self.to_decimal_pair()
+    }
 }
 
 /// The largest double `≤ q`.
@@ -354,6 +380,18 @@ impl RealScalar for Interval {
             f64_decimal_directed(self.inf(), Round::Down),
             f64_decimal_directed(self.sup(), Round::Up),
         ]
+    }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        match (
+            Rational::from_f64(self.inf()),
+            Rational::from_f64(self.sup()),
+        ) {
+            (Some(l), Some(h)) => [
+                super::mp::rational_decimal(&l, sig, Round::Down),
+                super::mp::rational_decimal(&h, sig, Round::Up),
+            ],
+            _ => self.to_decimal_pair(),
+        }
     }
     fn certified_to_digits(&self, digits: u32) -> bool {
         let (lo, hi) = (self.inf(), self.sup());
