@@ -160,11 +160,19 @@ impl<R: RealScalar> Compiled<R> {
             let Some(c) = horner(&t.c0, alpha, p) else {
                 continue;
             };
+            if matches!(t.kernel, CKernel::One) {
+                sum = if t.power == 0 {
+                    sum.add_real(&c)
+                } else {
+                    sum + lambda.powi(t.power).scale(&c)
+                };
+                continue;
+            }
             let kv = Self::kernel(&t.kernel, lambda, 0).swap_remove(0);
             let g = if t.power == 0 {
                 kv
             } else {
-                lambda.powi(t.power) * kv
+                lambda.powi(t.power).mul_ref(&kv)
             };
             sum = sum + g.scale(&c);
         }
@@ -181,33 +189,59 @@ impl<R: RealScalar> Compiled<R> {
             };
             let ca = horner(&t.c1, alpha, p);
             let caa = horner(&t.c2, alpha, p);
-            let kd = Self::kernel(&t.kernel, lambda, 2);
-            // g = λ^k K, g′ = kλ^{k−1}K + λ^k K′, g″ = k(k−1)λ^{k−2}K + 2kλ^{k−1}K′ + λ^k K″
             let k = t.power;
-            let (g, g1, g2) = match k {
-                0 => (kd[0].clone(), kd[1].clone(), kd[2].clone()),
-                _ => {
-                    let pk2 = if k >= 2 {
-                        lambda.powi(k - 2)
-                    } else {
-                        C::zero(p)
-                    };
-                    let pk1 = if k >= 2 {
-                        pk2.clone() * lambda.clone()
-                    } else {
-                        C::one(p)
-                    };
-                    let pk = pk1.clone() * lambda.clone();
-                    let kr = R::from_i64(k as i64, p);
-                    let g = pk.clone() * kd[0].clone();
-                    let g1 = pk1.scale(&kr) * kd[0].clone() + pk.clone() * kd[1].clone();
-                    let mut g2 = pk1.scale(&R::from_i64(2 * k as i64, p)) * kd[1].clone()
-                        + pk * kd[2].clone();
-                    if k >= 2 {
-                        let kk = R::from_i64((k * (k - 1)) as i64, p);
-                        g2 = g2 + pk2.scale(&kk) * kd[0].clone();
+            // a constant term c(α): only the real parts of v, d_a, d_aa change
+            if k == 0 && matches!(t.kernel, CKernel::One) {
+                jet.v = jet.v.add_real(&c);
+                if let Some(ca) = ca {
+                    jet.d_a = jet.d_a.add_real(&ca);
+                }
+                if let Some(caa) = caa {
+                    jet.d_aa = jet.d_aa.add_real(&caa);
+                }
+                continue;
+            }
+            // g = λ^k K, g′ = kλ^{k−1}K + λ^k K′, g″ = k(k−1)λ^{k−2}K + 2kλ^{k−1}K′ + λ^k K″
+            let (g, g1, g2) = if matches!(t.kernel, CKernel::One) {
+                // K = 1: g = λ^k, g′ = kλ^{k−1}, g″ = k(k−1)λ^{k−2} (k ≥ 1 here)
+                let pk1 = lambda.powi(k - 1);
+                let g = pk1.mul_ref(lambda);
+                let g1 = pk1.scale(&R::from_i64(k as i64, p));
+                let g2 = if k >= 2 {
+                    lambda
+                        .powi(k - 2)
+                        .scale(&R::from_i64((k * (k - 1)) as i64, p))
+                } else {
+                    C::zero(p)
+                };
+                (g, g1, g2)
+            } else {
+                let kd = Self::kernel(&t.kernel, lambda, 2);
+                match k {
+                    0 => (kd[0].clone(), kd[1].clone(), kd[2].clone()),
+                    _ => {
+                        let pk2 = if k >= 2 {
+                            lambda.powi(k - 2)
+                        } else {
+                            C::zero(p)
+                        };
+                        let pk1 = if k >= 2 {
+                            pk2.mul_ref(lambda)
+                        } else {
+                            C::one(p)
+                        };
+                        let pk = pk1.mul_ref(lambda);
+                        let kr = R::from_i64(k as i64, p);
+                        let g = pk.mul_ref(&kd[0]);
+                        let g1 = pk1.scale(&kr).mul_ref(&kd[0]) + pk.mul_ref(&kd[1]);
+                        let mut g2 = pk1.scale(&R::from_i64(2 * k as i64, p)).mul_ref(&kd[1])
+                            + pk.mul_ref(&kd[2]);
+                        if k >= 2 {
+                            let kk = R::from_i64((k * (k - 1)) as i64, p);
+                            g2 = g2 + pk2.scale(&kk).mul_ref(&kd[0]);
+                        }
+                        (g, g1, g2)
                     }
-                    (g, g1, g2)
                 }
             };
             jet.v = jet.v + g.scale(&c);
