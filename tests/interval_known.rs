@@ -90,6 +90,11 @@ fn wright_hopf_point() {
     );
     // ∂P/∂α = e^{−λ} = −i
     assert!(j.d_a.re.contains(0.0) && j.d_a.im.contains(-1.0));
+    // Wright: the real 2×2 system F(α, β) = P(α, iβ) has Jacobian [[0, −π/2], [−1, 1]] there
+    // (P_α = e^{−iπ/2} = −i, P_λ = 1 + iπ/2)
+    let jac = j.jacobian_alpha_beta();
+    assert!(jac[0][0].contains(0.0) && jac[1][0].contains(-1.0) && jac[1][1].contains(1.0));
+    assert!(jac[0][1].subset(-half_pi + Interval::from_f64_bounds(-1e-14, 1e-14, 53)));
     // at 50 digits
     let prec = bits_for_digits(50);
     let hp = MpInterval::pi(prec) / MpInterval::from_i64(2, prec);

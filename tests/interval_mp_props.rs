@@ -38,6 +38,27 @@ proptest! {
         prop_assert!(in_mp(&RealScalar::abs(&x), &Float::with_val(p, xv.abs_ref())));
     }
 
+    /// All nine sign classes of the product (intervals straddling 0 are frequent here).
+    #[test]
+    fn mp_mul_sign_cases(a in (-1.5..1.5f64, 0u32..6, prop::bool::weighted(0.1), 0.0..=1.0f64),
+                         b in (-1.5..1.5f64, 0u32..6, prop::bool::weighted(0.1), 0.0..=1.0f64),
+                         prec in 53u32..=220) {
+        let (x, xv) = mk(a, prec);
+        let (y, yv) = mk(b, prec);
+        let p = w(prec);
+        let prod = x.clone() * y.clone();
+        prop_assert!(in_mp(&prod, &Float::with_val(p, &xv * &yv)));
+        // optimal: the product's endpoints are attained at endpoint products (up to rounding)
+        let ends = [x.lo() * y.lo(), x.lo() * y.hi(), x.hi() * y.lo(), x.hi() * y.hi()]
+            .map(|e| Float::with_val(p, e));
+        let lo = ends.iter().min_by(|u, v| u.partial_cmp(v).unwrap()).unwrap();
+        let hi = ends.iter().max_by(|u, v| u.partial_cmp(v).unwrap()).unwrap();
+        prop_assert!(prod.lo() <= lo && prod.hi() >= hi);
+        let ulp = Float::with_val(p, Float::u_exp(1, 4 - prec as i32));
+        prop_assert!(Float::with_val(p, lo - prod.lo()) <= ulp && Float::with_val(p, prod.hi() - hi) <= ulp);
+        prop_assert!(in_mp(&(x.clone() / y.clone()), &Float::with_val(p, &xv / &yv)) || y.contains_zero());
+    }
+
     #[test]
     fn mp_div(a in mp_side(1e3), b in mp_side(10.0), prec in 53u32..=220) {
         let (x, xv) = mk(a, prec);

@@ -40,6 +40,24 @@ impl<C: ComplexScalar> Jet<C> {
     }
 }
 
+impl<C: ComplexScalar> Jet<C> {
+    /// For the real system `F(α, β) = (Re P, Im P)(α, iβ)` (jet taken at λ = iβ): contains the
+    /// Jacobian `[[∂Re P/∂α, ∂Re P/∂β], [∂Im P/∂α, ∂Im P/∂β]] = [[Re P_α, −Im P_λ], [Im P_α, Re P_λ]]`
+    /// (since ∂/∂β = i·∂/∂λ).
+    pub fn jacobian_alpha_beta(&self) -> [[C::Real; 2]; 2] {
+        [
+            [self.d_a.re(), -self.d_l.im()],
+            [self.d_a.im(), self.d_l.re()],
+        ]
+    }
+
+    /// For `F(α, β) = P(α, iβ)`: contains `(F_αα, F_αβ, F_ββ) = (P_αα, i·P_λα, −P_λλ)`; the
+    /// real and imaginary parts are the Hessian entries of Re F and Im F.
+    pub fn second_alpha_beta(&self) -> (C, C, C) {
+        (self.d_aa.clone(), self.d_la.mul_i(), -self.d_ll.clone())
+    }
+}
+
 impl<C: ComplexScalar> std::ops::Add for Jet<C> {
     type Output = Self;
     /// Contains the jet of `P + Q` when `self`, `other` contain those of P, Q.

@@ -444,38 +444,40 @@ impl<'a> Mul<&'a MpInterval> for &'a MpInterval {
     fn mul(self, rhs: &MpInterval) -> MpInterval {
         let p = self.precision().max(rhs.precision());
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        // sign-case analysis avoids 8 products in the common cases
-        if *a >= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * c, Round::Down), rnd(p, b * d, Round::Up));
-        }
-        if *b <= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * d, Round::Down), rnd(p, a * c, Round::Up));
-        }
-        if *a >= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * c, Round::Down), rnd(p, a * d, Round::Up));
-        }
-        if *b <= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * d, Round::Down), rnd(p, b * c, Round::Up));
-        }
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x * y, Round::Down);
-            let h = rnd(p, x * y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
+        // sign classes: P (lo ≥ 0), N (hi ≤ 0), M (straddles 0); the 9-case table needs two
+        // products except for M·M. NaN from 0·∞ widens to ±∞ in `from_raw`.
+        let class = |lo: &Float, hi: &Float| -> u8 {
+            if *lo >= 0 {
+                0
+            } else if *hi <= 0 {
+                1
+            } else {
+                2
             }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        };
+        let prod = |x: &Float, y: &Float, r: Round| rnd(p, x * y, r);
+        let (lo_pair, hi_pair) = match (class(a, b), class(c, d)) {
+            (0, 0) => ((a, c), (b, d)),
+            (0, 1) => ((b, c), (a, d)),
+            (0, _) => ((b, c), (b, d)),
+            (1, 0) => ((a, d), (b, c)),
+            (1, 1) => ((b, d), (a, c)),
+            (1, _) => ((a, d), (a, c)),
+            (_, 0) => ((a, d), (b, d)),
+            (_, 1) => ((b, c), (a, c)),
+            _ => {
+                let lo = fmin(prod(a, d, Round::Down), prod(b, c, Round::Down));
+                let hi = fmax(prod(a, c, Round::Up), prod(b, d, Round::Up));
+                if lo.is_nan() || hi.is_nan() {
+                    return MpInterval::entire(p);
+                }
+                return MpInterval::from_raw(lo, hi);
+            }
+        };
+        MpInterval::from_raw(
+            prod(lo_pair.0, lo_pair.1, Round::Down),
+            prod(hi_pair.0, hi_pair.1, Round::Up),
+        )
     }
 }
 impl Div for MpInterval {
