@@ -3,7 +3,7 @@
 //! 30 and 50 digits; also the plain-double (non-rigorous) evaluation and φ alone.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use hopfcert::charfn::{kinds, RatInterval};
+use hopfcert::charfn::{kinds, CharFn, Kernel, RatInterval, Term};
 use hopfcert::interval::*;
 use num_complex::Complex64;
 use rug::Rational;
@@ -60,6 +60,36 @@ fn bench(c: &mut Criterion) {
     );
     c.bench_function("phi_jet f64 interval |z|~0.3 (series)", |bch| {
         bch.iter(|| phi_jet(black_box(&small)))
+    });
+
+    // QPmR benchmark h(s) = 1.5s³ + 0.2s² + 20.1 + (s³ − 2.1s)e^{−1.3s} + 3.2s e^{−3.5s} + 1.4e^{−4.3s}
+    let t = |c: (i64, i64), power: u32, kernel: Kernel| Term {
+        coeff: vec![RatInterval::point(Rational::from(c))],
+        power,
+        kernel,
+    };
+    let e = |n: i64| Kernel::Exp {
+        tau: Rational::from((n, 10)),
+    };
+    let qpmr = CharFn {
+        terms: vec![
+            t((3, 2), 3, Kernel::One),
+            t((1, 5), 2, Kernel::One),
+            t((201, 10), 0, Kernel::One),
+            t((1, 1), 3, e(13)),
+            t((-21, 10), 1, e(13)),
+            t((16, 5), 1, e(35)),
+            t((7, 5), 0, e(43)),
+        ],
+    };
+    let qc = qpmr.compile::<Interval>(53);
+    let zero = Interval::zero(53);
+    let edge = CInterval::new(
+        Interval::from_f64_bounds(-2.0, -1.9, 53),
+        Interval::from_f64_bounds(3.0, 3.1, 53),
+    );
+    c.bench_function("eval QPmR f64 interval, 0.1-wide box", |bch| {
+        bch.iter(|| qc.eval(black_box(&zero), black_box(&edge)))
     });
 
     for digits in [30u32, 50] {

@@ -14,6 +14,9 @@ use crate::interval::{phi_derivs, ComplexScalar, Jet, RealScalar};
 pub struct Compiled<R> {
     prec: u32,
     terms: Vec<CTerm<R>>,
+    /// distinct non-trivial kernels (each evaluated once per call)
+    kernels: Vec<CKernel<R>>,
+    max_power: u32,
 }
 
 #[derive(Clone, Debug)]
@@ -23,7 +26,8 @@ struct CTerm<R> {
     c1: Vec<R>,
     c2: Vec<R>,
     power: u32,
-    kernel: CKernel<R>,
+    /// index into `Compiled::kernels`; `None` for the kernel 1
+    kernel: Option<usize>,
 }
 
 #[derive(Clone, Debug)]
@@ -55,7 +59,24 @@ fn horner<R: RealScalar>(c: &[R], alpha: &R, prec: u32) -> Option<R> {
 impl CharFn {
     /// Converts the exact data to `R` at `prec` bits (outward rounded), for repeated evaluation.
     pub fn compile<R: RealScalar>(&self, prec: u32) -> Compiled<R> {
-        let terms = self
+        let mut exact: Vec<Kernel> = Vec::new();
+        let mut kernels: Vec<CKernel<R>> = Vec::new();
+        let mut kernel_index = |k: &Kernel| -> Option<usize> {
+            if matches!(k, Kernel::One) {
+                return None;
+            }
+            if let Some(i) = exact.iter().position(|e| e == k) {
+                return Some(i);
+            }
+            exact.push(k.clone());
+            kernels.push(match k {
+                Kernel::Exp { tau } => CKernel::Exp(R::from_rational(tau, prec)),
+                Kernel::Phi { tau } => CKernel::Phi(R::from_rational(tau, prec)),
+                Kernel::One => CKernel::One,
+            });
+            Some(exact.len() - 1)
+        };
+        let terms: Vec<CTerm<R>> = self
             .terms
             .iter()
             .map(|t| {
@@ -79,11 +100,7 @@ impl CharFn {
                         .map(|(m, q)| rat_times(q, (m * (m - 1)) as u32))
                         .collect(),
                 );
-                let kernel = match &t.kernel {
-                    Kernel::One => CKernel::One,
-                    Kernel::Exp { tau } => CKernel::Exp(R::from_rational(tau, prec)),
-                    Kernel::Phi { tau } => CKernel::Phi(R::from_rational(tau, prec)),
-                };
+                let kernel = kernel_index(&t.kernel);
                 CTerm {
                     c0,
                     c1,
@@ -93,7 +110,13 @@ impl CharFn {
                 }
             })
             .collect();
-        Compiled { prec, terms }
+        let max_power = terms.iter().map(|t| t.power).max().unwrap_or(0);
+        Compiled {
+            prec,
+            terms,
+            kernels,
+            max_power,
+        }
     }
 
     /// Contains `P(α, λ)` for every α in `alpha` and λ in `lambda` (for rigorous `C`); the data
@@ -152,29 +175,42 @@ impl<R: RealScalar> Compiled<R> {
         }
     }
 
+    /// `[1, λ, λ², …, λ^n]`, each an enclosure (products in sequence).
+    fn powers<C: ComplexScalar<Real = R>>(lambda: &C, n: u32, p: u32) -> Vec<C> {
+        let mut v = Vec::with_capacity(n as usize + 1);
+        v.push(C::one(p));
+        for j in 1..=n as usize {
+            let next = if j == 1 {
+                lambda.clone()
+            } else {
+                v[j - 1].mul_ref(lambda)
+            };
+            v.push(next);
+        }
+        v
+    }
+
     /// Contains `P(α, λ)` for every α in `alpha`, λ in `lambda`.
     pub fn eval<C: ComplexScalar<Real = R>>(&self, alpha: &R, lambda: &C) -> C {
         let p = self.prec.max(lambda.prec());
+        let pw = Self::powers(lambda, self.max_power, p);
+        let kv: Vec<C> = self
+            .kernels
+            .iter()
+            .map(|k| Self::kernel(k, lambda, 0).swap_remove(0))
+            .collect();
         let mut sum = C::zero(p);
         for t in &self.terms {
             let Some(c) = horner(&t.c0, alpha, p) else {
                 continue;
             };
-            if matches!(t.kernel, CKernel::One) {
-                sum = if t.power == 0 {
-                    sum.add_real(&c)
-                } else {
-                    sum + lambda.powi(t.power).scale(&c)
-                };
-                continue;
-            }
-            let kv = Self::kernel(&t.kernel, lambda, 0).swap_remove(0);
-            let g = if t.power == 0 {
-                kv
-            } else {
-                lambda.powi(t.power).mul_ref(&kv)
+            let k = t.power as usize;
+            sum = match (t.kernel, k) {
+                (None, 0) => sum.add_real(&c),
+                (None, _) => sum + pw[k].scale(&c),
+                (Some(i), 0) => sum + kv[i].scale(&c),
+                (Some(i), _) => sum + pw[k].mul_ref(&kv[i]).scale(&c),
             };
-            sum = sum + g.scale(&c);
         }
         sum
     }
@@ -182,6 +218,12 @@ impl<R: RealScalar> Compiled<R> {
     /// Contains the jet of P at every α in `alpha`, λ in `lambda`.
     pub fn eval_jet<C: ComplexScalar<Real = R>>(&self, alpha: &R, lambda: &C) -> Jet<C> {
         let p = self.prec.max(lambda.prec());
+        let pw = Self::powers(lambda, self.max_power, p);
+        let kd: Vec<Vec<C>> = self
+            .kernels
+            .iter()
+            .map(|k| Self::kernel(k, lambda, 2))
+            .collect();
         let mut jet = Jet::<C>::zero(p);
         for t in &self.terms {
             let Some(c) = horner(&t.c0, alpha, p) else {
@@ -189,59 +231,39 @@ impl<R: RealScalar> Compiled<R> {
             };
             let ca = horner(&t.c1, alpha, p);
             let caa = horner(&t.c2, alpha, p);
-            let k = t.power;
-            // a constant term c(α): only the real parts of v, d_a, d_aa change
-            if k == 0 && matches!(t.kernel, CKernel::One) {
-                jet.v = jet.v.add_real(&c);
-                if let Some(ca) = ca {
-                    jet.d_a = jet.d_a.add_real(&ca);
-                }
-                if let Some(caa) = caa {
-                    jet.d_aa = jet.d_aa.add_real(&caa);
-                }
-                continue;
-            }
+            let k = t.power as usize;
+            let kr = |m: usize| R::from_i64(m as i64, p);
             // g = λ^k K, g′ = kλ^{k−1}K + λ^k K′, g″ = k(k−1)λ^{k−2}K + 2kλ^{k−1}K′ + λ^k K″
-            let (g, g1, g2) = if matches!(t.kernel, CKernel::One) {
-                // K = 1: g = λ^k, g′ = kλ^{k−1}, g″ = k(k−1)λ^{k−2} (k ≥ 1 here)
-                let pk1 = lambda.powi(k - 1);
-                let g = pk1.mul_ref(lambda);
-                let g1 = pk1.scale(&R::from_i64(k as i64, p));
-                let g2 = if k >= 2 {
-                    lambda
-                        .powi(k - 2)
-                        .scale(&R::from_i64((k * (k - 1)) as i64, p))
-                } else {
-                    C::zero(p)
-                };
-                (g, g1, g2)
-            } else {
-                let kd = Self::kernel(&t.kernel, lambda, 2);
-                match k {
-                    0 => (kd[0].clone(), kd[1].clone(), kd[2].clone()),
-                    _ => {
-                        let pk2 = if k >= 2 {
-                            lambda.powi(k - 2)
-                        } else {
-                            C::zero(p)
-                        };
-                        let pk1 = if k >= 2 {
-                            pk2.mul_ref(lambda)
-                        } else {
-                            C::one(p)
-                        };
-                        let pk = pk1.mul_ref(lambda);
-                        let kr = R::from_i64(k as i64, p);
-                        let g = pk.mul_ref(&kd[0]);
-                        let g1 = pk1.scale(&kr).mul_ref(&kd[0]) + pk.mul_ref(&kd[1]);
-                        let mut g2 = pk1.scale(&R::from_i64(2 * k as i64, p)).mul_ref(&kd[1])
-                            + pk.mul_ref(&kd[2]);
-                        if k >= 2 {
-                            let kk = R::from_i64((k * (k - 1)) as i64, p);
-                            g2 = g2 + pk2.scale(&kk).mul_ref(&kd[0]);
-                        }
-                        (g, g1, g2)
+            let (g, g1, g2) = match (t.kernel, k) {
+                (None, 0) => {
+                    // a constant c(α): only the real parts of v, d_a, d_aa change
+                    jet.v = jet.v.add_real(&c);
+                    if let Some(ca) = ca {
+                        jet.d_a = jet.d_a.add_real(&ca);
                     }
+                    if let Some(caa) = caa {
+                        jet.d_aa = jet.d_aa.add_real(&caa);
+                    }
+                    continue;
+                }
+                (None, _) => {
+                    let g2 = if k >= 2 {
+                        pw[k - 2].scale(&kr(k * (k - 1)))
+                    } else {
+                        C::zero(p)
+                    };
+                    (pw[k].clone(), pw[k - 1].scale(&kr(k)), g2)
+                }
+                (Some(i), 0) => (kd[i][0].clone(), kd[i][1].clone(), kd[i][2].clone()),
+                (Some(i), _) => {
+                    let d = &kd[i];
+                    let g = pw[k].mul_ref(&d[0]);
+                    let g1 = pw[k - 1].scale(&kr(k)).mul_ref(&d[0]) + pw[k].mul_ref(&d[1]);
+                    let mut g2 = pw[k - 1].scale(&kr(2 * k)).mul_ref(&d[1]) + pw[k].mul_ref(&d[2]);
+                    if k >= 2 {
+                        g2 = g2 + pw[k - 2].scale(&kr(k * (k - 1))).mul_ref(&d[0]);
+                    }
+                    (g, g1, g2)
                 }
             };
             jet.v = jet.v + g.scale(&c);
