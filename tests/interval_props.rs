@@ -56,6 +56,27 @@ proptest! {
         prop_assert!(in_c(&z.cos(), &Complex::with_val(REF, zv.cos_ref())));
     }
 
+    /// The real f64 elementary functions (midpoint + Taylor remainder up to radius 1/4, inari's
+    /// exact ranges beyond): containment, and width within r² of inari's exact range.
+    #[test]
+    fn real_exp_sin_cos(a in side(700.0)) {
+        let (x, xv) = real_of(a);
+        let r = x.rad();
+        let p = REF;
+        let e = RealScalar::exp(&x);
+        let (s, c) = RealScalar::sin_cos(&x);
+        prop_assert!(in_real(&e, &rug::Float::with_val(p, xv.exp_ref())));
+        prop_assert!(in_real(&s, &rug::Float::with_val(p, xv.sin_ref())));
+        prop_assert!(in_real(&c, &rug::Float::with_val(p, xv.cos_ref())));
+        let slack = r * r + 1e-15;
+        prop_assert!(s.wid() <= x.sin().wid() + slack, "{:?} {:?} {:?}", x, s, x.sin());
+        prop_assert!(c.wid() <= x.cos().wid() + slack, "{:?} {:?} {:?}", x, c, x.cos());
+        if e.sup() < 1e300 {
+            let ex = x.exp();
+            prop_assert!(e.wid() <= ex.wid() * (1.0 + r * r) + 16.0 * f64::EPSILON * ex.mag(), "{:?} {:?}", e, ex);
+        }
+    }
+
     #[test]
     fn powi(a in side(3.0), b in side(3.0), n in 0u32..12) {
         let (z, zv) = cbox(a, b);

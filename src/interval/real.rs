@@ -402,9 +402,10 @@ impl RealScalar for Interval {
     }
 }
 
-/// Below this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
-/// the midpoint and a Taylor remainder; wider intervals use inari's exact-range functions.
-const NARROW: f64 = 1.0 / 64.0;
+/// Up to this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
+/// the midpoint and a third-order Taylor remainder (overestimation ≤ r³/3); wider intervals use
+/// inari's exact-range functions.
+const NARROW: f64 = 0.25;
 
 thread_local! {
     static SCRATCH: std::cell::RefCell<(Float, Float)> =
@@ -459,8 +460,9 @@ fn point_sin_cos(m: f64) -> (Interval, Interval) {
     })
 }
 
-/// Contains `eˣ` for all x in `x`. Narrow intervals: `e^{m+h} ∈ e^m·[1 − r, 1 + r + r²]` for
-/// `|h| ≤ r ≤ 1` (as `e^{−r} ≥ 1 − r` and `e^r ≤ 1 + r + r²`).
+/// Contains `eˣ` for all x in `x`. For radius `r ≤ 1/4`: `e^{m+h} ∈ e^m·[e^{−r}, e^r]` with
+/// `e^{−r} ≥ 1 − r + r²/2 − r³/6` (alternating series) and
+/// `e^r ≤ 1 + r + r²/2 + (r³/6)/(1 − r/4)` (geometric tail bound).
 fn fast_exp(x: Interval) -> Interval {
     if x.is_empty() {
         return x;
@@ -474,13 +476,17 @@ fn fast_exp(x: Interval) -> Interval {
     }
     let rr = ival(r, r);
     let one = ival(1.0, 1.0);
-    let lo = (one - rr).inf();
-    let hi = (one + rr + Interval::sqr(rr)).sup();
+    let r2 = Interval::sqr(rr) * ival(0.5, 0.5);
+    let r3 = Interval::powi(rr, 3) / ival(6.0, 6.0);
+    let lo = (one - rr + r2 - r3).inf();
+    let tail = r3 / (one - rr / ival(4.0, 4.0));
+    let hi = (one + rr + r2 + tail).sup();
     point_exp(m) * ival(lo, hi)
 }
 
-/// Contains `(sin x, cos x)` for all x in `x`. Narrow intervals: Taylor at the midpoint with
-/// Lagrange remainder, `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos).
+/// Contains `(sin x, cos x)` for all x in `x`. For radius `r ≤ 1/4`, Taylor at the midpoint with
+/// Lagrange remainder: `sin(m+h) ∈ sin m + h cos m − (h²/2) sin m + [−r³/6, r³/6]`,
+/// `cos(m+h) ∈ cos m − h sin m − (h²/2) cos m + [−r³/6, r³/6]`, `|h| ≤ r`.
 fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
     if x.is_empty() {
         return (x, x);
@@ -494,11 +500,13 @@ fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
         return (s, c);
     }
     let h = ival(-r, r);
-    let q = (Interval::sqr(ival(r, r)) * ival(0.5, 0.5)).sup();
+    let h2 = Interval::sqr(ival(r, r)) * ival(0.5, 0.5);
+    let h2 = ival(0.0, h2.sup()); // h²/2 ∈ [0, r²/2]
+    let q = (Interval::powi(ival(r, r), 3) / ival(6.0, 6.0)).sup();
     let q = ival(-q, q);
     let unit = ival(-1.0, 1.0);
-    let sin = (s + c * h + q).intersection(unit);
-    let cos = (c - s * h + q).intersection(unit);
+    let sin = (s + c * h - s * h2 + q).intersection(unit);
+    let cos = (c - s * h - c * h2 + q).intersection(unit);
     (sin, cos)
 }
 

@@ -26,11 +26,16 @@ pub fn config() -> ProptestConfig {
     }
 }
 
-/// A random real "box spec": centre in [-r, r], radius 0 or 10^-k (k in 1..15), fraction t.
+/// A random real "box spec": centre in [-r, r], radius 0, 10^-k (k in 1..15) or uniform in
+/// [0.05, 0.6] (both sides of the 1/4 switch of the f64 elementary functions), fraction t.
 pub fn side(r: f64) -> impl Strategy<Value = (f64, f64, f64)> {
     (
         -r..r,
-        prop_oneof![Just(0.0), (1i32..15).prop_map(|k| 10f64.powi(-k))],
+        prop_oneof![
+            1 => Just(0.0),
+            4 => (1i32..15).prop_map(|k| 10f64.powi(-k)),
+            1 => 0.05..0.6f64,
+        ],
         0.0..=1.0f64,
     )
 }
