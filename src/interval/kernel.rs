@@ -145,12 +145,16 @@ fn taylor<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
 }
 
 /// Direct enclosure of φ⁽ʲ⁾ on Z for j = 0..=k; `None` if Z may contain 0.
-fn direct<C: ComplexScalar>(z: &C, k: usize) -> Option<Vec<C>> {
+/// `e`: an enclosure of `e^{−z}` on Z if the caller has one.
+fn direct<C: ComplexScalar>(z: &C, k: usize, e: Option<&C>) -> Option<Vec<C>> {
     if z.contains_zero() {
         return None;
     }
     let p = z.prec();
-    let e = (-z.clone()).exp();
+    let e = match e {
+        Some(e) => e.clone(),
+        None => (-z.clone()).exp(),
+    };
     let inv = C::one(p).checked_div(z)?;
     let mut out = Vec::with_capacity(k + 1);
     out.push((C::one(p) - e.clone()) * inv.clone());
@@ -171,15 +175,16 @@ fn meet<C: ComplexScalar>(a: C, b: &C) -> C {
 }
 
 /// Enclosures of φ⁽ʲ⁾ on Z, j = 0..=k, without the centred form.
-fn raw<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
+/// `e`: an enclosure of `e^{−z}` on Z if the caller has one.
+fn raw<C: ComplexScalar>(z: &C, k: usize, e: Option<&C>) -> Vec<C> {
     let mig = z.mig_f64();
     let mag = z.mag_f64();
     let enc = if mig >= 1.0 {
-        direct(z, k)
+        direct(z, k, e)
     } else if mag <= TAYLOR_MAX {
         Some(taylor(z, k))
     } else {
-        direct(z, k)
+        direct(z, k, e)
     };
     match enc {
         // narrow boxes: the integral bound cannot improve the result
@@ -198,13 +203,27 @@ fn raw<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
 /// Contains `[φ(z), φ′(z), …, φ⁽ᵏ⁾(z)]` for every z in `z` (k ≤ 8; for Complex64 an approximation).
 pub fn phi_derivs<C: ComplexScalar>(z: &C, k: usize) -> Vec<C> {
     assert!(k <= 8, "phi_derivs: k > 8");
-    let outer = raw(z, k + 1);
-    if !C::RIGOROUS || z.rad_f64() == 0.0 {
-        return outer.into_iter().take(k + 1).collect();
+    let rad = z.rad_f64();
+    if !C::RIGOROUS || rad == 0.0 {
+        return raw(z, k + 1, None).into_iter().take(k + 1).collect();
     }
     let m = z.mid();
-    let at_mid = raw(&m, k);
-    let dz = z.clone() - m;
+    let dz = z.clone() - m.clone();
+    // On narrow boxes away from 0 one exponential serves both evaluations:
+    // e^{−Z} ⊆ e^{−m}·(1 − δ + T), δ ∈ Z − m, |δ| ≤ ρ ≤ 1/64, |T| ≤ e^ρ − 1 − ρ ≤ ρ².
+    let rho = dz.mag_f64();
+    let (e_z, e_m) = if rad <= 1.0 / 64.0 && rho <= 0.25 && z.mig_f64() >= 1.0 {
+        let p = z.prec();
+        let em = (-m.clone()).exp();
+        let t = C::Real::from_f64(rho, p).sqr().sup_f64();
+        let ts = C::Real::symmetric(t, p);
+        let factor = C::one(p) - dz.clone() + C::new(ts.clone(), ts);
+        (Some(em.mul_ref(&factor)), Some(em))
+    } else {
+        (None, None)
+    };
+    let outer = raw(z, k + 1, e_z.as_ref());
+    let at_mid = raw(&m, k, e_m.as_ref());
     (0..=k)
         .map(|j| {
             let centred = at_mid[j].clone() + outer[j + 1].clone() * dz.clone();

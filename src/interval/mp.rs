@@ -495,25 +495,23 @@ impl<'a> Div<&'a MpInterval> for &'a MpInterval {
             return MpInterval::entire(p);
         }
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x / y, Round::Down);
-            let h = rnd(p, x / y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
-            }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        // 0 ∉ [c, d]: two quotients. For y > 0: lo = a/d (a ≥ 0) or a/c, hi = b/c (b ≥ 0) or
+        // b/d; for y < 0: lo = b/d (b ≥ 0) or b/c, hi = a/c (a ≥ 0) or a/d.
+        let (lo_pair, hi_pair) = if *c > 0 {
+            (
+                if *a >= 0 { (a, d) } else { (a, c) },
+                if *b >= 0 { (b, c) } else { (b, d) },
+            )
+        } else {
+            (
+                if *b >= 0 { (b, d) } else { (b, c) },
+                if *a >= 0 { (a, c) } else { (a, d) },
+            )
+        };
+        MpInterval::from_raw(
+            rnd(p, lo_pair.0 / lo_pair.1, Round::Down),
+            rnd(p, hi_pair.0 / hi_pair.1, Round::Up),
+        )
     }
 }
 

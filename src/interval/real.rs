@@ -440,6 +440,9 @@ fn next_down(x: f64) -> f64 {
 
 /// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
 fn point_exp(m: f64) -> Interval {
+    if m == 0.0 {
+        return ival(1.0, 1.0);
+    }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
         let (a, _) = &mut *s;
@@ -451,6 +454,9 @@ fn point_exp(m: f64) -> Interval {
 
 /// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
 fn point_sin_cos(m: f64) -> (Interval, Interval) {
+    if m == 0.0 {
+        return (ival(0.0, 0.0), ival(1.0, 1.0));
+    }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
         let (a, b) = &mut *s;
