@@ -68,12 +68,34 @@ proptest! {
         prop_assert!(in_real(&e, &rug::Float::with_val(p, xv.exp_ref())));
         prop_assert!(in_real(&s, &rug::Float::with_val(p, xv.sin_ref())));
         prop_assert!(in_real(&c, &rug::Float::with_val(p, xv.cos_ref())));
-        let slack = r * r + 1e-15;
+        for n in 0u32..9 {
+            let exact = rug::Float::with_val(p, rug::ops::Pow::pow(&xv, n));
+            prop_assert!(in_real(&RealScalar::powi(&x, n), &exact), "powi {:?} {}", x, n);
+        }
+        let slack = r * r + 4e-15;
         prop_assert!(s.wid() <= x.sin().wid() + slack, "{:?} {:?} {:?}", x, s, x.sin());
         prop_assert!(c.wid() <= x.cos().wid() + slack, "{:?} {:?} {:?}", x, c, x.cos());
         if e.sup() < 1e300 {
             let ex = x.exp();
             prop_assert!(e.wid() <= ex.wid() * (1.0 + r * r) + 16.0 * f64::EPSILON * ex.mag(), "{:?} {:?}", e, ex);
+        }
+    }
+
+    /// Point values (the inari series with three-part argument reduction up to |m| ≤ 2^20 for
+    /// sin/cos and |m| ≤ 700 for exp, MPFR beyond): containment and a few-ulp width.
+    #[test]
+    fn point_exp_sin_cos(m in prop_oneof![-750.0..750.0f64, -2e6..2e6f64, -1e-3..1e-3f64, (-1e4..1e4f64).prop_map(|x| (x * std::f64::consts::FRAC_PI_2).round() * std::f64::consts::FRAC_PI_2)]) {
+        let x = Interval::from_f64(m, 53);
+        let xv = rug::Float::with_val(REF, m);
+        let e = RealScalar::exp(&x);
+        let (s, c) = RealScalar::sin_cos(&x);
+        let ev = rug::Float::with_val(REF, xv.exp_ref());
+        prop_assert!(in_real(&e, &ev), "exp {} {:?} {}", m, e, ev);
+        prop_assert!(in_real(&s, &rug::Float::with_val(REF, xv.sin_ref())), "sin {} {:?}", m, s);
+        prop_assert!(in_real(&c, &rug::Float::with_val(REF, xv.cos_ref())), "cos {} {:?}", m, c);
+        prop_assert!(s.wid() <= 2e-15 && c.wid() <= 2e-15, "{} {:?} {:?}", m, s, c);
+        if m.abs() < 700.0 {
+            prop_assert!(e.wid() <= 64.0 * f64::EPSILON * e.sup(), "{} {:?}", m, e);
         }
     }
 

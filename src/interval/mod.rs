@@ -14,6 +14,7 @@
 //! `RealScalar::recip` returns the whole line instead.
 
 pub mod complex;
+mod elementary;
 pub mod jet;
 pub mod kernel;
 pub mod mp;

@@ -361,19 +361,7 @@ impl RealScalar for Interval {
         Interval::cosh(*self)
     }
     fn powi(&self, n: u32) -> Self {
-        match i32::try_from(n) {
-            Ok(k) => Interval::powi(*self, k),
-            Err(_) => {
-                // n ≥ 2^31: x^n = (x^(n/2))^2 · x^(n mod 2)
-                let h = RealScalar::powi(self, n / 2);
-                let s = Interval::sqr(h);
-                if n % 2 == 1 {
-                    s * *self
-                } else {
-                    s
-                }
-            }
-        }
+        super::elementary::ipow(*self, n)
     }
     fn to_decimal_pair(&self) -> [String; 2] {
         [
@@ -438,10 +426,14 @@ fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }
 
-/// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
+/// Contains `e^m` for the double `m` (inari series, see `elementary`; else MPFR correctly
+/// rounded to nearest, widened by one ulp).
 fn point_exp(m: f64) -> Interval {
     if m == 0.0 {
         return ival(1.0, 1.0);
+    }
+    if let Some(e) = super::elementary::exp_point(m) {
+        return e;
     }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
@@ -452,10 +444,14 @@ fn point_exp(m: f64) -> Interval {
     })
 }
 
-/// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
+/// Contains `(sin m, cos m)` for the double `m` (inari series, see `elementary`; else one MPFR
+/// call, correctly rounded to nearest).
 fn point_sin_cos(m: f64) -> (Interval, Interval) {
     if m == 0.0 {
         return (ival(0.0, 0.0), ival(1.0, 1.0));
+    }
+    if let Some(sc) = super::elementary::sin_cos_point(m) {
+        return sc;
     }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
@@ -483,7 +479,7 @@ fn fast_exp(x: Interval) -> Interval {
     let rr = ival(r, r);
     let one = ival(1.0, 1.0);
     let r2 = Interval::sqr(rr) * ival(0.5, 0.5);
-    let r3 = Interval::powi(rr, 3) / ival(6.0, 6.0);
+    let r3 = super::elementary::ipow(rr, 3) / ival(6.0, 6.0);
     let lo = (one - rr + r2 - r3).inf();
     let tail = r3 / (one - rr / ival(4.0, 4.0));
     let hi = (one + rr + r2 + tail).sup();
@@ -508,7 +504,7 @@ fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
     let h = ival(-r, r);
     let h2 = Interval::sqr(ival(r, r)) * ival(0.5, 0.5);
     let h2 = ival(0.0, h2.sup()); // h²/2 ∈ [0, r²/2]
-    let q = (Interval::powi(ival(r, r), 3) / ival(6.0, 6.0)).sup();
+    let q = (super::elementary::ipow(ival(r, r), 3) / ival(6.0, 6.0)).sup();
     let q = ival(-q, q);
     let unit = ival(-1.0, 1.0);
     let sin = (s + c * h - s * h2 + q).intersection(unit);
