@@ -9,6 +9,17 @@
 //! `false` only when 0 is proven absent. Division by a complex set that may contain 0 gives the
 //! whole plane (`/`) or `None` (`checked_div`).
 //!
+//! f64 elementary functions (`RealScalar` for `inari::Interval`): intervals of radius ≤ 1/4 use
+//! one point evaluation at the midpoint plus a third-order Taylor remainder; the point values of
+//! exp/sin/cos come from a three-part argument reduction and Taylor series in inari arithmetic
+//! (`elementary.rs`), with MPFR (correctly rounded, widened by one ulp) beyond |m| > 2^20 (sin,
+//! cos) or 700 (exp); wider intervals use inari's exact-range functions. Note that the inherent
+//! `inari::Interval::exp` etc. (what `x.exp()` calls on a concrete `Interval`) are inari's own,
+//! equally rigorous but slower; generic code gets these through the trait.
+//!
+//! Constants without a precision argument: `CInterval::zero()/one()/i()/point(re, im)`; in
+//! generic code use `C::zero(prec)` etc. from `ComplexScalar`.
+//!
 //! Caveat for the raw inari type: `inari::Interval`'s own `/` follows IEEE 1788 (division by
 //! exactly `[0, 0]` is empty); the generic code here never divides by such a set, and
 //! `RealScalar::recip` returns the whole line instead.
