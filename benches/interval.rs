@@ -42,11 +42,14 @@ fn bench(c: &mut Criterion) {
     c.bench_function("f64 interval: complex exp", |bch| {
         bch.iter(|| black_box(&lam).exp())
     });
-    c.bench_function("f64 interval: real exp", |bch| {
-        bch.iter(|| black_box(alpha).exp())
+    c.bench_function("f64 interval: real exp (RealScalar)", |bch| {
+        bch.iter(|| RealScalar::exp(black_box(&alpha)))
     });
-    c.bench_function("f64 interval: real sin", |bch| {
-        bch.iter(|| black_box(alpha).sin())
+    c.bench_function("f64 interval: real sin (RealScalar)", |bch| {
+        bch.iter(|| RealScalar::sin(black_box(&alpha)))
+    });
+    c.bench_function("f64 interval: real exp (inari, MPFR endpoints)", |bch| {
+        bch.iter(|| black_box(alpha).exp())
     });
     c.bench_function("f64 interval: complex div", |bch| {
         bch.iter(|| black_box(&lam).checked_div(black_box(&lam)))
