@@ -6,6 +6,7 @@
 //! x'(kτ+) = −a x(kτ) − α M(kτ). Each piece is c + Σ_r e^{λ_r s} P_r(s), λ_r the roots of
 //! λ² + aλ + α; the pieces are built here symbolically and evaluated with 256-bit MPFR.
 
+use hopfcert::simulate::verified::{enclose, VerifiedOptions};
 use hopfcert::simulate::{sample, Dde, FastOptions, History, Konst};
 use rug::{Complex, Float};
 
@@ -157,7 +158,7 @@ fn check(a: f64, alpha: f64, tau: f64, x0: f64, t_end: f64, tol: f64) {
     // the exact solution satisfies the equation at t = 0 and is continuous at τ
     let d = Dde::linear_distributed(Konst::exact(a), Konst::exact(alpha), tau).unwrap();
     let hist = History::constant(vec![x0]);
-    let opts = FastOptions { order: 16, step: Some(tau / 16.0) };
+    let opts = FastOptions { order: 16, step: Some(tau / 16.0), tol: None };
     let tr = sample(&d, &hist, t_end, 0.37, &opts).unwrap();
     assert_eq!(*tr.t.last().unwrap(), t_end);
     let mut worst: f64 = 0.0;
@@ -205,4 +206,18 @@ fn real_roots_case_matches_method_of_steps() {
 fn near_instability_matches_method_of_steps() {
     // a = 0.5, α = 4, τ = 1.5: growing oscillation
     check(0.5, 4.0, 1.5, 0.2, 15.0, 1e-10);
+}
+
+#[test]
+fn exact_solution_inside_verified_enclosure() {
+    let (a, alpha, tau, x0) = (1.0, 3.0, 1.0, 1.0);
+    let ex = Exact::new(a, alpha, tau, x0, 11);
+    let d = Dde::linear_distributed(Konst::exact(a), Konst::exact(alpha), tau).unwrap();
+    let opts = VerifiedOptions { order: 8, step: 1.0 / 32.0, pool: 16 };
+    let run = enclose(&d, &History::constant(vec![x0]), 10.0, 0.25, &opts).unwrap();
+    for (t, b) in run.t.iter().zip(&run.bounds) {
+        let v = ex.value(*t);
+        assert!(b[0].0 <= v && v <= b[0].1, "t = {t}: {v} not in {:?}", b[0]);
+    }
+    assert!(run.max_width < 1e-9, "max width {:e}", run.max_width);
 }

@@ -6,12 +6,14 @@
 //! - [`taylor`]: the fast fixed-grid Taylor integrator (h = τ/p, jets in a ring buffer).
 //! - [`output`], [`plot`]: CSV and SVG/PNG output.
 
+pub mod affine;
 pub mod history;
 pub mod output;
 pub mod plot;
 pub mod series;
 pub mod system;
 pub mod taylor;
+pub mod verified;
 
 pub use history::History;
 pub use series::{Konst, Shape};

@@ -451,6 +451,19 @@ impl<T: Coeff> Tape<T> {
     /// Taylor coefficients of the solution of the step's ODE given the delayed jets (up to the
     /// rounding of `T`). `rhs[i]` is the node of x_i'.
     pub fn step(&mut self, expr: &Expr, rhs: &[NodeId], x: &mut [Vec<T>], inp: &dyn StepInputs<T>) {
+        self.step_until(expr, rhs, x, inp, &|_, _| false);
+    }
+
+    /// As [`Tape::step`], but stops after coefficient k + 1 when `stop(x, k + 1)` is true,
+    /// zeroing the coefficients above it; returns the degree used.
+    pub fn step_until(
+        &mut self,
+        expr: &Expr,
+        rhs: &[NodeId],
+        x: &mut [Vec<T>],
+        inp: &dyn StepInputs<T>,
+        stop: &dyn Fn(&[Vec<T>], usize) -> bool,
+    ) -> usize {
         let nn = expr.nodes.len();
         let order = self.order;
         // delayed-only nodes run one order ahead (for Deriv)
@@ -471,7 +484,16 @@ impl<T: Coeff> Tape<T> {
             for (i, &r) in rhs.iter().enumerate() {
                 x[i][k + 1] = (h.clone() * self.vals[r][k].clone()).div_int(k as i64 + 1);
             }
+            if k + 1 < order && stop(x, k + 1) {
+                for xi in x.iter_mut() {
+                    for c in xi[k + 2..].iter_mut() {
+                        *c = T::zero();
+                    }
+                }
+                return k + 1;
+            }
         }
+        order
     }
 
     /// Evaluates every node at order k only (coefficients below k must be present): used by the

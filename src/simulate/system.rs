@@ -248,3 +248,70 @@ impl Dde {
         Dde::new(1, e, vec![r], vec![t], vec![t], vec![0])
     }
 }
+
+/// Encloses an exact rational by doubles: the nearest double, exact when it equals `q`,
+/// otherwise widened by one ulp either side (the nearest double is within half an ulp).
+pub fn konst_of(q: &rug::Rational) -> Konst {
+    let mid = q.to_f64();
+    match rug::Rational::from_f64(mid) {
+        Some(r) if r == *q => Konst::exact(mid),
+        _ => Konst::near(mid),
+    }
+}
+
+fn shape_of(f: crate::model::OddFn) -> Shape {
+    match f {
+        crate::model::OddFn::Tanh => Shape::Tanh,
+        crate::model::OddFn::Linear => Shape::Linear,
+    }
+}
+
+impl System {
+    /// The system of a model file: its kind, parameters (enclosed by doubles), network and
+    /// nonlinearities. Fails for the quasipolynomial kind and for models without `[network]`.
+    pub fn from_model(m: &crate::model::Model) -> Result<System, SimError> {
+        use crate::model::Kind as MK;
+        let kind = match m.kind {
+            MK::Distributed => Kind::Distributed,
+            MK::Pseudoneutral => Kind::Pseudoneutral,
+            MK::Neutral => Kind::Neutral,
+            MK::Quasipolynomial => {
+                return Err(SimError::BadSystem(format!(
+                    "model '{}' is of the quasipolynomial kind: it has a characteristic function but no delay equation to simulate",
+                    m.name
+                )))
+            }
+        };
+        let net = m.network.as_ref().ok_or_else(|| {
+            SimError::BadSystem(format!(
+                "model '{}' has no [network]: simulate needs the agents and the coupling matrix",
+                m.name
+            ))
+        })?;
+        let get = |name: &str| -> Result<Konst, SimError> {
+            m.params
+                .get(name)
+                .map(konst_of)
+                .ok_or_else(|| SimError::BadSystem(format!("model '{}' lacks parameter {name}", m.name)))
+        };
+        let (tau, gamma, tau1) = match kind {
+            Kind::Distributed => (get("tau")?, Konst::exact(0.0), Konst::exact(0.0)),
+            _ => (get("tau2")?, get("gamma")?, get("tau1")?),
+        };
+        let sys = System {
+            kind,
+            n: net.agents,
+            a: get("a")?,
+            b: get("b")?,
+            tau,
+            gamma,
+            tau1,
+            coupling: net.coupling.iter().map(|r| r.iter().map(konst_of).collect()).collect(),
+            f: shape_of(m.nonlinearity.f),
+            h: shape_of(m.nonlinearity.h),
+            g: shape_of(m.nonlinearity.g),
+        };
+        sys.validate()?;
+        Ok(sys)
+    }
+}

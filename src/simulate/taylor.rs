@@ -101,11 +101,14 @@ pub struct FastOptions {
     /// Step target; the grid step is the largest h ≤ this that divides all delays. `None`: a
     /// default from the system's time scale.
     pub step: Option<f64>,
+    /// Variable order: stop the series on a step once the last two scaled coefficients are
+    /// below `tol·(1 + |x|)` (then `order` is the maximal degree). `None`: always `order`.
+    pub tol: Option<f64>,
 }
 
 impl Default for FastOptions {
     fn default() -> Self {
-        FastOptions { order: 16, step: None }
+        FastOptions { order: 16, step: None, tol: None }
     }
 }
 
@@ -147,6 +150,8 @@ pub struct RunStats {
     pub steps: usize,
     pub h: f64,
     pub order: usize,
+    /// Mean degree used per step (equal to `order` without a tolerance).
+    pub mean_degree: f64,
 }
 
 /// A default step from the system's time scale: a quarter of the reciprocal of a crude bound
@@ -246,6 +251,7 @@ pub fn integrate(
     }
     let nsteps = if t_end == 0.0 { 0 } else { (t_end / h * (1.0 - 1e-13)).ceil() as usize };
     let mut slots = vec![0usize; grid.lags.len()];
+    let mut degree_sum = 0usize;
     for k in 0..nsteps {
         let ki = k as i64;
         for (d, &p) in grid.lags.iter().enumerate() {
@@ -253,7 +259,17 @@ pub fn integrate(
         }
         {
             let inp = Inputs { ring: &ring, slots: &slots, mem0: &mem, window_delay: &dde.window_delay, h };
-            tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
+            match opts.tol {
+                None => {
+                    tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
+                }
+                Some(tol) => {
+                    let stop = |x: &[Vec<f64>], k: usize| {
+                        k >= 4 && x.iter().all(|xi| xi[k].abs() + xi[k - 1].abs() <= tol * (1.0 + xi[0].abs()))
+                    };
+                    degree_sum += tape.step_until(&dde.expr, &dde.rhs, &mut x, &inp, &stop);
+                }
+            }
         }
         if x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
             return Err(SimError::Failed(format!("the solution is not finite at t = {}", k as f64 * h)));
@@ -277,13 +293,15 @@ pub fn integrate(
         }
         let jet = StepJet { index: k, t0: k as f64 * h, h, coeffs: &ring[s] };
         if !observer(&jet) {
-            return Ok(RunStats { steps: k + 1, h, order });
+            let md = if opts.tol.is_some() { degree_sum as f64 / (k + 1) as f64 } else { order as f64 };
+            return Ok(RunStats { steps: k + 1, h, order, mean_degree: md });
         }
         for i in 0..n {
             x[i][0] = horner(&ring[s][i], 1.0);
         }
     }
-    Ok(RunStats { steps: nsteps, h, order })
+    let md = if opts.tol.is_some() && nsteps > 0 { degree_sum as f64 / nsteps as f64 } else { order as f64 };
+    Ok(RunStats { steps: nsteps, h, order, mean_degree: md })
 }
 
 /// A solution sampled at output times.

@@ -1,0 +1,448 @@
+//! Verified mode: interval Taylor steps on the delay-aligned grid with a rigorous remainder.
+//!
+//! Each step k stores x(t_k + σh) ∈ Σ_{j≤N} c_j σ^j + R σ^{N+1} (σ ∈ [0, 1]) with the c_j affine
+//! forms ([`Aff`]) and R an interval enclosing the scaled coefficient x^{(N+1)}(ξ)h^{N+1}/(N+1)!
+//! over the step. A step:
+//! 1. point coefficients c_j at t_k from the same recurrences as fast mode ([`Tape`]) on affine
+//!    forms, the delayed inputs being the stored coefficients of step k − p_d (exact alignment);
+//! 2. a rough enclosure Y of x on the step by the Picard test Y ⊇ x(t_k) + [0, h] F(Y, …), where
+//!    F reads the delayed solution's range and the memory's range over the step;
+//! 3. R = coefficient N + 1 of the recurrences run on Y with the delayed jets' enclosures at any
+//!    point of the delayed step (Taylor's theorem for each derivative, remainders included);
+//! 4. x(t_{k+1}) ∈ Σ c_j + R, with its private error and R moved into one new shared noise symbol
+//!    per agent (first-order Taylor models: the linearised negative feedback then contracts the
+//!    past errors instead of wrapping them). Memory integrals are exact segment integrals of the
+//!    stored enclosures. The pool of live symbols is bounded: the least significant are folded
+//!    into private errors.
+
+use super::affine::Aff;
+use super::history::History;
+use super::series::{Coeff, StepInputs, Tape};
+use super::system::Dde;
+use super::taylor::output_times;
+use super::SimError;
+use inari::Interval;
+use std::collections::HashMap;
+
+/// Options of the verified integrator.
+#[derive(Clone, Debug)]
+pub struct VerifiedOptions {
+    /// Degree N of the stored polynomials (the remainder is of order N + 1).
+    pub order: usize,
+    /// The step h; it must divide every delay exactly in double precision.
+    pub step: f64,
+    /// Largest number of live noise symbols.
+    pub pool: usize,
+}
+
+impl Default for VerifiedOptions {
+    fn default() -> Self {
+        VerifiedOptions { order: 8, step: 1.0 / 64.0, pool: 0 }
+    }
+}
+
+/// The result of a verified run: `bounds[row][i]` contains x_i(t[row]).
+#[derive(Clone, Debug)]
+pub struct VerifiedRun {
+    pub t: Vec<f64>,
+    pub bounds: Vec<Vec<(f64, f64)>>,
+    pub steps: usize,
+    pub h: f64,
+    pub order: usize,
+    /// The largest width of the enclosure of x(t_k) over all grid points.
+    pub max_width: f64,
+    /// (t_k, max_i width of x_i(t_k)) for every step end.
+    pub step_widths: Vec<(f64, f64)>,
+}
+
+fn pt(x: f64) -> Interval {
+    Interval::try_from((x, x)).expect("finite")
+}
+
+fn unit() -> Interval {
+    Interval::try_from((0.0, 1.0)).unwrap()
+}
+
+#[derive(Clone)]
+struct Slot {
+    coef: Vec<Vec<Aff>>,
+    rem: Vec<Interval>,
+    integ: Vec<Aff>,
+}
+
+struct PointInputs<'a> {
+    ring: &'a [Slot],
+    slots: &'a [usize],
+    mem: &'a [Vec<Aff>],
+    window_delay: &'a [usize],
+    h: f64,
+}
+
+impl StepInputs<Aff> for PointInputs<'_> {
+    fn delayed(&self, i: usize, d: usize, k: usize) -> Aff {
+        self.ring[self.slots[d]].coef[i][k].clone()
+    }
+    fn memory0(&self, i: usize, w: usize) -> Aff {
+        self.mem[w][i].clone()
+    }
+    fn window_delay(&self, w: usize) -> usize {
+        self.window_delay[w]
+    }
+    fn h(&self) -> Aff {
+        Aff::point(self.h)
+    }
+}
+
+struct RangeInputs<'a> {
+    /// e[d][i][j]: coefficient j of the delayed solution at an arbitrary point of its step.
+    e: &'a [Vec<Vec<Aff>>],
+    mem: &'a [Vec<Aff>],
+    window_delay: &'a [usize],
+    h: f64,
+}
+
+impl StepInputs<Aff> for RangeInputs<'_> {
+    fn delayed(&self, i: usize, d: usize, k: usize) -> Aff {
+        self.e[d][i][k].clone()
+    }
+    fn memory0(&self, i: usize, w: usize) -> Aff {
+        self.mem[w][i].clone()
+    }
+    fn window_delay(&self, w: usize) -> usize {
+        self.window_delay[w]
+    }
+    fn h(&self) -> Aff {
+        Aff::point(self.h)
+    }
+}
+
+fn binom(n: usize, k: usize) -> f64 {
+    let mut b = 1.0;
+    for i in 0..k {
+        b = b * (n - i) as f64 / (i + 1) as f64;
+    }
+    b.round()
+}
+
+/// Range over θ ∈ [0, 1] of the scaled j-th Taylor coefficient of a stored step:
+/// Σ_{i=j}^{N} C(i, j) c_i θ^{i−j} + C(N+1, j) R θ^{N+1−j}.
+fn coef_range(coef: &[Aff], rem: Interval, j: usize) -> Aff {
+    let n = coef.len() - 1;
+    let th = unit();
+    let mut acc = Aff::from_interval(rem * pt(binom(n + 1, j)));
+    // Horner in θ (interval), from the top
+    for i in (j..=n).rev() {
+        acc = acc * Aff::from_interval(th) + coef[i].clone() * Aff::point(binom(i, j));
+    }
+    acc
+}
+
+fn horner_aff(coef: &[Aff], rem: Interval, s: Interval) -> Interval {
+    let n = coef.len() - 1;
+    let sv = Aff::from_interval(s);
+    let mut acc = Aff::from_interval(rem);
+    acc = acc * sv.clone() + coef[n].clone();
+    for i in (0..n).rev() {
+        acc = acc * sv.clone() + coef[i].clone();
+    }
+    acc.range()
+}
+
+/// Integrates `dde` from a constant history with rigorous enclosures. Every returned bound
+/// contains the exact solution's value at that time (given the enclosed parameters); returns
+/// an error when an enclosure cannot be continued (the Picard test fails or blows up).
+pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOptions) -> Result<VerifiedRun, SimError> {
+    let n = dde.n;
+    if hist.len() != n {
+        return Err(SimError::BadHistory(format!("the history has {} components but the system has {n} agents", hist.len())));
+    }
+    if !hist.modes.is_empty() {
+        return Err(SimError::BadHistory("verified mode supports constant histories only".into()));
+    }
+    let order = opts.order;
+    if order == 0 || order > 40 {
+        return Err(SimError::BadOption(format!("verified Taylor order {order} must be in 1..=40")));
+    }
+    let h = opts.step;
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(SimError::BadOption(format!("step {h} must be positive")));
+    }
+    let mut lags = vec![];
+    for d in &dde.delays {
+        if d.lo != d.hi {
+            return Err(SimError::BadOption(format!(
+                "verified mode needs delays that are exact doubles; {} is not (use a delay such as 1, 0.5, 60)",
+                d.mid
+            )));
+        }
+        let p = (d.mid / h).round();
+        if p < 1.0 || pt(p) * pt(h) != pt(d.mid) {
+            return Err(SimError::BadOption(format!(
+                "the step {h} does not divide the delay {} exactly in double precision (choose h = delay/2^k)",
+                d.mid
+            )));
+        }
+        lags.push(p as usize);
+    }
+    if !(dt > 0.0) {
+        return Err(SimError::BadOption(format!("output spacing dt = {dt} must be positive")));
+    }
+    let pool = if opts.pool == 0 { 4 * n * (lags.iter().cloned().max().unwrap_or(1) + 1) } else { opts.pool };
+    let pmax = lags.iter().cloned().max().unwrap_or(0);
+    let len = pmax + 1;
+    let slot = |k: i64| ((k + pmax as i64).rem_euclid(len as i64)) as usize;
+    let hist_slot = {
+        let coef: Vec<Vec<Aff>> = (0..n)
+            .map(|i| {
+                let mut c = vec![Aff::zero(); order + 1];
+                c[0] = Aff::point(hist.constant[i]);
+                c
+            })
+            .collect();
+        let integ = (0..n).map(|i| Aff::from_interval(pt(hist.constant[i]) * pt(h))).collect();
+        Slot { coef, rem: vec![pt(0.0); n], integ }
+    };
+    let mut ring = vec![hist_slot; len];
+    let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
+    let mut mem: Vec<Vec<Aff>> = wlags
+        .iter()
+        .map(|&p| {
+            (0..n)
+                .map(|i| {
+                    let mut s = Aff::zero();
+                    for m in 1..=p as i64 {
+                        s = s + ring[slot(-m)].integ[i].clone();
+                    }
+                    s
+                })
+                .collect()
+        })
+        .collect();
+    let mut x0: Vec<Aff> = (0..n).map(|i| Aff::point(hist.constant[i])).collect();
+    let mut next_sym: u32 = 0;
+    let mut live: usize = 0;
+    let mut point_tape = Tape::<Aff>::new(&dde.expr, order);
+    let mut range_tape = Tape::<Aff>::new(&dde.expr, order + 1);
+    let mut picard_tape = Tape::<Aff>::new(&dde.expr, 1);
+    let times = output_times(t_end, dt);
+    let mut run = VerifiedRun {
+        t: vec![],
+        bounds: vec![],
+        steps: 0,
+        h,
+        order,
+        max_width: 0.0,
+        step_widths: vec![],
+    };
+    let mut next_out = 0;
+    while next_out < times.len() && times[next_out] <= 0.0 {
+        run.t.push(times[next_out]);
+        run.bounds.push(x0.iter().map(|a| (a.range().inf(), a.range().sup())).collect());
+        next_out += 1;
+    }
+    let nsteps = if t_end == 0.0 { 0 } else { (t_end / h * (1.0 - 1e-13)).ceil() as usize };
+    let nd = lags.len();
+    let mut slots = vec![0usize; nd];
+    for k in 0..nsteps {
+        let ki = k as i64;
+        for (d, &p) in lags.iter().enumerate() {
+            slots[d] = slot(ki - p as i64);
+        }
+        // 1. point coefficients
+        let mut xc: Vec<Vec<Aff>> = (0..n)
+            .map(|i| {
+                let mut v = vec![Aff::zero(); order + 2];
+                v[0] = x0[i].clone();
+                v
+            })
+            .collect();
+        {
+            let inp = PointInputs { ring: &ring, slots: &slots, mem: &mem, window_delay: &dde.window_delay, h };
+            point_tape.step(&dde.expr, &dde.rhs, &mut xc, &inp);
+        }
+        // delayed jets' enclosures over their steps
+        let e: Vec<Vec<Vec<Aff>>> = (0..nd)
+            .map(|d| {
+                let s = &ring[slots[d]];
+                (0..n)
+                    .map(|i| (0..=order + 1).map(|j| if j <= order { coef_range(&s.coef[i], s.rem[i], j) } else { Aff::from_interval(s.rem[i]) }).collect())
+                    .collect()
+            })
+            .collect();
+        // 2. Picard enclosure of x over the step
+        let x0r: Vec<Interval> = x0.iter().map(|a| a.range()).collect();
+        let hu = pt(h) * unit();
+        let f0 = |y: &[Interval], tape: &mut Tape<Aff>| -> Vec<Interval> {
+            let memr: Vec<Vec<Aff>> = wlags
+                .iter()
+                .enumerate()
+                .map(|(w, _)| {
+                    let d = dde.window_delay[w];
+                    (0..n)
+                        .map(|i| Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range())))
+                        .collect()
+                })
+                .collect();
+            let mut xs: Vec<Vec<Aff>> = (0..n)
+                .map(|i| {
+                    let mut v = vec![Aff::zero(); order + 3];
+                    v[0] = Aff::from_interval(y[i]);
+                    v
+                })
+                .collect();
+            let inp = RangeInputs { e: &e, mem: &memr, window_delay: &dde.window_delay, h };
+            // value of F: evaluate one order of the tape (delayed-only nodes one ahead)
+            tape.step(&dde.expr, &dde.rhs, &mut xs, &inp);
+            // x_1 = h F / 1, so F's range is x_1 / h; return x_1 (scaled) directly
+            xs.iter().map(|v| v[1].range()).collect()
+        };
+        let mut y: Vec<Interval> = {
+            let f = f0(&x0r, &mut picard_tape);
+            (0..n)
+                .map(|i| {
+                    let z = x0r[i] + unit() * f[i];
+                    let w = (z.wid() * 0.5 + 1e-15 * (1.0 + z.mag())).max(1e-300);
+                    z + Interval::try_from((-w, w)).unwrap()
+                })
+                .collect()
+        };
+        let mut ok = false;
+        for _ in 0..40 {
+            let f = f0(&y, &mut picard_tape);
+            let z: Vec<Interval> = (0..n).map(|i| x0r[i] + unit() * f[i]).collect();
+            if z.iter().any(|zi| !(zi.inf().is_finite() && zi.sup().is_finite())) {
+                break;
+            }
+            if z.iter().zip(&y).all(|(zi, yi)| zi.subset(*yi)) {
+                y = z;
+                ok = true;
+                break;
+            }
+            y = z
+                .iter()
+                .zip(&y)
+                .map(|(zi, yi)| {
+                    let hl = zi.convex_hull(*yi);
+                    let w = hl.wid() * 0.25 + 1e-15 * (1.0 + hl.mag());
+                    hl + Interval::try_from((-w, w)).unwrap()
+                })
+                .collect();
+        }
+        if !ok {
+            return Err(SimError::Failed(format!(
+                "verified step {k} (t = {}): the Picard test failed (no rough enclosure); try a smaller step",
+                k as f64 * h
+            )));
+        }
+        // 3. remainder: coefficient N + 1 over the step
+        let memr: Vec<Vec<Aff>> = (0..wlags.len())
+            .map(|w| {
+                let d = dde.window_delay[w];
+                (0..n).map(|i| Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))).collect()
+            })
+            .collect();
+        let mut xr: Vec<Vec<Aff>> = (0..n)
+            .map(|i| {
+                let mut v = vec![Aff::zero(); order + 3];
+                v[0] = Aff::from_interval(y[i]);
+                v
+            })
+            .collect();
+        {
+            let inp = RangeInputs { e: &e, mem: &memr, window_delay: &dde.window_delay, h };
+            range_tape.step(&dde.expr, &dde.rhs, &mut xr, &inp);
+        }
+        let rem: Vec<Interval> = (0..n).map(|i| xr[i][order + 1].range()).collect();
+        // 4. new value, integrals, memory
+        let s_new = slot(ki);
+        let p_old: Vec<usize> = wlags.clone();
+        let mut new_integ = Vec::with_capacity(n);
+        let mut new_x0 = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut v = Aff::from_interval(rem[i]);
+            let mut integ = Aff::from_interval(rem[i] / pt((order + 2) as f64));
+            for j in (0..=order).rev() {
+                v = v + xc[i][j].clone();
+                integ = integ + xc[i][j].div_int(j as i64 + 1);
+            }
+            v.symbolize(next_sym);
+            next_sym += 1;
+            live += 1;
+            new_x0.push(v);
+            new_integ.push(integ * Aff::point(h));
+        }
+        for (w, &p) in p_old.iter().enumerate() {
+            for i in 0..n {
+                let old = ring[slot(ki - p as i64)].integ[i].clone();
+                mem[w][i] = mem[w][i].clone() + new_integ[i].clone() - old;
+            }
+        }
+        // outputs inside this step (before the slot is overwritten)
+        let t0 = pt(k as f64) * pt(h);
+        let t1 = k as f64 * h + h;
+        while next_out < times.len() && (times[next_out] <= t1 || (next_out + 1 == times.len() && k + 1 == nsteps)) {
+            let s = ((pt(times[next_out]) - t0) / pt(h)).intersection(unit());
+            let s = if s.is_empty() { unit() } else { s };
+            run.t.push(times[next_out]);
+            run.bounds.push((0..n).map(|i| {
+                let r = horner_aff(&xc[i][..=order], rem[i], s);
+                (r.inf(), r.sup())
+            }).collect());
+            next_out += 1;
+        }
+        let slot_data = Slot { coef: (0..n).map(|i| xc[i][..=order].to_vec()).collect(), rem: rem.clone(), integ: new_integ };
+        ring[s_new] = slot_data;
+        x0 = new_x0;
+        let wmax = x0.iter().map(|a| a.range().wid()).fold(0.0, f64::max);
+        if !wmax.is_finite() {
+            return Err(SimError::Failed(format!("verified enclosure lost at t = {t1}")));
+        }
+        run.max_width = run.max_width.max(wmax);
+        run.step_widths.push((t1, wmax));
+        run.steps = k + 1;
+        // bounded pool of noise symbols
+        if live > pool {
+            let mut mag: HashMap<u32, f64> = HashMap::new();
+            let mut note = |a: &Aff| {
+                for (s, c) in &a.terms {
+                    *mag.entry(*s).or_insert(0.0) += c.mag();
+                }
+            };
+            for a in &x0 {
+                note(a);
+            }
+            for s in &ring {
+                for ci in &s.coef {
+                    note(&ci[0]);
+                }
+            }
+            let mut v: Vec<(u32, f64)> = mag.into_iter().collect();
+            v.sort_by(|a, b| a.1.partial_cmp(&b.1).unwrap_or(std::cmp::Ordering::Equal));
+            let keep = pool * 3 / 4;
+            let ndrop = v.len().saturating_sub(keep);
+            let mut dropped: Vec<u32> = v[..ndrop].iter().map(|x| x.0).collect();
+            dropped.sort_unstable();
+            let drop = |s: u32| dropped.binary_search(&s).is_ok();
+            for a in x0.iter_mut() {
+                a.condense(&drop);
+            }
+            for w in mem.iter_mut() {
+                for a in w.iter_mut() {
+                    a.condense(&drop);
+                }
+            }
+            for s in ring.iter_mut() {
+                for ci in s.coef.iter_mut() {
+                    for a in ci.iter_mut() {
+                        a.condense(&drop);
+                    }
+                }
+                for a in s.integ.iter_mut() {
+                    a.condense(&drop);
+                }
+            }
+            live = v.len() - ndrop;
+        }
+    }
+    Ok(run)
+}
