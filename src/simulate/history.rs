@@ -39,7 +39,7 @@ impl History {
         let Some(rest) = spec.strip_prefix("const:") else {
             return bad(format!("unknown history '{spec}': expected const:X or const:X1,...,X{n}"));
         };
-        let vals = parse_list(rest).map_err(SimError::BadHistory)?;
+        let vals = parse_list(rest).map_err(|e| SimError::BadHistory(format!("'{spec}': {e}")))?;
         match vals.len() {
             1 => Ok(History::constant(vec![vals[0]; n])),
             m if m == n => Ok(History::constant(vals)),
@@ -57,7 +57,7 @@ impl History {
             if parts.is_empty() || parts.len() > 2 {
                 return bad(format!("'{spec}': expected noise:EPS or noise:EPS:SEED"));
             }
-            let eps = parse_num(parts[0]).map_err(SimError::BadPerturb)?;
+            let eps = parse_num(parts[0]).map_err(|e| SimError::BadPerturb(format!("'{spec}': noise size {e}")))?;
             if eps < 0.0 {
                 return bad(format!("'{spec}': the noise size must be >= 0"));
             }
@@ -69,10 +69,10 @@ impl History {
             Ok(())
         } else if let Some(rest) = spec.strip_prefix("dir:") {
             let (list, eps) = match rest.split_once(':') {
-                Some((l, e)) => (l, parse_num(e).map_err(SimError::BadPerturb)?),
+                Some((l, e)) => (l, parse_num(e).map_err(|e| SimError::BadPerturb(format!("'{spec}': size {e}")))?),
                 None => (rest, 1.0),
             };
-            let v = parse_list(list).map_err(SimError::BadPerturb)?;
+            let v = parse_list(list).map_err(|e| SimError::BadPerturb(format!("'{spec}': {e}")))?;
             if v.len() != n {
                 return bad(format!("direction has {} entries but the system has {n} agents", v.len()));
             }

@@ -1,0 +1,145 @@
+//! `hopfcert simulate` end to end: CSV format, plots, and clear errors on bad input.
+
+use hopfcert::simulate::{Dde, History, Kind, Konst, System};
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("hopfcert-simulate-test-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn csv_has_header_rows_and_final_time() {
+    let out = tmp("uav.csv");
+    let svg = tmp("uav.svg");
+    let png = tmp("uav.png");
+    let st = bin()
+        .args(["simulate", "--alpha", "6.2", "--t-end", "3.05", "--dt", "0.5", "--perturb", "noise:1e-3:3"])
+        .arg("-o")
+        .arg(&out)
+        .arg("--plot")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "t,x1,x2,x3,x4,x5,x6");
+    // rows at 0, 0.5, …, 3.0 and the final 3.05
+    assert_eq!(lines.len(), 1 + 7 + 1);
+    assert!(lines.last().unwrap().starts_with("3.05,"));
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == 7));
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.contains("<svg") && s.contains("x1"));
+    let st = bin()
+        .args(["simulate", "--alpha", "6.2", "--t-end", "2", "--history", "const:0.01,0,0,0,0,-0.01"])
+        .arg("--plot")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+}
+
+#[test]
+fn verified_csv_has_enclosure_columns_containing_the_midpoint() {
+    let out = tmp("ver.csv");
+    let st = bin()
+        .args(["simulate", "--alpha", "6", "--t-end", "1", "--dt", "0.25", "--verified", "--step", "0.0625"])
+        .args(["--history", "const:0.1,0,-0.1,0,0.05,0"])
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with("t,x1,x2,x3,x4,x5,x6,x1_lo,x1_hi,x2_lo"));
+    assert_eq!(lines.len(), 6);
+    for l in &lines[1..] {
+        let v: Vec<f64> = l.split(',').map(|s| s.parse().unwrap()).collect();
+        for i in 0..6 {
+            let (x, lo, hi) = (v[1 + i], v[7 + 2 * i], v[8 + 2 * i]);
+            assert!(lo <= x && x <= hi && hi - lo < 1e-8, "{l}");
+        }
+    }
+}
+
+fn model_file(name: &str, body: &str) -> std::path::PathBuf {
+    let p = tmp(name);
+    std::fs::write(&p, body).unwrap();
+    p
+}
+
+fn expect_bad(args: &[&str], model: Option<&std::path::Path>, needle: &str) {
+    let mut c = bin();
+    c.arg("simulate");
+    if let Some(m) = model {
+        c.arg(m);
+    }
+    let out = c.args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains(needle), "expected '{needle}' in: {err}");
+}
+
+const NEUTRAL: &str = r#"
+name = "neutral pair"
+kind = "neutral"
+[parameters]
+a = "0.5"
+b = "0.2"
+gamma = "GAMMA"
+tau1 = "0.5"
+tau2 = "TAU2"
+[network]
+agents = 2
+symmetry = ["(1,2)"]
+coupling = [["0", "0.1"], ["0.1", "0"]]
+[[component]]
+name = "V0"
+mu = "0.1"
+[[component]]
+name = "V1"
+mu = "-0.1"
+"#;
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let base = ["--alpha", "0.2", "--t-end", "1"];
+    let m = model_file("g.toml", &NEUTRAL.replace("GAMMA", "1.2").replace("TAU2", "2"));
+    expect_bad(&base, Some(&m), "|gamma|");
+    let m = model_file("n.toml", &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "-2"));
+    expect_bad(&base, Some(&m), "must be > 0");
+    let ok = model_file("ok.toml", &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "2"));
+    expect_bad(&["--alpha", "0.2", "--t-end", "1", "--history", "const:1,2,3"], Some(&ok), "3 values but the system has 2 agents");
+    expect_bad(&["--alpha", "6", "--t-end", "1", "--history", "const:1,2"], None, "2 values but the system has 6 agents");
+    expect_bad(&["--alpha", "6", "--t-end", "1", "--perturb", "noise:abc"], None, "noise");
+    expect_bad(&["--alpha", "x", "--t-end", "1"], None, "--alpha");
+    expect_bad(&["--alpha", "6", "--t-end", "-1"], None, "--t-end");
+    // the neutral model runs when |gamma| < 1
+    let out = bin().arg("simulate").arg(&ok).args(["--alpha", "0.2", "--t-end", "3", "--history", "const:0.1,-0.1"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn library_rejects_bad_systems() {
+    let mut s = System::uav_octahedron();
+    s.kind = Kind::Neutral;
+    s.gamma = Konst::exact(1.0);
+    s.tau1 = Konst::exact(0.5);
+    let e = s.validate().unwrap_err().to_string();
+    assert!(e.contains("|gamma| < 1"), "{e}");
+    let mut s = System::uav_octahedron();
+    s.tau = Konst::exact(-1.0);
+    assert!(s.validate().unwrap_err().to_string().contains("positive"));
+    let d = Dde::wright(Konst::exact(1.0)).unwrap();
+    let e = hopfcert::simulate::sample(&d, &History::constant(vec![0.0, 1.0]), 1.0, 0.1, &Default::default()).unwrap_err();
+    assert!(e.to_string().contains("2 components but the system has 1"), "{e}");
+}
