@@ -7,6 +7,7 @@
 //! - [`output`], [`plot`]: CSV and SVG/PNG output.
 
 pub mod affine;
+pub mod experiment;
 pub mod history;
 pub mod output;
 pub mod plot;
