@@ -143,3 +143,27 @@ fn library_rejects_bad_systems() {
     let e = hopfcert::simulate::sample(&d, &History::constant(vec![0.0, 1.0]), 1.0, 0.1, &Default::default()).unwrap_err();
     assert!(e.to_string().contains("2 components but the system has 1"), "{e}");
 }
+
+#[test]
+fn experiment_branches_command_reports_patterns() {
+    let out = bin()
+        .args(["experiment", "branches", "--component", "V2", "--t-end", "150", "--noise", "0", "--window", "50"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("settled: standing 1/3, travelling 1/3, twisted 1/3"), "{text}");
+    let out = bin()
+        .args(["experiment", "branches", "--component", "V2", "--t-end", "100", "--seeds", "1", "--json"])
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["runs"].as_array().unwrap().len(), 3);
+    assert_eq!(v["group_order"], 24);
+    // bad input: unknown component, missing patterns for another component
+    let out = bin().args(["experiment", "branches", "--component", "V9"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = bin().args(["experiment", "branches", "--component", "V3"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha is required"));
+}

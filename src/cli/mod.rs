@@ -51,6 +51,47 @@ pub enum Command {
     Degree(DegreeCommand),
     /// Integrate the model's delay system.
     Simulate(SimulateArgs),
+    /// Numerical experiments built on `simulate` (floating point, not certified).
+    #[command(subcommand)]
+    Experiment(ExperimentCommand),
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ExperimentCommand {
+    /// Which oscillation pattern of a component a solution settles on under symmetry-breaking noise.
+    Branches(BranchesArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct BranchesArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    /// Coupling strength (default for the embedded model's V2: 6.2, about 3% above critical).
+    #[arg(long)]
+    pub alpha: Option<String>,
+    /// β₀ of the component's first critical point (period reference 2π/β₀).
+    #[arg(long)]
+    pub beta: Option<String>,
+    /// Uniform symmetry-breaking noise per agent (0: exactly symmetric starts).
+    #[arg(long, default_value = "1e-4")]
+    pub noise: String,
+    /// Number of noise seeds per start pattern.
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    /// Size of the initial kick along each pattern.
+    #[arg(long, default_value = "0.01")]
+    pub kick: String,
+    #[arg(long, default_value = "1000")]
+    pub t_end: String,
+    /// Length of the measurement windows.
+    #[arg(long, default_value = "50")]
+    pub window: String,
+    /// NAME=A1@P1,...,An@Pn (amplitude @ phase in degrees), repeatable; built in for the embedded model's V2.
+    #[arg(long = "pattern")]
+    pub patterns: Vec<String>,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -236,6 +277,7 @@ pub fn run(command: Command) -> i32 {
         Command::Group(g) => group::run(g),
         Command::Degree(d) => degree::run(d),
         Command::Simulate(a) => simulate::run(a),
+        Command::Experiment(ExperimentCommand::Branches(a)) => simulate::branches(a),
     }
 }
 

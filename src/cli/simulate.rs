@@ -145,3 +145,96 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     }
     Ok(EXIT_OK)
 }
+
+/// `hopfcert experiment branches`: returns the exit code.
+pub fn branches(args: BranchesArgs) -> i32 {
+    match branches_inner(args) {
+        Ok(code) => code,
+        Err(msg) => bad_input(msg),
+    }
+}
+
+fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
+    use crate::simulate::experiment::{group_closure, run_branches, uav_v2_patterns, BranchSettings, Pattern};
+    let m = model::load_or_default(a.model.as_deref()).map_err(|e| e.to_string())?;
+    m.component(&a.component).map_err(|e| e.to_string())?;
+    let sys = System::from_model(&m).map_err(|e| e.to_string())?;
+    let uav = System::uav_octahedron();
+    let is_uav_v2 = a.component == "V2"
+        && sys.n == 6
+        && sys.kind == uav.kind
+        && sys.coupling == uav.coupling
+        && (sys.a, sys.b, sys.tau) == (uav.a, uav.b, uav.tau);
+    // first critical point of the embedded model's V2 (seed-errata "Holds", reproduced digits)
+    let (alpha_c, beta_c) = if is_uav_v2 { (Some(6.0109295), Some(3.4310143)) } else { (None, None) };
+    let alpha = match (&a.alpha, alpha_c) {
+        (Some(s), _) => parse_konst("alpha", s)?,
+        (None, Some(_)) => Konst::near(6.2),
+        (None, None) => return Err("--alpha is required (a value slightly above the component's critical alpha; see `certify critical`)".into()),
+    };
+    let beta0 = match (&a.beta, beta_c) {
+        (Some(s), _) => parse_f64("beta", s)?,
+        (None, Some(b)) => b,
+        (None, None) => return Err("--beta is required (beta of the component's first critical point; see `certify critical`)".into()),
+    };
+    let patterns: Vec<Pattern> = if !a.patterns.is_empty() {
+        a.patterns.iter().map(|p| Pattern::parse(p, sys.n)).collect::<Result<_, _>>().map_err(|e| e.to_string())?
+    } else if is_uav_v2 {
+        uav_v2_patterns()
+    } else {
+        return Err(format!("no built-in oscillation patterns for component {} of this model: give them with --pattern NAME=A1@P1,...", a.component));
+    };
+    let group = match &m.network {
+        Some(net) => group_closure(&net.generators, net.agents),
+        None => vec![(0..sys.n).collect()],
+    };
+    let noise = parse_f64("noise", &a.noise)?;
+    let kick = parse_f64("kick", &a.kick)?;
+    let t_end = parse_f64("t-end", &a.t_end)?;
+    let window = parse_f64("window", &a.window)?;
+    if !(noise >= 0.0 && kick > 0.0 && t_end > 0.0 && window > 0.0 && window <= t_end) {
+        return Err("need --noise >= 0, --kick > 0, --t-end > 0 and 0 < --window <= --t-end".into());
+    }
+    let settings = BranchSettings {
+        alpha,
+        beta0,
+        kick,
+        noise,
+        seeds: (1..=a.seeds.max(1)).collect(),
+        t_end,
+        window,
+        step: (sys.tau_max() / 8.0).min(0.125),
+        order: 12,
+    };
+    let runs = run_branches(&sys, &patterns, &group, &settings).map_err(|e| e.to_string())?;
+    let period0 = 2.0 * std::f64::consts::PI / beta0;
+    if a.json {
+        let doc = serde_json::json!({
+            "model": m.name, "component": a.component, "alpha": alpha.mid, "beta0": beta0,
+            "period_reference": period0, "noise": noise, "kick": kick, "t_end": t_end,
+            "patterns": patterns, "group_order": group.len(), "runs": runs,
+            "certified": false,
+        });
+        println!("{}", serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?);
+        return Ok(EXIT_OK);
+    }
+    println!("model: {}; component {}; alpha = {}; beta0 = {beta0} (2pi/beta0 = {period0:.6})", m.name, a.component, alpha.mid);
+    if let Some(c) = alpha_c {
+        println!("critical alpha ≈ {c} (alpha/critical = {:.4})", alpha.mid / c);
+    }
+    println!("starts: kick {kick} along each pattern, uniform noise {noise} per agent; t in [0, {t_end}], windows of {window}; floating point, not certified");
+    println!("{:<12} {:>4}  {:<12} {:>10} {:>9} {:>8} {:>9}  {:<14} phases (deg, agents 1..n)", "start", "seed", "settles on", "similarity", "period", "ratio", "amplitude", "start left at");
+    let mut tally: std::collections::BTreeMap<String, usize> = Default::default();
+    for r in &runs {
+        let left = r.windows.iter().find(|w| w.1 != r.start).map_or("never".to_string(), |w| format!("t ≈ {}", w.0));
+        let ph: Vec<String> = r.last.phase_deg.iter().map(|p| if p.is_nan() { "-".into() } else { format!("{p:.0}") }).collect();
+        println!(
+            "{:<12} {:>4}  {:<12} {:>10.4} {:>9.5} {:>8.4} {:>9.4}  {:<14} {}",
+            r.start, r.seed, r.last.pattern, r.last.similarity, r.last.period, r.period_ratio, r.last.amplitude, left, ph.join(" ")
+        );
+        *tally.entry(r.last.pattern.clone()).or_default() += 1;
+    }
+    let t: Vec<String> = tally.iter().map(|(k, v)| format!("{k} {v}/{}", runs.len())).collect();
+    println!("settled: {}", t.join(", "));
+    Ok(EXIT_OK)
+}

@@ -249,14 +249,15 @@ impl Dde {
     }
 }
 
-/// Encloses an exact rational by doubles: the nearest double, exact when it equals `q`,
-/// otherwise widened by one ulp either side (the nearest double is within half an ulp).
+/// Encloses an exact rational by doubles: `mid` is the nearest double, `[lo, hi]` the
+/// rounded-down and rounded-up doubles (equal to `mid` when `q` is a double).
 pub fn konst_of(q: &rug::Rational) -> Konst {
-    let mid = q.to_f64();
-    match rug::Rational::from_f64(mid) {
-        Some(r) if r == *q => Konst::exact(mid),
-        _ => Konst::near(mid),
-    }
+    use rug::float::Round;
+    use rug::Float;
+    let mid = Float::with_val(53, q).to_f64();
+    let lo = Float::with_val_round(53, q, Round::Down).0.to_f64();
+    let hi = Float::with_val_round(53, q, Round::Up).0.to_f64();
+    Konst { mid, lo, hi }
 }
 
 fn shape_of(f: crate::model::OddFn) -> Shape {
