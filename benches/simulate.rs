@@ -37,7 +37,10 @@ fn final_state(p: &Problem, o: &FastOptions) -> Vec<f64> {
 }
 
 fn err(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 fn time_it(p: &Problem, o: &FastOptions) -> (f64, Vec<f64>) {
@@ -52,7 +55,11 @@ fn time_it(p: &Problem, o: &FastOptions) -> (f64, Vec<f64>) {
 }
 
 fn opts(step: f64, order: usize, tol: Option<f64>) -> FastOptions {
-    FastOptions { order, step: Some(step), tol }
+    FastOptions {
+        order,
+        step: Some(step),
+        tol,
+    }
 }
 
 fn main() {
@@ -66,8 +73,8 @@ fn main() {
             opts(17.0 / 34.0, 30, Some(1e-9)),
             opts(17.0 / 34.0, 30, Some(1e-11)),
             opts(17.0 / 34.0, 30, Some(1e-13)),
-            opts(17.0 / 17.0, 40, Some(1e-10)),
-            opts(17.0 / 17.0, 40, Some(1e-13)),
+            opts(1.0, 40, Some(1e-10)),
+            opts(1.0, 40, Some(1e-13)),
         ],
         reference: [opts(17.0 / 68.0, 30, None), opts(17.0 / 102.0, 24, None)],
     };
@@ -92,22 +99,43 @@ fn main() {
         let r1 = final_state(p, &p.reference[0]);
         let r2 = final_state(p, &p.reference[1]);
         let rerr = err(&r1, &r2);
-        println!("\n== {} (T = {}): reference agreement {:.1e}", p.name, p.t_end, rerr);
-        println!("{:>10} {:>6} {:>8} {:>12} {:>10}", "h", "order", "tol", "seconds", "error");
+        println!(
+            "\n== {} (T = {}): reference agreement {:.1e}",
+            p.name, p.t_end, rerr
+        );
+        println!(
+            "{:>10} {:>6} {:>8} {:>12} {:>10}",
+            "h", "order", "tol", "seconds", "error"
+        );
         let mut curve = vec![];
         for o in &p.settings {
             let (s, x) = time_it(p, o);
             let e = err(&x, &r1);
-            println!("{:>10.5} {:>6} {:>8.0e} {:>12.6} {:>10.2e}", o.step.unwrap(), o.order, o.tol.unwrap_or(0.0), s, e);
+            println!(
+                "{:>10.5} {:>6} {:>8.0e} {:>12.6} {:>10.2e}",
+                o.step.unwrap(),
+                o.order,
+                o.tol.unwrap_or(0.0),
+                s,
+                e
+            );
             curve.push((s, e));
         }
         match &jitc {
             Err(msg) => println!("JiTCDDE: skipped ({msg}); hopfcert figures above"),
             Ok(rows) => {
-                for (atol, rtol, secs, state) in rows.iter().filter(|r| r.0 == p.name).map(|r| (r.1, r.2, r.3, &r.4)) {
+                for (atol, rtol, secs, state) in rows
+                    .iter()
+                    .filter(|r| r.0 == p.name)
+                    .map(|r| (r.1, r.2, r.3, &r.4))
+                {
                     // the UAV JiTCDDE state carries the memory states too; compare the agents
                     let e = err(&state[..p.dde.n], &r1);
-                    let ours = curve.iter().filter(|c| c.1 <= e).map(|c| c.0).fold(f64::INFINITY, f64::min);
+                    let ours = curve
+                        .iter()
+                        .filter(|c| c.1 <= e)
+                        .map(|c| c.0)
+                        .fold(f64::INFINITY, f64::min);
                     println!(
                         "JiTCDDE atol {atol:.0e} rtol {rtol:.0e}: {secs:.6} s, error {e:.2e}; hopfcert at <= that error: {ours:.6} s; ratio {:.1}x",
                         secs / ours
@@ -122,22 +150,41 @@ type JRow = (&'static str, f64, f64, f64, Vec<f64>);
 
 fn run_jitcdde() -> Result<Vec<JRow>, String> {
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/simulate_jitcdde.py");
-    let ok = std::process::Command::new("python3").args(["-c", "import jitcdde"]).output();
+    let ok = std::process::Command::new("python3")
+        .args(["-c", "import jitcdde"])
+        .output();
     match ok {
         Ok(o) if o.status.success() => {}
         Ok(_) => return Err("python3 has no jitcdde module (pip install jitcdde)".into()),
         Err(e) => return Err(format!("python3 not runnable: {e}")),
     }
-    let out = std::process::Command::new("python3").arg(script).output().map_err(|e| e.to_string())?;
+    let out = std::process::Command::new("python3")
+        .arg(script)
+        .output()
+        .map_err(|e| e.to_string())?;
     if !out.status.success() {
-        return Err(format!("JiTCDDE script failed: {}", String::from_utf8_lossy(&out.stderr)));
+        return Err(format!(
+            "JiTCDDE script failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
     }
     let mut rows = vec![];
     for line in String::from_utf8_lossy(&out.stdout).lines() {
         let v: serde_json::Value = serde_json::from_str(line).map_err(|e| e.to_string())?;
         let name = if v["problem"] == "mg" { "mg" } else { "uav" };
-        let st: Vec<f64> = v["state"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-        rows.push((name, v["atol"].as_f64().unwrap(), v["rtol"].as_f64().unwrap(), v["seconds"].as_f64().unwrap(), st));
+        let st: Vec<f64> = v["state"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        rows.push((
+            name,
+            v["atol"].as_f64().unwrap(),
+            v["rtol"].as_f64().unwrap(),
+            v["seconds"].as_f64().unwrap(),
+            st,
+        ));
     }
     Ok(rows)
 }

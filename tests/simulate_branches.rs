@@ -1,7 +1,9 @@
 //! Branch-stability experiment on the UAV octahedron's V2 (seed-errata item 11).
 
 use hopfcert::model::default_model;
-use hopfcert::simulate::experiment::{group_closure, measure, run_branches, uav_v2_patterns, BranchSettings};
+use hopfcert::simulate::experiment::{
+    group_closure, measure, run_branches, uav_v2_patterns, BranchSettings,
+};
 use hopfcert::simulate::{Konst, System};
 
 fn settings(alpha: f64, noise: f64, t_end: f64, seeds: Vec<u64>) -> BranchSettings {
@@ -37,7 +39,11 @@ fn octahedral_group_has_24_elements_and_patterns_lie_in_v2() {
                 re += sys.coupling[i][j].mid * p.z[j].0;
                 im += sys.coupling[i][j].mid * p.z[j].1;
             }
-            assert!((re + 0.5 * p.z[i].0).abs() < 1e-12 && (im + 0.5 * p.z[i].1).abs() < 1e-12, "{}", p.name);
+            assert!(
+                (re + 0.5 * p.z[i].0).abs() < 1e-12 && (im + 0.5 * p.z[i].1).abs() < 1e-12,
+                "{}",
+                p.name
+            );
         }
     }
 }
@@ -72,11 +78,21 @@ fn measurement_recognises_synthetic_patterns() {
 fn exactly_symmetric_starts_keep_their_pattern() {
     // without noise the fixed-point subspaces are invariant: every pattern persists
     let sys = System::from_model(&default_model()).unwrap();
-    let runs = run_branches(&sys, &uav_v2_patterns(), &group(), &settings(6.2, 0.0, 300.0, vec![0])).unwrap();
+    let runs = run_branches(
+        &sys,
+        &uav_v2_patterns(),
+        &group(),
+        &settings(6.2, 0.0, 300.0, vec![0]),
+    )
+    .unwrap();
     for r in &runs {
         assert_eq!(r.last.pattern, r.start, "{r:?}");
         assert!(r.last.similarity > 0.99);
-        assert!((r.period_ratio - 1.0).abs() < 0.02, "period ratio {}", r.period_ratio);
+        assert!(
+            (r.period_ratio - 1.0).abs() < 0.02,
+            "period ratio {}",
+            r.period_ratio
+        );
     }
 }
 
@@ -86,11 +102,27 @@ fn exactly_symmetric_starts_keep_their_pattern() {
 #[test]
 fn errata_11_noise_selects_travelling_wave() {
     let sys = System::from_model(&default_model()).unwrap();
-    let t_end: f64 = std::env::var("BR_T").ok().and_then(|v| v.parse().ok()).unwrap_or(1000.0);
-    let runs = run_branches(&sys, &uav_v2_patterns(), &group(), &settings(6.2, 1e-4, t_end, vec![1, 2, 3])).unwrap();
+    let t_end: f64 = std::env::var("BR_T")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1000.0);
+    let runs = run_branches(
+        &sys,
+        &uav_v2_patterns(),
+        &group(),
+        &settings(6.2, 1e-4, t_end, vec![1, 2, 3]),
+    )
+    .unwrap();
     for r in &runs {
-        eprintln!("{} seed {}: {:?} sim {:.4} amp {:.4} period ratio {:.4}", r.start, r.seed, r.last.pattern, r.last.similarity, r.last.amplitude, r.period_ratio);
-        let switch: Vec<String> = r.windows.iter().map(|w| format!("{}:{}", w.0, &w.1[..2])).collect();
+        eprintln!(
+            "{} seed {}: {:?} sim {:.4} amp {:.4} period ratio {:.4}",
+            r.start, r.seed, r.last.pattern, r.last.similarity, r.last.amplitude, r.period_ratio
+        );
+        let switch: Vec<String> = r
+            .windows
+            .iter()
+            .map(|w| format!("{}:{}", w.0, &w.1[..2]))
+            .collect();
         eprintln!("   {}", switch.join(" "));
         assert_eq!(r.last.pattern, "travelling", "{r:?}");
         assert!(r.last.similarity > 0.99);

@@ -19,14 +19,28 @@ fn csv_has_header_rows_and_final_time() {
     let svg = tmp("uav.svg");
     let png = tmp("uav.png");
     let st = bin()
-        .args(["simulate", "--alpha", "6.2", "--t-end", "3.05", "--dt", "0.5", "--perturb", "noise:1e-3:3"])
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "3.05",
+            "--dt",
+            "0.5",
+            "--perturb",
+            "noise:1e-3:3",
+        ])
         .arg("-o")
         .arg(&out)
         .arg("--plot")
         .arg(&svg)
         .output()
         .unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
     let text = std::fs::read_to_string(&out).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "t,x1,x2,x3,x4,x5,x6");
@@ -37,12 +51,24 @@ fn csv_has_header_rows_and_final_time() {
     let s = std::fs::read_to_string(&svg).unwrap();
     assert!(s.contains("<svg") && s.contains("x1"));
     let st = bin()
-        .args(["simulate", "--alpha", "6.2", "--t-end", "2", "--history", "const:0.01,0,0,0,0,-0.01"])
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "2",
+            "--history",
+            "const:0.01,0,0,0,0,-0.01",
+        ])
         .arg("--plot")
         .arg(&png)
         .output()
         .unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
 }
@@ -51,13 +77,28 @@ fn csv_has_header_rows_and_final_time() {
 fn verified_csv_has_enclosure_columns_containing_the_midpoint() {
     let out = tmp("ver.csv");
     let st = bin()
-        .args(["simulate", "--alpha", "6", "--t-end", "1", "--dt", "0.25", "--verified", "--step", "0.0625"])
+        .args([
+            "simulate",
+            "--alpha",
+            "6",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.25",
+            "--verified",
+            "--step",
+            "0.0625",
+        ])
         .args(["--history", "const:0.1,0,-0.1,0,0.05,0"])
         .arg("-o")
         .arg(&out)
         .output()
         .unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
     let text = std::fs::read_to_string(&out).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert!(lines[0].starts_with("t,x1,x2,x3,x4,x5,x6,x1_lo,x1_hi,x2_lo"));
@@ -113,19 +154,56 @@ mu = "-0.1"
 #[test]
 fn bad_input_gives_clear_errors() {
     let base = ["--alpha", "0.2", "--t-end", "1"];
-    let m = model_file("g.toml", &NEUTRAL.replace("GAMMA", "1.2").replace("TAU2", "2"));
+    let m = model_file(
+        "g.toml",
+        &NEUTRAL.replace("GAMMA", "1.2").replace("TAU2", "2"),
+    );
     expect_bad(&base, Some(&m), "|gamma|");
-    let m = model_file("n.toml", &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "-2"));
+    let m = model_file(
+        "n.toml",
+        &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "-2"),
+    );
     expect_bad(&base, Some(&m), "must be > 0");
-    let ok = model_file("ok.toml", &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "2"));
-    expect_bad(&["--alpha", "0.2", "--t-end", "1", "--history", "const:1,2,3"], Some(&ok), "3 values but the system has 2 agents");
-    expect_bad(&["--alpha", "6", "--t-end", "1", "--history", "const:1,2"], None, "2 values but the system has 6 agents");
-    expect_bad(&["--alpha", "6", "--t-end", "1", "--perturb", "noise:abc"], None, "noise");
+    let ok = model_file(
+        "ok.toml",
+        &NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "2"),
+    );
+    expect_bad(
+        &["--alpha", "0.2", "--t-end", "1", "--history", "const:1,2,3"],
+        Some(&ok),
+        "3 values but the system has 2 agents",
+    );
+    expect_bad(
+        &["--alpha", "6", "--t-end", "1", "--history", "const:1,2"],
+        None,
+        "2 values but the system has 6 agents",
+    );
+    expect_bad(
+        &["--alpha", "6", "--t-end", "1", "--perturb", "noise:abc"],
+        None,
+        "noise",
+    );
     expect_bad(&["--alpha", "x", "--t-end", "1"], None, "--alpha");
     expect_bad(&["--alpha", "6", "--t-end", "-1"], None, "--t-end");
     // the neutral model runs when |gamma| < 1
-    let out = bin().arg("simulate").arg(&ok).args(["--alpha", "0.2", "--t-end", "3", "--history", "const:0.1,-0.1"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .arg("simulate")
+        .arg(&ok)
+        .args([
+            "--alpha",
+            "0.2",
+            "--t-end",
+            "3",
+            "--history",
+            "const:0.1,-0.1",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -140,30 +218,74 @@ fn library_rejects_bad_systems() {
     s.tau = Konst::exact(-1.0);
     assert!(s.validate().unwrap_err().to_string().contains("positive"));
     let d = Dde::wright(Konst::exact(1.0)).unwrap();
-    let e = hopfcert::simulate::sample(&d, &History::constant(vec![0.0, 1.0]), 1.0, 0.1, &Default::default()).unwrap_err();
-    assert!(e.to_string().contains("2 components but the system has 1"), "{e}");
+    let e = hopfcert::simulate::sample(
+        &d,
+        &History::constant(vec![0.0, 1.0]),
+        1.0,
+        0.1,
+        &Default::default(),
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string().contains("2 components but the system has 1"),
+        "{e}"
+    );
 }
 
 #[test]
 fn experiment_branches_command_reports_patterns() {
     let out = bin()
-        .args(["experiment", "branches", "--component", "V2", "--t-end", "150", "--noise", "0", "--window", "50"])
+        .args([
+            "experiment",
+            "branches",
+            "--component",
+            "V2",
+            "--t-end",
+            "150",
+            "--noise",
+            "0",
+            "--window",
+            "50",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("settled: standing 1/3, travelling 1/3, twisted 1/3"), "{text}");
+    assert!(
+        text.contains("settled: standing 1/3, travelling 1/3, twisted 1/3"),
+        "{text}"
+    );
     let out = bin()
-        .args(["experiment", "branches", "--component", "V2", "--t-end", "100", "--seeds", "1", "--json"])
+        .args([
+            "experiment",
+            "branches",
+            "--component",
+            "V2",
+            "--t-end",
+            "100",
+            "--seeds",
+            "1",
+            "--json",
+        ])
         .output()
         .unwrap();
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["runs"].as_array().unwrap().len(), 3);
     assert_eq!(v["group_order"], 24);
     // bad input: unknown component, missing patterns for another component
-    let out = bin().args(["experiment", "branches", "--component", "V9"]).output().unwrap();
+    let out = bin()
+        .args(["experiment", "branches", "--component", "V9"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    let out = bin().args(["experiment", "branches", "--component", "V3"]).output().unwrap();
+    let out = bin()
+        .args(["experiment", "branches", "--component", "V3"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha is required"));
 }

@@ -47,13 +47,23 @@ impl Exact {
         let sq = disc.sqrt();
         let l1 = (Complex::with_val(PREC, -&a_c) + &sq) / 2u32;
         let l2 = (Complex::with_val(PREC, -&a_c) - &sq) / 2u32;
-        let mut ex = Exact { a: a_c, alpha: al, tau, lam: [l1, l2], pieces: vec![] };
+        let mut ex = Exact {
+            a: a_c,
+            alpha: al,
+            tau,
+            lam: [l1, l2],
+            pieces: vec![],
+        };
         // piece −1: the history
-        let mut prev = Piece { cst: c(x0), polys: [vec![], vec![]] };
+        let mut prev = Piece {
+            cst: c(x0),
+            polys: [vec![], vec![]],
+        };
         for _ in 0..intervals {
             let x_start = ex.eval_piece(&prev, tau);
             let m_start = ex.integral_piece(&prev);
-            let v_start = -(Complex::with_val(PREC, &ex.a * &x_start) + Complex::with_val(PREC, &ex.alpha * &m_start));
+            let v_start = -(Complex::with_val(PREC, &ex.a * &x_start)
+                + Complex::with_val(PREC, &ex.alpha * &m_start));
             let next = ex.solve(&prev, x_start, v_start);
             ex.pieces.push(next.clone());
             prev = next;
@@ -87,7 +97,8 @@ impl Exact {
             for (m, coef) in p.polys[r].iter().enumerate() {
                 if m > 0 {
                     taum *= &tau;
-                    im = Complex::with_val(PREC, &e * &taum) / lam - Complex::with_val(PREC, &im * (m as u32)) / lam;
+                    im = Complex::with_val(PREC, &e * &taum) / lam
+                        - Complex::with_val(PREC, &im * (m as u32)) / lam;
                 }
                 v += Complex::with_val(PREC, coef * &im);
             }
@@ -100,7 +111,7 @@ impl Exact {
     fn solve(&self, prev: &Piece, x_start: Complex, v_start: Complex) -> Piece {
         let mut polys: [Vec<Complex>; 2] = [vec![], vec![]];
         let mut dp0 = c(0.0); // particular x_p'(0)
-        for r in 0..2 {
+        for (r, out) in polys.iter_mut().enumerate() {
             let p = &prev.polys[r];
             let d = Complex::with_val(PREC, &self.lam[r] * 2u32) + &self.a;
             // R = Σ_m p_m Σ_i α (−1)^i m!/(m−i)! s^{m−i} / D^{i+1};  Q = ∫_0^s R
@@ -121,14 +132,14 @@ impl Exact {
             }
             let mut q = vec![c(0.0); deg + 1];
             for (j, rj) in rpoly.iter().enumerate() {
-                if j + 1 <= deg {
+                if j < deg {
                     q[j + 1] = Complex::with_val(PREC, rj / ((j + 1) as u32));
                 }
             }
             if deg > 0 {
                 dp0 += &rpoly[0];
             }
-            polys[r] = q;
+            *out = q;
         }
         // x_p(0) = cst; homogeneous A1 + A2 = x_start − cst, λ1 A1 + λ2 A2 = v_start − dp0
         let rhs1 = Complex::with_val(PREC, &x_start - &prev.cst);
@@ -142,7 +153,10 @@ impl Exact {
             }
             polys[r][0] += ar;
         }
-        Piece { cst: prev.cst.clone(), polys }
+        Piece {
+            cst: prev.cst.clone(),
+            polys,
+        }
     }
 
     fn value(&self, t: f64) -> f64 {
@@ -158,7 +172,11 @@ fn check(a: f64, alpha: f64, tau: f64, x0: f64, t_end: f64, tol: f64) {
     // the exact solution satisfies the equation at t = 0 and is continuous at τ
     let d = Dde::linear_distributed(Konst::exact(a), Konst::exact(alpha), tau).unwrap();
     let hist = History::constant(vec![x0]);
-    let opts = FastOptions { order: 16, step: Some(tau / 16.0), tol: None };
+    let opts = FastOptions {
+        order: 16,
+        step: Some(tau / 16.0),
+        tol: None,
+    };
     let tr = sample(&d, &hist, t_end, 0.37, &opts).unwrap();
     assert_eq!(*tr.t.last().unwrap(), t_end);
     let mut worst: f64 = 0.0;
@@ -166,7 +184,10 @@ fn check(a: f64, alpha: f64, tau: f64, x0: f64, t_end: f64, tol: f64) {
         let e = (x[0] - ex.value(*t)).abs();
         worst = worst.max(e);
     }
-    assert!(worst < tol, "a = {a}, α = {alpha}, τ = {tau}: max error {worst:e}");
+    assert!(
+        worst < tol,
+        "a = {a}, α = {alpha}, τ = {tau}: max error {worst:e}"
+    );
 }
 
 #[test]
@@ -213,7 +234,11 @@ fn exact_solution_inside_verified_enclosure() {
     let (a, alpha, tau, x0) = (1.0, 3.0, 1.0, 1.0);
     let ex = Exact::new(a, alpha, tau, x0, 11);
     let d = Dde::linear_distributed(Konst::exact(a), Konst::exact(alpha), tau).unwrap();
-    let opts = VerifiedOptions { order: 8, step: 1.0 / 32.0, pool: 16 };
+    let opts = VerifiedOptions {
+        order: 8,
+        step: 1.0 / 32.0,
+        pool: 16,
+    };
     let run = enclose(&d, &History::constant(vec![x0]), 10.0, 0.25, &opts).unwrap();
     for (t, b) in run.t.iter().zip(&run.bounds) {
         let v = ex.value(*t);

@@ -16,12 +16,22 @@ fn load(name: &str) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
-fn compare(dde: &Dde, hist: f64, data: &[(f64, f64, f64)], dt: f64, opts: &FastOptions, tol: f64) -> f64 {
+fn compare(
+    dde: &Dde,
+    hist: f64,
+    data: &[(f64, f64, f64)],
+    dt: f64,
+    opts: &FastOptions,
+    tol: f64,
+) -> f64 {
     let t_end = data.last().unwrap().0;
     let tr = sample(dde, &History::constant(vec![hist]), t_end, dt, opts).unwrap();
     let mut worst: f64 = 0.0;
     for &(t, x, err) in data {
-        assert!(err < tol / 10.0, "reference error estimate {err} at t = {t} too large for the test");
+        assert!(
+            err < tol / 10.0,
+            "reference error estimate {err} at t = {t} too large for the test"
+        );
         let j = (t / dt).round() as usize;
         assert!((tr.t[j] - t).abs() < 1e-9);
         worst = worst.max((tr.x[j][0] - x).abs());
@@ -34,15 +44,48 @@ fn compare(dde: &Dde, hist: f64, data: &[(f64, f64, f64)], dt: f64, opts: &FastO
 fn wright_equation_matches_reference() {
     let data = load("wright.csv");
     let d = Dde::wright(Konst::exact(1.5)).unwrap();
-    compare(&d, 0.5, &data, 0.5, &FastOptions { order: 16, step: Some(1.0 / 16.0), tol: None }, 1e-12);
+    compare(
+        &d,
+        0.5,
+        &data,
+        0.5,
+        &FastOptions {
+            order: 16,
+            step: Some(1.0 / 16.0),
+            tol: None,
+        },
+        1e-12,
+    );
 }
 
 #[test]
 fn mackey_glass_a1_matches_reference() {
     let data = load("mackey_glass_a1.csv");
     let d = Dde::mackey_glass(Konst::near(0.2), Konst::near(0.1), 10, 14.0).unwrap();
-    let w = compare(&d, 0.5, &data, 10.0, &FastOptions { order: 16, step: Some(0.25), tol: None }, 1e-9);
+    let w = compare(
+        &d,
+        0.5,
+        &data,
+        10.0,
+        &FastOptions {
+            order: 16,
+            step: Some(0.25),
+            tol: None,
+        },
+        1e-9,
+    );
     eprintln!("Mackey-Glass A1, h = 0.25, order 16: max deviation {w:e}");
     // a coarse run is still accurate to 1e-6
-    compare(&d, 0.5, &data, 10.0, &FastOptions { order: 10, step: Some(0.5), tol: None }, 1e-6);
+    compare(
+        &d,
+        0.5,
+        &data,
+        10.0,
+        &FastOptions {
+            order: 10,
+            step: Some(0.5),
+            tol: None,
+        },
+        1e-6,
+    );
 }

@@ -14,12 +14,26 @@ fn run(alpha: f64, t_end: f64) -> (Vec<f64>, Vec<Vec<f64>>) {
     let dde = sys.dde(Konst::near(alpha)).unwrap();
     let mut h = History::constant(vec![0.0; 6]);
     h.perturb("noise:1e-3:1").unwrap();
-    let tr = sample(&dde, &h, t_end, 0.01, &FastOptions { order: 14, step: Some(0.1), tol: None }).unwrap();
+    let tr = sample(
+        &dde,
+        &h,
+        t_end,
+        0.01,
+        &FastOptions {
+            order: 14,
+            step: Some(0.1),
+            tol: None,
+        },
+    )
+    .unwrap();
     (tr.t, tr.x)
 }
 
 fn max_abs(x: &[Vec<f64>], from: usize, to: usize) -> f64 {
-    x[from..to].iter().flat_map(|r| r.iter()).fold(0.0f64, |m, v| m.max(v.abs()))
+    x[from..to]
+        .iter()
+        .flat_map(|r| r.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
 /// Mean period of upward zero crossings of agent i on the rows [from, len).
@@ -58,8 +72,14 @@ fn oscillation_above_critical_alpha_has_predicted_period() {
     assert!(late > 1e-3, "no oscillation: late amplitude {late:e}");
     let p = period(&t, &x, 4, 30_000);
     let want = 2.0 * std::f64::consts::PI / BETA0;
-    assert!((p - want).abs() < 0.01 * want, "period {p} vs 2π/β₀ = {want}");
+    assert!(
+        (p - want).abs() < 0.01 * want,
+        "period {p} vs 2π/β₀ = {want}"
+    );
     // the oscillation lives in V2: the consensus (mean of the agents) stays at zero
-    let mean_late = x[35_000..].iter().map(|r| r.iter().sum::<f64>().abs() / 6.0).fold(0.0, f64::max);
+    let mean_late = x[35_000..]
+        .iter()
+        .map(|r| r.iter().sum::<f64>().abs() / 6.0)
+        .fold(0.0, f64::max);
     assert!(mean_late < 1e-3 * late, "mean {mean_late:e}");
 }

@@ -10,15 +10,37 @@ fn capd_mackey_glass_setting_width() {
     // 1.39e-9 (CAPD 2023).
     let d = Dde::mackey_glass(Konst::exact(2.0), Konst::exact(1.0), 8, 2.0).unwrap();
     let hist = History::constant(vec![1.1]);
-    let opts = VerifiedOptions { order: 4, step: 2.0 / 128.0, pool: 64 };
+    let opts = VerifiedOptions {
+        order: 4,
+        step: 2.0 / 128.0,
+        pool: 64,
+    };
     let run = enclose(&d, &hist, 24.0, 0.5, &opts).unwrap();
-    eprintln!("CAPD setting (order 4, h = 1/64, 64 symbols): max width {:e}", run.max_width);
+    eprintln!(
+        "CAPD setting (order 4, h = 1/64, 64 symbols): max width {:e}",
+        run.max_width
+    );
     // the fast solution lies inside every enclosure
-    let tr = sample(&d, &hist, 24.0, 0.5, &FastOptions { order: 20, step: Some(1.0 / 64.0), tol: None }).unwrap();
+    let tr = sample(
+        &d,
+        &hist,
+        24.0,
+        0.5,
+        &FastOptions {
+            order: 20,
+            step: Some(1.0 / 64.0),
+            tol: None,
+        },
+    )
+    .unwrap();
     for (r, (t, x)) in tr.t.iter().zip(&tr.x).enumerate() {
         let (lo, hi) = run.bounds[r][0];
         assert_eq!(run.t[r], *t);
-        assert!(lo <= x[0] && x[0] <= hi, "t = {t}: {} not in [{lo}, {hi}]", x[0]);
+        assert!(
+            lo <= x[0] && x[0] <= hi,
+            "t = {t}: {} not in [{lo}, {hi}]",
+            x[0]
+        );
     }
     assert!(run.max_width < 1e-6, "max width {:e}", run.max_width);
 }
@@ -28,9 +50,16 @@ fn capd_mackey_glass_order_8_reaches_1e_10() {
     // same problem and step, Taylor order 8: the target width 1e-10
     let d = Dde::mackey_glass(Konst::exact(2.0), Konst::exact(1.0), 8, 2.0).unwrap();
     let hist = History::constant(vec![1.1]);
-    let opts = VerifiedOptions { order: 8, step: 2.0 / 128.0, pool: 16 };
+    let opts = VerifiedOptions {
+        order: 8,
+        step: 2.0 / 128.0,
+        pool: 16,
+    };
     let run = enclose(&d, &hist, 24.0, 1.0, &opts).unwrap();
-    eprintln!("CAPD problem, order 8, h = 1/64, 16 symbols: max width {:e}", run.max_width);
+    eprintln!(
+        "CAPD problem, order 8, h = 1/64, 16 symbols: max width {:e}",
+        run.max_width
+    );
     assert!(run.max_width <= 1e-10, "max width {:e}", run.max_width);
 }
 
@@ -51,7 +80,11 @@ fn mackey_glass_a1_reference_inside_enclosure() {
     // DDETST A1 (τ = 14): the RK4/Richardson reference (tests/data/simulate) at t = 0, 10, …, 150
     let data = load("mackey_glass_a1.csv");
     let d = Dde::mackey_glass(Konst::near(0.2), Konst::near(0.1), 10, 14.0).unwrap();
-    let opts = VerifiedOptions { order: 8, step: 14.0 / 64.0, pool: 12 };
+    let opts = VerifiedOptions {
+        order: 8,
+        step: 14.0 / 64.0,
+        pool: 12,
+    };
     let run = enclose(&d, &History::constant(vec![0.5]), 150.0, 10.0, &opts).unwrap();
     let mut n = 0;
     for (t, x) in data.iter().filter(|(t, _)| *t <= 150.0) {
@@ -68,7 +101,17 @@ fn mackey_glass_a1_reference_inside_enclosure() {
 #[test]
 fn verified_rejects_inexact_grid() {
     let d = Dde::wright(Konst::exact(1.5)).unwrap();
-    let e = enclose(&d, &History::constant(vec![0.5]), 1.0, 0.1, &VerifiedOptions { order: 4, step: 0.3, pool: 8 });
+    let e = enclose(
+        &d,
+        &History::constant(vec![0.5]),
+        1.0,
+        0.1,
+        &VerifiedOptions {
+            order: 4,
+            step: 0.3,
+            pool: 8,
+        },
+    );
     assert!(e.unwrap_err().to_string().contains("does not divide"));
 }
 
@@ -76,11 +119,27 @@ fn verified_rejects_inexact_grid() {
 #[test]
 #[ignore]
 fn explore_capd_setting() {
-    let env = |k: &str, d: usize| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+    let env = |k: &str, d: usize| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
     let d = Dde::mackey_glass(Konst::exact(2.0), Konst::exact(1.0), 8, 2.0).unwrap();
     let hist = History::constant(vec![1.1]);
-    let opts = VerifiedOptions { order: env("VER_ORDER", 4), step: 2.0 / env("VER_P", 128) as f64, pool: env("VER_POOL", 0) };
+    let opts = VerifiedOptions {
+        order: env("VER_ORDER", 4),
+        step: 2.0 / env("VER_P", 128) as f64,
+        pool: env("VER_POOL", 0),
+    };
     let t = std::time::Instant::now();
     let run = enclose(&d, &hist, 24.0, 0.5, &opts).unwrap();
-    eprintln!("order {} p {} pool {}: max width {:e} in {:?}", opts.order, 2.0 / opts.step, opts.pool, run.max_width, t.elapsed());
+    eprintln!(
+        "order {} p {} pool {}: max width {:e} in {:?}",
+        opts.order,
+        2.0 / opts.step,
+        opts.pool,
+        run.max_width,
+        t.elapsed()
+    );
 }

@@ -13,6 +13,10 @@ pub fn parse_konst(what: &str, s: &str) -> Result<Konst, String> {
     Ok(konst_of(&q))
 }
 
+fn positive(x: f64) -> bool {
+    x > 0.0 && x.is_finite()
+}
+
 fn parse_f64(what: &str, s: &str) -> Result<f64, String> {
     Ok(parse_konst(what, s)?.mid)
 }
@@ -32,7 +36,11 @@ pub fn load_system(path: Option<&std::path::Path>) -> Result<System, String> {
 }
 
 /// The history from `--history` (default `const:0`) and `--perturb`.
-pub fn build_history(sys: &System, history: Option<&str>, perturb: Option<&str>) -> Result<History, String> {
+pub fn build_history(
+    sys: &System,
+    history: Option<&str>,
+    perturb: Option<&str>,
+) -> Result<History, String> {
     let mut h = match history {
         Some(s) => History::parse(s, sys.n).map_err(|e| e.to_string())?,
         None => History::constant(vec![0.0; sys.n]),
@@ -60,15 +68,19 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     let sys = load_system(a.model.as_deref())?;
     let alpha = parse_konst("alpha", &a.alpha)?;
     let t_end = parse_f64("t-end", &a.t_end)?;
-    if !(t_end > 0.0) {
+    if !positive(t_end) {
         return Err(format!("--t-end {t_end} must be positive"));
     }
     let hist = build_history(&sys, a.history.as_deref(), a.perturb.as_deref())?;
     let dde = sys.dde(alpha).map_err(|e| e.to_string())?;
-    let step = a.step.as_deref().map(|s| parse_f64("step", s)).transpose()?;
+    let step = a
+        .step
+        .as_deref()
+        .map(|s| parse_f64("step", s))
+        .transpose()?;
     let tol = a.tol.as_deref().map(|s| parse_f64("tol", s)).transpose()?;
     if let Some(t) = tol {
-        if !(t > 0.0) {
+        if !positive(t) {
             return Err(format!("--tol {t} must be positive"));
         }
     }
@@ -76,29 +88,50 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
         Some(s) => parse_f64("dt", s)?,
         None => (t_end / 1000.0).max(1e-3),
     };
-    if !(dt > 0.0) {
+    if !positive(dt) {
         return Err(format!("--dt {dt} must be positive"));
     }
     if hist.constant.iter().all(|&c| c == 0.0) && hist.modes.is_empty() {
         eprintln!("hopfcert: note: the history is the consensus x = 0, an equilibrium; use --history or --perturb to leave it");
     }
     let (t, x, bounds) = if a.verified {
+        let step = match step {
+            Some(h) => h,
+            None => crate::simulate::verified::default_step(&dde).ok_or(
+                "no power-of-two step divides every delay exactly: give --step H with H dividing each delay in double precision",
+            )?,
+        };
         let opts = crate::simulate::verified::VerifiedOptions {
             order: 8,
-            step: step.unwrap_or(sys.tau_max() / 64.0),
-            ..Default::default()
+            step,
+            pool: 24 * sys.n,
         };
-        let run = crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts).map_err(|e| e.to_string())?;
+        let run = crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts)
+            .map_err(|e| e.to_string())?;
         eprintln!(
             "verified: {} steps, h = {}, order {}, max enclosure width {:e}",
             run.steps, run.h, run.order, run.max_width
         );
-        let mid: Vec<Vec<f64>> = run.bounds.iter().map(|r| r.iter().map(|&(l, h)| 0.5 * (l + h)).collect()).collect();
+        let mid: Vec<Vec<f64>> = run
+            .bounds
+            .iter()
+            .map(|r| r.iter().map(|&(l, h)| 0.5 * (l + h)).collect())
+            .collect();
         (run.t, mid, Some(run.bounds))
     } else {
-        let opts = FastOptions { order: 16, step, tol: tol.or(Some(1e-13)) };
-        let h = Grid::new(&dde.delays, step.unwrap_or_else(|| default_step(&dde))).map_err(|e| e.to_string())?.h;
-        let pb = if t_end / h > 20_000.0 { progress_bar(t_end) } else { None };
+        let opts = FastOptions {
+            order: 16,
+            step,
+            tol: tol.or(Some(1e-13)),
+        };
+        let h = Grid::new(&dde.delays, step.unwrap_or_else(|| default_step(&dde)))
+            .map_err(|e| e.to_string())?
+            .h;
+        let pb = if t_end / h > 20_000.0 {
+            progress_bar(t_end)
+        } else {
+            None
+        };
         let mut last = 0u64;
         let tr = sample_with(&dde, &hist, t_end, dt, &opts, &mut |tt| {
             if let Some(pb) = &pb {
@@ -115,17 +148,24 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             pb.finish_and_clear();
         }
         if let Some(s) = &tr.stats {
-            eprintln!("fast Taylor: {} steps, h = {}, mean degree {:.1}", s.steps, s.h, s.mean_degree);
+            eprintln!(
+                "fast Taylor: {} steps, h = {}, mean degree {:.1}",
+                s.steps, s.h, s.mean_degree
+            );
         }
         (tr.t, tr.x, None)
     };
-    let write = |w: &mut dyn Write| crate::simulate::output::write_csv(w, &t, &x, bounds.as_deref());
+    let write =
+        |w: &mut dyn Write| crate::simulate::output::write_csv(w, &t, &x, bounds.as_deref());
     match &a.output {
         Some(p) => {
             let mut f = std::io::BufWriter::new(
-                std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?,
+                std::fs::File::create(p)
+                    .map_err(|e| format!("cannot write {}: {e}", p.display()))?,
             );
-            write(&mut f).and_then(|_| f.flush()).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+            write(&mut f)
+                .and_then(|_| f.flush())
+                .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
         }
         None => {
             let out = std::io::stdout();
@@ -138,8 +178,11 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
         }
     }
     if let Some(p) = &a.plot {
-        let widths: Option<Vec<f64>> =
-            bounds.as_ref().map(|b| b.iter().map(|r| r.iter().map(|&(l, h)| h - l).fold(0.0, f64::max)).collect());
+        let widths: Option<Vec<f64>> = bounds.as_ref().map(|b| {
+            b.iter()
+                .map(|r| r.iter().map(|&(l, h)| h - l).fold(0.0, f64::max))
+                .collect()
+        });
         let title = format!("alpha = {}", a.alpha);
         crate::simulate::plot::plot_trajectories(p, &title, &t, &x, widths.as_deref())?;
     }
@@ -155,7 +198,9 @@ pub fn branches(args: BranchesArgs) -> i32 {
 }
 
 fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
-    use crate::simulate::experiment::{group_closure, run_branches, uav_v2_patterns, BranchSettings, Pattern};
+    use crate::simulate::experiment::{
+        group_closure, run_branches, uav_v2_patterns, BranchSettings, Pattern,
+    };
     let m = model::load_or_default(a.model.as_deref()).map_err(|e| e.to_string())?;
     m.component(&a.component).map_err(|e| e.to_string())?;
     let sys = System::from_model(&m).map_err(|e| e.to_string())?;
@@ -166,7 +211,11 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
         && sys.coupling == uav.coupling
         && (sys.a, sys.b, sys.tau) == (uav.a, uav.b, uav.tau);
     // first critical point of the embedded model's V2 (seed-errata "Holds", reproduced digits)
-    let (alpha_c, beta_c) = if is_uav_v2 { (Some(6.0109295), Some(3.4310143)) } else { (None, None) };
+    let (alpha_c, beta_c) = if is_uav_v2 {
+        (Some(6.0109295), Some(3.4310143))
+    } else {
+        (None, None)
+    };
     let alpha = match (&a.alpha, alpha_c) {
         (Some(s), _) => parse_konst("alpha", s)?,
         (None, Some(_)) => Konst::near(6.2),
@@ -178,7 +227,11 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
         (None, None) => return Err("--beta is required (beta of the component's first critical point; see `certify critical`)".into()),
     };
     let patterns: Vec<Pattern> = if !a.patterns.is_empty() {
-        a.patterns.iter().map(|p| Pattern::parse(p, sys.n)).collect::<Result<_, _>>().map_err(|e| e.to_string())?
+        a.patterns
+            .iter()
+            .map(|p| Pattern::parse(p, sys.n))
+            .collect::<Result<_, _>>()
+            .map_err(|e| e.to_string())?
     } else if is_uav_v2 {
         uav_v2_patterns()
     } else {
@@ -193,7 +246,9 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
     let t_end = parse_f64("t-end", &a.t_end)?;
     let window = parse_f64("window", &a.window)?;
     if !(noise >= 0.0 && kick > 0.0 && t_end > 0.0 && window > 0.0 && window <= t_end) {
-        return Err("need --noise >= 0, --kick > 0, --t-end > 0 and 0 < --window <= --t-end".into());
+        return Err(
+            "need --noise >= 0, --kick > 0, --t-end > 0 and 0 < --window <= --t-end".into(),
+        );
     }
     let settings = BranchSettings {
         alpha,
@@ -215,26 +270,71 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
             "patterns": patterns, "group_order": group.len(), "runs": runs,
             "certified": false,
         });
-        println!("{}", serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?
+        );
         return Ok(EXIT_OK);
     }
-    println!("model: {}; component {}; alpha = {}; beta0 = {beta0} (2pi/beta0 = {period0:.6})", m.name, a.component, alpha.mid);
+    println!(
+        "model: {}; component {}; alpha = {}; beta0 = {beta0} (2pi/beta0 = {period0:.6})",
+        m.name, a.component, alpha.mid
+    );
     if let Some(c) = alpha_c {
-        println!("critical alpha ≈ {c} (alpha/critical = {:.4})", alpha.mid / c);
+        println!(
+            "critical alpha ≈ {c} (alpha/critical = {:.4})",
+            alpha.mid / c
+        );
     }
     println!("starts: kick {kick} along each pattern, uniform noise {noise} per agent; t in [0, {t_end}], windows of {window}; floating point, not certified");
-    println!("{:<12} {:>4}  {:<12} {:>10} {:>9} {:>8} {:>9}  {:<14} phases (deg, agents 1..n)", "start", "seed", "settles on", "similarity", "period", "ratio", "amplitude", "start left at");
+    println!(
+        "{:<12} {:>4}  {:<12} {:>10} {:>9} {:>8} {:>9}  {:<14} phases (deg, agents 1..n)",
+        "start",
+        "seed",
+        "settles on",
+        "similarity",
+        "period",
+        "ratio",
+        "amplitude",
+        "start left at"
+    );
     let mut tally: std::collections::BTreeMap<String, usize> = Default::default();
     for r in &runs {
-        let left = r.windows.iter().find(|w| w.1 != r.start).map_or("never".to_string(), |w| format!("t ≈ {}", w.0));
-        let ph: Vec<String> = r.last.phase_deg.iter().map(|p| if p.is_nan() { "-".into() } else { format!("{p:.0}") }).collect();
+        let left = r
+            .windows
+            .iter()
+            .find(|w| w.1 != r.start)
+            .map_or("never".to_string(), |w| format!("t ≈ {}", w.0));
+        let ph: Vec<String> = r
+            .last
+            .phase_deg
+            .iter()
+            .map(|p| {
+                if p.is_nan() {
+                    "-".into()
+                } else {
+                    format!("{p:.0}")
+                }
+            })
+            .collect();
         println!(
             "{:<12} {:>4}  {:<12} {:>10.4} {:>9.5} {:>8.4} {:>9.4}  {:<14} {}",
-            r.start, r.seed, r.last.pattern, r.last.similarity, r.last.period, r.period_ratio, r.last.amplitude, left, ph.join(" ")
+            r.start,
+            r.seed,
+            r.last.pattern,
+            r.last.similarity,
+            r.last.period,
+            r.period_ratio,
+            r.last.amplitude,
+            left,
+            ph.join(" ")
         );
         *tally.entry(r.last.pattern.clone()).or_default() += 1;
     }
-    let t: Vec<String> = tally.iter().map(|(k, v)| format!("{k} {v}/{}", runs.len())).collect();
+    let t: Vec<String> = tally
+        .iter()
+        .map(|(k, v)| format!("{k} {v}/{}", runs.len()))
+        .collect();
     println!("settled: {}", t.join(", "));
     Ok(EXIT_OK)
 }

@@ -37,7 +37,11 @@ fn up_mul(a: f64, b: f64) -> f64 {
 impl Aff {
     /// The interval `x`, exactly, with no symbols.
     pub fn from_interval(x: Interval) -> Aff {
-        Aff { c: x, terms: vec![], err: 0.0 }
+        Aff {
+            c: x,
+            terms: vec![],
+            err: 0.0,
+        }
     }
     pub fn point(x: f64) -> Aff {
         Aff::from_interval(pt(x))
@@ -113,7 +117,11 @@ impl Aff {
                 j += 1;
             }
         }
-        Aff { c: self.c + o.c * sg, terms, err: up_add(self.err, o.err) }
+        Aff {
+            c: self.c + o.c * sg,
+            terms,
+            err: up_add(self.err, o.err),
+        }
     }
     /// f(self) for a C¹ function by the mean-value linearisation at the centre's midpoint y0:
     /// f(y) ∈ f(y0) + f'(y0)(y − y0) + (f'(Y) − f'(y0))(Y − y0), Y the range.
@@ -187,7 +195,11 @@ impl Mul for Aff {
         }
         let mut err = up_add(up_mul(self.err, c2.mag()), up_mul(o.err, c1.mag()));
         err = up_add(err, up_mul(self.radius(), o.radius()));
-        Aff { c: c1 * c2, terms, err }
+        Aff {
+            c: c1 * c2,
+            terms,
+            err,
+        }
     }
 }
 impl Div for Aff {
@@ -246,7 +258,8 @@ mod tests {
         let y = Aff::with_symbol(Interval::try_from((-0.2, 0.4)).unwrap(), 1);
         let d = x.clone() - x.clone();
         assert!(d.range().mag() < 1e-15);
-        let p = x.clone() * y.clone() + x.clone().tanh() - (y.clone() / (x.clone() + Aff::point(1.0)));
+        let p =
+            x.clone() * y.clone() + x.clone().tanh() - (y.clone() / (x.clone() + Aff::point(1.0)));
         for &ex in &[-1.0, -0.3, 0.5, 1.0] {
             for &ey in &[-1.0, 0.0, 0.7, 1.0] {
                 let xv = 1.0 + 0.1 * ex;

@@ -30,22 +30,36 @@ impl Pattern {
     /// Parses `NAME=A1@P1,…,An@Pn` (amplitude @ phase in degrees; `@P` may be left out).
     pub fn parse(s: &str, n: usize) -> Result<Pattern, SimError> {
         let bad = |m: String| SimError::BadOption(format!("pattern '{s}': {m}"));
-        let (name, list) = s.split_once('=').ok_or_else(|| bad("expected NAME=A1@P1,...".into()))?;
+        let (name, list) = s
+            .split_once('=')
+            .ok_or_else(|| bad("expected NAME=A1@P1,...".into()))?;
         let mut z = vec![];
         for item in list.split(',') {
             let (a, p) = match item.split_once('@') {
                 Some((a, p)) => (a, p),
                 None => (item, "0"),
             };
-            let a: f64 = a.trim().parse().map_err(|_| bad(format!("amplitude '{a}' is not a number")))?;
-            let p: f64 = p.trim().parse().map_err(|_| bad(format!("phase '{p}' is not a number")))?;
+            let a: f64 = a
+                .trim()
+                .parse()
+                .map_err(|_| bad(format!("amplitude '{a}' is not a number")))?;
+            let p: f64 = p
+                .trim()
+                .parse()
+                .map_err(|_| bad(format!("phase '{p}' is not a number")))?;
             let c = Complex64::from_polar(a, p.to_radians());
             z.push((c.re, c.im));
         }
         if z.len() != n {
-            return Err(bad(format!("{} entries but the system has {n} agents", z.len())));
+            return Err(bad(format!(
+                "{} entries but the system has {n} agents",
+                z.len()
+            )));
         }
-        Ok(Pattern { name: name.trim().to_string(), z })
+        Ok(Pattern {
+            name: name.trim().to_string(),
+            z,
+        })
     }
 }
 
@@ -61,11 +75,20 @@ pub fn uav_v2_patterns() -> Vec<Pattern> {
     let w2 = w * w;
     let pr = |v: &[f64]| v.iter().map(|&a| (a, 0.0)).collect();
     vec![
-        Pattern { name: "standing".into(), z: pr(&[-1.0, -1.0, -1.0, -1.0, 2.0, 2.0]) },
-        Pattern { name: "twisted".into(), z: pr(&[-1.0, 1.0, -1.0, 1.0, 0.0, 0.0]) },
+        Pattern {
+            name: "standing".into(),
+            z: pr(&[-1.0, -1.0, -1.0, -1.0, 2.0, 2.0]),
+        },
+        Pattern {
+            name: "twisted".into(),
+            z: pr(&[-1.0, 1.0, -1.0, 1.0, 0.0, 0.0]),
+        },
         Pattern {
             name: "travelling".into(),
-            z: [1.0.into(), w, 1.0.into(), w, w2, w2].iter().map(|c: &Complex64| (c.re, c.im)).collect(),
+            z: [1.0.into(), w, 1.0.into(), w, w2, w2]
+                .iter()
+                .map(|c: &Complex64| (c.re, c.im))
+                .collect(),
         },
     ]
 }
@@ -109,10 +132,20 @@ pub struct Measurement {
 }
 
 /// Measures the rows of `(t, x)` with `t ≥ from` against the patterns.
-pub fn measure(t: &[f64], x: &[Vec<f64>], from: f64, patterns: &[Pattern], group: &[Vec<usize>], beta_hint: f64) -> Measurement {
+pub fn measure(
+    t: &[f64],
+    x: &[Vec<f64>],
+    from: f64,
+    patterns: &[Pattern],
+    group: &[Vec<usize>],
+    beta_hint: f64,
+) -> Measurement {
     let rows: Vec<usize> = (0..t.len()).filter(|&r| t[r] >= from).collect();
     let n = x[0].len();
-    let amplitude = rows.iter().flat_map(|&r| x[r].iter()).fold(0.0f64, |m, v| m.max(v.abs()));
+    let amplitude = rows
+        .iter()
+        .flat_map(|&r| x[r].iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()));
     let big = (0..n)
         .max_by(|&a, &b| {
             let ma = rows.iter().map(|&r| x[r][a].abs()).fold(0.0, f64::max);
@@ -127,10 +160,18 @@ pub fn measure(t: &[f64], x: &[Vec<f64>], from: f64, patterns: &[Pattern], group
             ups.push(t[w[0]] + (t[w[1]] - t[w[0]]) * a / (a - b));
         }
     }
-    let period = if ups.len() >= 3 { (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64 } else { f64::NAN };
+    let period = if ups.len() >= 3 {
+        (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64
+    } else {
+        f64::NAN
+    };
     // first harmonic over whole periods between the first and last upward crossing
     let (omega, t0, t1) = if period.is_finite() {
-        (2.0 * std::f64::consts::PI / period, ups[0], ups[ups.len() - 1])
+        (
+            2.0 * std::f64::consts::PI / period,
+            ups[0],
+            ups[ups.len() - 1],
+        )
     } else {
         (beta_hint, from, *t.last().unwrap())
     };
@@ -168,7 +209,9 @@ pub fn measure(t: &[f64], x: &[Vec<f64>], from: f64, patterns: &[Pattern], group
                 gp[g[i]] = pc[i];
             }
             for conj in [false, true] {
-                let ip: Complex64 = (0..n).map(|i| z[i] * if conj { gp[i] } else { gp[i].conj() }).sum();
+                let ip: Complex64 = (0..n)
+                    .map(|i| z[i] * if conj { gp[i] } else { gp[i].conj() })
+                    .sum();
                 if nz > 0.0 && np > 0.0 {
                     best = best.max(ip.norm() / (nz * np));
                 }
@@ -176,7 +219,11 @@ pub fn measure(t: &[f64], x: &[Vec<f64>], from: f64, patterns: &[Pattern], group
         }
         sims.push(best);
     }
-    let (bi, bs) = sims.iter().cloned().enumerate().fold((0, -1.0), |acc, (i, s)| if s > acc.1 { (i, s) } else { acc });
+    let (bi, bs) =
+        sims.iter().cloned().enumerate().fold(
+            (0, -1.0),
+            |acc, (i, s)| if s > acc.1 { (i, s) } else { acc },
+        );
     let refi = if z[0].norm() > 1e-3 * nz { 0 } else { big };
     let phase_deg = z
         .iter()
@@ -232,10 +279,19 @@ pub struct BranchRun {
 }
 
 /// Runs every (pattern, seed) start; non-rigorous floating-point simulations.
-pub fn run_branches(sys: &System, patterns: &[Pattern], group: &[Vec<usize>], s: &BranchSettings) -> Result<Vec<BranchRun>, SimError> {
+pub fn run_branches(
+    sys: &System,
+    patterns: &[Pattern],
+    group: &[Vec<usize>],
+    s: &BranchSettings,
+) -> Result<Vec<BranchRun>, SimError> {
     let dde: Dde = sys.dde(s.alpha)?;
     let n = sys.n;
-    let opts = FastOptions { order: s.order, step: Some(s.step), tol: Some(1e-12) };
+    let opts = FastOptions {
+        order: s.order,
+        step: Some(s.step),
+        tol: Some(1e-12),
+    };
     let dt = (2.0 * std::f64::consts::PI / s.beta0) / 40.0;
     let mut out = vec![];
     for p in patterns {
@@ -252,15 +308,25 @@ pub fn run_branches(sys: &System, patterns: &[Pattern], group: &[Vec<usize>], s:
             let mut windows = vec![];
             let mut w0 = 0.0;
             while w0 + s.window <= s.t_end + 1e-9 {
-                let rows: Vec<usize> = (0..tr.t.len()).filter(|&r| tr.t[r] >= w0 && tr.t[r] <= w0 + s.window).collect();
-                let (tt, xx): (Vec<f64>, Vec<Vec<f64>>) = rows.iter().map(|&r| (tr.t[r], tr.x[r].clone())).unzip();
+                let rows: Vec<usize> = (0..tr.t.len())
+                    .filter(|&r| tr.t[r] >= w0 && tr.t[r] <= w0 + s.window)
+                    .collect();
+                let (tt, xx): (Vec<f64>, Vec<Vec<f64>>) =
+                    rows.iter().map(|&r| (tr.t[r], tr.x[r].clone())).unzip();
                 let m = measure(&tt, &xx, w0, patterns, group, s.beta0);
                 windows.push((w0 + s.window, m.pattern.clone(), m.similarity, m.amplitude));
                 w0 += s.window;
             }
             let last = measure(&tr.t, &tr.x, s.t_end - s.window, patterns, group, s.beta0);
             let period_ratio = last.period / (2.0 * std::f64::consts::PI / s.beta0);
-            out.push(BranchRun { start: p.name.clone(), seed, noise: s.noise, windows, last, period_ratio });
+            out.push(BranchRun {
+                start: p.name.clone(),
+                seed,
+                noise: s.noise,
+                windows,
+                last,
+                period_ratio,
+            });
             if s.noise == 0.0 {
                 break;
             }

@@ -22,7 +22,10 @@ pub struct History {
 
 impl History {
     pub fn constant(c: Vec<f64>) -> History {
-        History { constant: c, modes: vec![] }
+        History {
+            constant: c,
+            modes: vec![],
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -37,7 +40,9 @@ impl History {
     pub fn parse(spec: &str, n: usize) -> Result<History, SimError> {
         let bad = |m: String| Err(SimError::BadHistory(m));
         let Some(rest) = spec.strip_prefix("const:") else {
-            return bad(format!("unknown history '{spec}': expected const:X or const:X1,...,X{n}"));
+            return bad(format!(
+                "unknown history '{spec}': expected const:X or const:X1,...,X{n}"
+            ));
         };
         let vals = parse_list(rest).map_err(|e| SimError::BadHistory(format!("'{spec}': {e}")))?;
         match vals.len() {
@@ -57,31 +62,45 @@ impl History {
             if parts.is_empty() || parts.len() > 2 {
                 return bad(format!("'{spec}': expected noise:EPS or noise:EPS:SEED"));
             }
-            let eps = parse_num(parts[0]).map_err(|e| SimError::BadPerturb(format!("'{spec}': noise size {e}")))?;
+            let eps = parse_num(parts[0])
+                .map_err(|e| SimError::BadPerturb(format!("'{spec}': noise size {e}")))?;
             if eps < 0.0 {
                 return bad(format!("'{spec}': the noise size must be >= 0"));
             }
             let seed = match parts.get(1) {
                 None => 0,
-                Some(s) => s.trim().parse::<u64>().map_err(|_| SimError::BadPerturb(format!("'{spec}': seed '{s}' is not a non-negative integer")))?,
+                Some(s) => s.trim().parse::<u64>().map_err(|_| {
+                    SimError::BadPerturb(format!(
+                        "'{spec}': seed '{s}' is not a non-negative integer"
+                    ))
+                })?,
             };
             self.add_noise(eps, seed);
             Ok(())
         } else if let Some(rest) = spec.strip_prefix("dir:") {
             let (list, eps) = match rest.split_once(':') {
-                Some((l, e)) => (l, parse_num(e).map_err(|e| SimError::BadPerturb(format!("'{spec}': size {e}")))?),
+                Some((l, e)) => (
+                    l,
+                    parse_num(e)
+                        .map_err(|e| SimError::BadPerturb(format!("'{spec}': size {e}")))?,
+                ),
                 None => (rest, 1.0),
             };
             let v = parse_list(list).map_err(|e| SimError::BadPerturb(format!("'{spec}': {e}")))?;
             if v.len() != n {
-                return bad(format!("direction has {} entries but the system has {n} agents", v.len()));
+                return bad(format!(
+                    "direction has {} entries but the system has {n} agents",
+                    v.len()
+                ));
             }
             for (c, vi) in self.constant.iter_mut().zip(&v) {
                 *c += eps * vi;
             }
             Ok(())
         } else {
-            bad(format!("unknown perturbation '{spec}': expected noise:EPS[:SEED] or dir:V1,...,V{n}[:EPS]"))
+            bad(format!(
+                "unknown perturbation '{spec}': expected noise:EPS[:SEED] or dir:V1,...,V{n}[:EPS]"
+            ))
         }
     }
 
@@ -145,7 +164,10 @@ impl History {
 }
 
 fn parse_num(s: &str) -> Result<f64, String> {
-    let v: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
     if !v.is_finite() {
         return Err(format!("'{s}' is not finite"));
     }
@@ -165,8 +187,14 @@ mod tests {
 
     #[test]
     fn parse_constant_histories() {
-        assert_eq!(History::parse("const:0.5", 3).unwrap().constant, vec![0.5; 3]);
-        assert_eq!(History::parse("const:1,2,-3", 3).unwrap().constant, vec![1.0, 2.0, -3.0]);
+        assert_eq!(
+            History::parse("const:0.5", 3).unwrap().constant,
+            vec![0.5; 3]
+        );
+        assert_eq!(
+            History::parse("const:1,2,-3", 3).unwrap().constant,
+            vec![1.0, 2.0, -3.0]
+        );
         let e = History::parse("const:1,2", 3).unwrap_err().to_string();
         assert!(e.contains("2 values") && e.contains("3 agents"), "{e}");
         assert!(History::parse("lin:1", 3).is_err());
@@ -185,7 +213,9 @@ mod tests {
         c.perturb("noise:1e-4:8").unwrap();
         assert_ne!(a, c);
         assert!(History::constant(vec![0.0; 2]).perturb("noise:x").is_err());
-        assert!(History::constant(vec![0.0; 2]).perturb("dir:1,2,3").is_err());
+        assert!(History::constant(vec![0.0; 2])
+            .perturb("dir:1,2,3")
+            .is_err());
     }
 
     #[test]
@@ -194,7 +224,11 @@ mod tests {
         hst.add_pattern(3.0, &[1.0, 2.0], &[0.0, 1.0], 0.5);
         let c = hst.jet(1, -0.7, 0.1, 20);
         for &s in &[0.0, 0.3, 1.0] {
-            let v: f64 = c.iter().enumerate().map(|(k, ck)| ck * f64::powi(s, k as i32)).sum();
+            let v: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(k, ck)| ck * f64::powi(s, k as i32))
+                .sum();
             assert!((v - hst.value(1, -0.7 + 0.1 * s)).abs() < 1e-14);
         }
     }

@@ -13,7 +13,11 @@ pub fn plot_trajectories(
     x: &[Vec<f64>],
     widths: Option<&[f64]>,
 ) -> Result<(), String> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
     match ext.as_str() {
         "svg" => {
             let root = SVGBackend::new(path, (1000, 600)).into_drawing_area();
@@ -25,7 +29,10 @@ pub fn plot_trajectories(
             draw(&root, title, t, x, widths, false).map_err(|e| e.to_string())?;
             root.present().map_err(|e| e.to_string())
         }
-        _ => Err(format!("plot file {} must end in .svg or .png", path.display())),
+        _ => Err(format!(
+            "plot file {} must end in .svg or .png",
+            path.display()
+        )),
     }
 }
 
@@ -72,24 +79,39 @@ where
     let mut b = ChartBuilder::on(&top);
     b.margin(10);
     if text {
-        b.caption(title, ("sans-serif", 20)).x_label_area_size(30).y_label_area_size(60);
+        b.caption(title, ("sans-serif", 20))
+            .x_label_area_size(30)
+            .y_label_area_size(60);
     }
     let mut chart = b.build_cartesian_2d(t0..t1, lo..hi)?;
     if text {
         chart.configure_mesh().x_desc("t").y_desc("x_i(t)").draw()?;
     } else {
-        chart.configure_mesh().disable_x_mesh().disable_y_mesh().x_labels(0).y_labels(0).draw()?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .disable_y_mesh()
+            .x_labels(0)
+            .y_labels(0)
+            .draw()?;
     }
     for i in 0..n {
         let color = Palette99::pick(i).to_rgba();
-        let s = chart.draw_series(LineSeries::new(t.iter().zip(x).map(|(&tt, r)| (tt, r[i])), color.stroke_width(1)))?;
+        let s = chart.draw_series(LineSeries::new(
+            t.iter().zip(x).map(|(&tt, r)| (tt, r[i])),
+            color.stroke_width(1),
+        ))?;
         if text {
             s.label(format!("x{}", i + 1))
                 .legend(move |(px, py)| PathElement::new(vec![(px, py), (px + 20, py)], color));
         }
     }
     if text && n > 0 {
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
     }
     if let (Some(area), Some(w)) = (bottom, widths) {
         let wl: Vec<f64> = w.iter().map(|v| v.max(1e-300).log10()).collect();
@@ -98,7 +120,7 @@ where
             a = a.min(v);
             z = z.max(v);
         }
-        if !(z > a) {
+        if z.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
             z = a + 1.0;
         }
         let mut b = ChartBuilder::on(&area);
@@ -108,9 +130,15 @@ where
         }
         let mut c2 = b.build_cartesian_2d(t0..t1, a..z)?;
         if text {
-            c2.configure_mesh().x_desc("t").y_desc("log10 max enclosure width").draw()?;
+            c2.configure_mesh()
+                .x_desc("t")
+                .y_desc("log10 max enclosure width")
+                .draw()?;
         }
-        c2.draw_series(LineSeries::new(t.iter().zip(&wl).map(|(&tt, &v)| (tt, v)), &RED))?;
+        c2.draw_series(LineSeries::new(
+            t.iter().zip(&wl).map(|(&tt, &v)| (tt, v)),
+            &RED,
+        ))?;
     }
     Ok(())
 }

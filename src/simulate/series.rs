@@ -35,15 +35,37 @@ impl Konst {
     pub fn near(x: f64) -> Konst {
         Konst {
             mid: x,
-            lo: x.next_down(),
-            hi: x.next_up(),
+            lo: next_down(x),
+            hi: next_up(x),
         }
     }
 }
 
+/// The largest double below `x` (for finite `x`).
+pub fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// The smallest double above `x` (for finite `x`).
+pub fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
+}
+
 /// A scalar ring in which Taylor coefficients are computed.
 pub trait Coeff:
-    Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Clone
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     fn zero() -> Self;
     fn konst(k: &Konst) -> Self;
@@ -239,7 +261,9 @@ impl Expr {
             d[k] = match node {
                 Node::Const(_) | Node::Delayed(..) => true,
                 Node::Var(_) | Node::Memory(..) => false,
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => d[*a] && d[*b],
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                    d[*a] && d[*b]
+                }
                 Node::Neg(a) | Node::Scale(_, a) | Node::Apply(_, a) => d[*a],
                 Node::Lin(t) => t.iter().all(|(_, a)| d[*a]),
                 // evaluated in step with the state: its order k needs its child's order k + 1
@@ -274,7 +298,9 @@ impl Expr {
                     }
                     vec![]
                 }
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![*a, *b],
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                    vec![*a, *b]
+                }
                 Node::Neg(a) | Node::Scale(_, a) | Node::Apply(_, a) => vec![*a],
                 Node::Lin(t) => t.iter().map(|(_, a)| *a).collect(),
                 Node::Deriv(a) => {
@@ -322,7 +348,11 @@ pub fn shape_coef<T: Coeff>(s: Shape, u: &[T], y: &mut [T], aux: &mut [T], k: us
             }
             // w = 1 − y²; w_0 = 1 − y_0², w_k = −Σ y_i y_{k−i}
             let sq = conv(y, y, k);
-            aux[k] = if k == 0 { T::konst(&Konst::exact(1.0)) - sq } else { -sq };
+            aux[k] = if k == 0 {
+                T::konst(&Konst::exact(1.0)) - sq
+            } else {
+                -sq
+            };
         }
         Shape::Sin => {
             // y = sin u, c = cos u: k y_k = Σ j u_j c_{k−j}; k c_k = −Σ j u_j y_{k−j}
@@ -344,7 +374,11 @@ pub fn shape_coef<T: Coeff>(s: Shape, u: &[T], y: &mut [T], aux: &mut [T], k: us
         Shape::Atan => {
             // q = 1 + u², q y' = u': k q_0 y_k = k u_k − Σ_{j=1}^{k−1} j y_j q_{k−j}
             let sq = conv(u, u, k);
-            aux[k] = if k == 0 { T::konst(&Konst::exact(1.0)) + sq } else { sq };
+            aux[k] = if k == 0 {
+                T::konst(&Konst::exact(1.0)) + sq
+            } else {
+                sq
+            };
             if k == 0 {
                 y[0] = u[0].atan();
             } else {
@@ -392,7 +426,14 @@ impl<T: Coeff> Tape<T> {
         }
     }
 
-    fn eval_node(&mut self, expr: &Expr, id: NodeId, k: usize, x: &[Vec<T>], inp: &dyn StepInputs<T>) {
+    fn eval_node(
+        &mut self,
+        expr: &Expr,
+        id: NodeId,
+        k: usize,
+        x: &[Vec<T>],
+        inp: &dyn StepInputs<T>,
+    ) {
         let v = match &expr.nodes[id] {
             Node::Const(c) => {
                 if k == 0 {
@@ -540,12 +581,30 @@ mod tests {
         // u = t: tanh t = t − t³/3 + 2t⁵/15 − 17t⁷/315; sin t = t − t³/6 + t⁵/120; atan t = t − t³/3 + t⁵/5
         let u = [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         let t = series_of(Shape::Tanh, &u);
-        let want = [0.0, 1.0, 0.0, -1.0 / 3.0, 0.0, 2.0 / 15.0, 0.0, -17.0 / 315.0];
+        let want = [
+            0.0,
+            1.0,
+            0.0,
+            -1.0 / 3.0,
+            0.0,
+            2.0 / 15.0,
+            0.0,
+            -17.0 / 315.0,
+        ];
         for k in 0..8 {
             assert!((t[k] - want[k]).abs() < 1e-15, "tanh {k}");
         }
         let s = series_of(Shape::Sin, &u);
-        let want = [0.0, 1.0, 0.0, -1.0 / 6.0, 0.0, 1.0 / 120.0, 0.0, -1.0 / 5040.0];
+        let want = [
+            0.0,
+            1.0,
+            0.0,
+            -1.0 / 6.0,
+            0.0,
+            1.0 / 120.0,
+            0.0,
+            -1.0 / 5040.0,
+        ];
         for k in 0..8 {
             assert!((s[k] - want[k]).abs() < 1e-15, "sin {k}");
         }
@@ -566,7 +625,11 @@ mod tests {
         let y = series_of(Shape::Tanh, &u);
         for &t in &[0.05f64, 0.1, -0.08] {
             let direct = (0.3 + 0.7 * t - 0.2 * t * t).tanh();
-            let sum: f64 = y.iter().enumerate().map(|(k, c)| c * t.powi(k as i32)).sum();
+            let sum: f64 = y
+                .iter()
+                .enumerate()
+                .map(|(k, c)| c * t.powi(k as i32))
+                .sum();
             assert!((direct - sum).abs() < 1e-14, "t = {t}: {direct} vs {sum}");
         }
     }
@@ -606,7 +669,12 @@ mod tests {
             tape.eval_order(&e, k, &xs, &NoInputs);
         }
         let t: f64 = 0.1;
-        let sum: f64 = tape.vals[q].iter().take(13).enumerate().map(|(k, c)| c * t.powi(k as i32)).sum();
+        let sum: f64 = tape.vals[q]
+            .iter()
+            .take(13)
+            .enumerate()
+            .map(|(k, c)| c * t.powi(k as i32))
+            .sum();
         let direct = 1.1f64.powi(5) / (1.0 + 1.21);
         assert!((sum - direct).abs() < 1e-12, "{sum} vs {direct}");
         assert!(e.check(1, 0, 0).is_ok());

@@ -51,7 +51,10 @@ impl System {
             tau: Konst::exact(tau),
             gamma: Konst::exact(0.0),
             tau1: Konst::exact(0.0),
-            coupling: coupling.into_iter().map(|r| r.into_iter().map(Konst::exact).collect()).collect(),
+            coupling: coupling
+                .into_iter()
+                .map(|r| r.into_iter().map(Konst::exact).collect())
+                .collect(),
             f: Shape::Tanh,
             h: Shape::Tanh,
             g: Shape::Tanh,
@@ -64,7 +67,11 @@ impl System {
         let q = 0.25;
         let antipode = [2usize, 3, 0, 1, 5, 4];
         let c: Vec<Vec<f64>> = (0..6)
-            .map(|i| (0..6).map(|j| if i == j || antipode[i] == j { 0.0 } else { q }).collect())
+            .map(|i| {
+                (0..6)
+                    .map(|j| if i == j || antipode[i] == j { 0.0 } else { q })
+                    .collect()
+            })
             .collect();
         System::distributed(1.0, 1.0, 1.0, c)
     }
@@ -79,18 +86,34 @@ impl System {
         if self.coupling.len() != self.n || self.coupling.iter().any(|r| r.len() != self.n) {
             return bad(format!("the coupling matrix must be {0} x {0}", self.n));
         }
-        let all = [("a", self.a), ("b", self.b), ("tau", self.tau), ("gamma", self.gamma), ("tau1", self.tau1)];
+        let all = [
+            ("a", self.a),
+            ("b", self.b),
+            ("tau", self.tau),
+            ("gamma", self.gamma),
+            ("tau1", self.tau1),
+        ];
         for (name, k) in all {
             if !(k.mid.is_finite() && k.lo.is_finite() && k.hi.is_finite()) {
                 return bad(format!("parameter {name} is not finite"));
             }
         }
-        let win = if self.kind == Kind::Distributed { "tau" } else { "tau2" };
+        let win = if self.kind == Kind::Distributed {
+            "tau"
+        } else {
+            "tau2"
+        };
         if self.tau.mid <= 0.0 {
-            return bad(format!("the memory window {win} = {} must be positive", self.tau.mid));
+            return bad(format!(
+                "the memory window {win} = {} must be positive",
+                self.tau.mid
+            ));
         }
         if self.kind != Kind::Distributed && self.tau1.mid <= 0.0 {
-            return bad(format!("the delay tau1 = {} must be positive", self.tau1.mid));
+            return bad(format!(
+                "the delay tau1 = {} must be positive",
+                self.tau1.mid
+            ));
         }
         if self.kind == Kind::Neutral && self.gamma.lo.abs().max(self.gamma.hi.abs()) >= 1.0 {
             return bad(format!(
@@ -121,8 +144,16 @@ impl System {
             delays.push(self.tau1);
         }
         let xs: Vec<NodeId> = (0..n).map(|i| e.var(i)).collect();
-        let neg_alpha = Konst { mid: -alpha.mid, lo: -alpha.hi, hi: -alpha.lo };
-        let neg_a = Konst { mid: -self.a.mid, lo: -self.a.hi, hi: -self.a.lo };
+        let neg_alpha = Konst {
+            mid: -alpha.mid,
+            lo: -alpha.hi,
+            hi: -alpha.lo,
+        };
+        let neg_a = Konst {
+            mid: -self.a.mid,
+            lo: -self.a.hi,
+            hi: -self.a.lo,
+        };
         let mut rhs = Vec::with_capacity(n);
         for i in 0..n {
             let m = e.memory(i, 0);
@@ -189,19 +220,37 @@ impl Dde {
     ) -> Result<Dde, SimError> {
         for (k, d) in delays.iter().enumerate() {
             if !(d.mid > 0.0 && d.mid.is_finite()) {
-                return Err(SimError::BadSystem(format!("delay {k} = {} must be positive and finite", d.mid)));
+                return Err(SimError::BadSystem(format!(
+                    "delay {k} = {} must be positive and finite",
+                    d.mid
+                )));
             }
         }
         if window_delay.len() != windows.len()
-            || window_delay.iter().zip(&windows).any(|(&d, w)| d >= delays.len() || delays[d] != *w)
+            || window_delay
+                .iter()
+                .zip(&windows)
+                .any(|(&d, w)| d >= delays.len() || delays[d] != *w)
         {
-            return Err(SimError::BadSystem("every memory window must be listed among the delays".into()));
+            return Err(SimError::BadSystem(
+                "every memory window must be listed among the delays".into(),
+            ));
         }
         if rhs.len() != n || rhs.iter().any(|&r| r >= expr.nodes.len()) {
-            return Err(SimError::BadSystem("one right-hand side per state is needed".into()));
+            return Err(SimError::BadSystem(
+                "one right-hand side per state is needed".into(),
+            ));
         }
-        expr.check(n, delays.len(), windows.len()).map_err(SimError::BadSystem)?;
-        Ok(Dde { n, expr, rhs, delays, windows, window_delay })
+        expr.check(n, delays.len(), windows.len())
+            .map_err(SimError::BadSystem)?;
+        Ok(Dde {
+            n,
+            expr,
+            rhs,
+            delays,
+            windows,
+            window_delay,
+        })
     }
 
     /// The largest delay.
@@ -218,7 +267,11 @@ impl Dde {
         let one = e.konst(Konst::exact(1.0));
         let den = e.add(one, p);
         let q = e.div(xd, den);
-        let neg_g = Konst { mid: -gamma.mid, lo: -gamma.hi, hi: -gamma.lo };
+        let neg_g = Konst {
+            mid: -gamma.mid,
+            lo: -gamma.hi,
+            hi: -gamma.lo,
+        };
         let r = e.lin(vec![(beta, q), (neg_g, x)]);
         Dde::new(1, e, vec![r], vec![Konst::exact(tau)], vec![], vec![])
     }
@@ -231,7 +284,11 @@ impl Dde {
         let one = e.konst(Konst::exact(1.0));
         let s = e.add(one, x);
         let p = e.mul(xd, s);
-        let neg = Konst { mid: -alpha.mid, lo: -alpha.hi, hi: -alpha.lo };
+        let neg = Konst {
+            mid: -alpha.mid,
+            lo: -alpha.hi,
+            hi: -alpha.lo,
+        };
         let r = e.scale(neg, p);
         Dde::new(1, e, vec![r], vec![Konst::exact(1.0)], vec![], vec![])
     }
@@ -241,8 +298,16 @@ impl Dde {
         let mut e = Expr::default();
         let x = e.var(0);
         let m = e.memory(0, 0);
-        let na = Konst { mid: -a.mid, lo: -a.hi, hi: -a.lo };
-        let nal = Konst { mid: -alpha.mid, lo: -alpha.hi, hi: -alpha.lo };
+        let na = Konst {
+            mid: -a.mid,
+            lo: -a.hi,
+            hi: -a.lo,
+        };
+        let nal = Konst {
+            mid: -alpha.mid,
+            lo: -alpha.hi,
+            hi: -alpha.lo,
+        };
         let r = e.lin(vec![(na, x), (nal, m)]);
         let t = Konst::exact(tau);
         Dde::new(1, e, vec![r], vec![t], vec![t], vec![0])
@@ -290,10 +355,9 @@ impl System {
             ))
         })?;
         let get = |name: &str| -> Result<Konst, SimError> {
-            m.params
-                .get(name)
-                .map(konst_of)
-                .ok_or_else(|| SimError::BadSystem(format!("model '{}' lacks parameter {name}", m.name)))
+            m.params.get(name).map(konst_of).ok_or_else(|| {
+                SimError::BadSystem(format!("model '{}' lacks parameter {name}", m.name))
+            })
         };
         let (tau, gamma, tau1) = match kind {
             Kind::Distributed => (get("tau")?, Konst::exact(0.0), Konst::exact(0.0)),
@@ -307,7 +371,11 @@ impl System {
             tau,
             gamma,
             tau1,
-            coupling: net.coupling.iter().map(|r| r.iter().map(konst_of).collect()).collect(),
+            coupling: net
+                .coupling
+                .iter()
+                .map(|r| r.iter().map(konst_of).collect())
+                .collect(),
             f: shape_of(m.nonlinearity.f),
             h: shape_of(m.nonlinearity.h),
             g: shape_of(m.nonlinearity.g),

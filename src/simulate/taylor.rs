@@ -29,7 +29,10 @@ fn rationalize(r: f64, qmax: u64) -> Option<(u64, u64)> {
             break;
         }
         let a = a as u64;
-        let (p2, q2) = (a.checked_mul(p1)?.checked_add(p0)?, a.checked_mul(q1)?.checked_add(q0)?);
+        let (p2, q2) = (
+            a.checked_mul(p1)?.checked_add(p0)?,
+            a.checked_mul(q1)?.checked_add(q0)?,
+        );
         if q2 > qmax {
             break;
         }
@@ -55,11 +58,16 @@ impl Grid {
     /// Fails when the delays are not commensurate (ratios with denominators above 10⁴).
     pub fn new(delays: &[Konst], h_target: f64) -> Result<Grid, SimError> {
         if !(h_target > 0.0 && h_target.is_finite()) {
-            return Err(SimError::BadOption(format!("step {h_target} must be positive")));
+            return Err(SimError::BadOption(format!(
+                "step {h_target} must be positive"
+            )));
         }
         let d: Vec<f64> = delays.iter().map(|k| k.mid).collect();
         if d.is_empty() {
-            return Ok(Grid { h: h_target, lags: vec![] });
+            return Ok(Grid {
+                h: h_target,
+                lags: vec![],
+            });
         }
         let d0 = d.iter().cloned().fold(f64::INFINITY, f64::min);
         let mut lcm_q: u64 = 1;
@@ -71,7 +79,9 @@ impl Grid {
             })?;
             lcm_q = lcm(lcm_q, q);
             if lcm_q > 10_000 {
-                return Err(SimError::BadOption("the delays' common unit is too small for a fixed grid".into()));
+                return Err(SimError::BadOption(
+                    "the delays' common unit is too small for a fixed grid".into(),
+                ));
             }
         }
         let unit = d0 / lcm_q as f64;
@@ -108,7 +118,11 @@ pub struct FastOptions {
 
 impl Default for FastOptions {
     fn default() -> Self {
-        FastOptions { order: 16, step: None, tol: None }
+        FastOptions {
+            order: 16,
+            step: None,
+            tol: None,
+        }
     }
 }
 
@@ -166,7 +180,11 @@ pub fn default_step(dde: &Dde) -> f64 {
             _ => {}
         }
     }
-    let dmin = dde.delays.iter().map(|d| d.mid).fold(f64::INFINITY, f64::min);
+    let dmin = dde
+        .delays
+        .iter()
+        .map(|d| d.mid)
+        .fold(f64::INFINITY, f64::min);
     let mut h = 0.5 / l.max(1.0);
     if dmin.is_finite() {
         h = h.min(dmin / 8.0);
@@ -198,7 +216,11 @@ impl StepInputs<f64> for Inputs<'_> {
 }
 
 fn seg_integral(c: &[f64], h: f64) -> f64 {
-    h * c.iter().enumerate().map(|(k, ck)| ck / (k as f64 + 1.0)).sum::<f64>()
+    h * c
+        .iter()
+        .enumerate()
+        .map(|(k, ck)| ck / (k as f64 + 1.0))
+        .sum::<f64>()
 }
 
 /// Integrates `dde` from the history on [−τmax, 0] to `t_end`, calling `observer` after each
@@ -218,10 +240,15 @@ pub fn integrate(
         )));
     }
     if !(t_end >= 0.0 && t_end.is_finite()) {
-        return Err(SimError::BadOption(format!("t-end {t_end} must be finite and >= 0")));
+        return Err(SimError::BadOption(format!(
+            "t-end {t_end} must be finite and >= 0"
+        )));
     }
     if opts.order < 1 || opts.order > 60 {
-        return Err(SimError::BadOption(format!("Taylor order {} must be in 1..=60", opts.order)));
+        return Err(SimError::BadOption(format!(
+            "Taylor order {} must be in 1..=60",
+            opts.order
+        )));
     }
     let order = opts.order;
     let grid = Grid::new(&dde.delays, opts.step.unwrap_or_else(|| default_step(dde)))?;
@@ -243,13 +270,20 @@ pub fn integrate(
     let resum = |integ: &Vec<Vec<f64>>, k: i64, p: usize, i: usize| -> f64 {
         (1..=p as i64).map(|m| integ[slot(k - m)][i]).sum()
     };
-    let mut mem: Vec<Vec<f64>> = wlags.iter().map(|&p| (0..n).map(|i| resum(&integ, 0, p, i)).collect()).collect();
+    let mut mem: Vec<Vec<f64>> = wlags
+        .iter()
+        .map(|&p| (0..n).map(|i| resum(&integ, 0, p, i)).collect())
+        .collect();
     let mut tape = Tape::<f64>::new(&dde.expr, order);
     let mut x = vec![vec![0.0; order + 1]; n];
     for (i, xi) in x.iter_mut().enumerate() {
         xi[0] = hist.value(i, 0.0);
     }
-    let nsteps = if t_end == 0.0 { 0 } else { (t_end / h * (1.0 - 1e-13)).ceil() as usize };
+    let nsteps = if t_end == 0.0 {
+        0
+    } else {
+        (t_end / h * (1.0 - 1e-13)).ceil() as usize
+    };
     let mut slots = vec![0usize; grid.lags.len()];
     let mut degree_sum = 0usize;
     for k in 0..nsteps {
@@ -258,21 +292,33 @@ pub fn integrate(
             slots[d] = slot(ki - p as i64);
         }
         {
-            let inp = Inputs { ring: &ring, slots: &slots, mem0: &mem, window_delay: &dde.window_delay, h };
+            let inp = Inputs {
+                ring: &ring,
+                slots: &slots,
+                mem0: &mem,
+                window_delay: &dde.window_delay,
+                h,
+            };
             match opts.tol {
                 None => {
                     tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
                 }
                 Some(tol) => {
                     let stop = |x: &[Vec<f64>], k: usize| {
-                        k >= 4 && x.iter().all(|xi| xi[k].abs() + xi[k - 1].abs() <= tol * (1.0 + xi[0].abs()))
+                        k >= 4
+                            && x.iter().all(|xi| {
+                                xi[k].abs() + xi[k - 1].abs() <= tol * (1.0 + xi[0].abs())
+                            })
                     };
                     degree_sum += tape.step_until(&dde.expr, &dde.rhs, &mut x, &inp, &stop);
                 }
             }
         }
         if x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
-            return Err(SimError::Failed(format!("the solution is not finite at t = {}", k as f64 * h)));
+            return Err(SimError::Failed(format!(
+                "the solution is not finite at t = {}",
+                k as f64 * h
+            )));
         }
         let s = slot(ki);
         for i in 0..n {
@@ -286,22 +332,45 @@ pub fn integrate(
         }
         for (w, &p) in wlags.iter().enumerate() {
             if (k + 1) % p.max(1) == 0 {
-                for i in 0..n {
-                    mem[w][i] = resum(&integ, ki + 1, p, i);
+                for (i, m) in mem[w].iter_mut().enumerate() {
+                    *m = resum(&integ, ki + 1, p, i);
                 }
             }
         }
-        let jet = StepJet { index: k, t0: k as f64 * h, h, coeffs: &ring[s] };
+        let jet = StepJet {
+            index: k,
+            t0: k as f64 * h,
+            h,
+            coeffs: &ring[s],
+        };
         if !observer(&jet) {
-            let md = if opts.tol.is_some() { degree_sum as f64 / (k + 1) as f64 } else { order as f64 };
-            return Ok(RunStats { steps: k + 1, h, order, mean_degree: md });
+            let md = if opts.tol.is_some() {
+                degree_sum as f64 / (k + 1) as f64
+            } else {
+                order as f64
+            };
+            return Ok(RunStats {
+                steps: k + 1,
+                h,
+                order,
+                mean_degree: md,
+            });
         }
         for i in 0..n {
             x[i][0] = horner(&ring[s][i], 1.0);
         }
     }
-    let md = if opts.tol.is_some() && nsteps > 0 { degree_sum as f64 / nsteps as f64 } else { order as f64 };
-    Ok(RunStats { steps: nsteps, h, order, mean_degree: md })
+    let md = if opts.tol.is_some() && nsteps > 0 {
+        degree_sum as f64 / nsteps as f64
+    } else {
+        order as f64
+    };
+    Ok(RunStats {
+        steps: nsteps,
+        h,
+        order,
+        mean_degree: md,
+    })
 }
 
 /// A solution sampled at output times.
@@ -331,7 +400,13 @@ pub fn output_times(t_end: f64, dt: f64) -> Vec<f64> {
 
 /// Integrates and samples the solution at [`output_times`]`(t_end, dt)` (dense output from the
 /// step polynomials).
-pub fn sample(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &FastOptions) -> Result<Trajectory, SimError> {
+pub fn sample(
+    dde: &Dde,
+    hist: &History,
+    t_end: f64,
+    dt: f64,
+    opts: &FastOptions,
+) -> Result<Trajectory, SimError> {
     sample_with(dde, hist, t_end, dt, opts, &mut |_| {})
 }
 
@@ -345,7 +420,9 @@ pub fn sample_with(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Trajectory, SimError> {
     if !(dt > 0.0 && dt.is_finite()) {
-        return Err(SimError::BadOption(format!("output spacing dt = {dt} must be positive")));
+        return Err(SimError::BadOption(format!(
+            "output spacing dt = {dt} must be positive"
+        )));
     }
     let times = output_times(t_end, dt);
     let n = dde.n;
@@ -358,7 +435,9 @@ pub fn sample_with(
     }
     let stats = integrate(dde, hist, t_end, opts, &mut |jet| {
         let t1 = jet.t0 + jet.h;
-        while next < times.len() && (times[next] <= t1 || next + 1 == times.len() && t1 >= t_end * (1.0 - 1e-13)) {
+        while next < times.len()
+            && (times[next] <= t1 || next + 1 == times.len() && t1 >= t_end * (1.0 - 1e-13))
+        {
             let s = ((times[next] - jet.t0) / jet.h).clamp(0.0, 1.0);
             tr.t.push(times[next]);
             tr.x.push((0..n).map(|i| jet.eval(i, s)).collect());

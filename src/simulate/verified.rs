@@ -37,7 +37,11 @@ pub struct VerifiedOptions {
 
 impl Default for VerifiedOptions {
     fn default() -> Self {
-        VerifiedOptions { order: 8, step: 1.0 / 64.0, pool: 0 }
+        VerifiedOptions {
+            order: 8,
+            step: 1.0 / 64.0,
+            pool: 0,
+        }
     }
 }
 
@@ -53,6 +57,31 @@ pub struct VerifiedRun {
     pub max_width: f64,
     /// (t_k, max_i width of x_i(t_k)) for every step end.
     pub step_widths: Vec<(f64, f64)>,
+}
+
+/// The largest power of two h ≤ (shortest delay)/32 that divides every delay exactly, if any.
+pub fn default_step(dde: &Dde) -> Option<f64> {
+    let dmin = dde
+        .delays
+        .iter()
+        .map(|d| d.mid)
+        .fold(f64::INFINITY, f64::min);
+    if !dmin.is_finite() {
+        return Some(1.0 / 64.0);
+    }
+    let mut e = (dmin / 32.0).log2().floor() as i32;
+    for _ in 0..20 {
+        let h = 2f64.powi(e);
+        let ok = dde.delays.iter().all(|d| {
+            let p = (d.mid / h).round();
+            d.lo == d.hi && p >= 1.0 && pt(p) * pt(h) == pt(d.mid)
+        });
+        if ok {
+            return Some(h);
+        }
+        e -= 1;
+    }
+    None
 }
 
 fn pt(x: f64) -> Interval {
@@ -151,17 +180,30 @@ fn horner_aff(coef: &[Aff], rem: Interval, s: Interval) -> Interval {
 /// Integrates `dde` from a constant history with rigorous enclosures. Every returned bound
 /// contains the exact solution's value at that time (given the enclosed parameters); returns
 /// an error when an enclosure cannot be continued (the Picard test fails or blows up).
-pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOptions) -> Result<VerifiedRun, SimError> {
+pub fn enclose(
+    dde: &Dde,
+    hist: &History,
+    t_end: f64,
+    dt: f64,
+    opts: &VerifiedOptions,
+) -> Result<VerifiedRun, SimError> {
     let n = dde.n;
     if hist.len() != n {
-        return Err(SimError::BadHistory(format!("the history has {} components but the system has {n} agents", hist.len())));
+        return Err(SimError::BadHistory(format!(
+            "the history has {} components but the system has {n} agents",
+            hist.len()
+        )));
     }
     if !hist.modes.is_empty() {
-        return Err(SimError::BadHistory("verified mode supports constant histories only".into()));
+        return Err(SimError::BadHistory(
+            "verified mode supports constant histories only".into(),
+        ));
     }
     let order = opts.order;
     if order == 0 || order > 40 {
-        return Err(SimError::BadOption(format!("verified Taylor order {order} must be in 1..=40")));
+        return Err(SimError::BadOption(format!(
+            "verified Taylor order {order} must be in 1..=40"
+        )));
     }
     let h = opts.step;
     if !(h > 0.0 && h.is_finite()) {
@@ -184,10 +226,16 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
         }
         lags.push(p as usize);
     }
-    if !(dt > 0.0) {
-        return Err(SimError::BadOption(format!("output spacing dt = {dt} must be positive")));
+    if dt.is_nan() || dt <= 0.0 {
+        return Err(SimError::BadOption(format!(
+            "output spacing dt = {dt} must be positive"
+        )));
     }
-    let pool = if opts.pool == 0 { 4 * n * (lags.iter().cloned().max().unwrap_or(1) + 1) } else { opts.pool };
+    let pool = if opts.pool == 0 {
+        4 * n * (lags.iter().cloned().max().unwrap_or(1) + 1)
+    } else {
+        opts.pool
+    };
     let pmax = lags.iter().cloned().max().unwrap_or(0);
     let len = pmax + 1;
     let slot = |k: i64| ((k + pmax as i64).rem_euclid(len as i64)) as usize;
@@ -199,8 +247,14 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
                 c
             })
             .collect();
-        let integ = (0..n).map(|i| Aff::from_interval(pt(hist.constant[i]) * pt(h))).collect();
-        Slot { coef, rem: vec![pt(0.0); n], integ }
+        let integ = (0..n)
+            .map(|i| Aff::from_interval(pt(hist.constant[i]) * pt(h)))
+            .collect();
+        Slot {
+            coef,
+            rem: vec![pt(0.0); n],
+            integ,
+        }
     };
     let mut ring = vec![hist_slot; len];
     let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
@@ -237,10 +291,18 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
     let mut next_out = 0;
     while next_out < times.len() && times[next_out] <= 0.0 {
         run.t.push(times[next_out]);
-        run.bounds.push(x0.iter().map(|a| (a.range().inf(), a.range().sup())).collect());
+        run.bounds.push(
+            x0.iter()
+                .map(|a| (a.range().inf(), a.range().sup()))
+                .collect(),
+        );
         next_out += 1;
     }
-    let nsteps = if t_end == 0.0 { 0 } else { (t_end / h * (1.0 - 1e-13)).ceil() as usize };
+    let nsteps = if t_end == 0.0 {
+        0
+    } else {
+        (t_end / h * (1.0 - 1e-13)).ceil() as usize
+    };
     let nd = lags.len();
     let mut slots = vec![0usize; nd];
     for k in 0..nsteps {
@@ -257,7 +319,13 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
             })
             .collect();
         {
-            let inp = PointInputs { ring: &ring, slots: &slots, mem: &mem, window_delay: &dde.window_delay, h };
+            let inp = PointInputs {
+                ring: &ring,
+                slots: &slots,
+                mem: &mem,
+                window_delay: &dde.window_delay,
+                h,
+            };
             point_tape.step(&dde.expr, &dde.rhs, &mut xc, &inp);
         }
         // delayed jets' enclosures over their steps
@@ -265,7 +333,17 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
             .map(|d| {
                 let s = &ring[slots[d]];
                 (0..n)
-                    .map(|i| (0..=order + 1).map(|j| if j <= order { coef_range(&s.coef[i], s.rem[i], j) } else { Aff::from_interval(s.rem[i]) }).collect())
+                    .map(|i| {
+                        (0..=order + 1)
+                            .map(|j| {
+                                if j <= order {
+                                    coef_range(&s.coef[i], s.rem[i], j)
+                                } else {
+                                    Aff::from_interval(s.rem[i])
+                                }
+                            })
+                            .collect()
+                    })
                     .collect()
             })
             .collect();
@@ -279,7 +357,9 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
                 .map(|(w, _)| {
                     let d = dde.window_delay[w];
                     (0..n)
-                        .map(|i| Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range())))
+                        .map(|i| {
+                            Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))
+                        })
                         .collect()
                 })
                 .collect();
@@ -290,7 +370,12 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
                     v
                 })
                 .collect();
-            let inp = RangeInputs { e: &e, mem: &memr, window_delay: &dde.window_delay, h };
+            let inp = RangeInputs {
+                e: &e,
+                mem: &memr,
+                window_delay: &dde.window_delay,
+                h,
+            };
             // value of F: evaluate one order of the tape (delayed-only nodes one ahead)
             tape.step(&dde.expr, &dde.rhs, &mut xs, &inp);
             // x_1 = h F / 1, so F's range is x_1 / h; return x_1 (scaled) directly
@@ -310,7 +395,9 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
         for _ in 0..40 {
             let f = f0(&y, &mut picard_tape);
             let z: Vec<Interval> = (0..n).map(|i| x0r[i] + unit() * f[i]).collect();
-            if z.iter().any(|zi| !(zi.inf().is_finite() && zi.sup().is_finite())) {
+            if z.iter()
+                .any(|zi| !(zi.inf().is_finite() && zi.sup().is_finite()))
+            {
                 break;
             }
             if z.iter().zip(&y).all(|(zi, yi)| zi.subset(*yi)) {
@@ -338,7 +425,11 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
         let memr: Vec<Vec<Aff>> = (0..wlags.len())
             .map(|w| {
                 let d = dde.window_delay[w];
-                (0..n).map(|i| Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))).collect()
+                (0..n)
+                    .map(|i| {
+                        Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))
+                    })
+                    .collect()
             })
             .collect();
         let mut xr: Vec<Vec<Aff>> = (0..n)
@@ -349,7 +440,12 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
             })
             .collect();
         {
-            let inp = RangeInputs { e: &e, mem: &memr, window_delay: &dde.window_delay, h };
+            let inp = RangeInputs {
+                e: &e,
+                mem: &memr,
+                window_delay: &dde.window_delay,
+                h,
+            };
             range_tape.step(&dde.expr, &dde.rhs, &mut xr, &inp);
         }
         let rem: Vec<Interval> = (0..n).map(|i| xr[i][order + 1].range()).collect();
@@ -380,22 +476,34 @@ pub fn enclose(dde: &Dde, hist: &History, t_end: f64, dt: f64, opts: &VerifiedOp
         // outputs inside this step (before the slot is overwritten)
         let t0 = pt(k as f64) * pt(h);
         let t1 = k as f64 * h + h;
-        while next_out < times.len() && (times[next_out] <= t1 || (next_out + 1 == times.len() && k + 1 == nsteps)) {
+        while next_out < times.len()
+            && (times[next_out] <= t1 || (next_out + 1 == times.len() && k + 1 == nsteps))
+        {
             let s = ((pt(times[next_out]) - t0) / pt(h)).intersection(unit());
             let s = if s.is_empty() { unit() } else { s };
             run.t.push(times[next_out]);
-            run.bounds.push((0..n).map(|i| {
-                let r = horner_aff(&xc[i][..=order], rem[i], s);
-                (r.inf(), r.sup())
-            }).collect());
+            run.bounds.push(
+                (0..n)
+                    .map(|i| {
+                        let r = horner_aff(&xc[i][..=order], rem[i], s);
+                        (r.inf(), r.sup())
+                    })
+                    .collect(),
+            );
             next_out += 1;
         }
-        let slot_data = Slot { coef: (0..n).map(|i| xc[i][..=order].to_vec()).collect(), rem: rem.clone(), integ: new_integ };
+        let slot_data = Slot {
+            coef: (0..n).map(|i| xc[i][..=order].to_vec()).collect(),
+            rem: rem.clone(),
+            integ: new_integ,
+        };
         ring[s_new] = slot_data;
         x0 = new_x0;
         let wmax = x0.iter().map(|a| a.range().wid()).fold(0.0, f64::max);
         if !wmax.is_finite() {
-            return Err(SimError::Failed(format!("verified enclosure lost at t = {t1}")));
+            return Err(SimError::Failed(format!(
+                "verified enclosure lost at t = {t1}"
+            )));
         }
         run.max_width = run.max_width.max(wmax);
         run.step_widths.push((t1, wmax));
