@@ -289,3 +289,34 @@ fn experiment_branches_command_reports_patterns() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha is required"));
 }
+
+#[test]
+fn incommensurate_delays_use_the_adaptive_path() {
+    let m = model_file(
+        "incomm.toml",
+        &NEUTRAL
+            .replace("GAMMA", "0.2")
+            .replace("TAU2", "1.41421356237")
+            .replace("neutral\"", "pseudoneutral\""),
+    );
+    let out = bin()
+        .arg("simulate")
+        .arg(&m)
+        .args([
+            "--alpha",
+            "0.5",
+            "--t-end",
+            "4",
+            "--dt",
+            "1",
+            "--history",
+            "const:0.1,-0.05",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("adaptive"), "{err}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.lines().count(), 1 + 5);
+}

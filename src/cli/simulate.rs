@@ -124,9 +124,34 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             step,
             tol: tol.or(Some(1e-13)),
         };
-        let h = Grid::new(&dde.delays, step.unwrap_or_else(|| default_step(&dde)))
-            .map_err(|e| e.to_string())?
-            .h;
+        let grid = Grid::new(&dde.delays, step.unwrap_or_else(|| default_step(&dde)));
+        let Ok(grid) = grid else {
+            // incommensurate delays: the adaptive path
+            eprintln!(
+                "hopfcert: note: delays are not commensurate; using the adaptive Taylor path"
+            );
+            let ao = crate::simulate::adaptive::AdaptiveOptions {
+                order: 20,
+                tol: tol.unwrap_or(1e-13),
+                h_max: step,
+            };
+            let tr = crate::simulate::taylor::sample_steps(
+                sys.n,
+                &hist,
+                t_end,
+                dt,
+                &mut |_| {},
+                &mut |obs| {
+                    crate::simulate::adaptive::integrate_adaptive(&dde, &hist, t_end, &ao, obs)
+                },
+            )
+            .map_err(|e| e.to_string())?;
+            if let Some(s) = &tr.stats {
+                eprintln!("adaptive Taylor: {} steps, order {}", s.steps, s.order);
+            }
+            return finish(&a, &tr.t, &tr.x, None);
+        };
+        let h = grid.h;
         let pb = if t_end / h > 20_000.0 {
             progress_bar(t_end)
         } else {
@@ -155,8 +180,16 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
         }
         (tr.t, tr.x, None)
     };
-    let write =
-        |w: &mut dyn Write| crate::simulate::output::write_csv(w, &t, &x, bounds.as_deref());
+    finish(&a, &t, &x, bounds.as_deref())
+}
+
+fn finish(
+    a: &SimulateArgs,
+    t: &[f64],
+    x: &[Vec<f64>],
+    bounds: Option<&[Vec<(f64, f64)>]>,
+) -> Result<i32, String> {
+    let write = |w: &mut dyn Write| crate::simulate::output::write_csv(w, t, x, bounds);
     match &a.output {
         Some(p) => {
             let mut f = std::io::BufWriter::new(
@@ -178,13 +211,13 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
         }
     }
     if let Some(p) = &a.plot {
-        let widths: Option<Vec<f64>> = bounds.as_ref().map(|b| {
+        let widths: Option<Vec<f64>> = bounds.map(|b| {
             b.iter()
                 .map(|r| r.iter().map(|&(l, h)| h - l).fold(0.0, f64::max))
                 .collect()
         });
         let title = format!("alpha = {}", a.alpha);
-        crate::simulate::plot::plot_trajectories(p, &title, &t, &x, widths.as_deref())?;
+        crate::simulate::plot::plot_trajectories(p, &title, t, x, widths.as_deref())?;
     }
     Ok(EXIT_OK)
 }

@@ -6,6 +6,7 @@
 //! - [`taylor`]: the fast fixed-grid Taylor integrator (h = τ/p, jets in a ring buffer).
 //! - [`output`], [`plot`]: CSV and SVG/PNG output.
 
+pub mod adaptive;
 pub mod affine;
 pub mod experiment;
 pub mod history;

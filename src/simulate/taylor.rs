@@ -419,13 +419,36 @@ pub fn sample_with(
     opts: &FastOptions,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Trajectory, SimError> {
+    sample_steps(dde.n, hist, t_end, dt, progress, &mut |obs| {
+        integrate(dde, hist, t_end, opts, obs)
+    })
+}
+
+/// An integrator run that reports each step to an observer (return false to stop).
+pub type Runner<'a> =
+    dyn FnMut(&mut dyn FnMut(&StepJet) -> bool) -> Result<RunStats, SimError> + 'a;
+
+/// Samples the steps that `run` reports (to its observer) at [`output_times`]`(t_end, dt)`.
+pub fn sample_steps(
+    n: usize,
+    hist: &History,
+    t_end: f64,
+    dt: f64,
+    progress: &mut dyn FnMut(f64),
+    run: &mut Runner,
+) -> Result<Trajectory, SimError> {
     if !(dt > 0.0 && dt.is_finite()) {
         return Err(SimError::BadOption(format!(
             "output spacing dt = {dt} must be positive"
         )));
     }
+    if hist.len() != n {
+        return Err(SimError::BadHistory(format!(
+            "the history has {} components but the system has {n} agents",
+            hist.len()
+        )));
+    }
     let times = output_times(t_end, dt);
-    let n = dde.n;
     let mut tr = Trajectory::default();
     let mut next = 0;
     while next < times.len() && times[next] <= 0.0 {
@@ -433,7 +456,7 @@ pub fn sample_with(
         tr.x.push((0..n).map(|i| hist.value(i, 0.0)).collect());
         next += 1;
     }
-    let stats = integrate(dde, hist, t_end, opts, &mut |jet| {
+    let stats = run(&mut |jet| {
         let t1 = jet.t0 + jet.h;
         while next < times.len()
             && (times[next] <= t1 || next + 1 == times.len() && t1 >= t_end * (1.0 - 1e-13))

@@ -1,0 +1,378 @@
+//! Adaptive path for incommensurate delays: variable-step Taylor with dense output and
+//! breaking-point tracking.
+//!
+//! Each step stores the solution's Taylor polynomial (a true dense output of the method's
+//! order, not a cubic Hermite interpolant). The delayed argument on the current step is the
+//! stored polynomial of the step containing the delayed interval's midpoint, re-expanded at the
+//! delayed time (the solution is analytic between breaking points, so a slight extrapolation of
+//! a neighbouring polynomial is accurate to the tolerance). Steps end at every breaking point
+//! 0 + Σ k_d τ_d (up to `order + 2` terms for retarded systems, all of them up to t_end for
+//! neutral ones), so no delayed interval straddles a derivative jump. The step size is chosen
+//! from the last two Taylor coefficients (h = 0.9 (tol/|c_k|)^{1/k}), capped by the shortest
+//! delay. Memory integrals are exact piecewise integrals of the stored polynomials. Floating
+//! point: no enclosure is claimed.
+
+use super::history::History;
+use super::series::{Node, StepInputs, Tape};
+use super::system::Dde;
+use super::taylor::{RunStats, StepJet};
+use super::SimError;
+use std::collections::VecDeque;
+
+/// Options of the adaptive path.
+#[derive(Clone, Debug)]
+pub struct AdaptiveOptions {
+    /// Degree of the Taylor polynomials.
+    pub order: usize,
+    /// Local error target per step (relative to 1 + |x|).
+    pub tol: f64,
+    /// Largest step (None: the shortest delay).
+    pub h_max: Option<f64>,
+}
+
+impl Default for AdaptiveOptions {
+    fn default() -> Self {
+        AdaptiveOptions {
+            order: 20,
+            tol: 1e-13,
+            h_max: None,
+        }
+    }
+}
+
+struct Stored {
+    t0: f64,
+    h: f64,
+    /// scaled coefficients c[i][k] of σ^k, σ = (t − t0)/h
+    c: Vec<Vec<f64>>,
+}
+
+/// Breaking points in (0, t_end]: sums of delays, deduplicated.
+fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64> {
+    let mut pts = vec![0.0];
+    let mut frontier = vec![0.0];
+    for _ in 0..levels {
+        let mut next = vec![];
+        for &b in &frontier {
+            for &d in delays {
+                let v = b + d;
+                if v <= t_end * (1.0 + 1e-12) {
+                    next.push(v);
+                }
+            }
+        }
+        next.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        next.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
+        if next.is_empty() {
+            break;
+        }
+        pts.extend_from_slice(&next);
+        frontier = next;
+        if pts.len() > 2_000_000 {
+            break;
+        }
+    }
+    pts.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    pts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
+    pts.retain(|&p| p > 0.0);
+    pts
+}
+
+/// Coefficients of q(u) = p(α + βu) from those of p (Taylor shift and scaling), both ascending.
+fn reexpand(p: &[f64], alpha: f64, beta: f64, out: &mut [f64]) {
+    // Horner on polynomials: q = (((c_N)(α + βu) + c_{N−1})(α + βu) + …)
+    let n = p.len();
+    for o in out.iter_mut() {
+        *o = 0.0;
+    }
+    for k in (0..n).rev() {
+        // out = out·(α + βu) + p_k
+        let mut carry = 0.0;
+        for o in out.iter_mut().take(n) {
+            let v = *o;
+            *o = v * alpha + carry;
+            carry = v * beta;
+        }
+        out[0] += p[k];
+    }
+}
+
+fn antideriv(c: &[f64], s: f64) -> f64 {
+    // ∫_0^s Σ c_k σ^k dσ
+    let mut acc = 0.0;
+    for (k, ck) in c.iter().enumerate().rev() {
+        acc = acc * s + ck / (k as f64 + 1.0);
+    }
+    acc * s
+}
+
+struct Past<'a> {
+    hist: &'a History,
+    steps: &'a VecDeque<Stored>,
+}
+
+impl Past<'_> {
+    fn find(&self, t: f64) -> usize {
+        // index of the stored step containing t (clamped)
+        let s = self.steps;
+        let (mut lo, mut hi) = (0usize, s.len());
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if s[mid].t0 <= t {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+    /// Unscaled Taylor coefficients of x_i at time s (s + h ≤ current time), for a step of h.
+    fn jet(&self, i: usize, s: f64, h: f64, order: usize, out: &mut [f64]) {
+        if s + 0.5 * h <= 0.0 || self.steps.is_empty() {
+            let c = self.hist.jet(i, s, 1.0, order);
+            out[..=order].copy_from_slice(&c);
+            return;
+        }
+        let j = self.find(s + 0.5 * h);
+        let st = &self.steps[j];
+        reexpand(&st.c[i], (s - st.t0) / st.h, 1.0 / st.h, out);
+    }
+    /// ∫_a^b x_i, a ≤ b ≤ current time.
+    fn integral(&self, i: usize, a: f64, b: f64) -> f64 {
+        let mut acc = 0.0;
+        if a < 0.0 {
+            let e = b.min(0.0);
+            // history part: exact for the constant, trapezoid-free for modes via their antiderivative
+            acc += self.hist.constant[i] * (e - a);
+            for m in &self.hist.modes {
+                if m.omega != 0.0 {
+                    acc += m.amp[i]
+                        * ((m.omega * e + m.phase[i]).sin() - (m.omega * a + m.phase[i]).sin())
+                        / m.omega;
+                } else {
+                    acc += m.amp[i] * m.phase[i].cos() * (e - a);
+                }
+            }
+        }
+        if b <= 0.0 || self.steps.is_empty() {
+            return acc;
+        }
+        let a = a.max(0.0);
+        let mut j = self.find(a);
+        while j < self.steps.len() {
+            let st = &self.steps[j];
+            let lo = a.max(st.t0);
+            let hi = b.min(st.t0 + st.h);
+            if hi > lo {
+                let c = &st.c[i];
+                acc +=
+                    st.h * (antideriv(c, (hi - st.t0) / st.h) - antideriv(c, (lo - st.t0) / st.h));
+            }
+            if st.t0 + st.h >= b {
+                break;
+            }
+            j += 1;
+        }
+        acc
+    }
+}
+
+struct Inputs<'a> {
+    delayed: &'a [Vec<Vec<f64>>],
+    mem0: &'a [Vec<f64>],
+    window_delay: &'a [usize],
+}
+
+impl StepInputs<f64> for Inputs<'_> {
+    fn delayed(&self, i: usize, d: usize, k: usize) -> f64 {
+        self.delayed[d][i][k]
+    }
+    fn memory0(&self, i: usize, w: usize) -> f64 {
+        self.mem0[w][i]
+    }
+    fn window_delay(&self, w: usize) -> usize {
+        self.window_delay[w]
+    }
+    fn h(&self) -> f64 {
+        1.0
+    }
+}
+
+/// Integrates `dde` (any positive delays) from the history to `t_end`, reporting each step.
+pub fn integrate_adaptive(
+    dde: &Dde,
+    hist: &History,
+    t_end: f64,
+    opts: &AdaptiveOptions,
+    observer: &mut dyn FnMut(&StepJet) -> bool,
+) -> Result<RunStats, SimError> {
+    let n = dde.n;
+    if hist.len() != n {
+        return Err(SimError::BadHistory(format!(
+            "the history has {} components but the system has {n} agents",
+            hist.len()
+        )));
+    }
+    if !(t_end >= 0.0 && t_end.is_finite()) {
+        return Err(SimError::BadOption(format!(
+            "t-end {t_end} must be finite and >= 0"
+        )));
+    }
+    if opts.tol.is_nan() || opts.tol <= 0.0 || opts.order < 4 || opts.order > 40 {
+        return Err(SimError::BadOption(
+            "adaptive path: tol > 0 and order in 4..=40 needed".into(),
+        ));
+    }
+    let order = opts.order;
+    let delays: Vec<f64> = dde.delays.iter().map(|d| d.mid).collect();
+    let dmin = delays.iter().cloned().fold(f64::INFINITY, f64::min);
+    let dmax = delays.iter().cloned().fold(0.0, f64::max);
+    let neutral = dde.expr.nodes.iter().any(|nd| matches!(nd, Node::Deriv(_)));
+    let levels = if neutral { usize::MAX } else { order + 2 };
+    let bps = if delays.is_empty() {
+        vec![]
+    } else {
+        breakpoints(&delays, t_end, levels)
+    };
+    let h_cap = opts.h_max.unwrap_or(f64::INFINITY).min(dmin);
+    let mut steps: VecDeque<Stored> = VecDeque::new();
+    let mut tape = Tape::<f64>::new(&dde.expr, order);
+    let mut x = vec![vec![0.0; order + 1]; n];
+    for (i, xi) in x.iter_mut().enumerate() {
+        xi[0] = hist.value(i, 0.0);
+    }
+    let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
+    let mut mem: Vec<Vec<f64>> = {
+        let past = Past {
+            hist,
+            steps: &steps,
+        };
+        windows
+            .iter()
+            .map(|&w| (0..n).map(|i| past.integral(i, -w, 0.0)).collect())
+            .collect()
+    };
+    let mut delayed = vec![vec![vec![0.0; order + 2]; n]; delays.len()];
+    let mut t = 0.0f64;
+    let mut k = 0usize;
+    let mut bi = 0usize;
+    let mut h_prev = h_cap.min(1e-3 * (1.0 + dmin));
+    let mut degree_sum = 0usize;
+    while t < t_end * (1.0 - 1e-14) {
+        while bi < bps.len() && bps[bi] <= t * (1.0 + 1e-13) + 1e-300 {
+            bi += 1;
+        }
+        let t_next_bp = bps.get(bi).cloned().unwrap_or(f64::INFINITY).min(t_end);
+        // the step size depends on the coefficients, which need the delayed jets for some h;
+        // use the previous step size as the expansion window, then re-check
+        let mut h = h_prev.min(t_next_bp - t).min(h_cap);
+        for _attempt in 0..3 {
+            {
+                let past = Past {
+                    hist,
+                    steps: &steps,
+                };
+                for (dl, &tau) in delayed.iter_mut().zip(&delays) {
+                    for (i, di) in dl.iter_mut().enumerate() {
+                        past.jet(i, t - tau, h, order, di);
+                    }
+                }
+            }
+            let inp = Inputs {
+                delayed: &delayed,
+                mem0: &mem,
+                window_delay: &dde.window_delay,
+            };
+            tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
+            // step from the last two coefficients (unscaled)
+            let mut hn = f64::INFINITY;
+            for xi in &x {
+                let scale = 1.0 + xi[0].abs();
+                for kk in [order - 1, order] {
+                    let c = xi[kk].abs();
+                    if c > 0.0 {
+                        hn = hn.min(0.9 * (opts.tol * scale / c).powf(1.0 / kk as f64));
+                    }
+                }
+            }
+            if !hn.is_finite() {
+                hn = h_cap.min(t_end);
+            }
+            let hn = hn.min(h_cap).min(t_next_bp - t);
+            if hn >= 0.7 * h || _attempt == 2 {
+                h = hn.min(h * 2.0).max(h.min(hn));
+                break;
+            }
+            h = hn;
+        }
+        if h.is_nan() || h <= 0.0 || x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
+            return Err(SimError::Failed(format!(
+                "the adaptive path failed at t = {t} (step {h:e})"
+            )));
+        }
+        let snap = (t_next_bp - (t + h)).abs() <= 1e-12 * (1.0 + t.abs());
+        let h = if snap { t_next_bp - t } else { h };
+        // scaled coefficients
+        let mut c = x.clone();
+        for ci in c.iter_mut() {
+            let mut f = 1.0;
+            for v in ci.iter_mut() {
+                *v *= f;
+                f *= h;
+            }
+        }
+        let t1 = if snap { t_next_bp } else { t + h };
+        steps.push_back(Stored { t0: t, h, c });
+        {
+            let jet_store = steps.back().unwrap();
+            let jet = StepJet {
+                index: k,
+                t0: t,
+                h,
+                coeffs: &jet_store.c,
+            };
+            if !observer(&jet) {
+                return Ok(RunStats {
+                    steps: k + 1,
+                    h,
+                    order,
+                    mean_degree: order as f64,
+                });
+            }
+        }
+        // memory at t1: M += ∫_t^{t1} x − ∫_{t−w}^{t1−w} x
+        {
+            let past = Past {
+                hist,
+                steps: &steps,
+            };
+            for (mw, &win) in mem.iter_mut().zip(&windows) {
+                for (i, m) in mw.iter_mut().enumerate() {
+                    if k % 512 == 511 {
+                        *m = past.integral(i, t1 - win, t1);
+                    } else {
+                        *m += past.integral(i, t, t1) - past.integral(i, t - win, t1 - win);
+                    }
+                }
+            }
+        }
+        let last = steps.back().unwrap();
+        for (i, xi) in x.iter_mut().enumerate() {
+            xi[0] = last.c[i].iter().sum();
+        }
+        // drop steps older than the largest delay (keep a margin of one step)
+        while steps.len() > 2 && steps[1].t0 + steps[1].h < t1 - dmax - h {
+            steps.pop_front();
+        }
+        degree_sum += order;
+        h_prev = h;
+        t = t1;
+        k += 1;
+    }
+    Ok(RunStats {
+        steps: k,
+        h: h_prev,
+        order,
+        mean_degree: degree_sum as f64 / k.max(1) as f64,
+    })
+}
