@@ -320,3 +320,58 @@ fn incommensurate_delays_use_the_adaptive_path() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(text.lines().count(), 1 + 5);
 }
+
+#[test]
+fn pattern_perturbation_selects_the_branch() {
+    // exactly symmetric standing-wave start: agents 1-4 move together against 5-6
+    let out = bin()
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "60",
+            "--dt",
+            "60",
+            "--perturb",
+            "pattern:standing:0.05",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
+    assert!(
+        (last[1] - last[2]).abs() < 1e-9
+            && (last[1] - last[4]).abs() < 1e-9
+            && (last[5] - last[6]).abs() < 1e-9
+    );
+    assert!(
+        (last[5] + 2.0 * last[1]).abs() < 0.2 * last[5].abs() + 1e-9,
+        "{last:?}"
+    );
+    let out = bin()
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "1",
+            "--perturb",
+            "pattern:spiral",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("standing, twisted, travelling"));
+}

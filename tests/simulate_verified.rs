@@ -143,3 +143,55 @@ fn explore_capd_setting() {
         t.elapsed()
     );
 }
+
+#[test]
+fn neutral_and_pseudoneutral_enclosures_contain_fast_solution() {
+    for (file, alpha) in [
+        ("markets_momentum.toml", 0.15),
+        ("markets_chartists.toml", 0.3),
+    ] {
+        let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+        let m = hopfcert::model::load(std::path::Path::new(&path)).unwrap();
+        let sys = hopfcert::simulate::System::from_model(&m).unwrap();
+        let dde = sys.dde(Konst::near(alpha)).unwrap();
+        let mut h = History::constant(vec![0.0; sys.n]);
+        h.add_noise(0.05, 2);
+        let step = hopfcert::simulate::verified::default_step(&dde).unwrap();
+        let run = enclose(
+            &dde,
+            &h,
+            1.0,
+            0.25,
+            &VerifiedOptions {
+                order: 8,
+                step,
+                pool: 32,
+            },
+        )
+        .unwrap();
+        let tr = sample(
+            &dde,
+            &h,
+            1.0,
+            0.25,
+            &FastOptions {
+                order: 16,
+                step: Some(step),
+                tol: None,
+            },
+        )
+        .unwrap();
+        for (r, x) in tr.x.iter().enumerate() {
+            for (i, xi) in x.iter().enumerate() {
+                let (lo, hi) = run.bounds[r][i];
+                assert!(
+                    lo <= *xi && *xi <= hi,
+                    "{file} t = {}: x{} = {xi} not in [{lo}, {hi}]",
+                    tr.t[r],
+                    i + 1
+                );
+            }
+        }
+        assert!(run.max_width < 1e-10, "{file}: width {:e}", run.max_width);
+    }
+}

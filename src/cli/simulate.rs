@@ -46,9 +46,44 @@ pub fn build_history(
         None => History::constant(vec![0.0; sys.n]),
     };
     if let Some(p) = perturb {
-        h.perturb(p).map_err(|e| e.to_string())?;
+        for part in p.split('+') {
+            let part = part.trim();
+            if let Some(rest) = part.strip_prefix("pattern:") {
+                h.perturb(&pattern_wave(sys, rest)?)
+                    .map_err(|e| e.to_string())?;
+            } else {
+                h.perturb(part).map_err(|e| e.to_string())?;
+            }
+        }
     }
     Ok(h)
+}
+
+/// `pattern:NAME[:EPS]` as a `wave:` perturbation: the built-in oscillation patterns of the
+/// embedded UAV model's V2 (standing, twisted, travelling; see `simulate::experiment`) at β₀.
+fn pattern_wave(sys: &System, rest: &str) -> Result<String, String> {
+    let (name, eps) = match rest.split_once(':') {
+        Some((nm, e)) => (nm, parse_f64("perturb", e)?),
+        None => (rest, 0.01),
+    };
+    let uav = System::uav_octahedron();
+    if !(sys.n == 6 && sys.coupling == uav.coupling && sys.kind == uav.kind) {
+        return Err("pattern:NAME is built in for the embedded UAV model only; use wave:OMEGA:A1@P1,... for others".into());
+    }
+    let pats = crate::simulate::experiment::uav_v2_patterns();
+    let p = pats.iter().find(|p| p.name == name).ok_or_else(|| {
+        let names: Vec<&str> = pats.iter().map(|p| p.name.as_str()).collect();
+        format!(
+            "unknown pattern '{name}': the UAV model's V2 has {}",
+            names.join(", ")
+        )
+    })?;
+    let amax = p.z.iter().map(|&(a, b)| a.hypot(b)).fold(0.0, f64::max);
+    let items: Vec<String> =
+        p.z.iter()
+            .map(|&(a, b)| format!("{}@{}", a.hypot(b) / amax, b.atan2(a).to_degrees()))
+            .collect();
+    Ok(format!("wave:3.4310143:{}:{eps}", items.join(",")))
 }
 
 fn progress_bar(total: f64) -> Option<indicatif::ProgressBar> {

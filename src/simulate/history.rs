@@ -54,8 +54,52 @@ impl History {
 
     /// Applies `noise:EPS[:SEED]` (uniform in [−EPS, EPS] per agent, ChaCha8 seeded, default
     /// seed 0) or `dir:V1,…,Vn[:EPS]` (adds EPS·v, default EPS 1).
+    ///
+    /// Also `wave:OMEGA:A1@P1,…,An@Pn[:EPS]` (adds EPS·A_i cos(OMEGA t + P_i), phases in degrees:
+    /// an oscillation pattern), and several perturbations joined by `+`.
     pub fn perturb(&mut self, spec: &str) -> Result<(), SimError> {
+        if spec.contains('+') {
+            for part in spec.split('+') {
+                self.perturb(part.trim())?;
+            }
+            return Ok(());
+        }
         let n = self.len();
+        if let Some(rest) = spec.strip_prefix("wave:") {
+            let bad = |m: String| SimError::BadPerturb(format!("'{spec}': {m}"));
+            let mut parts = rest.split(':');
+            let omega =
+                parse_num(parts.next().unwrap_or("")).map_err(|e| bad(format!("frequency {e}")))?;
+            let list = parts
+                .next()
+                .ok_or_else(|| bad("expected wave:OMEGA:A1@P1,...,An@Pn[:EPS]".into()))?;
+            let eps = match parts.next() {
+                Some(e) => parse_num(e).map_err(|e| bad(format!("size {e}")))?,
+                None => 1.0,
+            };
+            if parts.next().is_some() {
+                return Err(bad("too many ':' fields".into()));
+            }
+            let mut amp = vec![];
+            let mut ph = vec![];
+            for item in list.split(',') {
+                let (a, p) = item.split_once('@').unwrap_or((item, "0"));
+                amp.push(parse_num(a).map_err(|e| bad(format!("amplitude {e}")))?);
+                ph.push(
+                    parse_num(p)
+                        .map_err(|e| bad(format!("phase {e}")))?
+                        .to_radians(),
+                );
+            }
+            if amp.len() != n {
+                return Err(bad(format!(
+                    "{} entries but the system has {n} agents",
+                    amp.len()
+                )));
+            }
+            self.add_pattern(omega, &amp, &ph, eps);
+            return Ok(());
+        }
         let bad = |m: String| Err(SimError::BadPerturb(m));
         if let Some(rest) = spec.strip_prefix("noise:") {
             let parts: Vec<&str> = rest.split(':').collect();
@@ -215,6 +259,25 @@ mod tests {
         assert!(History::constant(vec![0.0; 2]).perturb("noise:x").is_err());
         assert!(History::constant(vec![0.0; 2])
             .perturb("dir:1,2,3")
+            .is_err());
+    }
+
+    #[test]
+    fn wave_and_composite_perturbations() {
+        let mut h = History::constant(vec![0.0; 3]);
+        h.perturb("wave:2:1@0,1@90,2@180:0.5+noise:1e-3:1").unwrap();
+        assert_eq!(h.modes.len(), 1);
+        assert!(
+            (h.value(1, 0.0) - 0.5 * (std::f64::consts::FRAC_PI_2).cos() - h.constant[1]).abs()
+                < 1e-15
+        );
+        assert!((h.modes[0].amp[2] - 1.0).abs() < 1e-15);
+        assert!(h.constant.iter().all(|c| c.abs() <= 1e-3 && *c != 0.0));
+        assert!(History::constant(vec![0.0; 3])
+            .perturb("wave:2:1,1")
+            .is_err());
+        assert!(History::constant(vec![0.0; 3])
+            .perturb("wave:x:1,1,1")
             .is_err());
     }
 

@@ -59,7 +59,8 @@ pub struct VerifiedRun {
     pub step_widths: Vec<(f64, f64)>,
 }
 
-/// The largest power of two h ≤ (shortest delay)/32 that divides every delay exactly, if any.
+/// The largest power of two h ≤ min(shortest delay/32, time scale/4) that divides every delay
+/// exactly in double precision, if any.
 pub fn default_step(dde: &Dde) -> Option<f64> {
     let dmin = dde
         .delays
@@ -69,7 +70,8 @@ pub fn default_step(dde: &Dde) -> Option<f64> {
     if !dmin.is_finite() {
         return Some(1.0 / 64.0);
     }
-    let mut e = (dmin / 32.0).log2().floor() as i32;
+    let target = (dmin / 32.0).min(super::taylor::default_step(dde) / 4.0);
+    let mut e = target.log2().floor() as i32;
     for _ in 0..20 {
         let h = 2f64.powi(e);
         let ok = dde.delays.iter().all(|d| {
