@@ -375,3 +375,41 @@ fn pattern_perturbation_selects_the_branch() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("standing, twisted, travelling"));
 }
+
+#[test]
+fn phase_portrait_plot() {
+    let svg = tmp("phase.svg");
+    let out = bin()
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "20",
+            "--perturb",
+            "pattern:travelling",
+            "--phase",
+            "1,2",
+            "-o",
+        ])
+        .arg(tmp("phase.csv"))
+        .arg("--plot")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.contains("<svg") && s.contains("x2"));
+    let out = bin()
+        .args([
+            "simulate", "--alpha", "6.2", "--t-end", "1", "--phase", "1,9", "--plot",
+        ])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -249,6 +249,9 @@ pub struct SimulateArgs {
     pub output: Option<PathBuf>,
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// I,J: make the plot a phase portrait of agent J against agent I (1-based).
+    #[arg(long)]
+    pub phase: Option<String>,
 }
 
 /// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).

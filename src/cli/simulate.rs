@@ -218,6 +218,18 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     finish(&a, &t, &x, bounds.as_deref())
 }
 
+/// `I,J` (1-based agents) as 0-based indices.
+fn parse_pair(spec: &str, n: usize) -> Result<(usize, usize), String> {
+    let bad = || format!("--phase '{spec}': expected I,J with agents 1..={n}");
+    let (a, b) = spec.split_once(',').ok_or_else(bad)?;
+    let i: usize = a.trim().parse().map_err(|_| bad())?;
+    let j: usize = b.trim().parse().map_err(|_| bad())?;
+    if i == 0 || j == 0 || i > n || j > n {
+        return Err(bad());
+    }
+    Ok((i - 1, j - 1))
+}
+
 fn finish(
     a: &SimulateArgs,
     t: &[f64],
@@ -252,7 +264,14 @@ fn finish(
                 .collect()
         });
         let title = format!("alpha = {}", a.alpha);
-        crate::simulate::plot::plot_trajectories(p, &title, t, x, widths.as_deref())?;
+        match &a.phase {
+            Some(spec) => {
+                let n = x.first().map_or(0, |r| r.len());
+                let (i, j) = parse_pair(spec, n)?;
+                crate::simulate::plot::plot_phase(p, &title, x, i, j)?;
+            }
+            None => crate::simulate::plot::plot_trajectories(p, &title, t, x, widths.as_deref())?,
+        }
     }
     Ok(EXIT_OK)
 }

@@ -142,3 +142,80 @@ where
     }
     Ok(())
 }
+
+/// Draws the phase portrait (x_i(t), x_j(t)) (0-based agents), SVG or PNG by extension.
+pub fn plot_phase(
+    path: &Path,
+    title: &str,
+    x: &[Vec<f64>],
+    i: usize,
+    j: usize,
+) -> Result<(), String> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    let pts: Vec<(f64, f64)> = x.iter().map(|r| (r[i], r[j])).collect();
+    match ext.as_str() {
+        "svg" => {
+            let root = SVGBackend::new(path, (700, 700)).into_drawing_area();
+            draw_phase(&root, title, &pts, (i, j), true).map_err(|e| e.to_string())?;
+            root.present().map_err(|e| e.to_string())
+        }
+        "png" => {
+            let root = BitMapBackend::new(path, (700, 700)).into_drawing_area();
+            draw_phase(&root, title, &pts, (i, j), false).map_err(|e| e.to_string())?;
+            root.present().map_err(|e| e.to_string())
+        }
+        _ => Err(format!(
+            "plot file {} must end in .svg or .png",
+            path.display()
+        )),
+    }
+}
+
+fn draw_phase<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    pts: &[(f64, f64)],
+    ij: (usize, usize),
+    text: bool,
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &(a, b) in pts {
+        for v in [a, b] {
+            if v.is_finite() {
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+    }
+    if !lo.is_finite() || hi - lo < 1e-12 {
+        lo = -1.0;
+        hi = 1.0;
+    }
+    let mut b = ChartBuilder::on(root);
+    b.margin(10);
+    if text {
+        b.caption(title, ("sans-serif", 20))
+            .x_label_area_size(30)
+            .y_label_area_size(60);
+    }
+    let mut chart = b.build_cartesian_2d(lo..hi, lo..hi)?;
+    if text {
+        chart
+            .configure_mesh()
+            .x_desc(format!("x{}", ij.0 + 1))
+            .y_desc(format!("x{}", ij.1 + 1))
+            .draw()?;
+    } else {
+        chart.configure_mesh().x_labels(0).y_labels(0).draw()?;
+    }
+    chart.draw_series(LineSeries::new(pts.iter().cloned(), &BLUE))?;
+    Ok(())
+}
