@@ -94,6 +94,7 @@ fn main() {
         ],
         reference: [opts(1.0 / 32.0, 24, None), opts(1.0 / 48.0, 20, None)],
     };
+    verified_figures();
     let jitc = run_jitcdde();
     for p in [&mg, &uav] {
         let r1 = final_state(p, &p.reference[0]);
@@ -187,4 +188,42 @@ fn run_jitcdde() -> Result<Vec<JRow>, String> {
         ));
     }
     Ok(rows)
+}
+
+/// Verified mode in CAPD's Mackey–Glass setting (β = 2, γ = 1, n = 8, τ = 2, x ≡ 1.1,
+/// h = τ/128, T = 24, zero initial width): maximal enclosure width and time.
+fn verified_figures() {
+    use hopfcert::simulate::verified::{enclose, VerifiedOptions};
+    let d = Dde::mackey_glass(Konst::exact(2.0), Konst::exact(1.0), 8, 2.0).unwrap();
+    let hist = History::constant(vec![1.1]);
+    println!("== verified, CAPD Mackey-Glass setting (h = 1/64, T = 24); CAPD: 8.09e-7 (2018), 1.39e-9 (2023)");
+    println!(
+        "{:>6} {:>6} {:>12} {:>10}",
+        "order", "pool", "max width", "seconds"
+    );
+    for (order, pool) in [(4, 16), (4, 64), (4, 0), (6, 64), (8, 16), (8, 64)] {
+        let t = Instant::now();
+        let run = enclose(
+            &d,
+            &hist,
+            24.0,
+            1.0,
+            &VerifiedOptions {
+                order,
+                step: 2.0 / 128.0,
+                pool,
+            },
+        )
+        .unwrap();
+        let pool_s = if pool == 0 {
+            "516".to_string()
+        } else {
+            pool.to_string()
+        };
+        println!(
+            "{order:>6} {pool_s:>6} {:>12.3e} {:>10.3}",
+            run.max_width,
+            t.elapsed().as_secs_f64()
+        );
+    }
 }

@@ -21,16 +21,25 @@ pub struct Aff {
     pub err: f64,
 }
 
+/// The point interval x; the whole line for a non-finite x (so a blow-up stays an enclosure
+/// instead of a panic).
 fn pt(x: f64) -> Interval {
-    Interval::try_from((x, x)).expect("finite double")
+    Interval::try_from((x, x)).unwrap_or(Interval::ENTIRE)
 }
 
-/// Upper bound of a + b for non-negative doubles.
+/// Upper bound of a + b for non-negative doubles (+∞ if either is not finite).
 fn up_add(a: f64, b: f64) -> f64 {
+    if !(a.is_finite() && b.is_finite()) {
+        return f64::INFINITY;
+    }
     (pt(a) + pt(b)).sup()
 }
 
+/// Upper bound of a·b for non-negative doubles (+∞ if either is not finite).
 fn up_mul(a: f64, b: f64) -> f64 {
+    if !(a.is_finite() && b.is_finite()) {
+        return f64::INFINITY;
+    }
     (pt(a) * pt(b)).sup()
 }
 
@@ -51,7 +60,9 @@ impl Aff {
         let m = x.mid();
         let r = (x - pt(m)).mag();
         let mut a = Aff::from_interval(pt(m));
-        if r > 0.0 {
+        if !r.is_finite() {
+            a.err = f64::INFINITY;
+        } else if r > 0.0 {
             a.terms.push((sym, pt(r)));
         }
         a
@@ -67,7 +78,7 @@ impl Aff {
     /// An interval containing every value the form represents.
     pub fn range(&self) -> Interval {
         let r = self.radius();
-        self.c + Interval::try_from((-r, r)).expect("finite radius")
+        self.c + Interval::try_from((-r, r)).unwrap_or(Interval::ENTIRE)
     }
     /// Moves the private error and the centre's width into a new shared symbol.
     pub fn symbolize(&mut self, sym: u32) {
@@ -75,7 +86,9 @@ impl Aff {
         let r = up_add(self.err, (self.c - pt(m)).mag());
         self.c = pt(m);
         self.err = 0.0;
-        if r > 0.0 {
+        if !r.is_finite() {
+            self.err = f64::INFINITY;
+        } else if r > 0.0 {
             self.terms.push((sym, pt(r)));
         }
     }
@@ -217,7 +230,7 @@ impl Coeff for Aff {
         Aff::point(0.0)
     }
     fn konst(k: &Konst) -> Aff {
-        Aff::from_interval(Interval::try_from((k.lo, k.hi)).expect("ordered constant"))
+        Aff::from_interval(Interval::try_from((k.lo, k.hi)).unwrap_or(Interval::ENTIRE))
     }
     fn mul_int(&self, m: i64) -> Aff {
         self.scale_iv(pt(m as f64))
@@ -242,6 +255,20 @@ impl Coeff for Aff {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn blow_up_gives_unbounded_enclosure_not_panic() {
+        let x = Aff::with_symbol(Interval::try_from((-1.0, 1.0)).unwrap(), 0);
+        let y = Aff::point(1.0) / x.clone();
+        let z = y.clone() * y + Aff::point(1e308) * Aff::point(1e308);
+        let mut w = z.clone();
+        w.symbolize(5);
+        assert!(
+            w.range().sup() == f64::INFINITY
+                || w.range().is_empty()
+                || w.range().wid().is_infinite()
+        );
+    }
 
     fn sample(a: &Aff, e: &[f64], d: f64) -> f64 {
         // a representative value: centre midpoint, shared symbols at e, private error d·r

@@ -87,7 +87,7 @@ pub fn default_step(dde: &Dde) -> Option<f64> {
 }
 
 fn pt(x: f64) -> Interval {
-    Interval::try_from((x, x)).expect("finite")
+    Interval::try_from((x, x)).unwrap_or(Interval::ENTIRE)
 }
 
 fn unit() -> Interval {
@@ -157,15 +157,16 @@ fn binom(n: usize, k: usize) -> f64 {
 
 /// Range over θ ∈ [0, 1] of the scaled j-th Taylor coefficient of a stored step:
 /// Σ_{i=j}^{N} C(i, j) c_i θ^{i−j} + C(N+1, j) R θ^{N+1−j}.
-fn coef_range(coef: &[Aff], rem: Interval, j: usize) -> Aff {
+fn coef_range(coef: &[Interval], rem: Interval, j: usize) -> Aff {
     let n = coef.len() - 1;
     let th = unit();
-    let mut acc = Aff::from_interval(rem * pt(binom(n + 1, j)));
-    // Horner in θ (interval), from the top
+    let mut acc = rem * pt(binom(n + 1, j));
+    // Horner in θ (interval), from the top; plain intervals: these ranges only feed the
+    // rough enclosure and the remainder, whose widths are O(h^{N+1}) anyway
     for i in (j..=n).rev() {
-        acc = acc * Aff::from_interval(th) + coef[i].clone() * Aff::point(binom(i, j));
+        acc = acc * th + coef[i] * pt(binom(i, j));
     }
-    acc
+    Aff::from_interval(acc)
 }
 
 fn horner_aff(coef: &[Aff], rem: Interval, s: Interval) -> Interval {
@@ -336,10 +337,11 @@ pub fn enclose(
                 let s = &ring[slots[d]];
                 (0..n)
                     .map(|i| {
+                        let cr: Vec<Interval> = s.coef[i].iter().map(|a| a.range()).collect();
                         (0..=order + 1)
                             .map(|j| {
                                 if j <= order {
-                                    coef_range(&s.coef[i], s.rem[i], j)
+                                    coef_range(&cr, s.rem[i], j)
                                 } else {
                                     Aff::from_interval(s.rem[i])
                                 }
@@ -389,7 +391,7 @@ pub fn enclose(
                 .map(|i| {
                     let z = x0r[i] + unit() * f[i];
                     let w = (z.wid() * 0.5 + 1e-15 * (1.0 + z.mag())).max(1e-300);
-                    z + Interval::try_from((-w, w)).unwrap()
+                    z + Interval::try_from((-w, w)).unwrap_or(Interval::ENTIRE)
                 })
                 .collect()
         };
@@ -413,7 +415,7 @@ pub fn enclose(
                 .map(|(zi, yi)| {
                     let hl = zi.convex_hull(*yi);
                     let w = hl.wid() * 0.25 + 1e-15 * (1.0 + hl.mag());
-                    hl + Interval::try_from((-w, w)).unwrap()
+                    hl + Interval::try_from((-w, w)).unwrap_or(Interval::ENTIRE)
                 })
                 .collect();
         }
