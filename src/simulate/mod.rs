@@ -1,23 +1,23 @@
 //! DDE integrator for the three memory kinds (contract §2.1), with a fast mode, an adaptive
 //! mode for incommensurate delays and a verified mode.
 //!
-//! - [`series`]: the right-hand side as an expression DAG and its Taylor-coefficient recurrences
+//! - [`series`] — the right-hand side as an expression DAG and its Taylor-coefficient recurrences
 //!   (automatic differentiation: products, quotients, tanh, sin, atan, memory integrals, the
 //!   neutral d/dt term), generic over the scalar ([`series::Coeff`]: `f64` or affine forms).
-//! - [`system`]: [`System`] (kind, parameters, network, nonlinearities; [`System::from_model`])
+//! - [`system`] — [`System`] (kind, parameters, network, nonlinearities; [`System::from_model`])
 //!   compiled to a [`Dde`]; also Mackey–Glass, Wright and the scalar linear distributed equation.
-//! - [`history`]: constant histories, oscillation patterns (a complex amplitude per agent at a
+//! - [`history`] — constant histories, oscillation patterns (a complex amplitude per agent at a
 //!   frequency: the plug-in point for fixed-point-subspace patterns), seeded uniform noise.
 //! - [`taylor`] (fast mode): fixed grid h dividing every delay, one Taylor polynomial per step in
 //!   a ring buffer; delayed values are exact evaluations of stored polynomials, breaking points
 //!   are grid points, memory integrals are exact segment integrals; optional variable order.
-//! - [`adaptive`]: variable-step Taylor with dense output and breaking-point tracking, for
+//! - [`adaptive`] — variable-step Taylor with dense output and breaking-point tracking, for
 //!   delays without a common grid.
-//! - [`verified`] with [`affine`]: interval Taylor steps with Picard remainder enclosures and
+//! - [`verified`] with [`affine`] — interval Taylor steps with Picard remainder enclosures and
 //!   first-order Taylor models (bounded pool of noise symbols); every reported bound contains
 //!   the exact solution.
-//! - [`experiment`]: branch-stability experiments (which pattern survives noise).
-//! - [`output`], [`plot`]: CSV and SVG/PNG output.
+//! - [`experiment`] — branch-stability experiments (which pattern survives noise).
+//! - [`output`], [`plot`] — CSV and SVG/PNG output.
 //!
 //! Floating-point modes (fast, adaptive, experiment) claim nothing; only [`verified`] encloses.
 
