@@ -231,22 +231,29 @@ pub struct SimulateArgs {
     pub alpha: String,
     #[arg(long)]
     pub t_end: String,
+    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
     #[arg(long)]
     pub verified: bool,
     /// const:X or const:X1,...,Xn
     #[arg(long, allow_hyphen_values = true)]
     pub history: Option<String>,
-    /// noise:EPS[:SEED]
+    /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in
+    /// degrees), `pattern:NAME[:EPS]` (built-in UAV V2 patterns); several joined by `+`
     #[arg(long)]
     pub perturb: Option<String>,
+    /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).
     #[arg(long)]
     pub step: Option<String>,
+    /// Truncation tolerance: variable Taylor order on the grid, step control on the adaptive path.
     #[arg(long)]
     pub tol: Option<String>,
+    /// Output spacing (default t-end/1000); the row for t-end is always written.
     #[arg(long)]
     pub dt: Option<String>,
+    /// CSV file (standard output when left out).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Plot file, .svg (with labels) or .png (no text: plotters is built without fonts).
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// I,J: make the plot a phase portrait of agent J against agent I (1-based).

@@ -163,9 +163,9 @@ pub enum Node {
     Const(Konst),
     /// x_i(t).
     Var(usize),
-    /// x_i(t − delays[d]).
+    /// `x_i(t − delays[d])`.
     Delayed(usize, usize),
-    /// ∫_0^{windows[w]} x_i(t − s) ds.
+    /// `∫_0^{windows[w]} x_i(t − s) ds`.
     Memory(usize, usize),
     Add(NodeId, NodeId),
     Sub(NodeId, NodeId),
@@ -396,7 +396,7 @@ pub fn shape_coef<T: Coeff>(s: Shape, u: &[T], y: &mut [T], aux: &mut [T], k: us
 #[derive(Clone, Debug)]
 pub struct Tape<T> {
     pub order: usize,
-    /// vals[node][k]
+    /// `vals[node][k]`
     pub vals: Vec<Vec<T>>,
     pub aux: Vec<Vec<T>>,
     pub delayed_only: Vec<bool>,
@@ -405,11 +405,11 @@ pub struct Tape<T> {
 /// What a step knows before it starts: the step length (in the scaled variable σ = s/h the
 /// coefficients are those of σ^k), the delayed jets and the memory values at the step's start.
 pub trait StepInputs<T> {
-    /// Coefficient k of x_i(t − delays[d]) on this step (known for every k ≤ order).
+    /// Coefficient k of `x_i(t − delays[d])` on this step (known for every k ≤ order).
     fn delayed(&self, i: usize, d: usize, k: usize) -> T;
-    /// Value at the step's start of ∫_0^{windows[w]} x_i(t − s) ds.
+    /// Value at the step's start of `∫_0^{windows[w]} x_i(t − s) ds`.
     fn memory0(&self, i: usize, w: usize) -> T;
-    /// The delay index whose lag equals windows[w] (the memory's derivative is x − x(t − w)).
+    /// The delay index whose lag equals `windows[w]` (the memory's derivative is x − x(t − w)).
     fn window_delay(&self, w: usize) -> usize;
     /// The step length h as a coefficient (exact double for verified mode).
     fn h(&self) -> T;
@@ -488,7 +488,7 @@ impl<T: Coeff> Tape<T> {
     }
 
     /// Computes the Taylor coefficients x_i[0..=order] (in σ) of the solution on one step:
-    /// x[i][0] must hold the initial values; on return x[i][k] holds coefficient k, the exact
+    /// `x[i][0]` must hold the initial values; on return `x[i][k]` holds coefficient k, the exact
     /// Taylor coefficients of the solution of the step's ODE given the delayed jets (up to the
     /// rounding of `T`). `rhs[i]` is the node of x_i'.
     pub fn step(&mut self, expr: &Expr, rhs: &[NodeId], x: &mut [Vec<T>], inp: &dyn StepInputs<T>) {

@@ -126,7 +126,7 @@ impl Default for FastOptions {
     }
 }
 
-/// One completed step: x_i(t0 + σh) = Σ_k coeffs[i][k] σ^k for σ ∈ [0, 1].
+/// One completed step: `x_i(t0 + σh) = Σ_k coeffs[i][k] σ^k` for σ ∈ [0, 1].
 pub struct StepJet<'a> {
     pub index: usize,
     pub t0: f64,
@@ -377,7 +377,7 @@ pub fn integrate(
 #[derive(Clone, Debug, Default)]
 pub struct Trajectory {
     pub t: Vec<f64>,
-    /// x[row][i]
+    /// `x[row][i]`
     pub x: Vec<Vec<f64>>,
     pub stats: Option<RunStats>,
 }

@@ -45,7 +45,7 @@ impl Default for VerifiedOptions {
     }
 }
 
-/// The result of a verified run: `bounds[row][i]` contains x_i(t[row]).
+/// The result of a verified run: `bounds[row][i]` contains `x_i(t[row])`.
 #[derive(Clone, Debug)]
 pub struct VerifiedRun {
     pub t: Vec<f64>,
