@@ -413,3 +413,57 @@ fn phase_portrait_plot() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn other_odd_nonlinearities_run() {
+    // f = sin, h = atan, g = tanh on the neutral pair (model nonlinearity keys)
+    let body = NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "2")
+        + "[nonlinearity]\nf = \"sin\"\nh = \"atan\"\ng = \"tanh\"\n";
+    let m = model_file("odd.toml", &body);
+    let out = bin()
+        .arg("simulate")
+        .arg(&m)
+        .args([
+            "--alpha",
+            "0.3",
+            "--t-end",
+            "5",
+            "--dt",
+            "5",
+            "--history",
+            "const:0.5,-0.2",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // the same system with linear nonlinearities differs (the shapes are used)
+    let lin = model_file(
+        "lin.toml",
+        &(NEUTRAL.replace("GAMMA", "0.2").replace("TAU2", "2")
+            + "[nonlinearity]\nf = \"linear\"\nh = \"linear\"\ng = \"linear\"\n"),
+    );
+    let out2 = bin()
+        .arg("simulate")
+        .arg(&lin)
+        .args([
+            "--alpha",
+            "0.3",
+            "--t-end",
+            "5",
+            "--dt",
+            "5",
+            "--history",
+            "const:0.5,-0.2",
+        ])
+        .output()
+        .unwrap();
+    assert!(out2.status.success());
+    assert_ne!(
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out2.stdout)
+    );
+}

@@ -329,6 +329,8 @@ fn shape_of(f: crate::model::OddFn) -> Shape {
     match f {
         crate::model::OddFn::Tanh => Shape::Tanh,
         crate::model::OddFn::Linear => Shape::Linear,
+        crate::model::OddFn::Sin => Shape::Sin,
+        crate::model::OddFn::Atan => Shape::Atan,
     }
 }
 
