@@ -8,7 +8,12 @@ use proptest::prelude::*;
 
 fn form(c: f64, a: [f64; 3], err: f64) -> Aff {
     let mut f = Aff::from_interval(Interval::try_from((c, c)).unwrap());
-    f.terms = a.iter().enumerate().filter(|(_, v)| **v != 0.0).map(|(s, v)| (s as u32, Interval::try_from((*v, *v)).unwrap())).collect();
+    f.terms = a
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(s, v)| (s as u32, Interval::try_from((*v, *v)).unwrap()))
+        .collect();
     f.err = err.abs();
     f
 }

@@ -89,3 +89,20 @@ fn mackey_glass_a1_matches_reference() {
         1e-6,
     );
 }
+
+#[test]
+fn variable_order_reaches_its_tolerance_on_mackey_glass() {
+    let data = load("mackey_glass_a1.csv");
+    let d = Dde::mackey_glass(Konst::near(0.2), Konst::near(0.1), 10, 14.0).unwrap();
+    // h = 0.5 with the degree chosen per step from the coefficients (at most 30)
+    let o = FastOptions {
+        order: 30,
+        step: Some(0.5),
+        tol: Some(1e-12),
+    };
+    let w = compare(&d, 0.5, &data, 10.0, &o, 1e-9);
+    eprintln!("variable order, tol 1e-12, h = 0.5: max deviation {w:e}");
+    let tr = sample(&d, &History::constant(vec![0.5]), 500.0, 10.0, &o).unwrap();
+    let md = tr.stats.unwrap().mean_degree;
+    assert!(md < 30.0 && md > 4.0, "mean degree {md}");
+}
