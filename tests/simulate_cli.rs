@@ -467,3 +467,52 @@ fn other_odd_nonlinearities_run() {
         String::from_utf8_lossy(&out2.stdout)
     );
 }
+
+#[test]
+fn the_three_methods_agree() {
+    let mut rows = vec![];
+    for m in ["grid", "adaptive", "rk"] {
+        let out = bin()
+            .args([
+                "simulate",
+                "--alpha",
+                "6.2",
+                "--t-end",
+                "20",
+                "--dt",
+                "20",
+                "--perturb",
+                "noise:1e-2:5",
+                "--method",
+                m,
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{m}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        let last: Vec<f64> = text
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|s| s.parse().unwrap())
+            .collect();
+        rows.push(last);
+    }
+    for r in &rows[1..] {
+        for (a, b) in rows[0].iter().zip(r) {
+            assert!((a - b).abs() < 1e-8, "{a} vs {b}");
+        }
+    }
+    let out = bin()
+        .args([
+            "simulate", "--alpha", "6", "--t-end", "1", "--method", "euler",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

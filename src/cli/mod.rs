@@ -259,6 +259,10 @@ pub struct SimulateArgs {
     /// I,J: make the plot a phase portrait of agent J against agent I (1-based).
     #[arg(long)]
     pub phase: Option<String>,
+    /// grid (fixed-grid Taylor), adaptive (variable-step Taylor) or rk (Dormand–Prince 5(4));
+    /// default: grid when the delays are commensurate, adaptive otherwise.
+    #[arg(long)]
+    pub method: Option<String>,
 }
 
 /// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).

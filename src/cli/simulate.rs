@@ -160,11 +160,50 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             tol: tol.or(Some(1e-13)),
         };
         let grid = Grid::new(&dde.delays, step.unwrap_or_else(|| default_step(&dde)));
+        let method = a.method.as_deref().unwrap_or("auto");
+        if !matches!(method, "auto" | "grid" | "adaptive" | "rk") {
+            return Err(format!(
+                "--method '{method}': expected grid, adaptive or rk"
+            ));
+        }
+        if method == "grid" {
+            if let Err(e) = &grid {
+                return Err(e.to_string());
+            }
+        }
+        if method == "rk" {
+            let tol = tol.unwrap_or(1e-10);
+            let ro = crate::simulate::rk::RkOptions {
+                rtol: tol,
+                atol: tol * 1e-2,
+                h_max: step,
+            };
+            let tr = crate::simulate::taylor::sample_steps(
+                sys.n,
+                &hist,
+                t_end,
+                dt,
+                &mut |_| {},
+                &mut |obs| crate::simulate::rk::integrate_rk(&dde, &hist, t_end, &ro, obs),
+            )
+            .map_err(|e| e.to_string())?;
+            if let Some(s) = &tr.stats {
+                eprintln!("Dormand-Prince 5(4): {} steps", s.steps);
+            }
+            return finish(&a, &tr.t, &tr.x, None);
+        }
+        let grid = if method == "adaptive" {
+            Err(crate::simulate::SimError::BadOption(String::new()))
+        } else {
+            grid
+        };
         let Ok(grid) = grid else {
-            // incommensurate delays: the adaptive path
-            eprintln!(
-                "hopfcert: note: delays are not commensurate; using the adaptive Taylor path"
-            );
+            // incommensurate delays (or asked for): the adaptive path
+            if method == "auto" {
+                eprintln!(
+                    "hopfcert: note: delays are not commensurate; using the adaptive Taylor path"
+                );
+            }
             let ao = crate::simulate::adaptive::AdaptiveOptions {
                 order: 20,
                 tol: tol.unwrap_or(1e-13),

@@ -40,15 +40,15 @@ impl Default for AdaptiveOptions {
     }
 }
 
-struct Stored {
-    t0: f64,
-    h: f64,
+pub(crate) struct Stored {
+    pub(crate) t0: f64,
+    pub(crate) h: f64,
     /// scaled coefficients c[i][k] of σ^k, σ = (t − t0)/h
-    c: Vec<Vec<f64>>,
+    pub(crate) c: Vec<Vec<f64>>,
 }
 
 /// Breaking points in (0, t_end]: sums of delays, deduplicated.
-fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64> {
+pub(crate) fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64> {
     let mut pts = vec![0.0];
     let mut frontier = vec![0.0];
     for _ in 0..levels {
@@ -106,13 +106,13 @@ fn antideriv(c: &[f64], s: f64) -> f64 {
     acc * s
 }
 
-struct Past<'a> {
-    hist: &'a History,
-    steps: &'a VecDeque<Stored>,
+pub(crate) struct Past<'a> {
+    pub(crate) hist: &'a History,
+    pub(crate) steps: &'a VecDeque<Stored>,
 }
 
 impl Past<'_> {
-    fn find(&self, t: f64) -> usize {
+    pub(crate) fn find(&self, t: f64) -> usize {
         // index of the stored step containing t (clamped)
         let s = self.steps;
         let (mut lo, mut hi) = (0usize, s.len());
@@ -138,7 +138,7 @@ impl Past<'_> {
         reexpand(&st.c[i], (s - st.t0) / st.h, 1.0 / st.h, out);
     }
     /// ∫_a^b x_i, a ≤ b ≤ current time.
-    fn integral(&self, i: usize, a: f64, b: f64) -> f64 {
+    pub(crate) fn integral(&self, i: usize, a: f64, b: f64) -> f64 {
         let mut acc = 0.0;
         if a < 0.0 {
             let e = b.min(0.0);

@@ -27,6 +27,7 @@ pub mod experiment;
 pub mod history;
 pub mod output;
 pub mod plot;
+pub mod rk;
 pub mod series;
 pub mod system;
 pub mod taylor;
