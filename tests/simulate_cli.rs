@@ -516,3 +516,40 @@ fn the_three_methods_agree() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn lost_enclosure_is_not_certified_exit_1() {
+    let out = bin()
+        .args([
+            "simulate",
+            "--alpha",
+            "6.2",
+            "--t-end",
+            "3",
+            "--verified",
+            "--step",
+            "0.5",
+            "--history",
+            "const:1,0,0,0,0,0",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not certified"));
+    // a step that does not divide the delay is bad input
+    let out = bin()
+        .args([
+            "simulate",
+            "--alpha",
+            "6",
+            "--t-end",
+            "1",
+            "--verified",
+            "--step",
+            "0.3",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("does not divide"));
+}

@@ -141,8 +141,15 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             step,
             pool: 24 * sys.n,
         };
-        let run = crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts)
-            .map_err(|e| e.to_string())?;
+        let run = match crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts) {
+            Ok(r) => r,
+            // the enclosure could not be continued: not certified (exit 1), not bad input
+            Err(e @ crate::simulate::SimError::Failed(_)) => {
+                eprintln!("hopfcert: not certified: {e}");
+                return Ok(EXIT_NOT_CERTIFIED);
+            }
+            Err(e) => return Err(e.to_string()),
+        };
         eprintln!(
             "verified: {} steps, h = {}, order {}, max enclosure width {:e}",
             run.steps, run.h, run.order, run.max_width
