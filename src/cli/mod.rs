@@ -51,6 +51,47 @@ pub enum Command {
     Degree(DegreeCommand),
     /// Integrate the model's delay system.
     Simulate(SimulateArgs),
+    /// Numerical experiments built on `simulate` (floating point, not certified).
+    #[command(subcommand)]
+    Experiment(ExperimentCommand),
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ExperimentCommand {
+    /// Which oscillation pattern of a component a solution settles on under symmetry-breaking noise.
+    Branches(BranchesArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct BranchesArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    /// Coupling strength (default for the embedded model's V2: 6.2, about 3% above critical).
+    #[arg(long)]
+    pub alpha: Option<String>,
+    /// β₀ of the component's first critical point (period reference 2π/β₀).
+    #[arg(long)]
+    pub beta: Option<String>,
+    /// Uniform symmetry-breaking noise per agent (0: exactly symmetric starts).
+    #[arg(long, default_value = "1e-4")]
+    pub noise: String,
+    /// Number of noise seeds per start pattern.
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    /// Size of the initial kick along each pattern.
+    #[arg(long, default_value = "0.01")]
+    pub kick: String,
+    #[arg(long, default_value = "1000")]
+    pub t_end: String,
+    /// Length of the measurement windows.
+    #[arg(long, default_value = "50")]
+    pub window: String,
+    /// NAME=A1@P1,...,An@Pn (amplitude @ phase in degrees), repeatable; built in for the embedded model's V2.
+    #[arg(long = "pattern")]
+    pub patterns: Vec<String>,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -209,24 +250,38 @@ pub struct SimulateArgs {
     pub alpha: String,
     #[arg(long)]
     pub t_end: String,
+    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
     #[arg(long)]
     pub verified: bool,
     /// const:X or const:X1,...,Xn
     #[arg(long, allow_hyphen_values = true)]
     pub history: Option<String>,
-    /// noise:EPS[:SEED]
+    /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in
+    /// degrees), `pattern:NAME[:EPS]` (built-in UAV V2 patterns); several joined by `+`
     #[arg(long)]
     pub perturb: Option<String>,
+    /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).
     #[arg(long)]
     pub step: Option<String>,
+    /// Truncation tolerance: variable Taylor order on the grid, step control on the adaptive path.
     #[arg(long)]
     pub tol: Option<String>,
+    /// Output spacing (default t-end/1000); the row for t-end is always written.
     #[arg(long)]
     pub dt: Option<String>,
+    /// CSV file (standard output when left out).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Plot file, .svg (with labels) or .png (no text: plotters is built without fonts).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// I,J: make the plot a phase portrait of agent J against agent I (1-based).
+    #[arg(long)]
+    pub phase: Option<String>,
+    /// grid (fixed-grid Taylor), adaptive (variable-step Taylor) or rk (Dormand–Prince 5(4));
+    /// default: grid when the delays are commensurate, adaptive otherwise.
+    #[arg(long)]
+    pub method: Option<String>,
 }
 
 /// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).
@@ -255,6 +310,7 @@ pub fn run(command: Command) -> i32 {
         Command::Group(g) => group::run(g),
         Command::Degree(d) => degree::run(d),
         Command::Simulate(a) => simulate::run(a),
+        Command::Experiment(ExperimentCommand::Branches(a)) => simulate::branches(a),
     }
 }
 
