@@ -28,6 +28,8 @@ fn bad_specs_name_the_culprit() {
     assert!(e.contains("empty factor"), "{e}");
     let e = err("S");
     assert!(e.contains("`S`"), "{e}");
+    let e = err("gens:(1,99999999)");
+    assert!(e.contains("out of range"), "{e}");
     let e = err("Z0");
     assert!(e.contains("at least 1"), "{e}");
     let e = err("S8");

@@ -126,6 +126,11 @@ fn parse_gens(rest: &str) -> Result<PermGroup, GroupError> {
         .max()
         .unwrap_or(1)
         .max(1);
+    if degree > MAX_N {
+        return Err(GroupError::Spec(format!(
+            "gens:{rest}: point {degree} is out of range (at most {MAX_N} points)"
+        )));
+    }
     if lists
         .iter()
         .flat_map(|(_, c)| c.iter().flatten())
