@@ -235,3 +235,27 @@ fn a5_and_d5_exact() {
     assert_eq!(ind.iter().filter(|&&x| x == -1).count(), 1);
     assert_eq!(ind.iter().filter(|&&x| x == 0).count(), 10);
 }
+
+/// The verification can fail: corrupted tables are rejected by both code paths.
+#[test]
+fn corrupted_tables_are_rejected() {
+    let g = hopfcert::groups::parse_group_spec("A4xZ2").unwrap();
+    let t = CharacterTable::new(&g).unwrap();
+    assert!(t.verify().is_ok() && t.verify_exact().is_ok());
+    // one wrong value (a sign flip)
+    let mut bad = t.clone();
+    let v = bad.characters[7].values[2].clone();
+    bad.characters[7].values[2] = bad.field.scale(&v, -1);
+    assert!(bad.verify().is_err());
+    assert!(bad.verify_exact().is_err());
+    // a complex character replaced by its conjugate: a repeated row (Galois-closed set)
+    let mut bad = t.clone();
+    let c = bad.characters[2].conjugate;
+    bad.characters[2].values = bad.characters[c].values.clone();
+    assert!(bad.verify().is_err());
+    assert!(bad.verify_exact().is_err());
+    // a wrong degree
+    let mut bad = t.clone();
+    bad.characters[1].degree = 2;
+    assert!(bad.verify().is_err());
+}

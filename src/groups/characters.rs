@@ -353,8 +353,10 @@ impl CharacterTable {
     /// Checks: r characters, `Σ χ(1)² = |Γ|`, the set of rows closed under Galois conjugation
     /// (exactly), row and column orthogonality modulo a prime `p ≡ 1 (mod e)` larger than a bound
     /// on every complex embedding of the orthogonality defects — which, with Galois closure,
-    /// proves them zero exactly (a defect S lies in every prime above p, so p^φ(e) divides its
-    /// norm, which is smaller than p^φ(e) in absolute value). `Err` names the failing relation.
+    /// proves them zero exactly. Rows: every defect S_ab (all ordered pairs) vanishes under one
+    /// embedding ζ ↦ z; σ_t permutes rows, so it vanishes under every embedding, S lies in every
+    /// prime above p, p^φ(e) divides its norm, which is smaller than p^φ(e): S = 0. Columns: the
+    /// defect is Galois-invariant, hence an integer, smaller than p. `Err` names the failure.
     pub fn verify(&self) -> Result<(), GroupError> {
         let r = self.classes.len();
         let fld = &self.field;
@@ -446,7 +448,7 @@ impl CharacterTable {
         let sizes: Vec<u64> = (0..r).map(|k| self.classes.size(k) as u64 % p).collect();
         for a in 0..r {
             let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
-            for b in a..r {
+            for b in 0..r {
                 let mut acc = 0u64;
                 for j in 0..r {
                     acc = (acc + xa[j] * xc[b][j]) % p;
