@@ -33,7 +33,7 @@ fn bad_specs_name_the_culprit() {
     let e = err("Z0");
     assert!(e.contains("at least 1"), "{e}");
     let e = err("S8");
-    assert!(e.contains("more than 5040"), "{e}");
+    assert!(e.contains("order 40320, more than 5040"), "{e}");
     let e = Perm::parse_cycles("(1,7)", 6).unwrap_err().to_string();
     assert!(e.contains("point 7 is out of range 1..6"), "{e}");
     let e = Perm::from_images(vec![0, 0, 1]).unwrap_err().to_string();

@@ -54,7 +54,11 @@ impl PermGroup {
                 let y = elements[i].then(g);
                 if !seen.contains_key(&y) {
                     if elements.len() >= MAX_ORDER {
-                        return Err(GroupError::TooLarge { limit: MAX_ORDER });
+                        let order = super::StabChain::new(degree, &generators).order();
+                        return Err(GroupError::TooLarge {
+                            limit: MAX_ORDER,
+                            order: order.to_string(),
+                        });
                     }
                     seen.insert(y.clone(), ());
                     elements.push(y);

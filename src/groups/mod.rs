@@ -27,6 +27,8 @@
 //!   `centralizer(x)`, `conjugate_set(&h, g)`, `is_subgroup(&set)`, `small_generating_set(&h)`,
 //!   `subgroup(&gens) -> PermGroup`, `subgroup_with_map(&h) -> (PermGroup, Vec<usize>)`
 //!   (the subgroup as a group of its own; `map[k]` = parent index of its element k).
+//! - [`StabChain::new`]`(degree, &gens)`: Schreier–Sims, exact `order()` (rug::Integer) and
+//!   `contains(&p)` for groups of any size (used to report the order of groups too large).
 //! - [`parse_group_spec`]`(&str) -> Result<PermGroup, GroupError>`: the contract's `--group SPEC`.
 //! - [`Bits`]: `insert`, `contains`, `count`, `iter`, `is_subset`, `and`, `cmp_sorted_list`.
 //! - [`ConjugacyClasses::new`]`(&g)`: `class_of[g]`, `members[k]`, `reps[k]`, `orders[k]`,
@@ -67,6 +69,7 @@ pub mod decompose;
 pub mod group;
 pub mod modp;
 pub mod perm;
+pub mod schreier;
 pub mod subgroups;
 
 pub use bits::Bits;
@@ -77,6 +80,7 @@ pub use cyclotomic::{CycField, Cyclotomic};
 pub use decompose::{decompose_network, DecomposedComponent};
 pub use group::{PermGroup, MAX_ORDER};
 pub use perm::Perm;
+pub use schreier::StabChain;
 pub use subgroups::{Lattice, SubgroupClass};
 
 /// What went wrong with a group, a permutation or a network. Messages say what and where.
@@ -100,8 +104,8 @@ pub enum GroupError {
         context: String,
     },
     /// The group is larger than this implementation handles.
-    #[error("the group has more than {limit} elements (the limit of this implementation)")]
-    TooLarge { limit: usize },
+    #[error("the group has order {order}, more than {limit} elements (the limit of this implementation)")]
+    TooLarge { limit: usize, order: String },
     /// The subgroup lattice is larger than the given limit.
     #[error("the group has more than {limit} subgroups (the limit of this command)")]
     TooManySubgroups { limit: usize },
