@@ -161,3 +161,15 @@ fn centralizers_and_classes() {
         }
     }
 }
+
+#[test]
+fn oversized_network_symmetry_is_named() {
+    let zero = rug::Rational::from(0);
+    let c = vec![vec![zero; 8]; 8];
+    let gens = vec![vec![1, 2, 3, 4, 5, 6, 7, 0], vec![1, 0, 2, 3, 4, 5, 6, 7]];
+    let e = decompose_network(8, &gens, &c).unwrap_err().to_string();
+    assert!(
+        e.contains("symmetry group of the network") && e.contains("order 40320"),
+        "{e}"
+    );
+}

@@ -105,8 +105,10 @@ pub fn decompose_network(
             }
         }
     }
-    let g = PermGroup::new(n, perms)?;
-    let t = CharacterTable::new(&g)?;
+    let g = PermGroup::new(n, perms)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    let t = CharacterTable::new(&g)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
     let fld = &t.field;
     // integer coupling C' = D C
     let mut den = Integer::from(1);
