@@ -28,10 +28,12 @@ fn bad_specs_name_the_culprit() {
     assert!(e.contains("empty factor"), "{e}");
     let e = err("S");
     assert!(e.contains("`S`"), "{e}");
+    let e = err("gens:(1,99999999)");
+    assert!(e.contains("out of range"), "{e}");
     let e = err("Z0");
     assert!(e.contains("at least 1"), "{e}");
     let e = err("S8");
-    assert!(e.contains("more than 5040"), "{e}");
+    assert!(e.contains("order 40320, more than 5040"), "{e}");
     let e = Perm::parse_cycles("(1,7)", 6).unwrap_err().to_string();
     assert!(e.contains("point 7 is out of range 1..6"), "{e}");
     let e = Perm::from_images(vec![0, 0, 1]).unwrap_err().to_string();
@@ -158,4 +160,16 @@ fn centralizers_and_classes() {
             assert_eq!(g.element_order(cc.reps[k]), g.element(cc.reps[k]).order());
         }
     }
+}
+
+#[test]
+fn oversized_network_symmetry_is_named() {
+    let zero = rug::Rational::from(0);
+    let c = vec![vec![zero; 8]; 8];
+    let gens = vec![vec![1, 2, 3, 4, 5, 6, 7, 0], vec![1, 0, 2, 3, 4, 5, 6, 7]];
+    let e = decompose_network(8, &gens, &c).unwrap_err().to_string();
+    assert!(
+        e.contains("symmetry group of the network") && e.contains("order 40320"),
+        "{e}"
+    );
 }
