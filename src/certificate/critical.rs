@@ -1,15 +1,141 @@
-//! Claim types of this stage (placeholder until the stage's owner defines them).
+//! Claim types of the spectral stage: critical points, completeness of the critical set, stability.
+//!
+//! Every interval is `["LO", "HI"]`: two decimal strings that denote exact rationals, the endpoints
+//! of the set the claim speaks about. A claim's `precision_bits` says at which working precision the
+//! checker re-runs it (53: inari double intervals; more: the MPFR twin).
 
 use serde::{Deserialize, Serialize};
 
-/// Placeholder; replaced by the stage's owner.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct CriticalPointClaim {}
+/// A decimal interval `["LO", "HI"]` (exact decimals, `LO ≤ HI`).
+pub type DecInterval = [String; 2];
 
-/// Placeholder; replaced by the stage's owner.
+/// Crossing direction of the imaginary pair through a critical point.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct CompletenessClaim {}
+pub struct CrossingRecord {
+    /// Contains `Re dλ/dα = Re(−P_α/P_λ)` over the whole box.
+    pub re_dlambda_dalpha: DecInterval,
+    /// The sign of every point of `re_dlambda_dalpha` (±1).
+    pub sign: i8,
+    /// `t = t₋ − t₊ = −sign · m_j` (dissertation convention).
+    pub crossing_number: i64,
+    /// The isotypic multiplicity `m_j` used for `crossing_number`.
+    pub multiplicity: usize,
+}
 
-/// Placeholder; replaced by the stage's owner.
+/// Claim: in the box `alpha × beta` there is exactly one zero (α, β) of
+/// `F(α, β) = (Re P_j, Im P_j)(α, iβ)`, proven by the Krawczyk test `K(X) ⊂ int X` (midpoint of
+/// X, preconditioner the inverse of the midpoint Jacobian in double precision); `alpha > 0`,
+/// `beta > 0`. With `crossing`, the recorded enclosure of `Re dλ/dα` holds on the box.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct StabilityClaim {}
+pub struct CriticalPointClaim {
+    pub component: String,
+    /// Index by increasing β among the critical points of the component, from 1.
+    pub n: usize,
+    pub alpha: DecInterval,
+    pub beta: DecInterval,
+    /// Working precision of the check (53 = double intervals).
+    pub precision_bits: u32,
+    /// When `--digits D` was asked: every interval of the claim is certified to D digits.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub digits: Option<u32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crossing: Option<CrossingRecord>,
+}
+
+/// What was proven about one piece `[lo, hi]` of the β-cover. Below,
+/// `P = Q(λ) + α R(λ)`, `g(β) = Im(Q(iβ) · conj R(iβ))`; every critical point has `g(β) = 0`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(tag = "proof", rename_all = "snake_case")]
+pub enum PieceProof {
+    /// `g ≠ 0` on the piece (enclosure of g excludes 0).
+    GNonzero,
+    /// `Re(Q conj R) > 0` on the piece: any zero would need `α = −Re(Q conj R)/|R|² < 0`.
+    AlphaNegative,
+    /// The piece starts at 0, where `g(0) = 0` (real coefficients), and `g' ≠ 0` on it:
+    /// no zero of g in `(0, hi]`.
+    MonotoneFromZero,
+    /// `g' ≠ 0` on the piece and g has the same strict sign at both ends: no zero of g.
+    MonotoneNoSignChange,
+    /// `R(iβ_k) = 0` at `β_k = 2πk/τ` (every term of R has the kernel `(1 − e^{−λτ})/λ`),
+    /// `Q(iβ_k) ≠ 0`, and `g' ≠ 0` on the hull of the piece and β_k: the only zero of g in the
+    /// piece is β_k, where `P = Q ≠ 0`.
+    RZero { k: u64 },
+    /// `g' ≠ 0` on the piece (at most one zero of g), and the critical-point claim `n` of this
+    /// component has its β-interval inside the piece: that is the only critical point here.
+    CriticalPoint { n: usize },
+    /// `g' ≠ 0` on the piece, and the Krawczyk box (inside the piece) holds the zero of g with
+    /// `α < 0`: no critical point.
+    NegativeAlphaZero {
+        alpha: DecInterval,
+        beta: DecInterval,
+    },
+}
+
+/// One piece `[lo, hi]` of the cover of `[0, beta_max]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Piece {
+    pub lo: String,
+    pub hi: String,
+    #[serde(flatten)]
+    pub proof: PieceProof,
+}
+
+/// Claim: the critical points of `component` with `0 < β ≤ beta_max` are exactly the
+/// critical-point claims `1..=count` of that component. The pieces are contiguous, start at 0,
+/// end at `beta_max`, and each carries its proof (double-precision intervals).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct CompletenessClaim {
+    pub component: String,
+    pub beta_max: String,
+    pub count: usize,
+    pub pieces: Vec<Piece>,
+}
+
+/// One component's part of the stability proof.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct StabilityComponent {
+    pub component: String,
+    /// Every root `iβ` of `P_j(α, ·)` with `α ∈ [0, alpha_hat_hi]` has `|β| ≤ frequency_bound`
+    /// (checked by [`FrequencyBound`] on the terms).
+    pub frequency_bound: String,
+    /// Certified: `P_j(α, 0) ≠ 0` for all `α ∈ [0, alpha_hat]`, unless `steady_state_alpha` is set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steady_state_alpha: Option<DecInterval>,
+}
+
+/// Claim: for every α in `[0, α̂)` no characteristic root of any component has `Re λ ≥ 0`, where
+/// `α̂ ∈ alpha_hat` is the smallest critical α (Hopf) or the steady-state α, whichever is first.
+/// Composition: per component, a root count 0 at α = 0 in the right half-plane (a `root_count`
+/// claim), completeness of the critical set up to the frequency bound, and every critical point
+/// there has `α ≥ α̂`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct StabilityClaim {
+    pub alpha_hat: DecInterval,
+    pub first_component: String,
+    /// `"hopf"` (a pair iβ crosses) or `"steady_state"` (a real root crosses at 0).
+    pub loss: String,
+    /// For `"hopf"`: the critical point `n` of `first_component` that attains `α̂`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_n: Option<usize>,
+    pub components: Vec<StabilityComponent>,
+}
+
+/// The contract's summary entry for a critical point (`critical_points[...]` in the JSON): the
+/// claim's own data, so `verify` can compare the two.
+pub fn summary_entry(c: &CriticalPointClaim) -> serde_json::Value {
+    let mut v = serde_json::json!({
+        "component": c.component,
+        "n": c.n,
+        "beta": c.beta,
+        "alpha": c.alpha,
+        "unique": true,
+    });
+    if let Some(x) = &c.crossing {
+        v["crossing"] = serde_json::json!({
+            "re_dlambda_dalpha": x.re_dlambda_dalpha,
+            "sign": x.sign,
+            "crossing_number": x.crossing_number,
+        });
+    }
+    v
+}

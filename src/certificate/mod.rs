@@ -56,3 +56,56 @@ pub struct Certificate {
     #[serde(flatten)]
     pub summary: serde_json::Map<String, serde_json::Value>,
 }
+
+/// The decimal interval `["LO", "HI"]` of a real set: with `sig = None` each endpoint's exact
+/// decimal (shortest round-trip form for doubles); with `Some(d)` the endpoints rounded outward
+/// to `d` significant digits. Always `LO ≤ every point ≤ HI`.
+pub fn dec_pair<R: crate::interval::RealScalar>(x: &R, sig: Option<u32>) -> [String; 2] {
+    let exact = x.to_decimal_pair();
+    let Some(d) = sig else { return exact };
+    use rug::float::Round;
+    let round = |s: &str, r: Round| match crate::interval::parse_decimal(s) {
+        Some(q) => crate::interval::rational_decimal(&q, d, r),
+        None => s.to_string(),
+    };
+    [round(&exact[0], Round::Down), round(&exact[1], Round::Up)]
+}
+
+/// Parses one exact decimal string (`"-1.25"`, `"3e-5"`) into the rational it denotes.
+pub fn parse_dec_point(s: &str) -> Result<rug::Rational, String> {
+    crate::interval::parse_decimal(s).ok_or_else(|| format!("{s:?} is not a finite decimal"))
+}
+
+/// The real set `[LO, HI]` at `prec` bits (outward rounded, so it contains the exact decimal
+/// interval); `Err` if a string is not a decimal or `LO > HI`.
+pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> Result<R, String> {
+    let lo = parse_dec_point(&s[0])?;
+    let hi = parse_dec_point(&s[1])?;
+    if lo > hi {
+        return Err(format!("interval [{}, {}] has LO > HI", s[0], s[1]));
+    }
+    Ok(R::from_rational(&lo, prec).hull(&R::from_rational(&hi, prec)))
+}
+
+impl Certificate {
+    /// An empty certificate about `model` (its source text recorded verbatim).
+    pub fn new(model: &crate::model::Model) -> Certificate {
+        Certificate {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            model: ModelRecord {
+                name: model.name.clone(),
+                kind: model.kind.as_str().to_string(),
+                source_toml: model.source_toml.clone(),
+                components: model.components_json(),
+            },
+            claims: Vec::new(),
+            summary: serde_json::Map::new(),
+        }
+    }
+
+    /// The certificate as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+}

@@ -1,14 +1,191 @@
 //! `hopfcert certify critical|crossing|stability|all` (the spectral stage); `roots` is in `roots_cmd.rs`.
 
+use std::path::Path;
+
 use super::*;
+use crate::certificate::Certificate;
+use crate::model::{self, Model};
+use crate::spectrum::report::{certify_component, ComponentRun, Options};
+use crate::spectrum::Range;
+
+/// Default number of critical points per component when neither `--count` nor `--beta-max` is given.
+pub const DEFAULT_COUNT: usize = 12;
 
 /// Runs a `certify` subcommand; returns the exit code.
 pub fn run(cmd: CertifyCommand) -> i32 {
     match cmd {
-        CertifyCommand::Critical(_a) => bad_input("`certify critical` is not implemented yet"),
-        CertifyCommand::Crossing(_a) => bad_input("`certify crossing` is not implemented yet"),
+        CertifyCommand::Critical(a) => critical(a, false),
+        CertifyCommand::Crossing(a) => critical(a, true),
         CertifyCommand::Stability(_a) => bad_input("`certify stability` is not implemented yet"),
         CertifyCommand::Roots(a) => roots_cmd::run(a),
         CertifyCommand::All(_a) => bad_input("`certify all` is not implemented yet"),
+    }
+}
+
+fn load(path: Option<&Path>) -> Result<Model, i32> {
+    model::load_or_default(path).map_err(bad_input)
+}
+
+/// Parses `--beta-max`/`--count` into a range.
+pub fn parse_range(count: Option<usize>, beta_max: Option<&str>) -> Result<Range, String> {
+    match (count, beta_max) {
+        (Some(n), _) => {
+            if n == 0 {
+                Err("--count must be at least 1".into())
+            } else {
+                Ok(Range::Count(n))
+            }
+        }
+        (None, Some(b)) => {
+            let v: f64 = b
+                .trim()
+                .parse()
+                .map_err(|_| format!("--beta-max {b:?} is not a number"))?;
+            if v.is_finite() && v > 0.0 {
+                Ok(Range::BetaMax(v))
+            } else {
+                Err(format!("--beta-max must be a positive finite number, got {b:?}"))
+            }
+        }
+        (None, None) => Ok(Range::Count(DEFAULT_COUNT)),
+    }
+}
+
+/// The longest common prefix of the two decimal endpoints, followed by `…`: the digits that are
+/// certain (a truncation of every point of the interval).
+pub fn certain_digits(iv: &[String; 2]) -> String {
+    let (a, b) = (&iv[0], &iv[1]);
+    if a == b {
+        return a.clone();
+    }
+    let n = a
+        .chars()
+        .zip(b.chars())
+        .take_while(|(x, y)| x == y)
+        .count();
+    let p: String = a.chars().take(n).collect();
+    if p.is_empty() || p == "-" {
+        format!("[{a}, {b}]")
+    } else {
+        format!("{p}…")
+    }
+}
+
+/// The human table of one component's run.
+pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
+    let mut out = String::new();
+    out.push_str(&format!(
+        "component {} (m_j = {}): {} critical point(s), complete for 0 < β ≤ {}\n",
+        run.component,
+        run.multiplicity,
+        run.points.len(),
+        run.completeness.beta_max
+    ));
+    if with_crossing {
+        out.push_str(&format!(
+            "  {:>4}  {:<26} {:<26} {:<20} {:>4} {:>4}\n",
+            "n", "beta", "alpha", "Re dλ/dα", "sign", "t"
+        ));
+    } else {
+        out.push_str(&format!("  {:>4}  {:<26} {:<26}\n", "n", "beta", "alpha"));
+    }
+    for c in &run.points {
+        let (b, a) = (certain_digits(&c.beta), certain_digits(&c.alpha));
+        if with_crossing {
+            match &c.crossing {
+                Some(x) => out.push_str(&format!(
+                    "  {:>4}  {:<26} {:<26} {:<20} {:>+4} {:>+4}\n",
+                    c.n,
+                    b,
+                    a,
+                    certain_digits(&x.re_dlambda_dalpha),
+                    x.sign,
+                    x.crossing_number
+                )),
+                None => out.push_str(&format!(
+                    "  {:>4}  {:<26} {:<26} not certified\n",
+                    c.n, b, a
+                )),
+            }
+        } else {
+            out.push_str(&format!("  {:>4}  {b:<26} {a:<26}\n", c.n));
+        }
+    }
+    for (n, why) in &run.problems {
+        out.push_str(&format!("  point {n}: {why}\n"));
+    }
+    out
+}
+
+/// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
+/// on failure.
+pub fn emit(cert: &Certificate, output: Option<&Path>, json: bool) -> Result<(), i32> {
+    let text = cert.to_json();
+    if let Some(path) = output {
+        if let Err(e) = std::fs::write(path, format!("{text}\n")) {
+            return Err(bad_input(format!("cannot write {}: {e}", path.display())));
+        }
+    }
+    if json {
+        println!("{text}");
+    }
+    Ok(())
+}
+
+fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
+    let m = match load(a.model.as_deref()) {
+        Ok(m) => m,
+        Err(code) => return code,
+    };
+    let comp = match m.component(&a.component) {
+        Ok(c) => c.clone(),
+        Err(e) => return bad_input(e),
+    };
+    let range = match parse_range(a.count, a.beta_max.as_deref()) {
+        Ok(r) => r,
+        Err(e) => return bad_input(e),
+    };
+    if let Some(d) = a.digits {
+        if d == 0 || d > 2000 {
+            return bad_input(format!("--digits must be between 1 and 2000, got {d}"));
+        }
+    }
+    let opts = Options {
+        digits: a.digits,
+        crossing: with_crossing,
+    };
+    let run = match certify_component(&m, &comp, range, &opts) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("hopfcert: component {}: {e}", comp.name);
+            return EXIT_NOT_CERTIFIED;
+        }
+    };
+    let mut cert = Certificate::new(&m);
+    run.add_to(&mut cert);
+    cert.summary.insert(
+        "complete_up_to_beta".into(),
+        serde_json::Value::String(run.completeness.beta_max.clone()),
+    );
+    if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
+        return code;
+    }
+    if !a.json {
+        println!("model {}", m.name);
+        print!("{}", component_table(&run, with_crossing));
+    }
+    let short = matches!(range, Range::Count(n) if run.points.len() < n);
+    if short {
+        eprintln!(
+            "hopfcert: only {} critical point(s) of {} exist with β ≤ {} (searched range)",
+            run.points.len(),
+            comp.name,
+            run.completeness.beta_max
+        );
+    }
+    if run.problems.is_empty() && !short {
+        EXIT_OK
+    } else {
+        EXIT_NOT_CERTIFIED
     }
 }

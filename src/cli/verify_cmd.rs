@@ -1,8 +1,80 @@
-//! `hopfcert` subcommands of this family (owned by the stage they print).
+//! `hopfcert verify FILE...`: re-checks every claim of each certificate.
+//! Exit 0: every claim of every file verified; 1: some claim failed; 2: a file is unreadable.
 
 use super::*;
+use crate::verify::{parse_certificate, verify_certificate, Report};
+
+fn report_json(file: &str, r: &Report) -> serde_json::Value {
+    serde_json::json!({
+        "file": file,
+        "verified": r.ok(),
+        "claims": r.outcomes.iter().map(|o| serde_json::json!({
+            "index": o.index,
+            "claim": o.what,
+            "verified": o.result.is_ok(),
+            "reason": o.result.as_ref().err(),
+        })).collect::<Vec<_>>(),
+        "errors": r.errors,
+    })
+}
 
 /// Runs the command; returns the exit code.
-pub fn run(_args: VerifyArgs) -> i32 {
-    bad_input("this command is not implemented yet")
+pub fn run(args: VerifyArgs) -> i32 {
+    let mut unreadable = false;
+    let mut failed = false;
+    let mut docs = Vec::new();
+    for path in &args.files {
+        let name = path.display().to_string();
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => {
+                eprintln!("hopfcert: error: cannot read {name}: {e}");
+                unreadable = true;
+                continue;
+            }
+        };
+        let cert = match parse_certificate(&text) {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("hopfcert: error: {name}: {e}");
+                unreadable = true;
+                continue;
+            }
+        };
+        let r = verify_certificate(&cert);
+        if args.json {
+            docs.push(report_json(&name, &r));
+        } else {
+            let nok = r.outcomes.iter().filter(|o| o.result.is_ok()).count();
+            println!(
+                "{name}: {} ({nok}/{} claims verified)",
+                if r.ok() { "VERIFIED" } else { "FAILED" },
+                r.outcomes.len()
+            );
+            for o in &r.outcomes {
+                if let Err(why) = &o.result {
+                    println!("  claim {} ({}): FAILED: {why}", o.index, o.what);
+                }
+            }
+            for e in &r.errors {
+                println!("  FAILED: {e}");
+            }
+        }
+        if !r.ok() {
+            failed = true;
+        }
+    }
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::Value::Array(docs)).unwrap_or_default()
+        );
+    }
+    if unreadable {
+        EXIT_BAD_INPUT
+    } else if failed {
+        EXIT_NOT_CERTIFIED
+    } else {
+        EXIT_OK
+    }
 }

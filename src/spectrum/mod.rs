@@ -1,1 +1,20 @@
-//! spectrum stage (see ARCHITECTURE.md).
+//! The spectral stage: critical set, crossings, root counts, stability.
+//!
+//! - [`axis`]: `P = Q + αR` and the real function `g(β) = Im(Q conj R)(iβ)` whose zeros carry
+//!   every critical point.
+//! - [`krawczyk`]: existence and uniqueness of a critical point in a box (2×2 real system).
+//! - [`critical`]: the certified critical set of a component with its completeness cover.
+//! - [`crossing`]: sign of `Re dλ/dα` and the crossing number.
+//! - [`refine`]: `--digits D` with the MPFR twin.
+//! - [`report`]: from a model component to certificate claims.
+
+pub mod axis;
+pub mod critical;
+pub mod crossing;
+pub mod krawczyk;
+pub mod refine;
+pub mod report;
+
+pub use critical::{critical_set, CriticalError, CriticalPoint, CriticalSet, Range};
+pub use crossing::{crossing, Crossing, CrossingError};
+pub use krawczyk::{krawczyk, Box2};

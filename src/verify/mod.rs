@@ -1,4 +1,113 @@
 //! The independent checker behind `hopfcert verify` (trusted base).
 //!
 //! Depends only on `interval`, `charfn`, `model` (and `groups` for degree claims) — never on the
-//! code that found the answers (`spectrum`, `degree` search code).
+//! code that found the answers (`spectrum`, `degree` search code). It re-parses the model text
+//! recorded in the certificate, rebuilds the characteristic functions, re-checks every claim from
+//! its recorded data, and checks that the contract's summary fields agree with the claims.
+
+pub mod critical;
+
+use crate::certificate::{Certificate, Claim, FORMAT, VERSION};
+use crate::model::Model;
+
+/// What a stage checker sees: the re-parsed model and the whole certificate.
+pub struct Context<'a> {
+    pub model: &'a Model,
+    pub cert: &'a Certificate,
+}
+
+/// The outcome of re-checking one claim.
+#[derive(Clone, Debug)]
+pub struct ClaimOutcome {
+    /// 0-based position in `claims`.
+    pub index: usize,
+    /// Short description (`critical_point V2 n=1`, …).
+    pub what: String,
+    /// `Err(reason)` if the claim failed.
+    pub result: Result<(), String>,
+}
+
+/// The outcome of verifying one certificate.
+#[derive(Clone, Debug, Default)]
+pub struct Report {
+    pub outcomes: Vec<ClaimOutcome>,
+    /// Failures that belong to no single claim (model text, summary fields).
+    pub errors: Vec<String>,
+}
+
+impl Report {
+    /// `true` iff every claim and every summary field verified.
+    pub fn ok(&self) -> bool {
+        self.errors.is_empty() && self.outcomes.iter().all(|o| o.result.is_ok())
+    }
+}
+
+/// A certificate that cannot even be read (exit code 2).
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    #[error("{0}")]
+    Io(String),
+    #[error("not a hopfcert certificate: {0}")]
+    Format(String),
+}
+
+/// Parses certificate JSON; `Err` if it is not JSON of the certificate format.
+pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
+    let cert: Certificate =
+        serde_json::from_str(text).map_err(|e| ReadError::Format(e.to_string()))?;
+    if cert.format != FORMAT {
+        return Err(ReadError::Format(format!(
+            "format is {:?}, expected {FORMAT:?}",
+            cert.format
+        )));
+    }
+    if cert.version != VERSION {
+        return Err(ReadError::Format(format!(
+            "version {} is not supported (expected {VERSION})",
+            cert.version
+        )));
+    }
+    Ok(cert)
+}
+
+fn describe(c: &Claim) -> String {
+    match c {
+        Claim::CriticalPoint(p) => format!("critical_point {} n={}", p.component, p.n),
+        Claim::CriticalSetComplete(p) => {
+            format!("critical_set_complete {} up to β = {}", p.component, p.beta_max)
+        }
+        Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
+        Claim::RootCount(_) => "root_count".to_string(),
+        Claim::Degree(_) => "degree".to_string(),
+    }
+}
+
+/// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
+/// problem becomes a failed claim or an error in the report.
+pub fn verify_certificate(cert: &Certificate) -> Report {
+    let mut report = Report::default();
+    let model = match crate::model::parse_str(&cert.model.source_toml, "certificate model.source_toml") {
+        Ok(m) => m,
+        Err(e) => {
+            report.errors.push(format!("the recorded model does not parse: {e}"));
+            return report;
+        }
+    };
+    let ctx = Context { model: &model, cert };
+    for (index, claim) in cert.claims.iter().enumerate() {
+        let result = match claim {
+            Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
+            Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
+            Claim::Stability(c) => critical::check_stability(c, &ctx),
+            Claim::RootCount(_) => Err("no checker for root_count claims in this build".into()),
+            Claim::Degree(_) => Err("no checker for degree claims in this build".into()),
+        };
+        report.outcomes.push(ClaimOutcome {
+            index,
+            what: describe(claim),
+            result,
+        });
+    }
+    report.errors.extend(critical::check_summary(&ctx));
+    report
+}

@@ -1,0 +1,403 @@
+//! The critical set of one component: every `(α, β)`, α > 0, β > 0, with `P(α, iβ) = 0`, each in a
+//! Krawczyk box, with a proof of completeness: a cover of `[0, B]` by β-pieces, each either holding
+//! one listed critical point or excluded by a recorded test (see [`PieceProof`]).
+//!
+//! Route (affine dependence `P = Q + αR`): every critical point is a zero of
+//! `g(β) = Im(Q(iβ) conj R(iβ))` (see [`super::axis`]). The β-range is subdivided; each piece is
+//! tested in double-precision interval arithmetic; chunks of the range run in parallel (rayon).
+
+use inari::Interval;
+use rayon::prelude::*;
+use rug::Rational;
+
+use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet};
+use super::krawczyk::{krawczyk, newton_f64, Box2};
+use crate::charfn::{CharFn, Kernel};
+use crate::interval::{CInterval, Complex64, RealScalar};
+
+/// What was proven about one β-piece (mirrors `certificate::critical::PieceProof`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Proof {
+    GNonzero,
+    AlphaNegative,
+    MonotoneFromZero,
+    MonotoneNoSignChange,
+    RZero(u64),
+    /// Holds the critical point with this index (0-based in the component's list).
+    Critical(usize),
+    NegativeAlphaZero(Box2<Interval>),
+}
+
+/// One piece `[lo, hi]` of the cover with its proof.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CoverPiece {
+    pub lo: f64,
+    pub hi: f64,
+    pub proof: Proof,
+}
+
+/// A certified critical point: its box holds exactly one zero of `(Re P, Im P)(α, iβ)`
+/// (Krawczyk), `alpha > 0`, `beta > 0`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalPoint {
+    /// 1-based index by increasing β.
+    pub n: usize,
+    /// The Krawczyk box (what a certificate stores and `verify` re-checks).
+    pub bx: Box2<Interval>,
+}
+
+/// The critical set of one component up to `complete_up_to`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalSet {
+    /// By increasing β; exactly the critical points with `β ≤ complete_up_to`.
+    pub points: Vec<CriticalPoint>,
+    /// Contiguous cover of `[0, complete_up_to]`.
+    pub pieces: Vec<CoverPiece>,
+    pub complete_up_to: f64,
+}
+
+/// Why the critical set could not be certified.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CriticalError {
+    #[error("not certified (completeness needs affine dependence on α)")]
+    NotAffine,
+    #[error("not certified: no α-dependence (R = 0), the critical set is not a discrete set")]
+    NoAlpha,
+    #[error("not certified: could not decide the piece β ∈ [{lo}, {hi}]: {reason}")]
+    Undecided { lo: f64, hi: f64, reason: String },
+    #[error("bad request: {0}")]
+    BadRequest(String),
+}
+
+/// How far to look.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Range {
+    /// Every critical point with `β ≤ B`.
+    BetaMax(f64),
+    /// The first N by increasing β.
+    Count(usize),
+}
+
+/// The search context for one component.
+pub struct Search {
+    pub p: CharFn,
+    pub split: AffineSplit,
+    /// Initial piece width.
+    pub h0: f64,
+    /// In count mode: give up beyond this β.
+    pub beta_cap: f64,
+    r_zero_tau_f64: Option<f64>,
+}
+
+impl Search {
+    /// Prepares the search for `p`; fails if P is not affine in α.
+    pub fn new(p: &CharFn) -> Result<Search, CriticalError> {
+        let split = split_affine(p).ok_or(CriticalError::NotAffine)?;
+        if split.r.terms.is_empty() {
+            return Err(CriticalError::NoAlpha);
+        }
+        let mut tau_max = 0.0f64;
+        for t in &p.terms {
+            if let Kernel::Exp { tau } | Kernel::Phi { tau } = &t.kernel {
+                tau_max = tau_max.max(tau.to_f64());
+            }
+        }
+        let h0 = if tau_max > 0.0 {
+            std::f64::consts::PI / (4.0 * tau_max)
+        } else {
+            0.25
+        };
+        let r_zero_tau_f64 = split.r_zero_tau.as_ref().map(|t| t.to_f64());
+        Ok(Search {
+            p: p.clone(),
+            split,
+            h0,
+            beta_cap: h0 * 200_000.0,
+            r_zero_tau_f64,
+        })
+    }
+
+    fn jet(&self, b: Interval) -> AxisJet<CInterval> {
+        self.split.axis_jet::<CInterval>(&b)
+    }
+
+    fn g_point(&self, b: f64) -> Interval {
+        self.jet(Interval::from_f64(b, 53)).g()
+    }
+
+    /// Tests one piece; `Ok(None)` means: subdivide.
+    fn test_piece(&self, a: f64, b: f64) -> Result<Option<(Proof, Option<Box2<Interval>>)>, String> {
+        let bi = Interval::from_f64_bounds(a, b, 53);
+        let m = 0.5 * (a + b);
+        let mi = Interval::from_f64(m, 53);
+        let jb = self.jet(bi);
+        let jm = self.jet(mi);
+        let dg_b = jb.dg();
+        let off = bi - mi;
+        let g = {
+            let mv = jm.g() + dg_b * off;
+            jb.g().intersect(&mv).unwrap_or(mv)
+        };
+        if !g.contains_zero() {
+            return Ok(Some((Proof::GNonzero, None)));
+        }
+        if RealScalar::sign(&jb.re_qr()) == Some(1) {
+            return Ok(Some((Proof::AlphaNegative, None)));
+        }
+        let dg = {
+            let mv = jm.dg() + jb.ddg() * off;
+            dg_b.intersect(&mv).unwrap_or(mv)
+        };
+        // a zero of R (known exactly) in or next to the piece
+        if let (Some(tau), Some(tf)) = (&self.split.r_zero_tau, self.r_zero_tau_f64) {
+            let period = 2.0 * std::f64::consts::PI / tf;
+            let k_lo = ((a / period).floor() as i64 - 1).max(1) as u64;
+            let k_hi = (b / period).ceil() as u64 + 1;
+            for k in k_lo..=k_hi {
+                let bk: Interval = r_zero_beta(k, tau, 53);
+                if bk.sup() < a || bk.inf() > b {
+                    continue;
+                }
+                return Ok(self.r_zero_test(k, bi, tau).map(|pr| (pr, None)));
+            }
+        }
+        if dg.contains_zero() {
+            return Ok(None);
+        }
+        if a == 0.0 {
+            return Ok(Some((Proof::MonotoneFromZero, None)));
+        }
+        let ga = RealScalar::sign(&self.g_point(a));
+        let gb = RealScalar::sign(&self.g_point(b));
+        match (ga, gb) {
+            (Some(x), Some(y)) if x == y => Ok(Some((Proof::MonotoneNoSignChange, None))),
+            (Some(x), Some(y)) if x == -y => {
+                let beta0 = self.g_root_f64(a, b, x);
+                match self.krawczyk_box(beta0, bi)? {
+                    Some(bx) => {
+                        if bx.alpha.inf() > 0.0 && bx.beta.inf() > 0.0 {
+                            Ok(Some((Proof::Critical(0), Some(bx))))
+                        } else if bx.alpha.sup() < 0.0 {
+                            Ok(Some((Proof::NegativeAlphaZero(bx.clone()), None)))
+                        } else {
+                            Err(format!(
+                                "the zero of g at β ≈ {beta0} has α ≈ 0 (a root on the imaginary \
+                                 axis at α = 0?); undecided"
+                            ))
+                        }
+                    }
+                    None => Ok(None),
+                }
+            }
+            _ => Ok(None),
+        }
+    }
+
+    fn r_zero_test(&self, k: u64, bi: Interval, tau: &Rational) -> Option<Proof> {
+        let bk: Interval = r_zero_beta(k, tau, 53);
+        let j = bi.convex_hull(bk);
+        let jj = self.jet(j);
+        let m = Interval::from_f64(j.mid(), 53);
+        let jm = self.jet(m);
+        let dg = {
+            let mv = jm.dg() + jj.ddg() * (j - m);
+            jj.dg().intersect(&mv).unwrap_or(mv)
+        };
+        if dg.contains_zero() {
+            return None;
+        }
+        let jk = self.jet(bk);
+        if jk.q.contains_zero() {
+            return None;
+        }
+        Some(Proof::RZero(k))
+    }
+
+    /// A double near the zero of g in `[a, b]`, where g has sign `sa` at a and −sa at b.
+    fn g_root_f64(&self, a: f64, b: f64, sa: i8) -> f64 {
+        let (mut lo, mut hi) = (a, b);
+        let mut x = 0.5 * (a + b);
+        for _ in 0..80 {
+            let j = self.split.axis_jet::<Complex64>(&x);
+            let gx = j.g();
+            let s = if gx > 0.0 { 1 } else { -1 };
+            if gx == 0.0 {
+                return x;
+            }
+            if s == sa {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            let d = j.dg();
+            let nx = x - gx / d;
+            x = if nx.is_finite() && nx > lo && nx < hi {
+                nx
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs() || (x - lo).abs().min((hi - x).abs()) == 0.0
+            {
+                break;
+            }
+            if (gx / d).abs() <= 1e-16 * x.abs() {
+                break;
+            }
+        }
+        x
+    }
+
+    /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β inside `piece`.
+    fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Result<Option<Box2<Interval>>, String> {
+        let j = self.split.axis_jet::<Complex64>(&beta0);
+        let alpha0 = j.alpha();
+        if !alpha0.is_finite() {
+            return Ok(None);
+        }
+        let (a, b) = newton_f64(&self.p, alpha0, beta0, 4).unwrap_or((alpha0, beta0));
+        for rel in [1e-12, 1e-10, 1e-8, 1e-6] {
+            let ra = rel * a.abs().max(1e-300);
+            let rb = rel * b.abs();
+            let x = Box2 {
+                alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
+                beta: Interval::from_f64_bounds(b - rb, b + rb, 53),
+            };
+            if !RealScalar::subset(&x.beta, &piece) {
+                break;
+            }
+            if krawczyk::<CInterval>(&self.p, &x).is_some() {
+                return Ok(Some(x));
+            }
+        }
+        Ok(None)
+    }
+
+    /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed.
+    pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+        let mut out = Vec::new();
+        // explicit stack of pieces, processed left to right
+        let mut stack: Vec<(f64, f64)> = Vec::new();
+        let n0 = (((hi - lo) / self.h0).ceil() as usize).max(1);
+        for i in (0..n0).rev() {
+            let a = if i == 0 { lo } else { lo + (hi - lo) * (i as f64) / (n0 as f64) };
+            let b = if i + 1 == n0 { hi } else { lo + (hi - lo) * ((i + 1) as f64) / (n0 as f64) };
+            stack.push((a, b));
+        }
+        while let Some((a, b)) = stack.pop() {
+            let res = self
+                .test_piece(a, b)
+                .map_err(|reason| CriticalError::Undecided { lo: a, hi: b, reason })?;
+            match res {
+                Some((proof, bx)) => out.push((CoverPiece { lo: a, hi: b, proof }, bx)),
+                None => {
+                    let m = 0.5 * (a + b);
+                    if !(m > a && m < b) || b - a <= 1e-13 * b.abs().max(1.0) {
+                        return Err(CriticalError::Undecided {
+                            lo: a,
+                            hi: b,
+                            reason: "no test succeeded down to the minimal piece width (a multiple \
+                                     or tangential zero, or R and Q vanishing together?)"
+                                .into(),
+                        });
+                    }
+                    stack.push((m, b));
+                    stack.push((a, m));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// Covers `[lo, hi]` by chunks in parallel.
+    fn cover_parallel(&self, lo: f64, hi: f64, chunk: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+        let n = (((hi - lo) / chunk).ceil() as usize).max(1);
+        let bounds: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let a = if i == 0 { lo } else { lo + chunk * i as f64 };
+                let b = if i + 1 == n { hi } else { lo + chunk * (i + 1) as f64 };
+                (a, b)
+            })
+            .collect();
+        let parts: Result<Vec<_>, _> = bounds
+            .par_iter()
+            .map(|&(a, b)| self.cover_chunk(a, b))
+            .collect();
+        Ok(parts?.into_iter().flatten().collect())
+    }
+
+    /// The certified critical set in `range`.
+    pub fn run(&self, range: Range) -> Result<CriticalSet, CriticalError> {
+        let chunk = self.h0 * 32.0;
+        let raw = match range {
+            Range::BetaMax(bmax) => {
+                if !(bmax > 0.0) || !bmax.is_finite() {
+                    return Err(CriticalError::BadRequest(format!(
+                        "--beta-max must be a positive number, got {bmax}"
+                    )));
+                }
+                self.cover_parallel(0.0, bmax, chunk)?
+            }
+            Range::Count(n) => {
+                if n == 0 {
+                    return Err(CriticalError::BadRequest("--count must be at least 1".into()));
+                }
+                let mut all = Vec::new();
+                let mut found = 0usize;
+                let mut lo = 0.0;
+                let mut batch = chunk * 4.0;
+                while found < n && lo < self.beta_cap {
+                    let hi = (lo + batch).min(self.beta_cap);
+                    let part = self.cover_parallel(lo, hi, chunk)?;
+                    found += part.iter().filter(|(_, b)| b.is_some()).count();
+                    all.extend(part);
+                    // grow the batch towards the expected remaining range
+                    let density = found as f64 / hi;
+                    let want = if density > 0.0 {
+                        (n.saturating_sub(found)) as f64 / density * 1.1
+                    } else {
+                        batch * 2.0
+                    };
+                    batch = want.clamp(chunk, batch * 8.0).max(chunk);
+                    lo = hi;
+                }
+                // keep the pieces up to the n-th critical point
+                let mut cut = all.len();
+                let mut k = 0;
+                for (i, (_, b)) in all.iter().enumerate() {
+                    if b.is_some() {
+                        k += 1;
+                        if k == n {
+                            cut = i + 1;
+                            break;
+                        }
+                    }
+                }
+                all.truncate(cut);
+                all
+            }
+        };
+        let mut points = Vec::new();
+        let mut pieces = Vec::with_capacity(raw.len());
+        for (mut piece, bx) in raw {
+            if let Some(bx) = bx {
+                piece.proof = Proof::Critical(points.len());
+                points.push(CriticalPoint {
+                    n: points.len() + 1,
+                    bx,
+                });
+            }
+            pieces.push(piece);
+        }
+        let complete_up_to = pieces.last().map(|p| p.hi).unwrap_or(0.0);
+        Ok(CriticalSet {
+            points,
+            pieces,
+            complete_up_to,
+        })
+    }
+}
+
+/// Certified critical set of `p` in `range` (see [`CriticalSet`] for what is guaranteed).
+pub fn critical_set(p: &CharFn, range: Range) -> Result<CriticalSet, CriticalError> {
+    Search::new(p)?.run(range)
+}

@@ -1,0 +1,195 @@
+//! From a model component to certificate claims: critical set, optional `--digits` polish and
+//! crossings, written as the records of `certificate::critical`.
+
+use inari::Interval;
+use rayon::prelude::*;
+
+use super::critical::{critical_set, CriticalError, CriticalSet, Proof, Range};
+use super::crossing::crossing;
+use super::krawczyk::Box2;
+use super::refine::{polish, precision_for_digits};
+use crate::certificate::critical::{
+    CompletenessClaim, CriticalPointClaim, CrossingRecord, Piece, PieceProof,
+};
+use crate::certificate::dec_pair;
+use crate::charfn::CharFn;
+use crate::interval::{MpCInterval, RealScalar};
+use crate::model::{Component, Model};
+
+/// What to certify besides the critical set.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Options {
+    /// Certify every interval to this many significant digits (MPFR).
+    pub digits: Option<u32>,
+    /// Certify the crossing direction at each point.
+    pub crossing: bool,
+}
+
+/// The certified result for one component.
+#[derive(Clone, Debug)]
+pub struct ComponentRun {
+    pub component: String,
+    pub multiplicity: usize,
+    pub set: CriticalSet,
+    /// One claim per critical point, in order of β.
+    pub points: Vec<CriticalPointClaim>,
+    pub completeness: CompletenessClaim,
+    /// Points whose crossing (or digits) could not be certified, with the reason.
+    pub problems: Vec<(usize, String)>,
+}
+
+/// The critical points' decimal boxes as doubles (for numbering, α̂, summaries).
+pub fn box_f64(c: &CriticalPointClaim) -> Option<Box2<Interval>> {
+    let a = crate::certificate::parse_dec::<Interval>(&c.alpha, 53).ok()?;
+    let b = crate::certificate::parse_dec::<Interval>(&c.beta, 53).ok()?;
+    Some(Box2 { alpha: a, beta: b })
+}
+
+fn crossing_record<R: RealScalar>(
+    p: &CharFn,
+    bx: &Box2<R>,
+    m: usize,
+    sig: Option<u32>,
+) -> Result<CrossingRecord, String>
+where
+    R: RealScalar,
+{
+    // dispatch on the real type through its complex rectangle
+    let c = crossing_generic(p, bx, m).map_err(|e| e.to_string())?;
+    Ok(CrossingRecord {
+        re_dlambda_dalpha: dec_pair(&c.0, sig),
+        sign: c.1,
+        crossing_number: c.2,
+        multiplicity: m,
+    })
+}
+
+fn crossing_generic<R: RealScalar>(
+    p: &CharFn,
+    bx: &Box2<R>,
+    m: usize,
+) -> Result<(R, i8, i64), super::crossing::CrossingError> {
+    let c = crossing::<crate::interval::CRect<R>>(p, bx, m)?;
+    Ok((c.re_dlambda_dalpha, c.sign, c.crossing_number))
+}
+
+/// Certifies the critical set of `comp` in `range` and writes the claims. Fails only if the
+/// critical set itself cannot be certified; crossing or digits failures go to `problems`.
+pub fn certify_component(
+    model: &Model,
+    comp: &Component,
+    range: Range,
+    opts: &Options,
+) -> Result<ComponentRun, CriticalError> {
+    let p = model.charfn(comp);
+    let set = critical_set(&p, range)?;
+    let m = comp.multiplicity;
+    let name = comp.name.clone();
+    let results: Vec<(CriticalPointClaim, Option<String>)> = set
+        .points
+        .par_iter()
+        .map(|pt| {
+            let mut problem = None;
+            let mut claim = CriticalPointClaim {
+                component: name.clone(),
+                n: pt.n,
+                alpha: dec_pair(&pt.bx.alpha, None),
+                beta: dec_pair(&pt.bx.beta, None),
+                precision_bits: 53,
+                digits: None,
+                crossing: None,
+            };
+            let mut done = false;
+            if let Some(d) = opts.digits {
+                match polish::<MpCInterval>(&p, &pt.bx, d) {
+                    Ok(bx) => {
+                        let sig = Some(super::refine::written_digits(d));
+                        claim.alpha = dec_pair(&bx.alpha, sig);
+                        claim.beta = dec_pair(&bx.beta, sig);
+                        claim.precision_bits = precision_for_digits(d);
+                        claim.digits = Some(d);
+                        if opts.crossing {
+                            match crossing_record(&p, &bx, m, sig) {
+                                Ok(c) => claim.crossing = Some(c),
+                                Err(e) => problem = Some(e),
+                            }
+                        }
+                        done = true;
+                    }
+                    Err(e) => problem = Some(format!("--digits {d}: {e}")),
+                }
+            }
+            if !done && opts.crossing {
+                match crossing_record(&p, &pt.bx, m, None) {
+                    Ok(c) => claim.crossing = Some(c),
+                    Err(e) => problem = problem.or(Some(e)),
+                }
+            }
+            (claim, problem)
+        })
+        .collect();
+    let mut points = Vec::with_capacity(results.len());
+    let mut problems = Vec::new();
+    for (c, pr) in results {
+        if let Some(pr) = pr {
+            problems.push((c.n, pr));
+        }
+        points.push(c);
+    }
+    let pieces = set
+        .pieces
+        .iter()
+        .map(|pc| Piece {
+            lo: dec_pair(&Interval::from_f64(pc.lo, 53), None)[0].clone(),
+            hi: dec_pair(&Interval::from_f64(pc.hi, 53), None)[0].clone(),
+            proof: match &pc.proof {
+                Proof::GNonzero => PieceProof::GNonzero,
+                Proof::AlphaNegative => PieceProof::AlphaNegative,
+                Proof::MonotoneFromZero => PieceProof::MonotoneFromZero,
+                Proof::MonotoneNoSignChange => PieceProof::MonotoneNoSignChange,
+                Proof::RZero(k) => PieceProof::RZero { k: *k },
+                Proof::Critical(i) => PieceProof::CriticalPoint { n: i + 1 },
+                Proof::NegativeAlphaZero(bx) => PieceProof::NegativeAlphaZero {
+                    alpha: dec_pair(&bx.alpha, None),
+                    beta: dec_pair(&bx.beta, None),
+                },
+            },
+        })
+        .collect();
+    let completeness = CompletenessClaim {
+        component: name.clone(),
+        beta_max: dec_pair(&Interval::from_f64(set.complete_up_to, 53), None)[0].clone(),
+        count: set.points.len(),
+        pieces,
+    };
+    Ok(ComponentRun {
+        component: name,
+        multiplicity: m,
+        set,
+        points,
+        completeness,
+        problems,
+    })
+}
+
+impl ComponentRun {
+    /// Appends this component's claims to `cert` and its points to the summary's
+    /// `critical_points` list (created if absent).
+    pub fn add_to(&self, cert: &mut crate::certificate::Certificate) {
+        use crate::certificate::critical::summary_entry;
+        use crate::certificate::Claim;
+        let entries: Vec<serde_json::Value> = self.points.iter().map(summary_entry).collect();
+        let list = cert
+            .summary
+            .entry("critical_points")
+            .or_insert_with(|| serde_json::Value::Array(Vec::new()));
+        if let Some(a) = list.as_array_mut() {
+            a.extend(entries);
+        }
+        for c in &self.points {
+            cert.claims.push(Claim::CriticalPoint(c.clone()));
+        }
+        cert.claims
+            .push(Claim::CriticalSetComplete(self.completeness.clone()));
+    }
+}
