@@ -76,13 +76,45 @@ pub fn parse_dec_point(s: &str) -> Result<rug::Rational, String> {
     crate::interval::parse_decimal(s).ok_or_else(|| format!("{s:?} is not a finite decimal"))
 }
 
-/// The real set `[LO, HI]` at `prec` bits (outward rounded, so it contains the exact decimal
-/// interval); `Err` if a string is not a decimal or `LO > HI`.
+/// Reads a double endpoint: the double nearest to the decimal `s` (the string of a double's
+/// shortest or directed round-trip form gives that double back exactly).
+pub fn parse_f64_endpoint(s: &str) -> Result<f64, String> {
+    parse_dec_point(s)?;
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("{s:?} is not finite"))
+    }
+}
+
+/// The real set a recorded interval `[LO, HI]` stands for, at `prec` bits.
+/// For `prec ≤ 53` (double intervals): `[f64(LO), f64(HI)]` with each string read as its nearest
+/// double, and `Err` unless the decimals are directed (`LO ≤ f64(LO)`, `HI ≥ f64(HI)` exactly), so
+/// the decimal interval contains the double one. For more bits: the outward rounding of the exact
+/// decimal interval. `Err` also if a string is not a decimal or `LO > HI`.
 pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> Result<R, String> {
     let lo = parse_dec_point(&s[0])?;
     let hi = parse_dec_point(&s[1])?;
     if lo > hi {
         return Err(format!("interval [{}, {}] has LO > HI", s[0], s[1]));
+    }
+    if prec <= 53 {
+        let (a, b) = (parse_f64_endpoint(&s[0])?, parse_f64_endpoint(&s[1])?);
+        let (qa, qb) = (
+            rug::Rational::from_f64(a).ok_or("not finite")?,
+            rug::Rational::from_f64(b).ok_or("not finite")?,
+        );
+        if lo > qa || hi < qb {
+            return Err(format!(
+                "interval [{}, {}] is not rounded outward from its doubles",
+                s[0], s[1]
+            ));
+        }
+        return Ok(R::from_f64_bounds(a, b, 53));
     }
     Ok(R::from_rational(&lo, prec).hull(&R::from_rational(&hi, prec)))
 }

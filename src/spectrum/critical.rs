@@ -12,6 +12,7 @@ use rug::Rational;
 
 use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet};
 use super::krawczyk::{krawczyk, newton_f64, Box2};
+use super::refine::record;
 use crate::charfn::{CharFn, Kernel};
 use crate::interval::{CInterval, Complex64, RealScalar};
 
@@ -255,14 +256,15 @@ impl Search {
             return Ok(None);
         }
         let (a, b) = newton_f64(&self.p, alpha0, beta0, 4).unwrap_or((alpha0, beta0));
-        for rel in [1e-12, 1e-10, 1e-8, 1e-6] {
+        for rel in [1e-14, 1e-12, 1e-10, 1e-8, 1e-6] {
             let ra = rel * a.abs().max(1e-300);
             let rb = rel * b.abs();
+            let rec = |x: Interval| record(&x, None, 53).map(|r| r.0);
             let x = Box2 {
-                alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
-                beta: Interval::from_f64_bounds(b - rb, b + rb, 53),
+                alpha: rec(Interval::from_f64_bounds(a - ra, a + ra, 53))?,
+                beta: rec(Interval::from_f64_bounds(b - rb, b + rb, 53))?,
             };
-            if !RealScalar::subset(&x.beta, &piece) {
+            if !RealScalar::interior(&x.beta, &piece) {
                 break;
             }
             if krawczyk::<CInterval>(&self.p, &x).is_some() {

@@ -4,6 +4,7 @@
 use inari::Interval;
 
 use super::krawczyk::{krawczyk, newton_step, Box2};
+use crate::certificate::critical::DecInterval;
 use crate::certificate::{dec_pair, parse_dec};
 use crate::charfn::CharFn;
 use crate::interval::{bits_for_digits, ComplexScalar, RealScalar};
@@ -18,10 +19,19 @@ pub fn written_digits(digits: u32) -> u32 {
     digits + 8
 }
 
-/// Rounds the box outward to `sig` significant decimal digits and reads it back at `prec` bits:
-/// the result is exactly the set a certificate will record (both endpoints parse back exactly).
-pub fn as_recorded<R: RealScalar>(x: &R, sig: Option<u32>, prec: u32) -> Result<R, String> {
-    parse_dec::<R>(&dec_pair(x, sig), prec)
+/// The decimal record of `x` (outward, `sig` digits or exact/directed for doubles) and the set it
+/// stands for when read back at `prec` bits: exactly what a certificate records and `verify` reads.
+pub fn record<R: RealScalar>(x: &R, sig: Option<u32>, prec: u32) -> Result<(R, DecInterval), String> {
+    let s = dec_pair(x, sig);
+    Ok((parse_dec::<R>(&s, prec)?, s))
+}
+
+/// A box as recorded: the sets and their decimal strings.
+#[derive(Clone, Debug)]
+pub struct Recorded<R> {
+    pub bx: Box2<R>,
+    pub alpha: DecInterval,
+    pub beta: DecInterval,
 }
 
 /// A box inside `start` (which must hold exactly one zero, e.g. a Krawczyk box), proven by
@@ -31,7 +41,7 @@ pub fn polish<C: ComplexScalar>(
     p: &CharFn,
     start: &Box2<Interval>,
     digits: u32,
-) -> Result<Box2<C::Real>, String> {
+) -> Result<Recorded<C::Real>, String> {
     let prec = precision_for_digits(digits);
     let mut a = C::Real::from_f64(start.alpha.mid(), prec);
     let mut b = C::Real::from_f64(start.beta.mid(), prec);
@@ -51,9 +61,11 @@ pub fn polish<C: ComplexScalar>(
         let rel = 10f64.powi(-(digits as i32) - extra);
         let ra = C::Real::symmetric(rel * a.mag_f64(), prec);
         let rb = C::Real::symmetric(rel * b.mag_f64(), prec);
+        let (ax, a_txt) = record(&(a.clone() + ra), Some(sig), prec)?;
+        let (bx_, b_txt) = record(&(b.clone() + rb), Some(sig), prec)?;
         let x = Box2 {
-            alpha: as_recorded(&(a.clone() + ra), Some(sig), prec)?,
-            beta: as_recorded(&(b.clone() + rb), Some(sig), prec)?,
+            alpha: ax,
+            beta: bx_,
         };
         let inside = x.alpha.inf_f64() >= start.alpha.inf()
             && x.alpha.sup_f64() <= start.alpha.sup()
@@ -66,7 +78,11 @@ pub fn polish<C: ComplexScalar>(
             continue;
         }
         if krawczyk::<C>(p, &x).is_some() {
-            return Ok(x);
+            return Ok(Recorded {
+                bx: x,
+                alpha: a_txt,
+                beta: b_txt,
+            });
         }
     }
     Err(format!(

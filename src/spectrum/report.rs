@@ -13,7 +13,8 @@ use crate::certificate::critical::{
 };
 use crate::certificate::dec_pair;
 use crate::charfn::CharFn;
-use crate::interval::{MpCInterval, RealScalar};
+use crate::interval::{f64_decimal, MpCInterval, RealScalar};
+use crate::interval::real::f64_decimal_directed;
 use crate::model::{Component, Model};
 
 /// What to certify besides the critical set.
@@ -102,10 +103,11 @@ pub fn certify_component(
             let mut done = false;
             if let Some(d) = opts.digits {
                 match polish::<MpCInterval>(&p, &pt.bx, d) {
-                    Ok(bx) => {
+                    Ok(rec) => {
                         let sig = Some(super::refine::written_digits(d));
-                        claim.alpha = dec_pair(&bx.alpha, sig);
-                        claim.beta = dec_pair(&bx.beta, sig);
+                        let bx = rec.bx;
+                        claim.alpha = rec.alpha;
+                        claim.beta = rec.beta;
                         claim.precision_bits = precision_for_digits(d);
                         claim.digits = Some(d);
                         if opts.crossing {
@@ -140,8 +142,8 @@ pub fn certify_component(
         .pieces
         .iter()
         .map(|pc| Piece {
-            lo: dec_pair(&Interval::from_f64(pc.lo, 53), None)[0].clone(),
-            hi: dec_pair(&Interval::from_f64(pc.hi, 53), None)[0].clone(),
+            lo: f64_decimal(pc.lo),
+            hi: f64_decimal(pc.hi),
             proof: match &pc.proof {
                 Proof::GNonzero => PieceProof::GNonzero,
                 Proof::AlphaNegative => PieceProof::AlphaNegative,
@@ -158,7 +160,7 @@ pub fn certify_component(
         .collect();
     let completeness = CompletenessClaim {
         component: name.clone(),
-        beta_max: dec_pair(&Interval::from_f64(set.complete_up_to, 53), None)[0].clone(),
+        beta_max: f64_decimal_directed(set.complete_up_to, rug::float::Round::Down),
         count: set.points.len(),
         pieces,
     };

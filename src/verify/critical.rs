@@ -232,14 +232,9 @@ fn g_at(s: &Split, x: f64) -> Interval {
     imc(&q, &r)
 }
 
-/// The rational of a piece endpoint; it must be a double (pieces are double intervals).
-fn endpoint(s: &str) -> Result<(Rational, f64), String> {
-    let q = parse_dec_point(s)?;
-    let f = q.to_f64();
-    if Rational::from_f64(f).as_ref() != Some(&q) {
-        return Err(format!("piece endpoint {s} is not a double"));
-    }
-    Ok((q, f))
+/// A piece endpoint: the double the string stands for (nearest).
+fn endpoint(s: &str) -> Result<f64, String> {
+    crate::certificate::parse_f64_endpoint(s)
 }
 
 fn critical_claim<'a>(ctx: &'a Context, comp: &str, n: usize) -> Option<&'a CriticalPointClaim> {
@@ -261,26 +256,37 @@ pub fn check_completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<()
     if claim.pieces.is_empty() {
         return Err("empty cover".into());
     }
-    let mut prev: Option<Rational> = None;
+    let mut prev: Option<f64> = None;
     let mut next_n = 1usize;
     for (i, pc) in claim.pieces.iter().enumerate() {
         let where_ = || format!("piece {} [{}, {}]", i + 1, pc.lo, pc.hi);
-        let (lq, lo) = endpoint(&pc.lo).map_err(|e| format!("{}: {e}", where_()))?;
-        let (hq, hi) = endpoint(&pc.hi).map_err(|e| format!("{}: {e}", where_()))?;
-        match &prev {
-            None if lq != 0 => return Err(format!("{}: the cover must start at 0", where_())),
-            Some(pq) if *pq != lq => return Err(format!("{}: gap or overlap in the cover", where_())),
+        let lo = endpoint(&pc.lo).map_err(|e| format!("{}: {e}", where_()))?;
+        let hi = endpoint(&pc.hi).map_err(|e| format!("{}: {e}", where_()))?;
+        match prev {
+            None if parse_dec_point(&pc.lo)? != 0 => {
+                return Err(format!("{}: the cover must start at 0", where_()))
+            }
+            Some(p) if p != lo => return Err(format!("{}: gap or overlap in the cover", where_())),
             _ => {}
         }
-        if lq >= hq {
+        if !(lo < hi) {
             return Err(format!("{}: empty or reversed piece", where_()));
         }
+        let (lq, hq) = (
+            Rational::from_f64(lo).ok_or("not finite")?,
+            Rational::from_f64(hi).ok_or("not finite")?,
+        );
         check_piece(&p, &s, lo, hi, &lq, &hq, &pc.proof, ctx, &claim.component, &mut next_n)
             .map_err(|e| format!("{}: {e}", where_()))?;
-        prev = Some(hq);
+        prev = Some(hi);
     }
-    if prev.as_ref() != Some(&bmax) {
-        return Err(format!("the cover ends at {}, not at beta_max", claim.pieces.last().map(|p| p.hi.as_str()).unwrap_or("?")));
+    let last = prev.and_then(Rational::from_f64).ok_or("no end")?;
+    if bmax > last {
+        return Err(format!(
+            "beta_max {} exceeds the end of the cover {}",
+            claim.beta_max,
+            claim.pieces.last().map(|p| p.hi.as_str()).unwrap_or("?")
+        ));
     }
     if next_n - 1 != claim.count {
         return Err(format!(
