@@ -103,8 +103,10 @@ impl Search {
                 tau_max = tau_max.max(tau.to_f64());
             }
         }
+        // a power of two near π/(4τ): grid points are dyadic, so roots at rational multiples
+        // of π (Wright's equation) never sit on them
         let h0 = if tau_max > 0.0 {
-            std::f64::consts::PI / (4.0 * tau_max)
+            2f64.powi((std::f64::consts::PI / (4.0 * tau_max)).log2().floor() as i32)
         } else {
             0.25
         };
@@ -274,16 +276,35 @@ impl Search {
         Ok(None)
     }
 
-    /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed.
+    /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed; if a zero of g sits on a
+    /// grid point, retries once with a shifted grid.
     pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+        self.cover_chunk_grid(lo, hi, 0.0)
+            .or_else(|_| self.cover_chunk_grid(lo, hi, 0.381966))
+    }
+
+    fn cover_chunk_grid(
+        &self,
+        lo: f64,
+        hi: f64,
+        shift: f64,
+    ) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
         let mut out = Vec::new();
         // explicit stack of pieces, processed left to right
         let mut stack: Vec<(f64, f64)> = Vec::new();
         let n0 = (((hi - lo) / self.h0).ceil() as usize).max(1);
+        let w = (hi - lo) / (n0 as f64);
+        let point = |i: usize| -> f64 {
+            if i == 0 {
+                lo
+            } else if i == n0 {
+                hi
+            } else {
+                lo + w * ((i as f64) - shift)
+            }
+        };
         for i in (0..n0).rev() {
-            let a = if i == 0 { lo } else { lo + (hi - lo) * (i as f64) / (n0 as f64) };
-            let b = if i + 1 == n0 { hi } else { lo + (hi - lo) * ((i + 1) as f64) / (n0 as f64) };
-            stack.push((a, b));
+            stack.push((point(i), point(i + 1)));
         }
         while let Some((a, b)) = stack.pop() {
             let res = self
