@@ -1,1 +1,3 @@
 //! spectrum stage (see ARCHITECTURE.md).
+pub mod bounds;
+pub mod roots;

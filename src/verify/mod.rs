@@ -2,3 +2,4 @@
 //!
 //! Depends only on `interval`, `charfn`, `model` (and `groups` for degree claims) — never on the
 //! code that found the answers (`spectrum`, `degree` search code).
+pub mod roots;
