@@ -7,13 +7,16 @@
 //! - [`crossing`]: sign of `Re dλ/dα` and the crossing number.
 //! - [`refine`]: `--digits D` with the MPFR twin.
 //! - [`report`]: from a model component to certificate claims.
+//! - [`roots`], [`bounds`]: argument-principle root counts and a-priori modulus bounds.
 
 pub mod axis;
+pub mod bounds;
 pub mod critical;
 pub mod crossing;
 pub mod krawczyk;
 pub mod refine;
 pub mod report;
+pub mod roots;
 
 pub use critical::{critical_set, CriticalError, CriticalPoint, CriticalSet, Range};
 pub use crossing::{crossing, Crossing, CrossingError};

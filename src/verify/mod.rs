@@ -6,6 +6,7 @@
 //! its recorded data, and checks that the contract's summary fields agree with the claims.
 
 pub mod critical;
+pub mod roots;
 
 use crate::certificate::{Certificate, Claim, FORMAT, VERSION};
 use crate::model::Model;
@@ -99,7 +100,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
             Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
             Claim::Stability(c) => critical::check_stability(c, &ctx),
-            Claim::RootCount(_) => Err("no checker for root_count claims in this build".into()),
+            Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Degree(_) => Err("no checker for degree claims in this build".into()),
         };
         report.outcomes.push(ClaimOutcome {
