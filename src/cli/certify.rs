@@ -6,6 +6,7 @@ use super::*;
 use crate::certificate::Certificate;
 use crate::model::{self, Model};
 use crate::spectrum::report::{certify_component, ComponentRun, Options};
+use crate::spectrum::stability::{certify_stability, Stability, StabilityError};
 use crate::spectrum::Range;
 
 /// Default number of critical points per component when neither `--count` nor `--beta-max` is given.
@@ -16,9 +17,9 @@ pub fn run(cmd: CertifyCommand) -> i32 {
     match cmd {
         CertifyCommand::Critical(a) => critical(a, false),
         CertifyCommand::Crossing(a) => critical(a, true),
-        CertifyCommand::Stability(_a) => bad_input("`certify stability` is not implemented yet"),
+        CertifyCommand::Stability(a) => stability(a),
         CertifyCommand::Roots(a) => roots_cmd::run(a),
-        CertifyCommand::All(_a) => bad_input("`certify all` is not implemented yet"),
+        CertifyCommand::All(a) => all(a),
     }
 }
 
@@ -188,4 +189,184 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
     } else {
         EXIT_NOT_CERTIFIED
     }
+}
+
+/// Default certificate path of `certify all`.
+pub const DEFAULT_CERTIFICATE: &str = "hopfcert-certificate.json";
+
+/// Adds every component's critical set, and the stability proof when there is one, to `cert`.
+fn add_runs(cert: &mut Certificate, runs: &[ComponentRun]) {
+    let mut by = serde_json::Map::new();
+    let mut min: Option<(f64, String)> = None;
+    for run in runs {
+        run.add_to(cert);
+        by.insert(
+            run.component.clone(),
+            serde_json::Value::String(run.completeness.beta_max.clone()),
+        );
+        if min.as_ref().is_none_or(|(b, _)| run.set.complete_up_to < *b) {
+            min = Some((run.set.complete_up_to, run.completeness.beta_max.clone()));
+        }
+    }
+    if let Some((_, b)) = min {
+        cert.summary
+            .insert("complete_up_to_beta".into(), serde_json::Value::String(b));
+    }
+    cert.summary.insert(
+        "complete_up_to_beta_by_component".into(),
+        serde_json::Value::Object(by),
+    );
+}
+
+fn add_stability(cert: &mut Certificate, st: &Stability) {
+    use crate::certificate::Claim;
+    for r in &st.root_claims {
+        cert.claims.push(Claim::RootCount(r.clone()));
+    }
+    add_runs(cert, &st.runs);
+    cert.claims.push(Claim::Stability(st.claim.clone()));
+    let c = &st.claim;
+    cert.summary
+        .insert("stable_for_alpha_below".into(), serde_json::json!(c.alpha_hat));
+    cert.summary
+        .insert("first_component".into(), serde_json::json!(c.first_component));
+    cert.summary.insert("certified".into(), serde_json::json!(true));
+    cert.summary.insert("loss".into(), serde_json::json!(c.loss));
+    if let Some(n) = c.first_n {
+        cert.summary.insert("first_n".into(), serde_json::json!(n));
+    }
+}
+
+fn stability_text(st: &Stability) -> String {
+    let c = &st.claim;
+    let mut out = format!(
+        "consensus stable for every 0 ≤ α < α̂, α̂ ∈ [{}, {}]\n",
+        c.alpha_hat[0], c.alpha_hat[1]
+    );
+    match c.first_n {
+        Some(n) => {
+            let beta = st
+                .runs
+                .iter()
+                .find(|r| r.component == c.first_component)
+                .and_then(|r| r.points.iter().find(|p| p.n == n))
+                .map(|p| certain_digits(&p.beta))
+                .unwrap_or_default();
+            out.push_str(&format!(
+                "first loss of stability: Hopf bifurcation on {} (critical point n = {n}, β = {beta}, period 2π/β)\n",
+                c.first_component
+            ));
+        }
+        None => out.push_str(&format!(
+            "first loss of stability: steady-state bifurcation (a real root through 0) on {}\n",
+            c.first_component
+        )),
+    }
+    for sc in &c.components {
+        out.push_str(&format!(
+            "  {}: every root with Re λ ≥ 0 and α ∈ [0, α̂] has |λ| < {}; Re λ ≥ 0 root count 0 at α = 0\n",
+            sc.component, sc.frequency_bound
+        ));
+    }
+    out
+}
+
+fn not_certified_doc(m: &Model, e: &StabilityError) -> Certificate {
+    let mut cert = Certificate::new(m);
+    cert.summary.insert("certified".into(), serde_json::json!(false));
+    cert.summary
+        .insert("reason".into(), serde_json::json!(e.to_string()));
+    cert
+}
+
+fn stability(a: StabilityArgs) -> i32 {
+    let m = match load(a.model.as_deref()) {
+        Ok(m) => m,
+        Err(code) => return code,
+    };
+    match certify_stability(&m, DEFAULT_COUNT) {
+        Ok(st) => {
+            let mut cert = Certificate::new(&m);
+            add_stability(&mut cert, &st);
+            if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
+                return code;
+            }
+            if !a.json {
+                println!("model {}", m.name);
+                print!("{}", stability_text(&st));
+            }
+            EXIT_OK
+        }
+        Err(e) => {
+            let cert = not_certified_doc(&m, &e);
+            if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
+                return code;
+            }
+            eprintln!("hopfcert: stability {e}");
+            EXIT_NOT_CERTIFIED
+        }
+    }
+}
+
+fn all(a: AllArgs) -> i32 {
+    let t0 = std::time::Instant::now();
+    let m = match load(a.model.as_deref()) {
+        Ok(m) => m,
+        Err(code) => return code,
+    };
+    let mut cert = Certificate::new(&m);
+    let mut text = format!("model {}\n", m.name);
+    let mut code = EXIT_OK;
+    let runs: Vec<ComponentRun> = match certify_stability(&m, DEFAULT_COUNT) {
+        Ok(st) => {
+            add_stability(&mut cert, &st);
+            text.push_str(&stability_text(&st));
+            st.runs
+        }
+        Err(e) => {
+            code = EXIT_NOT_CERTIFIED;
+            text.push_str(&format!("stability: {e}\n"));
+            cert.summary.insert("certified".into(), serde_json::json!(false));
+            cert.summary
+                .insert("reason".into(), serde_json::json!(e.to_string()));
+            let opts = Options {
+                digits: None,
+                crossing: true,
+            };
+            let mut runs = Vec::new();
+            for comp in &m.components {
+                match certify_component(&m, comp, Range::Count(DEFAULT_COUNT), &opts) {
+                    Ok(r) => runs.push(r),
+                    Err(e) => text.push_str(&format!("component {}: {e}\n", comp.name)),
+                }
+            }
+            add_runs(&mut cert, &runs);
+            runs
+        }
+    };
+    text.push('\n');
+    for run in &runs {
+        text.push_str(&component_table(run, true));
+        if !run.problems.is_empty() {
+            code = EXIT_NOT_CERTIFIED;
+        }
+    }
+    let path = a
+        .output
+        .clone()
+        .unwrap_or_else(|| std::path::PathBuf::from(DEFAULT_CERTIFICATE));
+    if let Err(c) = emit(&cert, Some(&path), a.json) {
+        return c;
+    }
+    if !a.json {
+        print!("{text}");
+        println!(
+            "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
+            path.display(),
+            cert.claims.len(),
+            path.display()
+        );
+        println!("time: {:.3} s", t0.elapsed().as_secs_f64());
+    }
+    code
 }

@@ -17,6 +17,7 @@ pub mod krawczyk;
 pub mod refine;
 pub mod report;
 pub mod roots;
+pub mod stability;
 
 pub use critical::{critical_set, CriticalError, CriticalPoint, CriticalSet, Range};
 pub use crossing::{crossing, Crossing, CrossingError};

@@ -400,9 +400,137 @@ fn check_piece(
 
 // ---------------------------------------------------------------- stability
 
-/// Re-checks the composition of a stability claim (see `StabilityClaim`).
-pub fn check_stability(_claim: &StabilityClaim, _ctx: &Context) -> Result<(), String> {
-    Err("stability claims are not checkable in this build yet".into())
+/// The verifier's own enclosure of the steady-state α (`P(α, 0) = 0`), when `R(0) ≠ 0`.
+fn steady_state_enclosure(s: &Split) -> Option<Interval> {
+    let z = CInterval::new(Interval::zero(53), Interval::zero(53));
+    let a0 = Interval::zero(53);
+    let q0 = s.q.eval::<CInterval>(&a0, &z).re;
+    let r0 = s.r.eval::<CInterval>(&a0, &z).re;
+    if r0.contains_zero() {
+        None
+    } else {
+        Some(-(q0 / r0))
+    }
+}
+
+/// Re-checks the composition of a stability claim: for every component of the model, a root
+/// count 0 on `Re λ ≥ 0` at α = 0 (a `root_count` claim, re-checked on its own), the frequency bound
+/// (re-proven here for α ∈ [0, α̂_hi]), a completeness claim reaching it, no root at λ = 0 for
+/// α < α̂, and `alpha_hat = [min LO, min HI]` over all those critical points and steady states.
+pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), String> {
+    let lo_hat = parse_dec_point(&claim.alpha_hat[0])?;
+    let hi_hat = parse_dec_point(&claim.alpha_hat[1])?;
+    if lo_hat > hi_hat || lo_hat <= 0 {
+        return Err("alpha_hat is not a positive interval".into());
+    }
+    let arange = RatInterval::new(Rational::new(), hi_hat.clone());
+    let ai = super::roots::alpha_interval(&arange);
+    // (lo, hi, component, n) of every candidate
+    let mut cands: Vec<(Rational, Rational, String, Option<usize>)> = Vec::new();
+    for comp in &ctx.model.components {
+        let name = &comp.name;
+        let sc = claim
+            .components
+            .iter()
+            .find(|c| c.component == *name)
+            .ok_or(format!("component {name} is missing from the stability claim"))?;
+        let p = ctx.model.charfn(comp);
+        let s = split(&p).ok_or(format!("{name}: P is not affine in α"))?;
+        // 1. the α = 0 half-plane count
+        let has_count = ctx.cert.claims.iter().any(|c| match c {
+            Claim::RootCount(r) => {
+                r.component == *name
+                    && parse_dec_point(&r.alpha[0]).ok() == Some(Rational::new())
+                    && parse_dec_point(&r.alpha[1]).ok() == Some(Rational::new())
+                    && parse_dec_point(&r.rect.re_min).ok() == Some(Rational::new())
+                    && r.half_plane_radius.is_some()
+                    && r.count == 0
+            }
+            _ => false,
+        });
+        if !has_count {
+            return Err(format!(
+                "{name}: no root-count claim with count 0 on Re λ ≥ 0 at α = 0"
+            ));
+        }
+        // 2. the frequency bound
+        let b = crate::model::number::parse_exact(&sc.frequency_bound)
+            .map_err(|e| format!("{name}: frequency_bound: {e}"))?;
+        let bi = <Interval as RealScalar>::from_rational(&b, 53);
+        let margin = super::roots::modulus_margin(&p, &ai, &Rational::new(), bi)
+            .map_err(|e| format!("{name}: frequency bound: {e}"))?;
+        if !(margin > 0.0) {
+            return Err(format!(
+                "{name}: the frequency bound {} is not proven for α ∈ [0, {}]",
+                sc.frequency_bound, claim.alpha_hat[1]
+            ));
+        }
+        // 3. completeness up to the bound
+        let cover = completeness_of(ctx, name).ok_or(format!("{name}: no completeness claim"))?;
+        if parse_dec_point(&cover.beta_max)? < b {
+            return Err(format!(
+                "{name}: the critical set is complete only up to {} < frequency bound {}",
+                cover.beta_max, sc.frequency_bound
+            ));
+        }
+        for n in 1..=cover.count {
+            let c = critical_claim(ctx, name, n).ok_or(format!("{name}: critical point {n} missing"))?;
+            cands.push((
+                parse_dec_point(&c.alpha[0])?,
+                parse_dec_point(&c.alpha[1])?,
+                name.clone(),
+                Some(n),
+            ));
+        }
+        // 4. the steady state
+        let own = steady_state_enclosure(&s);
+        match (&sc.steady_state_alpha, own) {
+            (Some(iv), Some(a)) => {
+                let rec: Interval = parse_dec(iv, 53)?;
+                if !a.subset(rec) {
+                    return Err(format!("{name}: steady_state_alpha does not enclose −Q(0)/R(0)"));
+                }
+                cands.push((parse_dec_point(&iv[0])?, parse_dec_point(&iv[1])?, name.clone(), None));
+            }
+            (Some(_), None) => return Err(format!("{name}: R(0) may vanish")),
+            (None, own) => {
+                // no root at λ = 0 for α ∈ [0, α̂_hi]: P(α, 0) = Q(0) + α R(0) ≠ 0 there
+                let neg = own.map(|a| a.sup() < 0.0).unwrap_or(false);
+                if !neg {
+                    let z = CInterval::new(Interval::zero(53), Interval::zero(53));
+                    let v = p.eval::<CInterval>(&ai, &z);
+                    if v.re.contains_zero() {
+                        return Err(format!(
+                            "{name}: P(α, 0) may vanish for some α ∈ [0, {}] (steady state)",
+                            claim.alpha_hat[1]
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    for sc in &claim.components {
+        component(ctx, &sc.component)?;
+    }
+    let lo_min = cands.iter().map(|c| c.0.clone()).min().ok_or("no critical point at all")?;
+    let hi_min = cands.iter().map(|c| c.1.clone()).min().ok_or("no critical point at all")?;
+    if lo_min != lo_hat || hi_min != hi_hat {
+        return Err(format!(
+            "alpha_hat [{}, {}] is not [min LO, min HI] of the critical points and steady states",
+            claim.alpha_hat[0], claim.alpha_hat[1]
+        ));
+    }
+    let attains = cands.iter().any(|c| {
+        c.1 == hi_min && c.2 == claim.first_component && c.3 == claim.first_n
+    });
+    if !attains {
+        return Err("first_component / first_n does not attain alpha_hat".into());
+    }
+    let want_loss = if claim.first_n.is_some() { "hopf" } else { "steady_state" };
+    if claim.loss != want_loss {
+        return Err(format!("loss is {:?}, expected {want_loss:?}", claim.loss));
+    }
+    Ok(())
 }
 
 // ---------------------------------------------------------------- summary fields
