@@ -20,6 +20,22 @@ pub struct CrossingRecord {
     pub crossing_number: i64,
     /// The isotypic multiplicity `m_j` used for `crossing_number`.
     pub multiplicity: usize,
+    /// Cross-check by root counts (the first critical points of a component).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub root_count_check: Option<RootCountCheck>,
+}
+
+/// Cross-check of a crossing number by rigorous root counts: `t_minus` (`t_plus`) roots of
+/// `P(α, ·)` lie in the small rectangle `rect` (right of the imaginary axis, around iβ) at
+/// `α = alpha_minus` (`alpha_plus`), by the `root_count` claims of this certificate with exactly
+/// these α and rectangle; then `(t_minus − t_plus) · m_j = crossing_number`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct RootCountCheck {
+    pub alpha_minus: String,
+    pub alpha_plus: String,
+    pub rect: super::roots::RectRecord,
+    pub t_minus: u64,
+    pub t_plus: u64,
 }
 
 /// Claim: in the box `alpha × beta` there is exactly one zero (α, β) of

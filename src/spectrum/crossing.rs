@@ -5,6 +5,7 @@
 //! the crossing number is `t = t₋ − t₊ = −sign · m_j`.
 
 use super::krawczyk::Box2;
+use rug::ops::Pow;
 use crate::charfn::CharFn;
 use crate::interval::{ComplexScalar, RealScalar};
 
@@ -64,4 +65,75 @@ pub fn crossing<C: ComplexScalar>(
         sign,
         crossing_number: -(sign as i64) * multiplicity as i64,
     })
+}
+
+/// The root-count cross-check of a crossing at a critical point in `bx` with
+/// `dλ/dα ≈ dl` (re, im): rigorous counts of the roots of `P(α∓δ, ·)` in a small rectangle
+/// `[0, ε] × [β − ε, β + ε]`; returns the two counts (at α − δ, α + δ) and their claims, so that
+/// `t₋ − t₊` can be compared with `−sign`. `Err` if a count cannot be certified.
+pub fn root_count_crosscheck(
+    p: &CharFn,
+    bx: &Box2<inari::Interval>,
+    dl: (f64, f64),
+    component: &str,
+) -> Result<
+    (
+        crate::certificate::critical::RootCountCheck,
+        Vec<crate::certificate::roots::RootCountClaim>,
+    ),
+    String,
+> {
+    use super::roots::{count_in_rect, CountOptions, Rect};
+    use crate::charfn::RatInterval;
+    use rug::Rational;
+    let beta = bx.beta.mid();
+    let alpha = bx.alpha.mid();
+    let pow10 = |k: i32| -> Rational {
+        if k >= 0 {
+            Rational::from(rug::Integer::from(10u32).pow(k as u32))
+        } else {
+            Rational::from((1u32, rug::Integer::from(10u32).pow((-k) as u32)))
+        }
+    };
+    // ε = 10^(⌊log10 β⌋ − 3); centre rounded to a multiple of ε/1000
+    let ke = beta.log10().floor() as i32 - 3;
+    let eps = pow10(ke);
+    let snap = |x: f64, unit: &Rational| -> Rational {
+        let q = Rational::from_f64(x).unwrap_or_default() / unit.clone();
+        q.round() * unit.clone()
+    };
+    let bc = snap(beta, &pow10(ke - 3));
+    let mag = (dl.0 * dl.0 + dl.1 * dl.1).sqrt();
+    if !(mag > 0.0) || !mag.is_finite() {
+        return Err("dλ/dα vanishes".into());
+    }
+    let kd = (eps.to_f64() / (100.0 * mag)).log10().floor() as i32;
+    let delta = pow10(kd);
+    let ac = snap(alpha, &pow10(kd - 2));
+    let am = Rational::from(&ac - &delta);
+    let ap = Rational::from(&ac + &delta);
+    let rect = Rect::new(
+        Rational::new(),
+        eps.clone(),
+        Rational::from(&bc - &eps),
+        Rational::from(&bc + &eps),
+    )?;
+    let opts = CountOptions {
+        symmetry: false,
+        parallel: false,
+        ..CountOptions::default()
+    };
+    let count = |a: &Rational| {
+        count_in_rect(p, &RatInterval::point(a.clone()), &rect, &opts).map_err(|e| e.to_string())
+    };
+    let cm = count(&am)?;
+    let cp = count(&ap)?;
+    let check = crate::certificate::critical::RootCountCheck {
+        alpha_minus: crate::model::exact_string(&am),
+        alpha_plus: crate::model::exact_string(&ap),
+        rect: rect.to_record(),
+        t_minus: cm.count,
+        t_plus: cp.count,
+    };
+    Ok((check, vec![cm.to_claim(component), cp.to_claim(component)]))
 }

@@ -37,7 +37,12 @@ pub struct ComponentRun {
     pub completeness: CompletenessClaim,
     /// Points whose crossing (or digits) could not be certified, with the reason.
     pub problems: Vec<(usize, String)>,
+    /// The root counts behind the crossing cross-checks.
+    pub root_claims: Vec<crate::certificate::roots::RootCountClaim>,
 }
+
+/// How many of the first critical points get the root-count cross-check of their crossing.
+pub const CROSSCHECK_POINTS: usize = 3;
 
 /// The critical points' decimal boxes as doubles (for numbering, α̂, summaries).
 pub fn box_f64(c: &CriticalPointClaim) -> Option<Box2<Interval>> {
@@ -62,6 +67,7 @@ where
         sign: c.1,
         crossing_number: c.2,
         multiplicity: m,
+        root_count_check: None,
     })
 }
 
@@ -138,6 +144,41 @@ pub fn certify_component(
         }
         points.push(c);
     }
+    let mut root_claims = Vec::new();
+    if opts.crossing {
+        let checks: Vec<_> = set
+            .points
+            .par_iter()
+            .take(CROSSCHECK_POINTS)
+            .map(|pt| {
+                let dl = super::crossing::dlambda_dalpha::<crate::interval::CInterval>(&p, &pt.bx)
+                    .map_err(|e| e.to_string())?;
+                super::crossing::root_count_crosscheck(&p, &pt.bx, (dl.0.mid(), dl.1.mid()), &name)
+            })
+            .collect();
+        for (i, r) in checks.into_iter().enumerate() {
+            let c = &mut points[i];
+            match (r, c.crossing.as_mut()) {
+                (Ok((check, claims)), Some(x)) => {
+                    let t = (check.t_minus as i64 - check.t_plus as i64) * m as i64;
+                    if t != x.crossing_number {
+                        problems.push((
+                            c.n,
+                            format!(
+                                "root counts give t₋ − t₊ = {t}, the crossing sign gives {}",
+                                x.crossing_number
+                            ),
+                        ));
+                    } else {
+                        x.root_count_check = Some(check);
+                        root_claims.extend(claims);
+                    }
+                }
+                (Err(e), _) => problems.push((c.n, format!("root-count cross-check: {e}"))),
+                (Ok(_), None) => {}
+            }
+        }
+    }
     let pieces = set
         .pieces
         .iter()
@@ -171,6 +212,7 @@ pub fn certify_component(
         points,
         completeness,
         problems,
+        root_claims,
     })
 }
 
@@ -193,5 +235,8 @@ impl ComponentRun {
         }
         cert.claims
             .push(Claim::CriticalSetComplete(self.completeness.clone()));
+        for r in &self.root_claims {
+            cert.claims.push(Claim::RootCount(r.clone()));
+        }
     }
 }

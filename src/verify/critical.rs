@@ -74,6 +74,7 @@ fn check_point_at<R: RealScalar>(
     claim: &CriticalPointClaim,
     p: &CharFn,
     comp: &Component,
+    ctx: &Context,
 ) -> Result<(), String> {
     let prec = claim.precision_bits;
     let alpha: R = parse_dec(&claim.alpha, prec).map_err(|e| format!("alpha: {e}"))?;
@@ -110,6 +111,9 @@ fn check_point_at<R: RealScalar>(
             return Err("crossing: the enclosure of Re dλ/dα is not inside the recorded interval".into());
         }
         let t = -(x.sign as i64) * comp.multiplicity as i64;
+        if let Some(chk) = &x.root_count_check {
+            check_root_counts(chk, &claim.component, comp.multiplicity, x.crossing_number, ctx)?;
+        }
         if x.crossing_number != t {
             return Err(format!(
                 "crossing: recorded crossing number {}, but −sign·m_j = {t}",
@@ -118,6 +122,45 @@ fn check_point_at<R: RealScalar>(
         }
     }
     Ok(())
+}
+
+/// The root-count cross-check: both counts are `root_count` claims of the certificate (each
+/// re-checked on its own) and `(t₋ − t₊)·m_j` is the crossing number.
+fn check_root_counts(
+    chk: &crate::certificate::critical::RootCountCheck,
+    comp: &str,
+    m: usize,
+    t: i64,
+    ctx: &Context,
+) -> Result<(), String> {
+    let find = |a: &str, n: u64| {
+        ctx.cert.claims.iter().any(|c| match c {
+            Claim::RootCount(r) => {
+                r.component == comp
+                    && r.alpha[0] == a
+                    && r.alpha[1] == a
+                    && r.rect == chk.rect
+                    && r.count == n
+                    && r.half_plane_radius.is_none()
+            }
+            _ => false,
+        })
+    };
+    if !find(&chk.alpha_minus, chk.t_minus) || !find(&chk.alpha_plus, chk.t_plus) {
+        return Err("crossing: the root counts of the cross-check are not in the certificate".into());
+    }
+    let (am, ap) = (parse_dec_or_rational(&chk.alpha_minus)?, parse_dec_or_rational(&chk.alpha_plus)?);
+    if am >= ap {
+        return Err("crossing: cross-check needs alpha_minus < alpha_plus".into());
+    }
+    if (chk.t_minus as i64 - chk.t_plus as i64) * m as i64 != t {
+        return Err("crossing: the root counts disagree with the crossing number".into());
+    }
+    Ok(())
+}
+
+fn parse_dec_or_rational(s: &str) -> Result<Rational, String> {
+    crate::model::number::parse_exact(s)
 }
 
 /// Re-checks a critical-point claim.
@@ -131,11 +174,11 @@ pub fn check_critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result
         if claim.precision_bits != 53 {
             return Err(format!("precision_bits {} < 53", claim.precision_bits));
         }
-        check_point_at::<Interval>(claim, &p, comp)
+        check_point_at::<Interval>(claim, &p, comp, ctx)
     } else if claim.precision_bits > 100_000 {
         Err(format!("precision_bits {} is unreasonable", claim.precision_bits))
     } else {
-        check_point_at::<MpInterval>(claim, &p, comp)
+        check_point_at::<MpInterval>(claim, &p, comp, ctx)
     }
 }
 
