@@ -75,8 +75,10 @@ pub enum CriticalError {
 pub enum Range {
     /// Every critical point with `β ≤ B`.
     BetaMax(f64),
-    /// The first N by increasing β.
+    /// The first N by increasing β (searched up to the search's `beta_cap`).
     Count(usize),
+    /// The first N by increasing β, but only those with `β ≤ B`.
+    CountWithin(usize, f64),
 }
 
 /// The search context for one component.
@@ -115,7 +117,7 @@ impl Search {
             p: p.clone(),
             split,
             h0,
-            beta_cap: h0 * 200_000.0,
+            beta_cap: h0 * 20_000.0,
             r_zero_tau_f64,
         })
     }
@@ -360,7 +362,15 @@ impl Search {
                 }
                 self.cover_parallel(0.0, bmax, chunk)?
             }
-            Range::Count(n) => {
+            Range::Count(_) | Range::CountWithin(..) => {
+                let (n, cap) = match range {
+                    Range::CountWithin(n, b) => (n, b.min(self.beta_cap)),
+                    Range::Count(n) => (n, self.beta_cap),
+                    Range::BetaMax(_) => unreachable!(),
+                };
+                if !(cap > 0.0) {
+                    return Err(CriticalError::BadRequest(format!("β bound {cap} must be positive")));
+                }
                 if n == 0 {
                     return Err(CriticalError::BadRequest("--count must be at least 1".into()));
                 }
@@ -368,8 +378,8 @@ impl Search {
                 let mut found = 0usize;
                 let mut lo = 0.0;
                 let mut batch = chunk * 4.0;
-                while found < n && lo < self.beta_cap {
-                    let hi = (lo + batch).min(self.beta_cap);
+                while found < n && lo < cap {
+                    let hi = (lo + batch).min(cap);
                     let part = self.cover_parallel(lo, hi, chunk)?;
                     found += part.iter().filter(|(_, b)| b.is_some()).count();
                     all.extend(part);

@@ -105,7 +105,28 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
             steady_state(&p)
                 .map_err(|e| StabilityError::NotCertified(format!("component {}: {e}", comp.name)))?,
         );
-        let run = certify_component(model, comp, Range::Count(count), &opts)
+    }
+    // a steady state bounds α̂ from above: no need to look beyond its frequency bound
+    let ss_hi = steady
+        .iter()
+        .flatten()
+        .map(|a| a.sup())
+        .fold(f64::INFINITY, f64::min);
+    for comp in &model.components {
+        let range = if ss_hi.is_finite() {
+            let p = model.charfn(comp);
+            let arange = RatInterval::new(
+                Rational::new(),
+                Rational::from_f64(ss_hi).unwrap_or_default(),
+            );
+            let b = modulus_bound(&p, &arange, &Rational::new()).map_err(|e| {
+                StabilityError::NotCertified(format!("component {}: frequency bound: {e}", comp.name))
+            })?;
+            Range::CountWithin(count, crate::interval::rat_up(&b))
+        } else {
+            Range::Count(count)
+        };
+        let run = certify_component(model, comp, range, &opts)
             .map_err(|e| StabilityError::NotCertified(format!("component {}: {e}", comp.name)))?;
         runs.push(run);
     }
