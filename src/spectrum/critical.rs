@@ -10,7 +10,7 @@ use inari::Interval;
 use rayon::prelude::*;
 use rug::Rational;
 
-use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet};
+use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet, FastAxis};
 use super::krawczyk::{krawczyk, newton_f64, Box2};
 use super::refine::record;
 use crate::charfn::{CharFn, Kernel};
@@ -90,6 +90,7 @@ pub struct Search {
     /// In count mode: give up beyond this β.
     pub beta_cap: f64,
     r_zero_tau_f64: Option<f64>,
+    fast: FastAxis,
 }
 
 impl Search {
@@ -114,6 +115,7 @@ impl Search {
         };
         let r_zero_tau_f64 = split.r_zero_tau.as_ref().map(|t| t.to_f64());
         Ok(Search {
+            fast: FastAxis::new(&split),
             p: p.clone(),
             split,
             h0,
@@ -123,7 +125,9 @@ impl Search {
     }
 
     fn jet(&self, b: Interval) -> AxisJet<CInterval> {
-        self.split.axis_jet::<CInterval>(&b)
+        self.fast
+            .jet(b)
+            .unwrap_or_else(|| self.split.axis_jet::<CInterval>(&b))
     }
 
     fn g_point(&self, b: f64) -> Interval {
@@ -135,8 +139,16 @@ impl Search {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
-        let jb = self.jet(bi);
-        let jm = self.jet(mi);
+        let (jb, jm) = match self.fast.jets(bi) {
+            Some(p) => p,
+            None => (self.split.axis_jet::<CInterval>(&bi), self.split.axis_jet::<CInterval>(&mi)),
+        };
+        if !jb.g().contains_zero() {
+            return Ok(Some((Proof::GNonzero, None)));
+        }
+        if RealScalar::sign(&jb.re_qr()) == Some(1) {
+            return Ok(Some((Proof::AlphaNegative, None)));
+        }
         let dg_b = jb.dg();
         let off = bi - mi;
         let g = {
@@ -145,9 +157,6 @@ impl Search {
         };
         if !g.contains_zero() {
             return Ok(Some((Proof::GNonzero, None)));
-        }
-        if RealScalar::sign(&jb.re_qr()) == Some(1) {
-            return Ok(Some((Proof::AlphaNegative, None)));
         }
         let dg = {
             let mv = jm.dg() + jb.ddg() * off;
@@ -291,32 +300,29 @@ impl Search {
         hi: f64,
         shift: f64,
     ) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+        // left to right with step control: grow the piece after a success, halve it after a
+        // failure (endpoints stay dyadic when the chunk's are)
         let mut out = Vec::new();
-        // explicit stack of pieces, processed left to right
-        let mut stack: Vec<(f64, f64)> = Vec::new();
-        let n0 = (((hi - lo) / self.h0).ceil() as usize).max(1);
-        let w = (hi - lo) / (n0 as f64);
-        let point = |i: usize| -> f64 {
-            if i == 0 {
-                lo
-            } else if i == n0 {
-                hi
-            } else {
-                lo + w * ((i as f64) - shift)
+        let wmax = 4.0 * self.h0;
+        let mut w = if shift == 0.0 { self.h0 } else { self.h0 * shift };
+        let mut a = lo;
+        while a < hi {
+            let mut b = a + w;
+            if b >= hi || hi - b < 0.25 * w {
+                b = hi;
             }
-        };
-        for i in (0..n0).rev() {
-            stack.push((point(i), point(i + 1)));
-        }
-        while let Some((a, b)) = stack.pop() {
-            let res = self
+            match self
                 .test_piece(a, b)
-                .map_err(|reason| CriticalError::Undecided { lo: a, hi: b, reason })?;
-            match res {
-                Some((proof, bx)) => out.push((CoverPiece { lo: a, hi: b, proof }, bx)),
+                .map_err(|reason| CriticalError::Undecided { lo: a, hi: b, reason })?
+            {
+                Some((proof, bx)) => {
+                    out.push((CoverPiece { lo: a, hi: b, proof }, bx));
+                    a = b;
+                    w = (2.0 * w).min(wmax);
+                }
                 None => {
-                    let m = 0.5 * (a + b);
-                    if !(m > a && m < b) || b - a <= 1e-13 * b.abs().max(1.0) {
+                    w = 0.5 * (b - a);
+                    if !(a + w > a) || w <= 1e-13 * b.abs().max(1.0) {
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
@@ -325,8 +331,6 @@ impl Search {
                                 .into(),
                         });
                     }
-                    stack.push((m, b));
-                    stack.push((a, m));
                 }
             }
         }

@@ -101,29 +101,22 @@ pub fn newton_step<C: ComplexScalar>(
     alpha: &C::Real,
     beta: &C::Real,
 ) -> Option<(C::Real, C::Real)> {
-    let (fr, fi) = residual::<C>(p, alpha, beta);
-    let j = jacobian::<C>(
-        p,
-        &Box2 {
-            alpha: alpha.clone(),
-            beta: beta.clone(),
-        },
-    );
-    let [[a, b], [c, d]] = j;
+    // one jet at the point gives both F and its Jacobian
+    let prec = beta.prec();
+    let lam = C::new(C::Real::zero(prec), beta.clone());
+    let jet = p.eval_jet::<C>(alpha, &lam);
+    let (fr, fi) = (jet.v.re(), jet.v.im());
+    let (pa, pb) = (jet.d_a, jet.d_l.mul_i());
+    let (a, b, c, d) = (pa.re(), pb.re(), pa.im(), pb.im());
     let det = a.clone() * d.clone() - b.clone() * c.clone();
-    if det.contains_zero() && C::RIGOROUS {
-        // a point evaluation whose determinant may vanish: the step is meaningless
-        if det.mag_f64() == 0.0 {
-            return None;
-        }
-    }
-    if det.mid_f64() == 0.0 || !det.mid_f64().is_finite() {
+    let dm = det.mid_f64();
+    if dm == 0.0 || !dm.is_finite() {
         return None;
     }
     let det = det.mid();
-    // δ = J⁻¹ F
-    let da = (d * fr.clone() - b * fi.clone()) / det.clone();
-    let db = (a * fi - c * fr) / det;
+    // δ = J⁻¹ F (Cramer), evaluated at the midpoints
+    let da = (d.mid() * fr.clone() - b.mid() * fi.clone()) / det.clone();
+    let db = (a.mid() * fi - c.mid() * fr) / det;
     let na = (alpha.clone() - da).mid();
     let nb = (beta.clone() - db).mid();
     if na.mid_f64().is_finite() && nb.mid_f64().is_finite() {

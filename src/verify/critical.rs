@@ -270,6 +270,23 @@ fn axis(s: &Split, lo: f64, hi: f64) -> Axis {
     }
 }
 
+/// How often a piece may be halved when its test fails on the whole piece.
+const REFINE_DEPTH: u32 = 8;
+
+/// `true` only if `pred` holds for the enclosures on `[lo, hi]`, or (recursively, `depth` more
+/// times) on both halves: then the property holds on the whole piece.
+fn proven_on(s: &Split, lo: f64, hi: f64, depth: u32, pred: &dyn Fn(&Axis) -> bool) -> bool {
+    if pred(&axis(s, lo, hi)) {
+        return true;
+    }
+    let m = 0.5 * (lo + hi);
+    depth > 0
+        && m > lo
+        && m < hi
+        && proven_on(s, lo, m, depth - 1, pred)
+        && proven_on(s, m, hi, depth - 1, pred)
+}
+
 fn g_at(s: &Split, x: f64) -> Interval {
     let [q, _, _, r, _, _] = axis_raw(s, Interval::from_f64(x, 53));
     imc(&q, &r)
@@ -354,7 +371,9 @@ fn check_piece(
     comp: &str,
     next_n: &mut usize,
 ) -> Result<(), String> {
-    let ax = || axis(s, lo, hi);
+    // a property of the whole piece, proven on the piece or, failing that, on its halves
+    let holds = |pred: &dyn Fn(&Axis) -> bool| proven_on(s, lo, hi, REFINE_DEPTH, pred);
+    let dg_nonzero = |a: &Axis| !a.dg.contains_zero();
     let beta_inside = |b: &[String; 2]| -> Result<bool, String> {
         let bl = parse_dec_point(&b[0])?;
         let bh = parse_dec_point(&b[1])?;
@@ -362,12 +381,12 @@ fn check_piece(
     };
     match proof {
         PieceProof::GNonzero => {
-            if ax().g.contains_zero() {
+            if !holds(&|a| !a.g.contains_zero()) {
                 return Err("g may vanish".into());
             }
         }
         PieceProof::AlphaNegative => {
-            if RealScalar::sign(&ax().re_qr) != Some(1) {
+            if !holds(&|a| RealScalar::sign(&a.re_qr) == Some(1)) {
                 return Err("Re(Q conj R) > 0 not proven".into());
             }
         }
@@ -375,12 +394,12 @@ fn check_piece(
             if lo != 0.0 {
                 return Err("does not start at 0".into());
             }
-            if ax().dg.contains_zero() {
+            if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
             }
         }
         PieceProof::MonotoneNoSignChange => {
-            if ax().dg.contains_zero() {
+            if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
             }
             let (a, b) = (RealScalar::sign(&g_at(s, lo)), RealScalar::sign(&g_at(s, hi)));
@@ -400,7 +419,7 @@ fn check_piece(
                 return Err("β_k is not in the piece".into());
             }
             let j = b.convex_hull(bk);
-            if axis(s, j.inf(), j.sup()).dg.contains_zero() {
+            if !proven_on(s, j.inf(), j.sup(), REFINE_DEPTH, &dg_nonzero) {
                 return Err("g' may vanish".into());
             }
             if axis(s, bk.inf(), bk.sup()).q.contains_zero() {
@@ -417,7 +436,7 @@ fn check_piece(
             if !beta_inside(&c.beta)? {
                 return Err(format!("the β-interval of critical point {n} is not inside the piece"));
             }
-            if ax().dg.contains_zero() {
+            if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
             }
         }
@@ -433,7 +452,7 @@ fn check_piece(
             if !krawczyk_holds(p, &a, &b) {
                 return Err("the Krawczyk test fails on the box".into());
             }
-            if ax().dg.contains_zero() {
+            if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
             }
         }
