@@ -91,11 +91,9 @@ pub fn parse_f64_endpoint(s: &str) -> Result<f64, String> {
     }
 }
 
-/// The real set a recorded interval `[LO, HI]` stands for, at `prec` bits.
-/// For `prec ≤ 53` (double intervals): `[f64(LO), f64(HI)]` with each string read as its nearest
-/// double, and `Err` unless the decimals are directed (`LO ≤ f64(LO)`, `HI ≥ f64(HI)` exactly), so
-/// the decimal interval contains the double one. For more bits: the outward rounding of the exact
-/// decimal interval. `Err` also if a string is not a decimal or `LO > HI`.
+/// The real set a recorded interval `[LO, HI]` stands for, at `prec` bits: the outward rounding
+/// of the exact decimal interval (for `prec ≤ 53`: `[largest double ≤ LO, smallest double ≥ HI]`).
+/// `Err` if a string is not a decimal or `LO > HI`.
 pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> Result<R, String> {
     let lo = parse_dec_point(&s[0])?;
     let hi = parse_dec_point(&s[1])?;
@@ -103,20 +101,36 @@ pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> 
         return Err(format!("interval [{}, {}] has LO > HI", s[0], s[1]));
     }
     if prec <= 53 {
-        let (a, b) = (parse_f64_endpoint(&s[0])?, parse_f64_endpoint(&s[1])?);
-        let (qa, qb) = (
-            rug::Rational::from_f64(a).ok_or("not finite")?,
-            rug::Rational::from_f64(b).ok_or("not finite")?,
-        );
-        if lo > qa || hi < qb {
-            return Err(format!(
-                "interval [{}, {}] is not rounded outward from its doubles",
-                s[0], s[1]
-            ));
+        let (a, b) = (crate::interval::rat_down(&lo), crate::interval::rat_up(&hi));
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(format!("interval [{}, {}] is out of the double range", s[0], s[1]));
         }
         return Ok(R::from_f64_bounds(a, b, 53));
     }
     Ok(R::from_rational(&lo, prec).hull(&R::from_rational(&hi, prec)))
+}
+
+fn f64_next(x: f64, up: bool) -> f64 {
+    if x.is_nan() || x.is_infinite() {
+        return x;
+    }
+    if x == 0.0 {
+        let t = f64::from_bits(1);
+        return if up { t } else { -t };
+    }
+    let b = x.to_bits();
+    let away = (x > 0.0) == up;
+    f64::from_bits(if away { b + 1 } else { b - 1 })
+}
+
+/// `["LO", "HI"]` for a double interval, cheaply: the shortest round-trip forms of the doubles
+/// one ulp outside the endpoints, so `LO < lo` and `HI > hi` (a string that reads back as a double
+/// lies within half an ulp of it).
+pub fn dec_pair_f64(x: inari::Interval) -> [String; 2] {
+    [
+        crate::interval::f64_decimal(f64_next(x.inf(), false)),
+        crate::interval::f64_decimal(f64_next(x.sup(), true)),
+    ]
 }
 
 impl Certificate {

@@ -286,12 +286,13 @@ impl FastAxis {
                 }
             };
             let k = t.k;
+            // λ^j = (iβ)^j by repeated products (exact enclosures, cheaper than powi)
             let pw = |j: u32| -> Ci {
-                if j == 0 {
-                    civ(one, Iv::zero(53))
-                } else {
-                    lam.powi(j)
+                let mut z = civ(one, Iv::zero(53));
+                for _ in 0..j {
+                    z = z * *lam;
                 }
+                z
             };
             let p0 = pw(k);
             let p1 = if k >= 1 {
@@ -327,6 +328,21 @@ impl FastAxis {
         AxisJet { q, q1, q2, r, r1, r2 }
     }
 
+    /// The trigonometry of the piece `b`, from which [`FastPiece::jet`] and
+    /// [`FastPiece::mid_jet`] follow; `None` near β = 0.
+    pub fn piece(&self, b: Iv) -> Option<FastPiece<'_>> {
+        if b.inf() < self.beta_min || !(b.sup() < 1e300) {
+            return None;
+        }
+        let (over, at) = self.trig(b);
+        Some(FastPiece {
+            ax: self,
+            b,
+            over,
+            at,
+        })
+    }
+
     /// Encloses the values and λ-derivatives of Q and R at every `λ = iβ`, β ∈ `b`, and (second)
     /// at the midpoint `b.mid()`; `None` near β = 0 (use [`AffineSplit::axis_jet`] there).
     pub fn jets(&self, b: Iv) -> Option<(AxisJet<Ci>, AxisJet<Ci>)> {
@@ -346,6 +362,25 @@ impl FastAxis {
         }
         let (over, _) = self.trig(b);
         Some(self.jet_with(b, &over))
+    }
+}
+
+/// A piece with its trigonometry computed (see [`FastAxis::piece`]).
+pub struct FastPiece<'a> {
+    ax: &'a FastAxis,
+    b: Iv,
+    over: Vec<(Iv, Iv)>,
+    at: Vec<(Iv, Iv)>,
+}
+
+impl FastPiece<'_> {
+    /// Encloses Q, R and their λ-derivatives over the piece.
+    pub fn jet(&self) -> AxisJet<Ci> {
+        self.ax.jet_with(self.b, &self.over)
+    }
+    /// The same at the midpoint `b.mid()`.
+    pub fn mid_jet(&self) -> AxisJet<Ci> {
+        self.ax.jet_with(Iv::from_f64(self.b.mid(), 53), &self.at)
     }
 }
 

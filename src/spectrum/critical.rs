@@ -11,10 +11,9 @@ use rayon::prelude::*;
 use rug::Rational;
 
 use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet, FastAxis};
-use super::krawczyk::{krawczyk, newton_f64, Box2};
-use super::refine::record;
+use super::krawczyk::{krawczyk, Box2};
 use crate::charfn::{CharFn, Kernel};
-use crate::interval::{CInterval, Complex64, RealScalar};
+use crate::interval::{CInterval, RealScalar};
 
 /// What was proven about one β-piece (mirrors `certificate::critical::PieceProof`).
 #[derive(Clone, Debug, PartialEq)]
@@ -139,9 +138,10 @@ impl Search {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
-        let (jb, jm) = match self.fast.jets(bi) {
-            Some(p) => p,
-            None => (self.split.axis_jet::<CInterval>(&bi), self.split.axis_jet::<CInterval>(&mi)),
+        let fp = self.fast.piece(bi);
+        let jb = match &fp {
+            Some(f) => f.jet(),
+            None => self.split.axis_jet::<CInterval>(&bi),
         };
         if !jb.g().contains_zero() {
             return Ok(Some((Proof::GNonzero, None)));
@@ -149,6 +149,10 @@ impl Search {
         if RealScalar::sign(&jb.re_qr()) == Some(1) {
             return Ok(Some((Proof::AlphaNegative, None)));
         }
+        let jm = match &fp {
+            Some(f) => f.mid_jet(),
+            None => self.split.axis_jet::<CInterval>(&mi),
+        };
         let dg_b = jb.dg();
         let off = bi - mi;
         let g = {
@@ -232,8 +236,7 @@ impl Search {
         let (mut lo, mut hi) = (a, b);
         let mut x = 0.5 * (a + b);
         for _ in 0..80 {
-            let j = self.split.axis_jet::<Complex64>(&x);
-            let gx = j.g();
+            let (gx, d) = self.g_dg_f64(x);
             let s = if gx > 0.0 { 1 } else { -1 };
             if gx == 0.0 {
                 return x;
@@ -243,18 +246,17 @@ impl Search {
             } else {
                 hi = x;
             }
-            let d = j.dg();
-            let nx = x - gx / d;
+            let step = gx / d;
+            if step.abs() <= 4e-16 * x.abs() {
+                return x;
+            }
+            let nx = x - step;
             x = if nx.is_finite() && nx > lo && nx < hi {
                 nx
             } else {
                 0.5 * (lo + hi)
             };
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs() || (x - lo).abs().min((hi - x).abs()) == 0.0
-            {
-                break;
-            }
-            if (gx / d).abs() <= 1e-16 * x.abs() {
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs() {
                 break;
             }
         }
@@ -262,29 +264,87 @@ impl Search {
     }
 
     /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β inside `piece`.
+    /// `(g, g')` near β (doubles near the midpoints of rigorous enclosures; a guess only).
+    fn g_dg_f64(&self, x: f64) -> (f64, f64) {
+        let j = self.jet(Interval::from_f64(x, 53));
+        (j.g().mid(), j.dg().mid())
+    }
+
+    /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β well inside `piece`.
     fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Result<Option<Box2<Interval>>, String> {
-        let j = self.split.axis_jet::<Complex64>(&beta0);
-        let alpha0 = j.alpha();
+        let j = self.jet(Interval::from_f64(beta0, 53));
+        let alpha0 = j.alpha().mid();
         if !alpha0.is_finite() {
             return Ok(None);
         }
-        let (a, b) = newton_f64(&self.p, alpha0, beta0, 4).unwrap_or((alpha0, beta0));
+        let (a, b) = (alpha0, beta0);
+        // keep a few ulps between the box and the piece's ends (the record rounds outward)
+        let inner = {
+            let (mut lo, mut hi) = (piece.inf(), piece.sup());
+            for _ in 0..4 {
+                lo = next_up(lo);
+                hi = -next_up(-hi);
+            }
+            if lo >= hi {
+                return Ok(None);
+            }
+            Interval::from_f64_bounds(lo, hi, 53)
+        };
         for rel in [1e-14, 1e-12, 1e-10, 1e-8, 1e-6] {
             let ra = rel * a.abs().max(1e-300);
             let rb = rel * b.abs();
-            let rec = |x: Interval| record(&x, None, 53).map(|r| r.0);
             let x = Box2 {
-                alpha: rec(Interval::from_f64_bounds(a - ra, a + ra, 53))?,
-                beta: rec(Interval::from_f64_bounds(b - rb, b + rb, 53))?,
+                alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
+                beta: Interval::from_f64_bounds(b - rb, b + rb, 53),
             };
-            if !RealScalar::interior(&x.beta, &piece) {
+            if !RealScalar::interior(&x.beta, &inner) {
                 break;
             }
-            if krawczyk::<CInterval>(&self.p, &x).is_some() {
+            if self.krawczyk_fast(&x) {
                 return Ok(Some(x));
             }
         }
         Ok(None)
+    }
+
+    /// The Krawczyk test for `F = (Re, Im)(Q + αR)(iβ)` with the fast axis evaluation, required
+    /// with margin: `K(X)` inside the middle half of X (so the outward-rounded record, a few ulps
+    /// wider, passes the generic test of `verify` too). Falls back to the generic test.
+    fn krawczyk_fast(&self, x: &Box2<Interval>) -> bool {
+        let Some((jb, jm)) = self.fast.jets(x.beta) else {
+            return krawczyk::<CInterval>(&self.p, x).is_some();
+        };
+        let am = Interval::from_f64(x.alpha.mid(), 53);
+        // F(x̃) = Q + α̃ R at the midpoint; J(X) columns P_α = R, ∂_β P = i(Q_λ + α R_λ)
+        let f = jm.q + jm.r.scale(&am);
+        let pa = jb.r;
+        let pl = jb.q1 + jb.r1.scale(&x.alpha);
+        let pb = pl.mul_i();
+        let j = [[pa.re, pb.re], [pa.im, pb.im]];
+        let (a, b, c, d) = (j[0][0].mid(), j[0][1].mid(), j[1][0].mid(), j[1][1].mid());
+        let det = a * d - b * c;
+        if !(det.is_finite() && det != 0.0) {
+            return false;
+        }
+        let y = [[d / det, -b / det], [-c / det, a / det]];
+        let yi = |i: usize, k: usize| Interval::from_f64(y[i][k], 53);
+        let fv = [f.re, f.im];
+        let xm = [am, Interval::from_f64(x.beta.mid(), 53)];
+        let xs = [x.alpha, x.beta];
+        for i in 0..2 {
+            let mut k = xm[i] - (yi(i, 0) * fv[0] + yi(i, 1) * fv[1]);
+            for col in 0..2 {
+                let yj = yi(i, 0) * j[0][col] + yi(i, 1) * j[1][col];
+                let m = if i == col { Interval::one(53) - yj } else { -yj };
+                k = k + m * (xs[col] - xm[col]);
+            }
+            let (c0, r) = (xs[i].mid(), xs[i].rad());
+            let half = Interval::from_f64_bounds(c0 - 0.5 * r, c0 + 0.5 * r, 53);
+            if !RealScalar::interior(&k, &half) {
+                return false;
+            }
+        }
+        true
     }
 
     /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed; if a zero of g sits on a
@@ -306,6 +366,7 @@ impl Search {
         let wmax = 4.0 * self.h0;
         let mut w = if shift == 0.0 { self.h0 } else { self.h0 * shift };
         let mut a = lo;
+        let mut streak = 0u32;
         while a < hi {
             let mut b = a + w;
             if b >= hi || hi - b < 0.25 * w {
@@ -318,9 +379,14 @@ impl Search {
                 Some((proof, bx)) => {
                     out.push((CoverPiece { lo: a, hi: b, proof }, bx));
                     a = b;
-                    w = (2.0 * w).min(wmax);
+                    // grow only after two successes in a row
+                    if streak >= 1 {
+                        w = (2.0 * w).min(wmax);
+                    }
+                    streak += 1;
                 }
                 None => {
+                    streak = 0;
                     w = 0.5 * (b - a);
                     if !(a + w > a) || w <= 1e-13 * b.abs().max(1.0) {
                         return Err(CriticalError::Undecided {
@@ -438,3 +504,15 @@ impl Search {
 pub fn critical_set(p: &CharFn, range: Range) -> Result<CriticalSet, CriticalError> {
     Search::new(p)?.run(range)
 }
+
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
+}
+

@@ -49,6 +49,21 @@ pub fn dlambda_dalpha<C: ComplexScalar>(
     Ok((q.re(), q.im()))
 }
 
+/// Encloses `dλ/dα = −R/(Q_λ + α R_λ)` on the box with the fast axis evaluation of an affine P
+/// (see [`super::axis::FastAxis`]); `None` where it does not apply or `P_λ` may vanish.
+pub fn dlambda_dalpha_fast(
+    fast: &super::axis::FastAxis,
+    bx: &Box2<inari::Interval>,
+) -> Option<(inari::Interval, inari::Interval)> {
+    let j = fast.jet(bx.beta)?;
+    let pl = j.q1 + j.r1.scale(&bx.alpha);
+    if pl.contains_zero() {
+        return None;
+    }
+    let q = (-j.r).checked_div(&pl)?;
+    Some((q.re, q.im))
+}
+
 /// The crossing at a critical point in `bx` (the box must hold it; see
 /// [`super::krawczyk::krawczyk`]): certified sign of `Re dλ/dα` and `t = −sign·m_j`, or the
 /// reason it could not be decided (never a guess).

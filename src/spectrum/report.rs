@@ -11,7 +11,7 @@ use super::refine::{polish, precision_for_digits};
 use crate::certificate::critical::{
     CompletenessClaim, CriticalPointClaim, CrossingRecord, Piece, PieceProof,
 };
-use crate::certificate::dec_pair;
+use crate::certificate::{dec_pair, dec_pair_f64};
 use crate::charfn::CharFn;
 use crate::interval::{f64_decimal, MpCInterval, RealScalar};
 use crate::interval::real::f64_decimal_directed;
@@ -71,6 +71,40 @@ where
     })
 }
 
+/// The crossing record of a double-precision claim, evaluated on the box exactly as `verify`
+/// reads it: with the fast axis evaluation, widened by 10⁻⁹ |dλ/dα| (so the generic
+/// evaluation of `verify` fits inside), else with the generic evaluation.
+fn crossing_record_f64(
+    p: &CharFn,
+    fast: Option<&super::axis::FastAxis>,
+    claim: &CriticalPointClaim,
+    m: usize,
+) -> Result<CrossingRecord, String> {
+    let bx = box_f64(claim).ok_or("unreadable box")?;
+    if let Some((re, im)) = fast.and_then(|f| super::crossing::dlambda_dalpha_fast(f, &bx)) {
+        // widen by 10⁻⁹ |dλ/dα| so the generic evaluation of `verify` fits inside
+        let w = 1e-9 * (re.mag() + im.mag()) + 1e-300;
+        let wide = Interval::from_f64_bounds(re.inf() - w, re.sup() + w, 53);
+        if let Some(sign) = RealScalar::sign(&wide) {
+            return Ok(CrossingRecord {
+                re_dlambda_dalpha: dec_pair_f64(wide),
+                sign,
+                crossing_number: -(sign as i64) * m as i64,
+                multiplicity: m,
+                root_count_check: None,
+            });
+        }
+    }
+    let c = crossing_generic(p, &bx, m).map_err(|e| e.to_string())?;
+    Ok(CrossingRecord {
+        re_dlambda_dalpha: dec_pair_f64(c.0),
+        sign: c.1,
+        crossing_number: c.2,
+        multiplicity: m,
+        root_count_check: None,
+    })
+}
+
 fn crossing_generic<R: RealScalar>(
     p: &CharFn,
     bx: &Box2<R>,
@@ -90,6 +124,7 @@ pub fn certify_component(
 ) -> Result<ComponentRun, CriticalError> {
     let p = model.charfn(comp);
     let set = critical_set(&p, range)?;
+    let fast = super::axis::split_affine(&p).map(|s| super::axis::FastAxis::new(&s));
     let m = comp.multiplicity;
     let name = comp.name.clone();
     let results: Vec<(CriticalPointClaim, Option<String>)> = set
@@ -100,8 +135,8 @@ pub fn certify_component(
             let mut claim = CriticalPointClaim {
                 component: name.clone(),
                 n: pt.n,
-                alpha: dec_pair(&pt.bx.alpha, None),
-                beta: dec_pair(&pt.bx.beta, None),
+                alpha: dec_pair_f64(pt.bx.alpha),
+                beta: dec_pair_f64(pt.bx.beta),
                 precision_bits: 53,
                 digits: None,
                 crossing: None,
@@ -128,7 +163,7 @@ pub fn certify_component(
                 }
             }
             if !done && opts.crossing {
-                match crossing_record(&p, &pt.bx, m, None) {
+                match crossing_record_f64(&p, fast.as_ref(), &claim, m) {
                     Ok(c) => claim.crossing = Some(c),
                     Err(e) => problem = problem.or(Some(e)),
                 }
@@ -193,8 +228,8 @@ pub fn certify_component(
                 Proof::RZero(k) => PieceProof::RZero { k: *k },
                 Proof::Critical(i) => PieceProof::CriticalPoint { n: i + 1 },
                 Proof::NegativeAlphaZero(bx) => PieceProof::NegativeAlphaZero {
-                    alpha: dec_pair(&bx.alpha, None),
-                    beta: dec_pair(&bx.beta, None),
+                    alpha: dec_pair_f64(bx.alpha),
+                    beta: dec_pair_f64(bx.beta),
                 },
             },
         })
