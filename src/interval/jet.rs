@@ -34,8 +34,34 @@ impl<C: ComplexScalar> Jet<C> {
         }
     }
 
+    /// Contains the jet of `P·Q` (Leibniz rule) when `self`, `o` contain those of P, Q.
+    pub fn product(&self, o: &Self) -> Self {
+        self.mul_impl(o)
+    }
+}
+
+impl<C: ComplexScalar> Jet<C> {
+    /// For the real system `F(α, β) = (Re P, Im P)(α, iβ)` (jet taken at λ = iβ): contains the
+    /// Jacobian `[[∂Re P/∂α, ∂Re P/∂β], [∂Im P/∂α, ∂Im P/∂β]] = [[Re P_α, −Im P_λ], [Im P_α, Re P_λ]]`
+    /// (since ∂/∂β = i·∂/∂λ).
+    pub fn jacobian_alpha_beta(&self) -> [[C::Real; 2]; 2] {
+        [
+            [self.d_a.re(), -self.d_l.im()],
+            [self.d_a.im(), self.d_l.re()],
+        ]
+    }
+
+    /// For `F(α, β) = P(α, iβ)`: contains `(F_αα, F_αβ, F_ββ) = (P_αα, i·P_λα, −P_λλ)`; the
+    /// real and imaginary parts are the Hessian entries of Re F and Im F.
+    pub fn second_alpha_beta(&self) -> (C, C, C) {
+        (self.d_aa.clone(), self.d_la.mul_i(), -self.d_ll.clone())
+    }
+}
+
+impl<C: ComplexScalar> std::ops::Add for Jet<C> {
+    type Output = Self;
     /// Contains the jet of `P + Q` when `self`, `other` contain those of P, Q.
-    pub fn add(self, other: Self) -> Self {
+    fn add(self, other: Self) -> Self {
         Jet {
             v: self.v + other.v,
             d_l: self.d_l + other.d_l,
@@ -45,9 +71,10 @@ impl<C: ComplexScalar> Jet<C> {
             d_aa: self.d_aa + other.d_aa,
         }
     }
+}
 
-    /// Contains the jet of `P·Q` (Leibniz rule) when `self`, `other` contain those of P, Q.
-    pub fn mul(&self, o: &Self) -> Self {
+impl<C: ComplexScalar> Jet<C> {
+    fn mul_impl(&self, o: &Self) -> Self {
         let (a, b) = (self, o);
         Jet {
             v: a.v.clone() * b.v.clone(),

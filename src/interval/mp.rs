@@ -183,35 +183,74 @@ impl MpInterval {
         ]
     }
 
-    /// Sine by midpoint and Lipschitz bound: contains `sin x` for every x in the set, since
-    /// `|sin x − sin m| ≤ |x − m| ≤ rad`.
-    fn sin_cos(&self, cos: bool) -> Self {
+    /// `[prev(v), next(v)]` at the precision of `v`: contains the exact value whose correct
+    /// rounding to nearest is `v`.
+    fn ulp_hull(v: Float) -> Self {
+        if v.is_nan() {
+            return MpInterval::entire(v.prec());
+        }
+        let mut lo = v.clone();
+        let mut hi = v;
+        lo.next_down();
+        hi.next_up();
+        MpInterval::from_raw(lo, hi)
+    }
+
+    /// Contains `(sin x, cos x)`: one correctly rounded MPFR `sin_cos` at the midpoint m and the
+    /// Taylor bound `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos), `|h| ≤ r`;
+    /// `[-1, 1]` for wide or unbounded sets.
+    fn sin_cos_pair(&self) -> (Self, Self) {
         let p = self.precision();
         let one = Float::with_val(p, 1);
         let unit = MpInterval::from_raw(-one.clone(), one);
         if !self.is_bounded() {
-            return unit;
+            return (unit.clone(), unit);
         }
         let r = self.rad_float();
         if r > 4 {
-            return unit;
+            return (unit.clone(), unit);
         }
         let m = self.mid_float();
-        let (lo, hi) = if cos {
-            (
-                rnd(p, m.cos_ref(), Round::Down),
-                rnd(p, m.cos_ref(), Round::Up),
-            )
-        } else {
-            (
-                rnd(p, m.sin_ref(), Round::Down),
-                rnd(p, m.sin_ref(), Round::Up),
-            )
-        };
-        let lo = rnd(p, &lo - &r, Round::Down);
-        let hi = rnd(p, &hi + &r, Round::Up);
-        let x = MpInterval::from_raw(lo, hi);
-        x.intersect(&unit).unwrap_or(unit)
+        let mut sv = Float::with_val(p, &m);
+        let mut cv = Float::new(p);
+        sv.sin_cos_mut(&mut cv);
+        let (s, c) = (Self::ulp_hull(sv), Self::ulp_hull(cv));
+        if r == 0 {
+            return (s, c);
+        }
+        let h = MpInterval::from_raw(-r.clone(), r.clone());
+        let q = rnd(p, rnd(p, r.square_ref(), Round::Up) / 2u32, Round::Up);
+        let q = MpInterval::from_raw(-q.clone(), q);
+        let sin = &(&s + &(&c * &h)) + &q;
+        let cos = &(&c - &(&s * &h)) + &q;
+        (
+            sin.intersect(&unit).unwrap_or(unit.clone()),
+            cos.intersect(&unit).unwrap_or(unit),
+        )
+    }
+
+    /// Contains `eˣ`: for radius `r ≤ 2^-10` one correctly rounded MPFR `exp` at the midpoint
+    /// times `[1 − r, 1 + r + r²]`; otherwise both endpoints with directed rounding.
+    fn exp_impl(&self) -> Self {
+        let p = self.precision();
+        if self.is_bounded() {
+            let r = self.rad_float();
+            if r <= Float::with_val(p, Float::u_exp(1, -10)) {
+                let m = self.mid_float();
+                let e = Self::ulp_hull(Float::with_val(p, m.exp_ref()));
+                if r == 0 {
+                    return e;
+                }
+                let lo = rnd(p, 1 - &r, Round::Down);
+                let r2 = rnd(p, r.square_ref(), Round::Up);
+                let hi = rnd(p, rnd(p, 1 + &r, Round::Up) + &r2, Round::Up);
+                return &e * &MpInterval::from_raw(lo, hi);
+            }
+        }
+        MpInterval::from_raw(
+            rnd(p, self.lo.exp_ref(), Round::Down),
+            rnd(p, self.hi.exp_ref(), Round::Up),
+        )
     }
 }
 
@@ -241,7 +280,7 @@ pub fn rational_decimal(q: &Rational, sig: u32, r: Round) -> String {
     }
     // k digits after the decimal point
     let k = sig - 1 - e;
-    let scaled = Rational::from(q * pow10(k));
+    let scaled: Rational = q * pow10(k);
     let n = match r {
         Round::Up => scaled.ceil().numer().clone(),
         Round::Down => scaled.floor().numer().clone(),
@@ -299,8 +338,8 @@ pub fn float_decimal(x: &Float, sig: u32, r: Round) -> String {
     }
 }
 
-/// Parses a decimal string (`-12.5`, `3`, `1.5e-3`, `"inf"`, `"-inf"` are rejected) into the
-/// exact rational it denotes; `None` if it is not a finite decimal.
+/// Parses a decimal string (`-12.5`, `3`, `.5`, `1.5e-3`; `"inf"`, `"nan"` are rejected) into
+/// the exact rational it denotes; `None` if it is not a finite decimal.
 pub fn parse_decimal(s: &str) -> Option<Rational> {
     let s = s.trim();
     let (mant, exp) = match s.find(['e', 'E']) {
@@ -337,6 +376,16 @@ pub fn parse_decimal(s: &str) -> Option<Rational> {
         q = -q;
     }
     Some(q)
+}
+
+/// Parses a contract interval `["LO", "HI"]` into the exact rational interval it denotes;
+/// `None` if either string is not a finite decimal or `LO > HI`.
+pub fn parse_decimal_pair(lo: &str, hi: &str) -> Option<RatInterval> {
+    let (l, h) = (parse_decimal(lo)?, parse_decimal(hi)?);
+    if l > h {
+        return None;
+    }
+    Some(RatInterval { lo: l, hi: h })
 }
 
 impl Add for MpInterval {
@@ -395,38 +444,40 @@ impl<'a> Mul<&'a MpInterval> for &'a MpInterval {
     fn mul(self, rhs: &MpInterval) -> MpInterval {
         let p = self.precision().max(rhs.precision());
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        // sign-case analysis avoids 8 products in the common cases
-        if *a >= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * c, Round::Down), rnd(p, b * d, Round::Up));
-        }
-        if *b <= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * d, Round::Down), rnd(p, a * c, Round::Up));
-        }
-        if *a >= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * c, Round::Down), rnd(p, a * d, Round::Up));
-        }
-        if *b <= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * d, Round::Down), rnd(p, b * c, Round::Up));
-        }
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x * y, Round::Down);
-            let h = rnd(p, x * y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
+        // sign classes: P (lo ≥ 0), N (hi ≤ 0), M (straddles 0); the 9-case table needs two
+        // products except for M·M. NaN from 0·∞ widens to ±∞ in `from_raw`.
+        let class = |lo: &Float, hi: &Float| -> u8 {
+            if *lo >= 0 {
+                0
+            } else if *hi <= 0 {
+                1
+            } else {
+                2
             }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        };
+        let prod = |x: &Float, y: &Float, r: Round| rnd(p, x * y, r);
+        let (lo_pair, hi_pair) = match (class(a, b), class(c, d)) {
+            (0, 0) => ((a, c), (b, d)),
+            (0, 1) => ((b, c), (a, d)),
+            (0, _) => ((b, c), (b, d)),
+            (1, 0) => ((a, d), (b, c)),
+            (1, 1) => ((b, d), (a, c)),
+            (1, _) => ((a, d), (a, c)),
+            (_, 0) => ((a, d), (b, d)),
+            (_, 1) => ((b, c), (a, c)),
+            _ => {
+                let lo = fmin(prod(a, d, Round::Down), prod(b, c, Round::Down));
+                let hi = fmax(prod(a, c, Round::Up), prod(b, d, Round::Up));
+                if lo.is_nan() || hi.is_nan() {
+                    return MpInterval::entire(p);
+                }
+                return MpInterval::from_raw(lo, hi);
+            }
+        };
+        MpInterval::from_raw(
+            prod(lo_pair.0, lo_pair.1, Round::Down),
+            prod(hi_pair.0, hi_pair.1, Round::Up),
+        )
     }
 }
 impl Div for MpInterval {
@@ -444,25 +495,23 @@ impl<'a> Div<&'a MpInterval> for &'a MpInterval {
             return MpInterval::entire(p);
         }
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x / y, Round::Down);
-            let h = rnd(p, x / y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
-            }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        // 0 ∉ [c, d]: two quotients. For y > 0: lo = a/d (a ≥ 0) or a/c, hi = b/c (b ≥ 0) or
+        // b/d; for y < 0: lo = b/d (b ≥ 0) or b/c, hi = a/c (a ≥ 0) or a/d.
+        let (lo_pair, hi_pair) = if *c > 0 {
+            (
+                if *a >= 0 { (a, d) } else { (a, c) },
+                if *b >= 0 { (b, c) } else { (b, d) },
+            )
+        } else {
+            (
+                if *b >= 0 { (b, d) } else { (b, c) },
+                if *a >= 0 { (a, c) } else { (a, d) },
+            )
+        };
+        MpInterval::from_raw(
+            rnd(p, lo_pair.0 / lo_pair.1, Round::Down),
+            rnd(p, hi_pair.0 / hi_pair.1, Round::Up),
+        )
     }
 }
 
@@ -500,6 +549,15 @@ impl RealScalar for MpInterval {
     }
     fn entire(prec: u32) -> Self {
         MpInterval::entire(prec)
+    }
+    fn mul_ref(&self, y: &Self) -> Self {
+        self * y
+    }
+    fn add_ref(&self, y: &Self) -> Self {
+        self + y
+    }
+    fn sub_ref(&self, y: &Self) -> Self {
+        self - y
     }
     fn inf_f64(&self) -> f64 {
         self.lo.to_f64_round(Round::Down)
@@ -590,11 +648,7 @@ impl RealScalar for MpInterval {
         MpInterval::from_raw(lo, rnd(p, self.hi.sqrt_ref(), Round::Up))
     }
     fn exp(&self) -> Self {
-        let p = self.precision();
-        MpInterval::from_raw(
-            rnd(p, self.lo.exp_ref(), Round::Down),
-            rnd(p, self.hi.exp_ref(), Round::Up),
-        )
+        self.exp_impl()
     }
     fn ln(&self) -> Self {
         let p = self.precision();
@@ -609,10 +663,13 @@ impl RealScalar for MpInterval {
         MpInterval::from_raw(lo, rnd(p, self.hi.ln_ref(), Round::Up))
     }
     fn sin(&self) -> Self {
-        self.sin_cos(false)
+        self.sin_cos_pair().0
     }
     fn cos(&self) -> Self {
-        self.sin_cos(true)
+        self.sin_cos_pair().1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        self.sin_cos_pair()
     }
     fn sinh(&self) -> Self {
         let p = self.precision();
@@ -654,10 +711,67 @@ impl RealScalar for MpInterval {
         let sig = (self.precision() as f64 * std::f64::consts::LOG10_2).ceil() as u32 + 2;
         self.to_decimal_pair_digits(sig)
     }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        self.to_decimal_pair_digits(sig)
+    }
     fn certified_to_digits(&self, digits: u32) -> bool {
         match (self.lo.to_rational(), self.hi.to_rational()) {
             (Some(l), Some(h)) => rel_width_ok(&l, &h, digits),
             _ => false,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn format_scaled_cases() {
+        assert_eq!(format_scaled(&Integer::from(12345), 2), "123.45");
+        assert_eq!(format_scaled(&Integer::from(-5), 3), "-0.005");
+        assert_eq!(format_scaled(&Integer::from(120), 1), "12");
+        assert_eq!(format_scaled(&Integer::from(7), -3), "7000");
+        assert_eq!(format_scaled(&Integer::from(0), 4), "0");
+    }
+
+    #[test]
+    fn rational_decimal_directed() {
+        let q = Rational::from((2, 3));
+        assert_eq!(rational_decimal(&q, 5, Round::Down), "0.66666");
+        assert_eq!(rational_decimal(&q, 5, Round::Up), "0.66667");
+        let m = Rational::from((-2, 3));
+        assert_eq!(rational_decimal(&m, 5, Round::Down), "-0.66667");
+        assert_eq!(rational_decimal(&m, 5, Round::Up), "-0.66666");
+        // exact powers of ten sit on the boundary of the exponent estimate
+        assert_eq!(
+            rational_decimal(&Rational::from(1000), 3, Round::Down),
+            "1000"
+        );
+        assert_eq!(
+            rational_decimal(&Rational::from((1, 1000)), 3, Round::Up),
+            "0.001"
+        );
+        assert_eq!(rational_decimal(&Rational::from(999), 2, Round::Up), "1000");
+    }
+
+    #[test]
+    fn mid_and_rad_enclose() {
+        let x = MpInterval::from_f64_bounds(1.0, 1.0 + 1e-15, 64);
+        let m = x.mid_float();
+        assert!(&m >= x.lo() && &m <= x.hi());
+        let r = x.rad_float();
+        assert!(Float::with_val(200, &m - &r) <= *x.lo());
+        assert!(Float::with_val(200, &m + &r) >= *x.hi());
+        assert_eq!(MpInterval::entire(64).mid_float(), 0);
+    }
+
+    #[test]
+    fn nan_widens_to_entire() {
+        let e = MpInterval::entire(64);
+        let z = MpInterval::zero(64);
+        let p = &e * &z; // 0·∞ forms
+        assert!(p.contains_zero());
+        assert!(!(&e / &z).is_bounded());
     }
 }

@@ -17,7 +17,8 @@ use crate::charfn::RatInterval;
 
 /// Real numbers or real intervals that the generic numerical methods run on.
 pub trait RealScalar:
-    Clone
+    'static
+    + Clone
     + Debug
     + Send
     + Sync
@@ -56,6 +57,22 @@ pub trait RealScalar:
     fn symmetric(r: f64, prec: u32) -> Self;
     /// The working precision in bits (53 for the f64 types).
     fn prec(&self) -> u32;
+    /// Contains `x·y` (by reference; avoids clones for MPFR types).
+    fn mul_ref(&self, y: &Self) -> Self {
+        self.clone() * y.clone()
+    }
+    /// Contains `x + y` (by reference).
+    fn add_ref(&self, y: &Self) -> Self {
+        self.clone() + y.clone()
+    }
+    /// Contains `x − y` (by reference).
+    fn sub_ref(&self, y: &Self) -> Self {
+        self.clone() - y.clone()
+    }
+    /// Contains `self + [−r, r]` (ε-inflation; for f64 the number itself).
+    fn inflate(&self, r: f64) -> Self {
+        self.clone() + Self::symmetric(r, self.prec())
+    }
 
     /// A lower bound of the set (rounded down to a double).
     fn inf_f64(&self) -> f64;
@@ -112,6 +129,10 @@ pub trait RealScalar:
     fn sin(&self) -> Self;
     /// Contains `cos x`.
     fn cos(&self) -> Self;
+    /// Contains `(sin x, cos x)` (one evaluation where the type allows).
+    fn sin_cos(&self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// Contains `sinh x`.
     fn sinh(&self) -> Self;
     /// Contains `cosh x`.
@@ -130,6 +151,32 @@ pub trait RealScalar:
     /// `true` only if the set is proven to determine its value to `digits` significant decimal
     /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
     fn certified_to_digits(&self, digits: u32) -> bool;
+    /// The largest D ≤ 10 000 with `certified_to_digits(D)` (0 if not even one digit is certified).
+    fn certified_digits(&self) -> u32 {
+        if !self.certified_to_digits(0) {
+            return 0;
+        }
+        let (w, m) = (self.wid_f64(), self.mig_f64());
+        let est = if w > 0.0 && m > 0.0 {
+            (m / w).log10().floor().clamp(0.0, 10_000.0) as u32
+        } else {
+            0
+        };
+        let mut d = est.saturating_sub(1);
+        while d > 0 && !self.certified_to_digits(d) {
+            d -= 1;
+        }
+        while d < 10_000 && self.certified_to_digits(d + 1) {
+            d += 1;
+        }
+        d
+    }
+    /// `[LO, HI]` decimal strings with at most `sig` significant digits (at least 1), LO rounded
+    /// down and HI rounded up, so `LO ≤ every point ≤ HI` as exact rationals.
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        let _ = sig;
+        self.to_decimal_pair()
+    }
 }
 
 /// The largest double `≤ q`.
@@ -191,6 +238,10 @@ impl RealScalar for Interval {
         ival(x, x)
     }
     fn from_i64(n: i64, _prec: u32) -> Self {
+        if n.unsigned_abs() <= 1 << 53 {
+            let x = n as f64; // exact
+            return ival(x, x);
+        }
         let q = Rational::from(n);
         ival(rat_down(&q), rat_up(&q))
     }
@@ -285,7 +336,7 @@ impl RealScalar for Interval {
         }
     }
     fn exp(&self) -> Self {
-        Interval::exp(*self)
+        fast_exp(*self)
     }
     fn ln(&self) -> Self {
         if self.sup() <= 0.0 {
@@ -295,10 +346,13 @@ impl RealScalar for Interval {
         }
     }
     fn sin(&self) -> Self {
-        Interval::sin(*self)
+        fast_sin_cos(*self).0
     }
     fn cos(&self) -> Self {
-        Interval::cos(*self)
+        fast_sin_cos(*self).1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        fast_sin_cos(*self)
     }
     fn sinh(&self) -> Self {
         Interval::sinh(*self)
@@ -327,6 +381,18 @@ impl RealScalar for Interval {
             f64_decimal_directed(self.sup(), Round::Up),
         ]
     }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        match (
+            Rational::from_f64(self.inf()),
+            Rational::from_f64(self.sup()),
+        ) {
+            (Some(l), Some(h)) => [
+                super::mp::rational_decimal(&l, sig, Round::Down),
+                super::mp::rational_decimal(&h, sig, Round::Up),
+            ],
+            _ => self.to_decimal_pair(),
+        }
+    }
     fn certified_to_digits(&self, digits: u32) -> bool {
         let (lo, hi) = (self.inf(), self.sup());
         match (Rational::from_f64(lo), Rational::from_f64(hi)) {
@@ -334,6 +400,120 @@ impl RealScalar for Interval {
             _ => false,
         }
     }
+}
+
+/// Up to this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
+/// the midpoint and a third-order Taylor remainder (overestimation ≤ r³/3); wider intervals use
+/// inari's exact-range functions.
+const NARROW: f64 = 0.25;
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<(Float, Float)> =
+        std::cell::RefCell::new((Float::new(53), Float::new(53)));
+}
+
+/// `[prev(v), next(v)]`: contains the exact value whose correct rounding (to nearest) is `v`.
+fn ulp_hull(v: f64) -> Interval {
+    if v.is_nan() {
+        return Interval::ENTIRE;
+    }
+    ival(next_down(v), next_up(v))
+}
+
+/// The next double above `x` (`x` for +∞ and NaN).
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        x
+    } else if x == 0.0 {
+        f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        f64::from_bits(x.to_bits() - 1)
+    }
+}
+
+/// The next double below `x`.
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
+fn point_exp(m: f64) -> Interval {
+    if m == 0.0 {
+        return ival(1.0, 1.0);
+    }
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, _) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.exp_mut();
+        ulp_hull(a.to_f64())
+    })
+}
+
+/// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
+fn point_sin_cos(m: f64) -> (Interval, Interval) {
+    if m == 0.0 {
+        return (ival(0.0, 0.0), ival(1.0, 1.0));
+    }
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, b) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.sin_cos_mut(b);
+        (ulp_hull(a.to_f64()), ulp_hull(b.to_f64()))
+    })
+}
+
+/// Contains `eˣ` for all x in `x`. For radius `r ≤ 1/4`: `e^{m+h} ∈ e^m·[e^{−r}, e^r]` with
+/// `e^{−r} ≥ 1 − r + r²/2 − r³/6` (alternating series) and
+/// `e^r ≤ 1 + r + r²/2 + (r³/6)/(1 − r/4)` (geometric tail bound).
+fn fast_exp(x: Interval) -> Interval {
+    if x.is_empty() {
+        return x;
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if r.is_nan() || r > NARROW || m.abs() > 700.0 {
+        return Interval::exp(x);
+    }
+    if r == 0.0 {
+        return point_exp(m);
+    }
+    let rr = ival(r, r);
+    let one = ival(1.0, 1.0);
+    let r2 = Interval::sqr(rr) * ival(0.5, 0.5);
+    let r3 = Interval::powi(rr, 3) / ival(6.0, 6.0);
+    let lo = (one - rr + r2 - r3).inf();
+    let tail = r3 / (one - rr / ival(4.0, 4.0));
+    let hi = (one + rr + r2 + tail).sup();
+    point_exp(m) * ival(lo, hi)
+}
+
+/// Contains `(sin x, cos x)` for all x in `x`. For radius `r ≤ 1/4`, Taylor at the midpoint with
+/// Lagrange remainder: `sin(m+h) ∈ sin m + h cos m − (h²/2) sin m + [−r³/6, r³/6]`,
+/// `cos(m+h) ∈ cos m − h sin m − (h²/2) cos m + [−r³/6, r³/6]`, `|h| ≤ r`.
+fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
+    if x.is_empty() {
+        return (x, x);
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if r.is_nan() || r > NARROW {
+        return (Interval::sin(x), Interval::cos(x));
+    }
+    let (s, c) = point_sin_cos(m);
+    if r == 0.0 {
+        return (s, c);
+    }
+    let h = ival(-r, r);
+    let h2 = Interval::sqr(ival(r, r)) * ival(0.5, 0.5);
+    let h2 = ival(0.0, h2.sup()); // h²/2 ∈ [0, r²/2]
+    let q = (Interval::powi(ival(r, r), 3) / ival(6.0, 6.0)).sup();
+    let q = ival(-q, q);
+    let unit = ival(-1.0, 1.0);
+    let sin = (s + c * h - s * h2 + q).intersection(unit);
+    let cos = (c - s * h - c * h2 + q).intersection(unit);
+    (sin, cos)
 }
 
 /// The shortest decimal that parses back to exactly `x` (plain notation, no exponent);
@@ -497,5 +677,60 @@ impl RealScalar for f64 {
     }
     fn certified_to_digits(&self, _digits: u32) -> bool {
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn next_up_down() {
+        assert!(next_up(1.0) > 1.0 && next_down(1.0) < 1.0);
+        assert_eq!(next_up(0.0), f64::from_bits(1));
+        assert_eq!(next_down(0.0), -f64::from_bits(1));
+        assert_eq!(next_up(-1.0), -next_down(1.0));
+        assert_eq!(next_up(f64::INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn directed_rational_conversion() {
+        let q = Rational::from((1, 10));
+        assert!(rat_down(&q) < rat_up(&q));
+        assert_eq!(
+            Rational::from_f64(rat_down(&q)).unwrap().cmp(&q),
+            std::cmp::Ordering::Less
+        );
+        let h = Rational::from((1, 2));
+        assert_eq!(rat_down(&h), 0.5);
+        assert_eq!(rat_up(&h), 0.5);
+    }
+
+    #[test]
+    fn directed_f64_decimals() {
+        let x = 0.1f64; // 0.1000000000000000055511151231257827…
+        let up = f64_decimal_directed(x, Round::Up);
+        assert_eq!(up, "0.10000000000000001");
+        assert!(super::super::mp::parse_decimal(&up).unwrap() >= Rational::from_f64(x).unwrap());
+        let lo = f64_decimal_directed(x, Round::Down);
+        assert_eq!(lo, "0.1");
+        for s in [f64_decimal_directed(x, Round::Up), lo] {
+            assert_eq!(s.parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn rel_width() {
+        let one = Rational::from(1);
+        let a = Rational::from((1001, 1000));
+        assert!(rel_width_ok(&one, &a, 3) && !rel_width_ok(&one, &a, 4));
+        assert!(!rel_width_ok(&Rational::from(-1), &one, 0));
+    }
+
+    #[test]
+    fn ival_never_panics() {
+        assert!(ival(f64::NAN, 1.0).is_entire() || ival(f64::NAN, 1.0).inf() == f64::NEG_INFINITY);
+        assert!(!ival(f64::INFINITY, f64::INFINITY).is_empty());
+        assert!(ival(2.0, 1.0).contains(1.5));
     }
 }
