@@ -1,0 +1,213 @@
+//! Root-count certificates: the checker accepts what the search proved and rejects tampering;
+//! `certify roots` on the command line (exit codes, JSON, contour through a root).
+
+use hopfcert::certificate::roots::{Label, RootCountClaim};
+use hopfcert::certificate::{Certificate, Claim};
+use hopfcert::charfn::RatInterval;
+use hopfcert::model::{default_model, number::parse_exact};
+use hopfcert::spectrum::roots::{count_in_rect, CountOptions, Rect};
+use hopfcert::verify::roots::check_root_count;
+use std::process::Command;
+
+fn claim(component: &str, alpha: &str, rect: &str) -> RootCountClaim {
+    let m = default_model();
+    let f = m.charfn(m.component(component).unwrap());
+    let a = RatInterval::point(parse_exact(alpha).unwrap());
+    count_in_rect(
+        &f,
+        &a,
+        &Rect::parse(rect).unwrap(),
+        &CountOptions::default(),
+    )
+    .unwrap()
+    .to_claim(component)
+}
+
+fn opposite(l: char) -> char {
+    assert!(Label::from_char(l).is_some());
+    match l {
+        'E' => 'W',
+        'W' => 'E',
+        'N' => 'S',
+        _ => 'N',
+    }
+}
+
+#[test]
+fn verify_accepts_and_rejects_tampering() {
+    let m = default_model();
+    // V2 (a_j = 1/2) at α = 20, past its first critical value α ≈ 6.011: roots in the box;
+    // a symmetric rectangle (half contour stored) and a general one.
+    for rect in ["-1,3,-6,6", "-1,3,-6,7"] {
+        let c = claim("V2", "20", rect);
+        assert_eq!(c.conjugate_symmetric, rect == "-1,3,-6,6");
+        check_root_count(&c, &m).unwrap();
+        assert!(c.count >= 1);
+
+        // the count
+        for d in [-1i64, 1, 4] {
+            let mut t = c.clone();
+            t.count = (c.count as i64 + d) as u64;
+            assert!(check_root_count(&t, &m).is_err(), "count {d:+} accepted");
+        }
+        // every label, flipped to the opposite half-plane
+        for e in 0..c.edges.len() {
+            for k in 0..c.edges[e].labels.len() {
+                let mut t = c.clone();
+                let mut ls: Vec<char> = t.edges[e].labels.chars().collect();
+                ls[k] = opposite(ls[k]);
+                t.edges[e].labels = ls.into_iter().collect();
+                assert!(check_root_count(&t, &m).is_err(), "edge {e} label {k}");
+            }
+        }
+        // an interior endpoint moved past its neighbour; a corner moved off the rectangle
+        let e = c.edges.iter().position(|e| e.points.len() >= 3).unwrap();
+        let mut t = c.clone();
+        t.edges[e].points.swap(1, 2);
+        assert!(check_root_count(&t, &m).is_err());
+        let mut t = c.clone();
+        t.edges[e].points[0] = "0.123".into();
+        assert!(check_root_count(&t, &m).is_err());
+        // the rectangle changed without its proof
+        let mut t = c.clone();
+        t.rect.re_min = "-2".into();
+        assert!(check_root_count(&t, &m).is_err());
+        // a different α: the stored pieces no longer prove the count
+        let mut t = c.clone();
+        t.alpha = ["0".into(), "0".into()];
+        assert!(check_root_count(&t, &m).is_err());
+        // an unknown component
+        let mut t = c.clone();
+        t.component = "V9".into();
+        assert!(check_root_count(&t, &m).is_err());
+        // a label letter that is no half-plane
+        let mut t = c.clone();
+        t.edges[0].labels.replace_range(0..1, "X");
+        assert!(check_root_count(&t, &m).is_err());
+    }
+}
+
+#[test]
+fn claim_survives_json_round_trip() {
+    let c = claim("V3", "7", "-2,2,-1,5");
+    let m = default_model();
+    let v = serde_json::to_value(Claim::RootCount(c.clone())).unwrap();
+    assert_eq!(v["type"], "root_count");
+    let back: Claim = serde_json::from_value(v).unwrap();
+    match back {
+        Claim::RootCount(b) => {
+            assert_eq!(b, c);
+            check_root_count(&b, &m).unwrap();
+        }
+        _ => panic!("wrong claim type"),
+    }
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn cli_certify_roots_json_is_a_certificate() {
+    let (code, out, err) = run(&[
+        "certify",
+        "roots",
+        "--component",
+        "V2",
+        "--alpha",
+        "20",
+        "--rect",
+        "-1,3,-6,6",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let cert: Certificate = serde_json::from_str(&out).unwrap();
+    assert_eq!(cert.format, "hopfcert-certificate");
+    assert_eq!(cert.summary["certified"], true);
+    let n = cert.summary["count"].as_u64().unwrap();
+    assert_eq!(n, claim("V2", "20", "-1,3,-6,6").count);
+    // verify from the certificate alone: re-parse the recorded model text
+    let m = hopfcert::model::parse_str(&cert.model.source_toml, "certificate").unwrap();
+    let [Claim::RootCount(c)] = &cert.claims[..] else {
+        panic!("one root-count claim expected")
+    };
+    check_root_count(c, &m).unwrap();
+}
+
+#[test]
+fn cli_contour_through_root_is_not_certified() {
+    // V2 at α = 0: P = λ + 1/2, root −1/2 on the left side.
+    let (code, out, err) = run(&[
+        "certify",
+        "roots",
+        "--component",
+        "V2",
+        "--alpha",
+        "0",
+        "--rect",
+        "-1/2,1,-1,1",
+        "--json",
+    ]);
+    assert_eq!(code, 1, "{out}{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["certified"], false);
+    assert!(v.get("count").is_none());
+    assert!(v["reason"].as_str().unwrap().contains("contour"));
+    assert_eq!(v["location"]["side"], "left");
+}
+
+#[test]
+fn cli_bad_rect_is_bad_input() {
+    for rect in [
+        "1,2,3",
+        "0,1,0,1,2",
+        "1,0,0,1",
+        "0,1,1,1",
+        "a,1,0,1",
+        "0,1,,1",
+    ] {
+        let (code, _out, err) = run(&[
+            "certify",
+            "roots",
+            "--component",
+            "V2",
+            "--alpha",
+            "0",
+            "--rect",
+            rect,
+        ]);
+        assert_eq!(code, 2, "--rect {rect}: {err}");
+        assert!(err.contains("rect"), "--rect {rect}: message `{err}`");
+    }
+    let (code, _, err) = run(&[
+        "certify",
+        "roots",
+        "--component",
+        "V7",
+        "--alpha",
+        "0",
+        "--rect",
+        "0,1,0,1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("V7"), "{err}");
+    let (code, _, _) = run(&[
+        "certify",
+        "roots",
+        "--component",
+        "V2",
+        "--alpha",
+        "x",
+        "--rect",
+        "0,1,0,1",
+    ]);
+    assert_eq!(code, 2);
+}
