@@ -1,6 +1,6 @@
 //! Rigorous root counts in rectangles by the argument principle.
 //!
-//! Each side of the rectangle is bisected adaptively until the interval image of every piece
+//! Each side of the rectangle is subdivided adaptively until the interval image of every piece
 //! under P(α, ·) lies in an open half-plane (`Re > 0`, `Im > 0`, `Re < 0` or `Im < 0`); the
 //! winding number then follows exactly from the sequence of half-plane labels (see
 //! [`crate::verify::roots`], whose piece test and winding rule this search uses, so the recorded
@@ -8,8 +8,8 @@
 //! pieces suffice. A piece that cannot be resolved down to the minimum width (a root on or
 //! extremely near the contour) makes the count fail with its location; nothing is guessed.
 //!
-//! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^d`, exact
-//! rationals; the corners are the exact rationals the caller gave.
+//! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^max_depth`,
+//! exact rationals; the corners are the exact rationals the caller gave.
 
 use inari::Interval;
 use rayon::prelude::*;
@@ -17,6 +17,7 @@ use rug::Rational;
 
 use crate::certificate::roots::{EdgeRecord, Label, RectRecord, RootCountClaim, Side};
 use crate::charfn::{CharFn, Compiled, RatInterval};
+use crate::interval::CInterval;
 use crate::model::exact_string;
 use crate::model::number::parse_exact;
 use crate::verify::roots::{
@@ -106,7 +107,8 @@ impl Rect {
 /// Tuning of the search (none of it affects correctness).
 #[derive(Clone, Debug)]
 pub struct CountOptions {
-    /// Deepest bisection of a side: pieces are never shorter than (side length)·2^−max_depth.
+    /// Pieces are never shorter than (side length)·2^−max_depth (at most 60); a piece that
+    /// short whose image is not in a half-plane makes the count fail (root on the contour).
     pub max_depth: u32,
     /// Use P(α, λ̄) = conj P(α, λ) (real coefficients) on rectangles symmetric about the real axis:
     /// only the upper half of the boundary is subdivided.
@@ -145,6 +147,8 @@ pub struct CertifiedCount {
     /// Only the upper half of the boundary is stored (see [`RootCountClaim`]).
     pub symmetric: bool,
     pub edges: Vec<EdgeSubdivision>,
+    /// How many piece images the search evaluated (accepted and rejected); informative.
+    pub evaluations: usize,
 }
 
 impl CertifiedCount {
@@ -278,10 +282,12 @@ impl Positions {
     }
 }
 
-/// Subdivides the positions [k0, k1] of one side; appends (end position, label) of each accepted
-/// piece in order. Fails with the first unresolved piece.
+/// Walks the positions [k0, k1] of one side: after an accepted piece the next one is 5/4 as long,
+/// after a rejected one half as long (lengths are multiples of `grid`, never shorter). Appends
+/// (end position, label) of each accepted piece in order and counts the evaluations. Fails with
+/// the first piece that cannot be resolved at the minimum length `grid`.
 #[allow(clippy::too_many_arguments)]
-fn subdivide(
+fn walk(
     f: &Compiled<Interval>,
     alpha: &Interval,
     side: Side,
@@ -289,58 +295,50 @@ fn subdivide(
     pos: &Positions,
     k0: u64,
     k1: u64,
-    a: Interval,
-    b: Interval,
-    depth: u32,
-    max_depth: u32,
+    grid: u64,
     out: &mut Vec<(u64, Label)>,
+    evals: &mut usize,
 ) -> Result<(), Unresolved> {
-    let bx = piece_box(side, fixed, a, b);
-    let img = box_image(f, alpha, &bx);
-    if let Some(l) = half_plane_of(&img) {
-        out.push((k1, l));
-        return Ok(());
+    let snap = |h: f64| -> u64 {
+        let g = (h / grid as f64).floor();
+        if g < 1.0 {
+            grid
+        } else if g >= ((k1 - k0) / grid) as f64 {
+            k1 - k0
+        } else {
+            g as u64 * grid
+        }
+    };
+    let mut p = k0;
+    let mut a = pos.interval(k0);
+    let mut h = k1 - k0;
+    while p < k1 {
+        let h_now = h.min(k1 - p);
+        let q = p + h_now;
+        let b = pos.interval(q);
+        let bx = piece_box(side, fixed, a, b);
+        let img = box_image(f, alpha, &bx);
+        *evals += 1;
+        if let Some(l) = half_plane_of(&img) {
+            out.push((q, l));
+            p = q;
+            a = b;
+            h = snap(h_now as f64 * 1.25);
+        } else {
+            if h_now <= grid {
+                return Err(Unresolved {
+                    side,
+                    re: [bx.re.inf(), bx.re.sup()],
+                    im: [bx.im.inf(), bx.im.sup()],
+                });
+            }
+            h = snap(h_now as f64 * 0.5).min(h_now / 2);
+        }
     }
-    if depth >= max_depth || k1 - k0 < 2 {
-        return Err(Unresolved {
-            side,
-            re: [bx.re.inf(), bx.re.sup()],
-            im: [bx.im.inf(), bx.im.sup()],
-        });
-    }
-    let km = k0 + (k1 - k0) / 2;
-    let m = pos.interval(km);
-    subdivide(
-        f,
-        alpha,
-        side,
-        fixed,
-        pos,
-        k0,
-        km,
-        a,
-        m,
-        depth + 1,
-        max_depth,
-        out,
-    )?;
-    subdivide(
-        f,
-        alpha,
-        side,
-        fixed,
-        pos,
-        km,
-        k1,
-        m,
-        b,
-        depth + 1,
-        max_depth,
-        out,
-    )
+    Ok(())
 }
 
-/// The side split first into 2^INITIAL_DEPTH equal pieces (units of parallel work).
+/// Each side is split first into 2^INITIAL_DEPTH equal chunks (units of parallel work).
 const INITIAL_DEPTH: u32 = 3;
 
 fn subdivide_edge(
@@ -348,41 +346,33 @@ fn subdivide_edge(
     alpha: &Interval,
     job: &EdgeJob,
     opts: &CountOptions,
-) -> Result<EdgeSubdivision, Unresolved> {
+) -> Result<(EdgeSubdivision, usize), Unresolved> {
     let pos = Positions::new(&job.start, &job.end);
     let fixed = rational_interval(&job.fixed);
     let max_depth = opts.max_depth.min(POS_BITS - 2);
     let init = INITIAL_DEPTH.min(max_depth);
     let step = 1u64 << (POS_BITS - init);
+    let grid = 1u64 << (POS_BITS - max_depth);
     let chunks: Vec<(u64, u64)> = (0..(1u64 << init))
         .map(|i| (i * step, (i + 1) * step))
         .collect();
-    let run = |&(k0, k1): &(u64, u64)| -> Result<Vec<(u64, Label)>, Unresolved> {
+    let run = |&(k0, k1): &(u64, u64)| -> Result<(Vec<(u64, Label)>, usize), Unresolved> {
         let mut out = Vec::new();
-        subdivide(
-            f,
-            alpha,
-            job.side,
-            fixed,
-            &pos,
-            k0,
-            k1,
-            pos.interval(k0),
-            pos.interval(k1),
-            init,
-            max_depth,
-            &mut out,
+        let mut evals = 0;
+        walk(
+            f, alpha, job.side, fixed, &pos, k0, k1, grid, &mut out, &mut evals,
         )?;
-        Ok(out)
+        Ok((out, evals))
     };
-    let parts: Vec<Vec<(u64, Label)>> = if opts.parallel {
+    let parts: Vec<(Vec<(u64, Label)>, usize)> = if opts.parallel {
         chunks.par_iter().map(run).collect::<Result<_, _>>()?
     } else {
         chunks.iter().map(run).collect::<Result<_, _>>()?
     };
     let mut points = vec![job.start.clone()];
     let mut labels = Vec::new();
-    for (k, l) in parts.into_iter().flatten() {
+    let evaluations = parts.iter().map(|p| p.1).sum();
+    for (k, l) in parts.into_iter().flat_map(|p| p.0) {
         points.push(if k == 1u64 << POS_BITS {
             job.end.clone()
         } else {
@@ -390,12 +380,15 @@ fn subdivide_edge(
         });
         labels.push(l);
     }
-    Ok(EdgeSubdivision {
-        side: job.side,
-        fixed: job.fixed.clone(),
-        points,
-        labels,
-    })
+    Ok((
+        EdgeSubdivision {
+            side: job.side,
+            fixed: job.fixed.clone(),
+            points,
+            labels,
+        },
+        evaluations,
+    ))
 }
 
 /// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
@@ -453,7 +446,7 @@ pub fn count_in_rect(
     });
     let alpha_iv = alpha_interval(alpha);
     let compiled = f.compile::<Interval>(53);
-    let edges: Vec<EdgeSubdivision> = if opts.parallel {
+    let edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
         jobs.par_iter()
             .map(|j| subdivide_edge(&compiled, &alpha_iv, j, opts))
             .collect::<Result<_, _>>()
@@ -463,6 +456,8 @@ pub fn count_in_rect(
             .collect::<Result<_, _>>()
     }
     .map_err(CountError::OnContour)?;
+    let evaluations = edges.iter().map(|e| e.1).sum();
+    let edges: Vec<EdgeSubdivision> = edges.into_iter().map(|e| e.0).collect();
     let mut seq: Vec<Label> = edges
         .iter()
         .flat_map(|e| e.labels.iter().copied())
@@ -480,6 +475,7 @@ pub fn count_in_rect(
         rect: r,
         symmetric,
         edges,
+        evaluations,
     })
 }
 
