@@ -24,13 +24,7 @@ fn claim(component: &str, alpha: &str, rect: &str) -> RootCountClaim {
 }
 
 fn opposite(l: char) -> char {
-    assert!(Label::from_char(l).is_some());
-    match l {
-        'E' => 'W',
-        'W' => 'E',
-        'N' => 'S',
-        _ => 'N',
-    }
+    Label::from_char(l).unwrap().opposite().as_char()
 }
 
 #[test]
@@ -82,7 +76,7 @@ fn verify_accepts_and_rejects_tampering() {
         assert!(check_root_count(&t, &m).is_err());
         // a label letter that is no half-plane
         let mut t = c.clone();
-        t.edges[0].labels.replace_range(0..1, "X");
+        t.edges[0].labels.replace_range(0..1, "g");
         assert!(check_root_count(&t, &m).is_err());
     }
 }

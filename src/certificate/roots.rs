@@ -1,63 +1,76 @@
 //! The root-count claim: a rectangle, a count, and the contour subdivision that proves it.
 //!
 //! The argument principle is made exact by recording, for every piece of the subdivided boundary,
-//! an open half-plane that contains the image of the piece under P(α, ·). The winding number is
+//! an open half-plane (one of sixteen, [`NORMALS`]) that contains the image of the piece under
+//! P(α, ·). The winding number is
 //! then an integer computed from the sequence of half-plane labels alone (see
 //! [`crate::verify::roots`]); no floating-point sum enters the proof.
 
 use serde::{Deserialize, Serialize};
 
-/// An open half-plane of the complex plane, named by the compass direction of its inward normal.
-/// A piece labelled `N` has `Im P(α, λ) > 0` for every λ on the piece and every α in the α-interval.
+/// The inward normals `u_c = p + iq` of the sixteen half-planes, c = 0..15: exact Gaussian
+/// integers with strictly increasing arguments (0°, 21.8°, 45°, 68.2°, 90°, …), `u_{c+8} = −u_c`
+/// and `u_{16−c} = conj(u_c)`. Label c names the open half-plane `{z : Re(conj(u_c)·z) > 0}`,
+/// i.e. `p·Re z + q·Im z > 0`.
+pub const NORMALS: [(i32, i32); 16] = [
+    (1, 0),
+    (5, 2),
+    (1, 1),
+    (2, 5),
+    (0, 1),
+    (-2, 5),
+    (-1, 1),
+    (-5, 2),
+    (-1, 0),
+    (-5, -2),
+    (-1, -1),
+    (-2, -5),
+    (0, -1),
+    (2, -5),
+    (1, -1),
+    (5, -2),
+];
+
+/// An open half-plane of the complex plane: index c into [`NORMALS`] (0 = `Re z > 0`,
+/// 4 = `Im z > 0`, 8 = `Re z < 0`, 12 = `Im z < 0`, the others in between). A piece labelled c has
+/// the image of P(α, ·) in that half-plane for every α in the α-interval. Written as one hex digit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Label {
-    /// `Re z > 0`
-    E,
-    /// `Im z > 0`
-    N,
-    /// `Re z < 0`
-    W,
-    /// `Im z < 0`
-    S,
-}
+pub struct Label(u8);
 
 impl Label {
-    /// The direction of the inward normal in quarter turns: E 0, N 1, W 2, S 3.
-    pub fn quarter(self) -> i64 {
-        match self {
-            Label::E => 0,
-            Label::N => 1,
-            Label::W => 2,
-            Label::S => 3,
-        }
+    /// Number of directions.
+    pub const N: u8 = 16;
+
+    /// The label with index `c` (`None` unless c < 16).
+    pub fn new(c: u8) -> Option<Label> {
+        (c < Self::N).then_some(Label(c))
     }
-    /// The label of the mirror image half-plane under z ↦ z̄.
+    /// The index c.
+    pub fn index(self) -> u8 {
+        self.0
+    }
+    /// The inward normal `(p, q)`.
+    pub fn normal(self) -> (i32, i32) {
+        NORMALS[self.0 as usize]
+    }
+    /// The mirror image half-plane under z ↦ z̄.
     pub fn conj(self) -> Label {
-        match self {
-            Label::E => Label::E,
-            Label::N => Label::S,
-            Label::W => Label::W,
-            Label::S => Label::N,
-        }
+        Label((Self::N - self.0) % Self::N)
     }
-    /// The letter used in certificates.
+    /// The opposite (disjoint) half-plane.
+    pub fn opposite(self) -> Label {
+        Label((self.0 + Self::N / 2) % Self::N)
+    }
+    /// The hex digit used in certificates.
     pub fn as_char(self) -> char {
-        match self {
-            Label::E => 'E',
-            Label::N => 'N',
-            Label::W => 'W',
-            Label::S => 'S',
-        }
+        char::from_digit(u32::from(self.0), 16).unwrap_or('?')
     }
-    /// Parses a certificate letter.
+    /// Parses a certificate hex digit (lower case).
     pub fn from_char(c: char) -> Option<Label> {
-        match c {
-            'E' => Some(Label::E),
-            'N' => Some(Label::N),
-            'W' => Some(Label::W),
-            'S' => Some(Label::S),
-            _ => None,
+        if c.is_ascii_uppercase() {
+            return None;
         }
+        c.to_digit(16).and_then(|d| Label::new(d as u8))
     }
 }
 
@@ -105,8 +118,8 @@ pub struct EdgeRecord {
     /// The moving coordinate at the piece endpoints in the order of traversal, exact strings; the
     /// first and last are the side's ends. Piece k is the segment from `points[k]` to `points[k+1]`.
     pub points: Vec<String>,
-    /// One letter per piece (`E`, `N`, `W`, `S`; see [`Label`]): the open half-plane containing
-    /// the image of that piece.
+    /// One hex digit per piece (see [`Label`], [`NORMALS`]): the open half-plane containing the
+    /// image of that piece.
     pub labels: String,
 }
 

@@ -1,11 +1,13 @@
 //! Rigorous root counts in rectangles by the argument principle.
 //!
 //! Each side of the rectangle is subdivided adaptively until the interval image of every piece
-//! under P(α, ·) lies in an open half-plane (`Re > 0`, `Im > 0`, `Re < 0` or `Im < 0`); the
-//! winding number then follows exactly from the sequence of half-plane labels (see
-//! [`crate::verify::roots`], whose piece test and winding rule this search uses, so the recorded
-//! subdivision re-verifies). Piece images use the mean-value form with P_λ from the jet, so few
-//! pieces suffice. A piece that cannot be resolved down to the minimum width (a root on or
+//! under P(α, ·) lies in an open half-plane — one of sixteen with exact Gaussian-integer normals
+//! ([`crate::certificate::roots::NORMALS`]); the winding number then follows exactly from the
+//! sequence of half-plane labels (see [`crate::verify::roots`], whose piece test and winding rule
+//! this search uses, so the recorded subdivision re-verifies bit for bit). Piece images use the
+//! mean-value and second-order Taylor forms with P_λ, P_λλ from the jet, projected on the normal
+//! before rounding to a box, so few pieces suffice; piece lengths are predicted from the previous
+//! piece's Taylor form. A piece that cannot be resolved down to the minimum width (a root on or
 //! extremely near the contour) makes the count fail with its location; nothing is guessed.
 //!
 //! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^max_depth`,
@@ -17,11 +19,11 @@ use rug::Rational;
 
 use crate::certificate::roots::{EdgeRecord, Label, RectRecord, RootCountClaim, Side};
 use crate::charfn::{CharFn, Compiled, RatInterval};
-use crate::interval::CInterval;
 use crate::model::exact_string;
 use crate::model::number::parse_exact;
 use crate::verify::roots::{
-    alpha_interval, box_image, half_plane_of, piece_box, rational_interval, winding_quarter_turns,
+    along, along_product, alpha_interval, piece_box, piece_image, rational_interval, winding_steps,
+    PieceImage,
 };
 
 /// A closed rectangle `[re_min, re_max] × [im_min, im_max]` with exact corners,
@@ -282,8 +284,50 @@ impl Positions {
     }
 }
 
-/// Walks the positions [k0, k1] of one side: after an accepted piece the next one is 5/4 as long,
-/// after a rejected one half as long (lengths are multiples of `grid`, never shorter). Appends
+/// Safety factor on the predicted piece length.
+const PREDICT: f64 = 0.8;
+
+/// Heuristic (search only): by what factor the piece could be lengthened and still pass the
+/// Taylor-form test of the label nearest to P(m). With the projected value v, linear part a·r and
+/// quadratic part b·r² (r the half-length), the test holds while v > a·r + b·r².
+fn step_scale(img: &PieceImage) -> f64 {
+    let (x, y) = (img.v_m.re.mid(), img.v_m.im.mid());
+    if !(x.is_finite() && y.is_finite()) || (x == 0.0 && y == 0.0) {
+        return 0.0;
+    }
+    let n = f64::from(Label::N);
+    let c = (y.atan2(x) / std::f64::consts::TAU * n)
+        .round()
+        .rem_euclid(n) as u8;
+    let Some(l) = Label::new(c) else {
+        return 0.0;
+    };
+    let u = l.normal();
+    let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+    let v = along(u, &img.v_m).mid();
+    let a = along_product(u, &img.d_m, &img.s).mag();
+    let b = along_product(u, &img.dd_b.scale(&half), &img.s2).mag();
+    if !(v > 0.0 && a.is_finite() && b.is_finite()) {
+        return 0.0;
+    }
+    // largest t with a·t + b·t² < v (t = 1 is the current piece)
+    let t = if b > 0.0 {
+        (-a + (a * a + 4.0 * b * v).sqrt()) / (2.0 * b)
+    } else if a > 0.0 {
+        v / a
+    } else {
+        f64::INFINITY
+    };
+    if t.is_nan() {
+        0.0
+    } else {
+        t
+    }
+}
+
+/// Walks the positions [k0, k1] of one side, each piece's length predicted from the previous
+/// piece's Taylor form ([`step_scale`]), at most halved after a rejection (lengths are multiples
+/// of `grid`, never shorter). Appends
 /// (end position, label) of each accepted piece in order and counts the evaluations. Fails with
 /// the first piece that cannot be resolved at the minimum length `grid`.
 #[allow(clippy::too_many_arguments)]
@@ -317,13 +361,13 @@ fn walk(
         let q = p + h_now;
         let b = pos.interval(q);
         let bx = piece_box(side, fixed, a, b);
-        let img = box_image(f, alpha, &bx);
+        let img = piece_image(f, alpha, &bx);
         *evals += 1;
-        if let Some(l) = half_plane_of(&img) {
+        if let Some(l) = img.best_label() {
             out.push((q, l));
             p = q;
             a = b;
-            h = snap(h_now as f64 * 1.25);
+            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.5, 4.0));
         } else {
             if h_now <= grid {
                 return Err(Unresolved {
@@ -332,7 +376,7 @@ fn walk(
                     im: [bx.im.inf(), bx.im.sup()],
                 });
             }
-            h = snap(h_now as f64 * 0.5).min(h_now / 2);
+            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.0, 0.5)).min(h_now / 2);
         }
     }
     Ok(())
@@ -466,8 +510,8 @@ pub fn count_in_rect(
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let quarters = winding_quarter_turns(&seq).map_err(CountError::Invalid)?;
-    let count = u64::try_from(quarters / 4)
+    let steps = winding_steps(&seq).map_err(CountError::Invalid)?;
+    let count = u64::try_from(steps / i64::from(Label::N))
         .map_err(|_| CountError::Invalid("negative winding number (inconsistent)".into()))?;
     Ok(CertifiedCount {
         count,

@@ -1,18 +1,21 @@
 //! Re-checking root-count claims (trusted base): re-walks the stored contour subdivision.
 //!
-//! The argument principle made exact. Every piece of the boundary carries a label naming an open
-//! half-plane (`E`: Re > 0, `N`: Im > 0, `W`: Re < 0, `S`: Im < 0) that is checked to contain an
-//! interval enclosure of the piece's image. On piece k a continuous branch of arg P then stays in an
-//! open arc of length π centred at a lifted direction C_k ∈ (π/2)·Z. Consecutive pieces share an
-//! endpoint whose value lies in both arcs, so |C_{k+1} − C_k| < π: the step is the representative
-//! in {−1, 0, +1} quarter turns of the label difference mod 4 (a difference of 2 — opposite
-//! half-planes — is impossible and rejected). Around the closed contour the steps sum to 4 × the
-//! winding number, an exact integer; by the argument principle (P is entire and, by the piece
-//! checks, zero-free on the contour) that is the number of roots inside, with multiplicity.
+//! The argument principle made exact. Every piece of the boundary carries a label c naming an
+//! open half-plane `{z : Re(conj(u_c) z) > 0}` with an exact Gaussian-integer normal u_c
+//! ([`NORMALS`](crate::certificate::roots::NORMALS): sixteen directions with strictly increasing arguments, u_{c+8} = −u_c), checked
+//! to contain the image of the piece (a rigorous lower bound of Re(conj(u_c)·P) > 0 on the piece).
+//! On piece k a continuous branch of arg P stays in the open arc of length π centred at a lifted
+//! normal direction C_k. Consecutive pieces share an endpoint whose value lies in both arcs, so
+//! |C_{k+1} − C_k| < π; by the monotonicity of the normals' arguments the step is the
+//! representative in {−7, …, 7} of the label difference mod 16, measured in index units (a
+//! difference of 8 — opposite half-planes — is impossible and rejected). Around the closed contour
+//! the index steps sum to 16 × the winding number, an exact integer; by the argument principle
+//! (P is entire and, by the piece checks, zero-free on the contour) that is the number of roots
+//! inside, with multiplicity.
 //!
-//! The search (`spectrum::roots`) uses [`box_image`], [`half_plane_of`] and
-//! [`winding_quarter_turns`] from here, so what it accepts this checker accepts bit for bit; this
-//! file depends only on `interval`, `charfn`, `model` and the certificate types.
+//! The search (`spectrum::roots`) uses [`piece_image`], [`PieceImage::best_label`] and
+//! [`winding_steps`] from here, so what it accepts this checker accepts bit for bit; this file
+//! depends only on `interval`, `charfn`, `model` and the certificate types.
 
 use inari::Interval;
 use rayon::prelude::*;
@@ -99,8 +102,9 @@ pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(),
             .labels
             .chars()
             .map(|c| {
-                Label::from_char(c)
-                    .ok_or_else(|| format!("root count: {name}: bad label `{c}` (E, N, W or S)"))
+                Label::from_char(c).ok_or_else(|| {
+                    format!("root count: {name}: bad label `{c}` (a hex digit 0-9, a-f)")
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         if pts.len() < 2 || labels.len() != pts.len() - 1 {
@@ -155,7 +159,7 @@ pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(),
     // Every piece's image lies in its half-plane.
     let bad = pieces
         .par_iter()
-        .find_first(|(_, _, bx, l)| !in_half_plane(&box_image(&compiled, &alpha_iv, bx), *l));
+        .find_first(|(_, _, bx, l)| !piece_image(&compiled, &alpha_iv, bx).proves(*l));
     if let Some((ei, k, bx, l)) = bad {
         return Err(format!(
             "root count: {} piece {k} (Re λ in [{}, {}], Im λ in [{}, {}]): the image is not \
@@ -179,12 +183,12 @@ pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(),
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let quarters = winding_quarter_turns(&seq)?;
+    let steps = winding_steps(&seq)?;
     let claimed = i64::try_from(claim.count).map_err(|_| "root count: count too large")?;
-    if quarters != 4 * claimed {
+    if steps != i64::from(Label::N) * claimed {
         return Err(format!(
-            "root count: the labels give winding number {}/4, the claim says {}",
-            quarters, claim.count
+            "root count: the labels give winding number {steps}/16, the claim says {}",
+            claim.count
         ));
     }
     Ok(())
@@ -217,65 +221,133 @@ pub fn piece_box(side: Side, fixed: Interval, a: Interval, b: Interval) -> CInte
     }
 }
 
-/// Contains P(α, λ) (`f` compiled at 53 bits) for every α in `alpha` and every λ in the box `bx`: the intersection of the
-/// direct enclosure with the mean-value form P(m) + P_λ(bx)·(bx − m), m the box's midpoint.
-pub fn box_image(f: &Compiled<Interval>, alpha: &Interval, bx: &CInterval) -> CInterval {
+/// Enclosures of P(α, ·) on a box: the value and derivatives at its midpoint m, and the value
+/// and first and second derivatives on the whole box, for every α in the α-interval.
+#[derive(Clone, Copy, Debug)]
+pub struct PieceImage {
+    /// P(m), P_λ(m)
+    pub v_m: CInterval,
+    pub d_m: CInterval,
+    /// P(bx), P_λ(bx), P_λλ(bx)
+    pub v_b: CInterval,
+    pub d_b: CInterval,
+    pub dd_b: CInterval,
+    /// bx − m and its square
+    pub s: CInterval,
+    pub s2: CInterval,
+}
+
+/// The jets of `f` (compiled at 53 bits) at the midpoint of `bx` and on `bx`, for α in `alpha`.
+pub fn piece_image(f: &Compiled<Interval>, alpha: &Interval, bx: &CInterval) -> PieceImage {
     let m = bx.mid();
-    let fm = f.eval::<CInterval>(alpha, &m);
-    let jet = f.eval_jet::<CInterval>(alpha, bx);
-    let mv = fm + jet.d_l * (*bx - m);
-    mv.intersect(&jet.v).unwrap_or(mv)
-}
-
-/// `true` only if every point of `z` lies in the open half-plane `l`.
-pub fn in_half_plane(z: &CInterval, l: Label) -> bool {
-    if z.re.is_empty() || z.im.is_empty() {
-        return false;
-    }
-    match l {
-        Label::E => z.re.inf() > 0.0,
-        Label::W => z.re.sup() < 0.0,
-        Label::N => z.im.inf() > 0.0,
-        Label::S => z.im.sup() < 0.0,
+    let jm = f.eval_jet::<CInterval>(alpha, &m);
+    let jb = f.eval_jet::<CInterval>(alpha, bx);
+    let s = *bx - m;
+    PieceImage {
+        v_m: jm.v,
+        d_m: jm.d_l,
+        v_b: jb.v,
+        d_b: jb.d_l,
+        dd_b: jb.d_ll,
+        s,
+        s2: s.sqr(),
     }
 }
 
-/// A label whose open half-plane contains every point of `z` (tried in the order E, W, N, S);
-/// `None` if there is none, i.e. if `z` may contain 0.
-pub fn half_plane_of(z: &CInterval) -> Option<Label> {
-    [Label::E, Label::W, Label::N, Label::S]
-        .into_iter()
-        .find(|l| in_half_plane(z, *l))
+/// Contains Re(conj(u)·z) for every z in `z`, u = p + iq exact.
+pub fn along(u: (i32, i32), z: &CInterval) -> Interval {
+    let p = Interval::try_from((f64::from(u.0), f64::from(u.0))).expect("small integer");
+    let q = Interval::try_from((f64::from(u.1), f64::from(u.1))).expect("small integer");
+    p * z.re + q * z.im
 }
 
-/// The sum of the quarter-turn steps between cyclically consecutive labels of a closed contour
-/// (4 × its winding number, see the module doc); an error if two consecutive labels are opposite.
-pub fn winding_quarter_turns(labels: &[Label]) -> Result<i64, String> {
+/// Contains Re(conj(u)·a·s) for all a in `a`, s in `s` (linear in the parts of s, so the
+/// cancellation along u is kept).
+pub fn along_product(u: (i32, i32), a: &CInterval, s: &CInterval) -> Interval {
+    let p = Interval::try_from((f64::from(u.0), f64::from(u.0))).expect("small integer");
+    let q = Interval::try_from((f64::from(u.1), f64::from(u.1))).expect("small integer");
+    // w = conj(u)·a = (p − iq)(x + iy) = (px + qy) + i(py − qx)
+    let w_re = p * a.re + q * a.im;
+    let w_im = p * a.im - q * a.re;
+    w_re * s.re - w_im * s.im
+}
+
+impl PieceImage {
+    /// A lower bound of Re(conj(u_c)·P(α, λ)) over the box and the α-interval: the best of the
+    /// direct enclosure, the mean-value form P(m) + P_λ(bx)(λ − m) and the Taylor form
+    /// P(m) + P_λ(m)(λ − m) + ½P_λλ(bx)(λ − m)² (integral remainder along the segment from m,
+    /// which stays in the box), each projected on u_c before any rounding to a box.
+    pub fn lower_bound(&self, l: Label) -> f64 {
+        let u = l.normal();
+        let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+        let direct = along(u, &self.v_b);
+        let mean_value = along(u, &self.v_m) + along_product(u, &self.d_b, &self.s);
+        let taylor = along(u, &self.v_m)
+            + along_product(u, &self.d_m, &self.s)
+            + along_product(u, &self.dd_b.scale(&half), &self.s2);
+        [direct, mean_value, taylor]
+            .iter()
+            .filter(|x| !x.is_empty())
+            .map(|x| x.inf())
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// `true` only if the image of the box lies in the open half-plane `l`.
+    pub fn proves(&self, l: Label) -> bool {
+        self.lower_bound(l) > 0.0
+    }
+
+    /// A label whose half-plane provably contains the image, among the three directions nearest
+    /// to the argument of P(m) (the one with the largest normalised margin); `None` if none of
+    /// them works, e.g. if P may vanish on the box.
+    pub fn best_label(&self) -> Option<Label> {
+        let (x, y) = (self.v_m.re.mid(), self.v_m.im.mid());
+        if !(x.is_finite() && y.is_finite()) || (x == 0.0 && y == 0.0) {
+            return None;
+        }
+        let n = f64::from(Label::N);
+        let c = (y.atan2(x) / std::f64::consts::TAU * n)
+            .round()
+            .rem_euclid(n) as u8;
+        [c, (c + 1) % Label::N, (c + Label::N - 1) % Label::N]
+            .into_iter()
+            .filter_map(Label::new)
+            .map(|l| {
+                let (p, q) = l.normal();
+                (l, self.lower_bound(l) / f64::from(p * p + q * q).sqrt())
+            })
+            .filter(|(_, m)| *m > 0.0)
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(l, _)| l)
+    }
+}
+
+/// The sum of the index steps between cyclically consecutive labels of a closed contour
+/// (16 × its winding number, see the module doc); an error if two consecutive labels are opposite.
+pub fn winding_steps(labels: &[Label]) -> Result<i64, String> {
     if labels.is_empty() {
         return Err("root count: no pieces".into());
     }
     let n = labels.len();
+    let big = i64::from(Label::N);
     let mut sum = 0i64;
     for k in 0..n {
-        let a = labels[k].quarter();
-        let b = labels[(k + 1) % n].quarter();
-        sum += match (b - a).rem_euclid(4) {
-            0 => 0,
-            1 => 1,
-            3 => -1,
-            _ => {
-                return Err(format!(
-                    "root count: pieces {k} and {} have opposite labels {} and {}",
-                    (k + 1) % n,
-                    labels[k].as_char(),
-                    labels[(k + 1) % n].as_char()
-                ))
-            }
-        };
+        let a = i64::from(labels[k].index());
+        let b = i64::from(labels[(k + 1) % n].index());
+        let d = (b - a).rem_euclid(big);
+        if d == big / 2 {
+            return Err(format!(
+                "root count: pieces {k} and {} have opposite labels {} and {}",
+                (k + 1) % n,
+                labels[k].as_char(),
+                labels[(k + 1) % n].as_char()
+            ));
+        }
+        sum += if d > big / 2 { d - big } else { d };
     }
-    if sum.rem_euclid(4) != 0 {
+    if sum.rem_euclid(big) != 0 {
         return Err(format!(
-            "root count: quarter turns {sum} not a multiple of 4"
+            "root count: index steps {sum} not a multiple of 16"
         ));
     }
     Ok(sum)
