@@ -137,7 +137,8 @@ pub struct RootCountClaim {
     pub component: String,
     /// `[LO, HI]`, exact decimal or rational strings (`LO == HI` for an exact α).
     pub alpha: [String; 2],
-    pub rect: RectRecord,
+    /// (Boxed only to keep [`crate::certificate::Claim`] small; transparent in JSON.)
+    pub rect: Box<RectRecord>,
     /// The number of roots with multiplicity.
     pub count: u64,
     #[serde(default)]

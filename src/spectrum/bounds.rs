@@ -49,7 +49,7 @@ pub fn modulus_bound(f: &CharFn, alpha: &RatInterval, s: &Rational) -> Result<Ra
     let e = hi.log2().floor() as i32 - 7;
     let unit = 2f64.powi(e);
     let r = (hi / unit).ceil() * unit;
-    if !(margin(r)? > 0.0) {
+    if margin(r)?.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err("modulus bound: rounding lost the proof".into());
     }
     Rational::from_f64(r).ok_or_else(|| "modulus bound is not finite".to_string())
@@ -111,8 +111,8 @@ pub fn count_in_half_plane(
         ))
     })?;
     // R' = R·9/8 + 1/8 rounded up to a multiple of 1/64 gives the outer sides some room.
-    let outer = Rational::from(&radius * Rational::from((9, 8))) + Rational::from((1, 8));
-    let outer = Rational::from(outer * 64u32).ceil() / 64u32;
+    let outer: Rational = radius.clone() * Rational::from((9, 8)) + Rational::from((1, 8));
+    let outer = (outer * 64u32).ceil() / 64u32;
     let re_max = if outer > *s {
         outer.clone()
     } else {

@@ -165,7 +165,7 @@ impl CertifiedCount {
         RootCountClaim {
             component: component.to_owned(),
             alpha: [exact_string(&self.alpha.lo), exact_string(&self.alpha.hi)],
-            rect: self.rect.to_record(),
+            rect: Box::new(self.rect.to_record()),
             count: self.count,
             conjugate_symmetric: self.symmetric,
             edges: self
@@ -345,7 +345,7 @@ fn walk(
 ) -> Result<(), Unresolved> {
     let snap = |h: f64| -> u64 {
         let g = (h / grid as f64).floor();
-        if g < 1.0 {
+        if g.is_nan() || g < 1.0 {
             grid
         } else if g >= ((k1 - k0) / grid) as f64 {
             k1 - k0
@@ -376,7 +376,8 @@ fn walk(
                     im: [bx.im.inf(), bx.im.sup()],
                 });
             }
-            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.0, 0.5)).min(h_now / 2);
+            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.0, 0.5))
+                .min(snap(h_now as f64 / 2.0));
         }
     }
     Ok(())

@@ -149,7 +149,7 @@ pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(),
         }
         let m = modulus_margin(f, &alpha_iv, &re_min, rational_interval(&r))
             .map_err(|e| format!("root count: half-plane bound: {e}"))?;
-        if !(m > 0.0) {
+        if m.is_nan() || m <= 0.0 {
             return Err(format!(
                 "root count: half-plane bound: |λ| < {r} for roots with Re λ ≥ {re_min} is not proven"
             ));
@@ -453,22 +453,22 @@ pub fn modulus_margin(
     let mut lower = zero;
     for p in &parts {
         if p.deg == n {
-            konst = konst + p.konst;
+            konst += p.konst;
             for (tau, c) in &p.exps {
                 let e = exps.entry(tau.clone()).or_insert(zero);
-                *e = *e + *c;
+                *e += *c;
             }
         } else {
             // B_d r^{d−n} = B_d / r^{n−d}
             let pw = u32::try_from(n - p.deg).map_err(|_| "degree overflow")?;
-            lower = lower + p.bound / r.powi(pw as i32);
+            lower += p.bound / r.powi(pw as i32);
         }
     }
     let mut kappa = Interval::try_from((konst.mig(), konst.mig())).expect("mig");
     for (tau, c) in &exps {
-        kappa = kappa - Interval::try_from((0.0, c.mag())).expect("mag") * exp_bound(tau);
+        kappa -= Interval::try_from((0.0, c.mag())).expect("mag") * exp_bound(tau);
     }
-    if !(kappa.inf() > 0.0) {
+    if kappa.inf().is_nan() || kappa.inf() <= 0.0 {
         return Err(format!(
             "the top-degree part D(λ) of P = λ^{n} D(λ) + … is not proven bounded away from 0 on \
              Re λ ≥ {s} (lower bound {:.3e}; for the neutral kind this needs |γ| e^(-s·τ1) < 1: the \
