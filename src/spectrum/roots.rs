@@ -357,8 +357,15 @@ fn walk(
     let mut a = pos.interval(k0);
     let mut h = k1 - k0;
     while p < k1 {
-        let h_now = h.min(k1 - p);
-        let q = p + h_now;
+        // End the piece on a multiple of a power of two ≥ grid near h/32, so that the endpoints
+        // have few significant bits (short exact decimals in the certificate).
+        let mut q = p + h.min(k1 - p);
+        if q < k1 {
+            let t = ((q - p) / 32).max(grid);
+            let quantum = 1u64 << (63 - t.leading_zeros());
+            q = q / quantum * quantum;
+        }
+        let h_now = q - p;
         let b = pos.interval(q);
         let bx = piece_box(side, fixed, a, b);
         let img = piece_image(f, alpha, &bx);
