@@ -112,6 +112,10 @@ pub trait RealScalar:
     fn sin(&self) -> Self;
     /// Contains `cos x`.
     fn cos(&self) -> Self;
+    /// Contains `(sin x, cos x)` (one evaluation where the type allows).
+    fn sin_cos(&self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// Contains `sinh x`.
     fn sinh(&self) -> Self;
     /// Contains `cosh x`.
@@ -123,8 +127,9 @@ pub trait RealScalar:
         Self::one(self.prec()) / self.clone()
     }
 
-    /// Decimal strings `[LO, HI]` with `LO ≤ every point ≤ HI` that parse back exactly
-    /// (for f64 types: shortest round-trip form of each endpoint, which is exact).
+    /// Decimal strings `[LO, HI]` with `LO ≤ every point ≤ HI` read as exact rationals. For the
+    /// f64 types each string also parses (as f64) back to exactly its endpoint; it is the
+    /// shortest round-trip form when that lies on the safe side (see `f64_decimal_directed`).
     fn to_decimal_pair(&self) -> [String; 2];
     /// `true` only if the set is proven to determine its value to `digits` significant decimal
     /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
@@ -190,6 +195,10 @@ impl RealScalar for Interval {
         ival(x, x)
     }
     fn from_i64(n: i64, _prec: u32) -> Self {
+        if n.unsigned_abs() <= 1 << 53 {
+            let x = n as f64; // exact
+            return ival(x, x);
+        }
         let q = Rational::from(n);
         ival(rat_down(&q), rat_up(&q))
     }
@@ -284,7 +293,7 @@ impl RealScalar for Interval {
         }
     }
     fn exp(&self) -> Self {
-        Interval::exp(*self)
+        fast_exp(*self)
     }
     fn ln(&self) -> Self {
         if self.sup() <= 0.0 {
@@ -294,10 +303,13 @@ impl RealScalar for Interval {
         }
     }
     fn sin(&self) -> Self {
-        Interval::sin(*self)
+        fast_sin_cos(*self).0
     }
     fn cos(&self) -> Self {
-        Interval::cos(*self)
+        fast_sin_cos(*self).1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        fast_sin_cos(*self)
     }
     fn sinh(&self) -> Self {
         Interval::sinh(*self)
@@ -321,7 +333,10 @@ impl RealScalar for Interval {
         }
     }
     fn to_decimal_pair(&self) -> [String; 2] {
-        [f64_decimal(self.inf()), f64_decimal(self.sup())]
+        [
+            f64_decimal_directed(self.inf(), Round::Down),
+            f64_decimal_directed(self.sup(), Round::Up),
+        ]
     }
     fn certified_to_digits(&self, digits: u32) -> bool {
         let (lo, hi) = (self.inf(), self.sup());
@@ -332,8 +347,109 @@ impl RealScalar for Interval {
     }
 }
 
+/// Below this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
+/// the midpoint and a Taylor remainder; wider intervals use inari's exact-range functions.
+const NARROW: f64 = 1.0 / 64.0;
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<(Float, Float)> =
+        std::cell::RefCell::new((Float::new(53), Float::new(53)));
+}
+
+/// `[prev(v), next(v)]`: contains the exact value whose correct rounding (to nearest) is `v`.
+fn ulp_hull(v: f64) -> Interval {
+    if v.is_nan() {
+        return Interval::ENTIRE;
+    }
+    ival(next_down(v), next_up(v))
+}
+
+/// The next double above `x` (`x` for +∞ and NaN).
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        x
+    } else if x == 0.0 {
+        f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        f64::from_bits(x.to_bits() - 1)
+    }
+}
+
+/// The next double below `x`.
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
+fn point_exp(m: f64) -> Interval {
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, _) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.exp_mut();
+        ulp_hull(a.to_f64())
+    })
+}
+
+/// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
+fn point_sin_cos(m: f64) -> (Interval, Interval) {
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (a, b) = &mut *s;
+        rug::Assign::assign(&mut *a, m);
+        a.sin_cos_mut(b);
+        (ulp_hull(a.to_f64()), ulp_hull(b.to_f64()))
+    })
+}
+
+/// Contains `eˣ` for all x in `x`. Narrow intervals: `e^{m+h} ∈ e^m·[1 − r, 1 + r + r²]` for
+/// `|h| ≤ r ≤ 1` (as `e^{−r} ≥ 1 − r` and `e^r ≤ 1 + r + r²`).
+fn fast_exp(x: Interval) -> Interval {
+    if x.is_empty() {
+        return x;
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if r.is_nan() || r > NARROW || m.abs() > 700.0 {
+        return Interval::exp(x);
+    }
+    if r == 0.0 {
+        return point_exp(m);
+    }
+    let rr = ival(r, r);
+    let one = ival(1.0, 1.0);
+    let lo = (one - rr).inf();
+    let hi = (one + rr + Interval::sqr(rr)).sup();
+    point_exp(m) * ival(lo, hi)
+}
+
+/// Contains `(sin x, cos x)` for all x in `x`. Narrow intervals: Taylor at the midpoint with
+/// Lagrange remainder, `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos).
+fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
+    if x.is_empty() {
+        return (x, x);
+    }
+    let (m, r) = (Interval::mid(x), x.rad());
+    if r.is_nan() || r > NARROW {
+        return (Interval::sin(x), Interval::cos(x));
+    }
+    let (s, c) = point_sin_cos(m);
+    if r == 0.0 {
+        return (s, c);
+    }
+    let h = ival(-r, r);
+    let q = (Interval::sqr(ival(r, r)) * ival(0.5, 0.5)).sup();
+    let q = ival(-q, q);
+    let unit = ival(-1.0, 1.0);
+    let sin = (s + c * h + q).intersection(unit);
+    let cos = (c - s * h + q).intersection(unit);
+    (sin, cos)
+}
+
 /// The shortest decimal that parses back to exactly `x` (plain notation, no exponent);
-/// `"inf"`/`"-inf"` for infinities.
+/// `"inf"`/`"-inf"` for infinities. The string read as a rational may differ from `x`; use
+/// `f64_decimal_directed` for interval endpoints.
 pub fn f64_decimal(x: f64) -> String {
     if x.is_infinite() {
         if x > 0.0 {
@@ -346,6 +462,34 @@ pub fn f64_decimal(x: f64) -> String {
     } else {
         format!("{x}")
     }
+}
+
+/// A decimal string `s` for the double `x` that is safe as an interval endpoint both ways:
+/// `s` parsed as an f64 gives exactly `x`, and `s` read as an exact rational is `≤ x`
+/// (`Round::Down`) or `≥ x` (`Round::Up`). The shortest round-trip form when it qualifies,
+/// else the shortest directed rounding (16..=20 significant digits) that still round-trips,
+/// else the exact decimal of `x`.
+pub fn f64_decimal_directed(x: f64, r: Round) -> String {
+    let s = f64_decimal(x);
+    let Some(q) = Rational::from_f64(x) else {
+        return s;
+    };
+    if let Some(v) = super::mp::parse_decimal(&s) {
+        let ok = match r {
+            Round::Up => v >= q,
+            _ => v <= q,
+        };
+        if ok {
+            return s;
+        }
+    }
+    for sig in 16..=20 {
+        let d = super::mp::rational_decimal(&q, sig, r);
+        if d.parse::<f64>().ok() == Some(x) {
+            return d;
+        }
+    }
+    super::mp::rational_decimal(&q, 800, r)
 }
 
 /// NON-rigorous: plain doubles, for exploration and starting guesses only. No function on this
