@@ -375,8 +375,8 @@ fn components_must_fit_the_network() {
     expect(
         &NET.replace("mu = \"-1/2\"", "mu = \"-1/3\""),
         &["dim ker(C − mu·I) = 0"],
-        None,
-        None,
+        Some("component[2].mu"),
+        Some(20),
     );
     // No components: derivation needs the group stage (for now).
     let e = expect(
@@ -458,6 +458,19 @@ fn quasipolynomial_terms() {
         None,
         None,
     );
+    // A component's own term list is checked too, and the error points at it.
+    let own = "name = \"q\"\nkind = \"quasipolynomial\"\n[[component]]\nname = \"A\"\n[[component.term]]\ncoeff = \"1\"\npower = 1\n[[component.term]]\ncoeff = \"-mu\"\npower = 1\ntau = \"1\"\n";
+    model::parse_str(
+        &own.replace("name = \"A\"", "name = \"A\"\nmu = \"0.5\""),
+        "ok",
+    )
+    .unwrap();
+    expect(
+        &own.replace("name = \"A\"", "name = \"A\"\nmu = \"-1\""),
+        &["component `A`", "not strongly stable"],
+        Some("component[1].term"),
+        Some(6),
+    );
     expect(
         &SCALAR.replace("[[component]]", "[[term]]\ncoeff = \"1\"\n[[component]]"),
         &["belong to kind = \"quasipolynomial\""],
@@ -470,7 +483,7 @@ fn quasipolynomial_terms() {
 fn unknown_nonlinearity() {
     expect(
         &format!("{SCALAR}[nonlinearity]\nf = \"sigmoid\"\n"),
-        &["unknown function `sigmoid`", "tanh, linear"],
+        &["unknown function `sigmoid`", "tanh, linear, sin, atan"],
         Some("nonlinearity.f"),
         Some(11),
     );

@@ -9,15 +9,29 @@ pub fn show(args: ModelShowArgs) -> i32 {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };
-    if args.json {
+    let text = if args.json {
         match serde_json::to_string_pretty(&m.show_json()) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => s + "\n",
             Err(e) => return bad_input(format!("cannot write JSON: {e}")),
         }
     } else {
-        print!("{}", show_text(&m));
+        show_text(&m)
+    };
+    write_stdout(&text)
+}
+
+/// Writes `text` to standard output; a closed pipe (`| head`) is not an error.
+fn write_stdout(text: &str) -> i32 {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => EXIT_OK,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_OK,
+        Err(e) => {
+            eprintln!("hopfcert: error: cannot write to standard output: {e}");
+            EXIT_NOT_CERTIFIED
+        }
     }
-    EXIT_OK
 }
 
 /// The human-readable description of a model: header, parameters, network, component table and
@@ -101,8 +115,32 @@ pub fn show_text(m: &Model) -> String {
             c.name,
             format_charfn(&m.charfn(c))
         ));
+        out.push_str(&format!("      {}\n", type_text(m, c)));
     }
     out
+}
+
+/// "retarded", or "neutral" with the (approximate, display-only) line of its essential spectrum
+/// when the principal part has a single delay.
+fn type_text(m: &Model, c: &model::Component) -> String {
+    match m.principal_part(c) {
+        Ok(p) if p.is_neutral() => {
+            if let [(tau, ck)] = p.delayed.as_slice() {
+                // |c_k| / |c0|, an upper bound when the coefficients are enclosures.
+                let ratio = model::principal::mag(ck) / model::principal::mig(&p.c0);
+                format!(
+                    "neutral; essential spectrum at Re λ = ln({})/{} ≈ {:.6}",
+                    exact_string(&ratio),
+                    exact_string(tau),
+                    ratio.to_f64().ln() / tau.to_f64()
+                )
+            } else {
+                "neutral (strongly stable difference operator)".to_owned()
+            }
+        }
+        Ok(_) => "retarded".to_owned(),
+        Err(e) => format!("type unknown: {e}"),
+    }
 }
 
 fn interval_text(x: &crate::charfn::RatInterval) -> String {

@@ -5,10 +5,22 @@ use rug::Rational;
 
 /// The `Gamma_0`-isotypic components of `R^n` for `network` (contract §2.2).
 ///
-/// Not available yet: the decomposition belongs to the group stage, which replaces this body.
-/// Until then it returns [`ModelError::Unsupported`] and models must list `[[component]]`s.
+/// Not available yet beyond one agent: the decomposition belongs to the group stage, which
+/// replaces this body. A one-agent network (a scalar equation) is the single component `V0` with
+/// `mu = C[1][1]`; otherwise this returns [`ModelError::Unsupported`] and models must list
+/// `[[component]]`s.
 pub fn derive_components(network: &Network) -> Result<Vec<Component>, ModelError> {
-    let _ = network;
+    if let (1, Some(c)) = (
+        network.agents,
+        network.coupling.first().and_then(|r| r.first()),
+    ) {
+        return Ok(vec![Component {
+            name: "V0".into(),
+            mu: crate::charfn::RatInterval::point(c.clone()),
+            dim: 1,
+            multiplicity: 1,
+        }]);
+    }
     Err(ModelError::Unsupported {
         at: Location {
             origin: String::new(),
@@ -47,13 +59,12 @@ pub fn nullity(c: &[Vec<Rational>], mu: &Rational) -> usize {
             continue;
         };
         m.swap(rank, p);
-        let pivot = m[rank][col].clone();
-        for r in 0..n {
-            if r != rank && m[r][col] != 0 {
-                let f = Rational::from(&m[r][col] / &pivot);
-                for k in col..n {
-                    let t = Rational::from(&f * &m[rank][k]);
-                    m[r][k] -= t;
+        let pivot_row = m[rank].clone();
+        for (r, row) in m.iter_mut().enumerate() {
+            if r != rank && row[col] != 0 {
+                let f = Rational::from(&row[col] / &pivot_row[col]);
+                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= Rational::from(&f * p);
                 }
             }
         }

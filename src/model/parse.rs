@@ -244,6 +244,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
 
     let mut components = Vec::new();
     let mut component_terms = BTreeMap::new();
+    let explicit = top.contains_key("component");
     if let Some(list) = top.get("component") {
         let arr = cx.array("component", list)?;
         let mut names = BTreeSet::new();
@@ -297,8 +298,14 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
             }
         }
     }
-    if let Some(net) = &network {
+    if let (Some(net), true) = (&network, explicit) {
         check_components_against_network(&cx, net, &components, top)?;
+        // Listed and derived components must agree (once the group stage derives them).
+        match derive_components(net) {
+            Ok(derived) => check_agreement(&cx, &components, &derived, top)?,
+            Err(ModelError::Unsupported { .. }) => {}
+            Err(e) => return Err(with_origin(e, &cx, top.get("network"))),
+        }
     }
 
     let model = Model {
@@ -830,9 +837,22 @@ fn check_components_against_network(
     for (mu, need, names) in by_mu {
         let have = nullity(&net.coupling, &mu);
         if have < need {
+            // Point at the `mu` of the first component that claims this eigenvalue.
+            let first = names.first().copied().unwrap_or("");
+            let idx = components.iter().position(|c| c.name == first).unwrap_or(0);
+            let mu_node = top
+                .get("component")
+                .and_then(|n| match &n.value {
+                    Value::Array(a) => a.get(idx),
+                    _ => None,
+                })
+                .and_then(|n| match &n.value {
+                    Value::Table(t) => t.get("mu"),
+                    _ => None,
+                });
             return Err(cx.err(
-                "component",
-                top.get("component"),
+                &format!("component[{}].mu", idx + 1),
+                mu_node.or(top.get("component")),
                 format!(
                     "component(s) {} claim mu = {} on a space of dimension {need}, but dim ker(C − mu·I) = {have}",
                     names.join(", "),
@@ -844,124 +864,81 @@ fn check_components_against_network(
     Ok(())
 }
 
-/// Neutral quasipolynomials must have a strongly stable difference operator; the memory kinds are
-/// checked in `parse_params` (|gamma| < 1).
-fn check_difference_operator(cx: &Ctx, model: &Model, top: &BTreeMap<String, Node>) -> R<()> {
-    if model.kind != Kind::Quasipolynomial {
+/// The `[[component]]`s listed next to a `[network]` must be the ones derived from it: the same
+/// names, and for each the same dim and multiplicity and a `mu` that meets the derived enclosure.
+fn check_agreement(
+    cx: &Ctx,
+    listed: &[Component],
+    derived: &[Component],
+    top: &BTreeMap<String, Node>,
+) -> R<()> {
+    let show = |cs: &[Component]| -> String {
+        cs.iter()
+            .map(|c| {
+                format!(
+                    "{} (dim {}, multiplicity {}, mu {})",
+                    c.name,
+                    c.dim,
+                    c.multiplicity,
+                    if c.mu.is_point() {
+                        exact_string(&c.mu.lo)
+                    } else {
+                        format!("[{}, {}]", exact_string(&c.mu.lo), exact_string(&c.mu.hi))
+                    }
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let agree = listed.len() == derived.len()
+        && derived.iter().all(|d| {
+            listed.iter().any(|c| {
+                c.name == d.name
+                    && c.dim == d.dim
+                    && c.multiplicity == d.multiplicity
+                    && c.mu.lo <= d.mu.hi
+                    && d.mu.lo <= c.mu.hi
+            })
+        });
+    if agree {
         return Ok(());
     }
-    for c in &model.components {
+    Err(cx.err(
+        "component",
+        top.get("component"),
+        format!(
+            "the listed components do not agree with the isotypic decomposition of [network]: listed {}; derived {}",
+            show(listed),
+            show(derived)
+        ),
+    ))
+}
+
+/// Every component's difference operator must be strongly stable (for the memory kinds this
+/// repeats the |gamma| < 1 check of `parse_params`, which gives the clearer message).
+fn check_difference_operator(cx: &Ctx, model: &Model, top: &BTreeMap<String, Node>) -> R<()> {
+    for (i, c) in model.components.iter().enumerate() {
         let f = model.charfn(c);
-        let key = if model.component_terms.contains_key(&c.name) {
-            let i = model
-                .components
-                .iter()
-                .position(|d| d.name == c.name)
-                .unwrap_or(0);
-            format!("component[{}].term", i + 1)
+        let (key, node) = if model.component_terms.contains_key(&c.name) {
+            let node = top
+                .get("component")
+                .and_then(|n| match &n.value {
+                    Value::Array(a) => a.get(i),
+                    _ => None,
+                })
+                .and_then(|n| match &n.value {
+                    Value::Table(t) => t.get("term"),
+                    _ => None,
+                });
+            (format!("component[{}].term", i + 1), node)
+        } else if top.contains_key("term") {
+            ("term".to_owned(), top.get("term"))
         } else {
-            "term".to_owned()
+            ("parameters".to_owned(), top.get("parameters"))
         };
-        let node = top.get("term");
-        if let Err(m) = principal_part_ok(&f) {
+        if let Err(m) = super::principal::principal_part(&f).and_then(|p| p.check_stable()) {
             return Err(cx.err(&key, node, format!("component `{}`: {m}", c.name)));
         }
-    }
-    Ok(())
-}
-
-/// Upper bound of |x| over a rational interval.
-fn mag(x: &RatInterval) -> Rational {
-    let a = Rational::from(x.lo.abs_ref());
-    let b = Rational::from(x.hi.abs_ref());
-    if a > b {
-        a
-    } else {
-        b
-    }
-}
-
-/// Lower bound of |x| over a rational interval.
-fn mig(x: &RatInterval) -> Rational {
-    if x.lo <= 0 && x.hi >= 0 {
-        Rational::new()
-    } else {
-        let a = Rational::from(x.lo.abs_ref());
-        let b = Rational::from(x.hi.abs_ref());
-        if a < b {
-            a
-        } else {
-            b
-        }
-    }
-}
-
-/// The principal part (the terms of highest effective λ-degree, a `phi` kernel counting one less)
-/// must have α-independent coefficients, a non-delayed part c0 ≠ 0, and delayed parts with
-/// Σ|c_k| < |c0| (Hale's strong stability of the difference operator; a sufficient condition).
-pub(crate) fn principal_part_ok(f: &CharFn) -> Result<(), String> {
-    let eff = |t: &Term| -> i64 {
-        t.power as i64
-            - if matches!(t.kernel, Kernel::Phi { .. }) {
-                1
-            } else {
-                0
-            }
-    };
-    let Some(top) = f.terms.iter().map(eff).max() else {
-        return Err("the characteristic function is identically zero".into());
-    };
-    let mut c0 = RatInterval::point(Rational::new());
-    let mut delayed: Vec<(Rational, RatInterval)> = Vec::new();
-    let mut add_delayed = |tau: &Rational, c: RatInterval| {
-        if *tau == 0 {
-            return Some(c);
-        }
-        match delayed.iter_mut().find(|(t, _)| t == tau) {
-            Some(e) => e.1 = add(&e.1, &c),
-            None => delayed.push((tau.clone(), c)),
-        }
-        None
-    };
-    for t in f.terms.iter().filter(|t| eff(t) == top) {
-        if t.coeff.len() > 1 {
-            return Err(format!(
-                "the coefficient of the highest power λ^{top} depends on α; hopfcert needs it constant \
-                 (so that the type — retarded or neutral — and the difference operator do not change with α)"
-            ));
-        }
-        let c = t.coeff[0].clone();
-        match &t.kernel {
-            Kernel::One => c0 = add(&c0, &c),
-            Kernel::Exp { tau } => {
-                if let Some(c) = add_delayed(tau, c) {
-                    c0 = add(&c0, &c);
-                }
-            }
-            Kernel::Phi { tau } => {
-                c0 = add(&c0, &c);
-                let _ = add_delayed(tau, neg(&c));
-            }
-        }
-    }
-    let m0 = mig(&c0);
-    if m0 == 0 {
-        return Err(format!(
-            "the highest power λ^{top} has no non-delayed part (advanced type, or its coefficient may vanish): \
-             the equation must be retarded or neutral"
-        ));
-    }
-    let s: Rational = delayed
-        .iter()
-        .map(|(_, c)| mag(c))
-        .fold(Rational::new(), |acc, x| acc + x);
-    if s >= m0 {
-        return Err(format!(
-            "the difference operator is not strongly stable: for the λ^{top} terms, Σ|c_k| over the delayed parts = {} ≥ |c0| = {} \
-             (neutral equations need Σ|c_k| < |c0|, e.g. |gamma| < 1)",
-            exact_string(&s),
-            exact_string(&m0)
-        ));
     }
     Ok(())
 }
