@@ -56,3 +56,88 @@ pub struct Certificate {
     #[serde(flatten)]
     pub summary: serde_json::Map<String, serde_json::Value>,
 }
+
+/// The decimal interval `["LO", "HI"]` of a real set: with `sig = None` each endpoint's exact
+/// decimal (shortest round-trip form for doubles); with `Some(d)` the endpoints rounded outward
+/// to `d` significant digits. Always `LO ≤ every point ≤ HI`.
+pub fn dec_pair<R: crate::interval::RealScalar>(x: &R, sig: Option<u32>) -> [String; 2] {
+    let exact = x.to_decimal_pair();
+    let Some(d) = sig else { return exact };
+    use rug::float::Round;
+    let round = |s: &str, r: Round| match crate::interval::parse_decimal(s) {
+        Some(q) => crate::interval::rational_decimal(&q, d, r),
+        None => s.to_string(),
+    };
+    [round(&exact[0], Round::Down), round(&exact[1], Round::Up)]
+}
+
+/// Parses one exact decimal string (`"-1.25"`, `"3e-5"`) into the rational it denotes.
+pub fn parse_dec_point(s: &str) -> Result<rug::Rational, String> {
+    crate::interval::parse_decimal(s).ok_or_else(|| format!("{s:?} is not a finite decimal"))
+}
+
+/// Reads a double endpoint: the double nearest to the decimal `s` (the string of a double's
+/// shortest or directed round-trip form gives that double back exactly).
+pub fn parse_f64_endpoint(s: &str) -> Result<f64, String> {
+    parse_dec_point(s)?;
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("{s:?} is not finite"))
+    }
+}
+
+/// The real set a recorded interval `[LO, HI]` stands for, at `prec` bits.
+/// For `prec ≤ 53` (double intervals): `[f64(LO), f64(HI)]` with each string read as its nearest
+/// double, and `Err` unless the decimals are directed (`LO ≤ f64(LO)`, `HI ≥ f64(HI)` exactly), so
+/// the decimal interval contains the double one. For more bits: the outward rounding of the exact
+/// decimal interval. `Err` also if a string is not a decimal or `LO > HI`.
+pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> Result<R, String> {
+    let lo = parse_dec_point(&s[0])?;
+    let hi = parse_dec_point(&s[1])?;
+    if lo > hi {
+        return Err(format!("interval [{}, {}] has LO > HI", s[0], s[1]));
+    }
+    if prec <= 53 {
+        let (a, b) = (parse_f64_endpoint(&s[0])?, parse_f64_endpoint(&s[1])?);
+        let (qa, qb) = (
+            rug::Rational::from_f64(a).ok_or("not finite")?,
+            rug::Rational::from_f64(b).ok_or("not finite")?,
+        );
+        if lo > qa || hi < qb {
+            return Err(format!(
+                "interval [{}, {}] is not rounded outward from its doubles",
+                s[0], s[1]
+            ));
+        }
+        return Ok(R::from_f64_bounds(a, b, 53));
+    }
+    Ok(R::from_rational(&lo, prec).hull(&R::from_rational(&hi, prec)))
+}
+
+impl Certificate {
+    /// An empty certificate about `model` (its source text recorded verbatim).
+    pub fn new(model: &crate::model::Model) -> Certificate {
+        Certificate {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            model: ModelRecord {
+                name: model.name.clone(),
+                kind: model.kind.as_str().to_string(),
+                source_toml: model.source_toml.clone(),
+                components: model.components_json(),
+            },
+            claims: Vec::new(),
+            summary: serde_json::Map::new(),
+        }
+    }
+
+    /// The certificate as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+}
