@@ -65,12 +65,17 @@ impl Label {
     pub fn as_char(self) -> char {
         char::from_digit(u32::from(self.0), 16).unwrap_or('?')
     }
-    /// Parses a certificate hex digit (lower case).
+    /// Parses a certificate hex digit (lower case); also the compass letters of the first
+    /// format, `E`, `N`, `W`, `S` (= 0, 4, 8, c: the same half-planes).
     pub fn from_char(c: char) -> Option<Label> {
-        if c.is_ascii_uppercase() {
-            return None;
+        match c {
+            'E' => Some(Label(0)),
+            'N' => Some(Label(4)),
+            'W' => Some(Label(8)),
+            'S' => Some(Label(12)),
+            _ if c.is_ascii_uppercase() => None,
+            _ => c.to_digit(16).and_then(|d| Label::new(d as u8)),
         }
-        c.to_digit(16).and_then(|d| Label::new(d as u8))
     }
 }
 
@@ -137,8 +142,7 @@ pub struct RootCountClaim {
     pub component: String,
     /// `[LO, HI]`, exact decimal or rational strings (`LO == HI` for an exact α).
     pub alpha: [String; 2],
-    /// (Boxed only to keep [`crate::certificate::Claim`] small; transparent in JSON.)
-    pub rect: Box<RectRecord>,
+    pub rect: RectRecord,
     /// The number of roots with multiplicity.
     pub count: u64,
     #[serde(default)]

@@ -165,7 +165,7 @@ impl CertifiedCount {
         RootCountClaim {
             component: component.to_owned(),
             alpha: [exact_string(&self.alpha.lo), exact_string(&self.alpha.hi)],
-            rect: Box::new(self.rect.to_record()),
+            rect: self.rect.to_record(),
             count: self.count,
             conjugate_symmetric: self.symmetric,
             edges: self
