@@ -81,20 +81,27 @@ fn main() {
             wall.push(t.elapsed().as_secs_f64() * 1e3);
             last = Some(c);
         }
-        let cpu = match (cpu0, process_cpu()) {
-            (Some(a), Some(b)) => format!("{:.1} ms", (b - a) * 1e3 / runs as f64),
-            _ => "n/a".into(),
+        let cpu_ms = match (cpu0, process_cpu()) {
+            (Some(a), Some(b)) => Some((b - a) * 1e3 / runs as f64),
+            _ => None,
+        };
+        let cpu = match cpu_ms {
+            Some(x) => format!(
+                "{x:.1} ms ({})",
+                if x < 50.0 { "< 50 ms" } else { "≥ 50 ms" }
+            ),
+            None => "n/a".into(),
         };
         let c = last.expect("runs > 0");
         assert_eq!(c.count, 139);
         let med = median(wall);
         println!(
-            "roots/qpmr_139 ({}): {:.1} ms median wall over {runs} runs, CPU {cpu} per run; \
-             ratio to QPmR's 202 ms: {:.3} (target < 50 ms: {}); {} pieces, {} evaluations",
+            "roots/qpmr_139 ({}): {:.1} ms median wall over {runs} runs (wall target < 50 ms: {}), \
+             CPU {cpu} per run; ratio of wall to QPmR's 202 ms: {:.3}; {} pieces, {} evaluations",
             if parallel { "rayon" } else { "1 thread" },
             med,
-            med / QPMR_MS,
             if med < 50.0 { "met" } else { "NOT met" },
+            med / QPMR_MS,
             c.pieces(),
             c.evaluations
         );
@@ -110,7 +117,8 @@ fn main() {
     }
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!(
-        "machine: {} cores available, load average {}",
+        "machine: {} cores available, load average {} (wall times grow with the load; \
+         CPU time does not)",
         std::thread::available_parallelism().map_or(0, |n| n.get()),
         load.split_whitespace()
             .take(3)
