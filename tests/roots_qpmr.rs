@@ -110,3 +110,18 @@ fn qpmr_model_file_agrees() {
     let f = m.charfn(&m.components[0]);
     assert_eq!(count(&f, "-2,7,-1/128,9").unwrap(), 8);
 }
+
+#[test]
+fn qpmr_overflow_is_reported_not_guessed() {
+    // |1.4 e^{−4.3 s}| ≥ 1.4 e^{1290} for Re s ≤ −300: beyond double precision.
+    match count(&qpmr(), "-400,-300,1,2") {
+        Err(e @ CountError::OnContour(_)) => {
+            let CountError::OnContour(u) = &e else {
+                unreachable!()
+            };
+            assert!(u.overflow, "{e}");
+            assert!(e.to_string().contains("overflows"), "{e}");
+        }
+        other => panic!("expected an overflow failure, got {other:?}"),
+    }
+}

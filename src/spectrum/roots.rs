@@ -190,6 +190,9 @@ pub struct Unresolved {
     /// The piece, as a box: `[re_lo, re_hi] × [im_lo, im_hi]` (containing the exact piece).
     pub re: [f64; 2],
     pub im: [f64; 2],
+    /// The enclosure of P there is unbounded: double precision overflows (|P| beyond ~1e308),
+    /// so nothing can be said, root or not.
+    pub overflow: bool,
 }
 
 /// Why a root count is not certified.
@@ -204,6 +207,16 @@ pub enum CountError {
 impl std::fmt::Display for CountError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            CountError::OnContour(u) if u.overflow => write!(
+                f,
+                "P overflows double precision on the {} side near Re λ ∈ [{}, {}], \
+                 Im λ ∈ [{}, {}]: choose a smaller rectangle",
+                u.side.as_str(),
+                u.re[0],
+                u.re[1],
+                u.im[0],
+                u.im[1]
+            ),
             CountError::OnContour(u) => write!(
                 f,
                 "a root may lie on the contour: on the {} side near Re λ ∈ [{}, {}], Im λ ∈ [{}, {}] \
@@ -288,27 +301,25 @@ impl Positions {
 const PREDICT: f64 = 0.8;
 
 /// Heuristic (search only): by what factor the piece could be lengthened and still pass the
-/// Taylor-form test of the label nearest to P(m). With the projected value v, linear part a·r and
+/// Taylor-form test of the label nearest to P(m); `None` without a finite prediction. With the projected value v, linear part a·r and
 /// quadratic part b·r² (r the half-length), the test holds while v > a·r + b·r².
-fn step_scale(img: &PieceImage) -> f64 {
+fn step_scale(img: &PieceImage) -> Option<f64> {
     let (x, y) = (img.v_m.re.mid(), img.v_m.im.mid());
     if !(x.is_finite() && y.is_finite()) || (x == 0.0 && y == 0.0) {
-        return 0.0;
+        return None;
     }
     let n = f64::from(Label::N);
     let c = (y.atan2(x) / std::f64::consts::TAU * n)
         .round()
         .rem_euclid(n) as u8;
-    let Some(l) = Label::new(c) else {
-        return 0.0;
-    };
+    let l = Label::new(c)?;
     let u = l.normal();
     let half = Interval::try_from((0.5, 0.5)).expect("0.5");
     let v = along(u, &img.v_m).mid();
     let a = along_product(u, &img.d_m, &img.s).mag();
     let b = along_product(u, &img.dd_b.scale(&half), &img.s2).mag();
-    if !(v > 0.0 && a.is_finite() && b.is_finite()) {
-        return 0.0;
+    if !(v > 0.0 && v.is_finite() && a.is_finite() && b.is_finite()) {
+        return None;
     }
     // largest t with a·t + b·t² < v (t = 1 is the current piece)
     let t = if b > 0.0 {
@@ -318,11 +329,7 @@ fn step_scale(img: &PieceImage) -> f64 {
     } else {
         f64::INFINITY
     };
-    if t.is_nan() {
-        0.0
-    } else {
-        t
-    }
+    (!t.is_nan()).then_some(t)
 }
 
 /// Walks the positions [k0, k1] of one side, each piece's length predicted from the previous
@@ -374,17 +381,21 @@ fn walk(
             out.push((q, l));
             p = q;
             a = b;
-            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.5, 4.0));
+            // no prediction (e.g. an overflowing enclosure): grow by 5/4
+            let t = step_scale(&img).map_or(1.25, |t| (PREDICT * t).clamp(0.5, 4.0));
+            h = snap(h_now as f64 * t);
         } else {
             if h_now <= grid {
+                let finite = |x: Interval| x.inf().is_finite() && x.sup().is_finite();
                 return Err(Unresolved {
                     side,
                     re: [bx.re.inf(), bx.re.sup()],
                     im: [bx.im.inf(), bx.im.sup()],
+                    overflow: !(finite(img.v_m.re) && finite(img.v_m.im)),
                 });
             }
-            h = snap(h_now as f64 * (PREDICT * step_scale(&img)).clamp(0.0, 0.5))
-                .min(snap(h_now as f64 / 2.0));
+            let t = step_scale(&img).map_or(0.5, |t| (PREDICT * t).clamp(0.0, 0.5));
+            h = snap(h_now as f64 * t).min(snap(h_now as f64 / 2.0));
         }
     }
     Ok(())
