@@ -2,8 +2,9 @@
 //!
 //! The argument principle made exact. Every piece of the boundary carries a label c naming an
 //! open half-plane `{z : Re(conj(u_c) z) > 0}` with an exact Gaussian-integer normal u_c
-//! ([`NORMALS`](crate::certificate::roots::NORMALS): sixteen directions with strictly increasing arguments, u_{c+8} = −u_c), checked
-//! to contain the image of the piece (a rigorous lower bound of Re(conj(u_c)·P) > 0 on the piece).
+//! ([`NORMALS`](crate::certificate::roots::NORMALS): sixteen directions with strictly increasing
+//! arguments, u_{c+8} = −u_c), checked to contain the image of the piece (a rigorous lower bound
+//! of Re(conj(u_c)·P) > 0 on the piece).
 //! On piece k a continuous branch of arg P stays in the open arc of length π centred at a lifted
 //! normal direction C_k. Consecutive pieces share an endpoint whose value lies in both arcs, so
 //! |C_{k+1} − C_k| < π; by the monotonicity of the normals' arguments the step is the
@@ -28,8 +29,11 @@ use crate::model::number::parse_exact;
 use crate::model::Model;
 
 /// Checks a [`RootCountClaim`] against `model`: rebuilds the component's characteristic function,
-/// re-evaluates it on every stored piece, checks each label and recomputes the winding number.
-/// `Ok(())` only if the claim is proven; otherwise the reason (which piece, which check).
+/// checks that the stored pieces tile the rectangle's boundary (exact rationals, counterclockwise,
+/// or its upper half with `conjugate_symmetric`), re-evaluates P on every piece, checks each label
+/// and recomputes the winding number from the labels; with `half_plane_radius`, also re-proves the
+/// a-priori modulus bound ([`modulus_margin`]). `Ok(())` only if the claim is proven; otherwise
+/// the reason (which piece, which check). Depends on nothing in `spectrum`.
 pub fn check_root_count(claim: &RootCountClaim, model: &Model) -> Result<(), String> {
     let comp = model
         .component(&claim.component)
