@@ -205,3 +205,47 @@ fn cli_bad_rect_is_bad_input() {
     ]);
     assert_eq!(code, 2);
 }
+
+#[test]
+fn cli_verify_accepts_certificate_and_rejects_tampered_one() {
+    let (code, out, err) = run(&[
+        "certify",
+        "roots",
+        "--component",
+        "V3",
+        "--alpha",
+        "9",
+        "--rect",
+        "-2,2,-0.5,8",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let dir = std::env::temp_dir().join(format!("hopfcert_roots_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.json");
+    std::fs::write(&good, &out).unwrap();
+    let (code, vout, verr) = run(&["verify", good.to_str().unwrap()]);
+    assert_eq!(code, 0, "{vout}{verr}");
+    // flip one label to the opposite half-plane; separately, move a corner point
+    let mut v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let labels = v["claims"][0]["edges"][0]["labels"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let first = Label::from_char(labels.chars().next().unwrap()).unwrap();
+    let flipped: String = std::iter::once(first.opposite().as_char())
+        .chain(labels.chars().skip(1))
+        .collect();
+    v["claims"][0]["edges"][0]["labels"] = flipped.into();
+    let bad = dir.join("bad_label.json");
+    std::fs::write(&bad, v.to_string()).unwrap();
+    let (code, vout, _) = run(&["verify", bad.to_str().unwrap()]);
+    assert_eq!(code, 1, "{vout}");
+    let mut v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    v["claims"][0]["edges"][0]["points"][0] = "-1.5".into();
+    let bad = dir.join("bad_point.json");
+    std::fs::write(&bad, v.to_string()).unwrap();
+    let (code, vout, _) = run(&["verify", bad.to_str().unwrap()]);
+    assert_eq!(code, 1, "{vout}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
