@@ -1,15 +1,17 @@
 //! Rigorous root counts in rectangles by the argument principle.
 //!
-//! Each side of the rectangle is bisected adaptively until the interval image of every piece
-//! under P(α, ·) lies in an open half-plane (`Re > 0`, `Im > 0`, `Re < 0` or `Im < 0`); the
-//! winding number then follows exactly from the sequence of half-plane labels (see
-//! [`crate::verify::roots`], whose piece test and winding rule this search uses, so the recorded
-//! subdivision re-verifies). Piece images use the mean-value form with P_λ from the jet, so few
-//! pieces suffice. A piece that cannot be resolved down to the minimum width (a root on or
+//! Each side of the rectangle is subdivided adaptively until the interval image of every piece
+//! under P(α, ·) lies in an open half-plane — one of sixteen with exact Gaussian-integer normals
+//! ([`crate::certificate::roots::NORMALS`]); the winding number then follows exactly from the
+//! sequence of half-plane labels (see [`crate::verify::roots`], whose piece test and winding rule
+//! this search uses, so the recorded subdivision re-verifies bit for bit). Piece images use the
+//! mean-value and second-order Taylor forms with P_λ, P_λλ from the jet, projected on the normal
+//! before rounding to a box, so few pieces suffice; piece lengths are predicted from the previous
+//! piece's Taylor form. A piece that cannot be resolved down to the minimum width (a root on or
 //! extremely near the contour) makes the count fail with its location; nothing is guessed.
 //!
-//! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^d`, exact
-//! rationals; the corners are the exact rationals the caller gave.
+//! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^max_depth`,
+//! exact rationals; the corners are the exact rationals the caller gave.
 
 use inari::Interval;
 use rayon::prelude::*;
@@ -20,7 +22,8 @@ use crate::charfn::{CharFn, Compiled, RatInterval};
 use crate::model::exact_string;
 use crate::model::number::parse_exact;
 use crate::verify::roots::{
-    alpha_interval, box_image, half_plane_of, piece_box, rational_interval, winding_quarter_turns,
+    along, along_product, alpha_interval, piece_box, piece_image, rational_interval, winding_steps,
+    PieceImage,
 };
 
 /// A closed rectangle `[re_min, re_max] × [im_min, im_max]` with exact corners,
@@ -106,7 +109,8 @@ impl Rect {
 /// Tuning of the search (none of it affects correctness).
 #[derive(Clone, Debug)]
 pub struct CountOptions {
-    /// Deepest bisection of a side: pieces are never shorter than (side length)·2^−max_depth.
+    /// Pieces are never shorter than (side length)·2^−max_depth (at most 60); a piece that
+    /// short whose image is not in a half-plane makes the count fail (root on the contour).
     pub max_depth: u32,
     /// Use P(α, λ̄) = conj P(α, λ) (real coefficients) on rectangles symmetric about the real axis:
     /// only the upper half of the boundary is subdivided.
@@ -145,6 +149,8 @@ pub struct CertifiedCount {
     /// Only the upper half of the boundary is stored (see [`RootCountClaim`]).
     pub symmetric: bool,
     pub edges: Vec<EdgeSubdivision>,
+    /// How many piece images the search evaluated (accepted and rejected); informative.
+    pub evaluations: usize,
 }
 
 impl CertifiedCount {
@@ -184,6 +190,9 @@ pub struct Unresolved {
     /// The piece, as a box: `[re_lo, re_hi] × [im_lo, im_hi]` (containing the exact piece).
     pub re: [f64; 2],
     pub im: [f64; 2],
+    /// The enclosure of P there is unbounded: double precision overflows (|P| beyond ~1e308),
+    /// so nothing can be said, root or not.
+    pub overflow: bool,
 }
 
 /// Why a root count is not certified.
@@ -198,6 +207,16 @@ pub enum CountError {
 impl std::fmt::Display for CountError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            CountError::OnContour(u) if u.overflow => write!(
+                f,
+                "P overflows double precision on the {} side near Re λ ∈ [{}, {}], \
+                 Im λ ∈ [{}, {}]: choose a smaller rectangle",
+                u.side.as_str(),
+                u.re[0],
+                u.re[1],
+                u.im[0],
+                u.im[1]
+            ),
             CountError::OnContour(u) => write!(
                 f,
                 "a root may lie on the contour: on the {} side near Re λ ∈ [{}, {}], Im λ ∈ [{}, {}] \
@@ -278,10 +297,48 @@ impl Positions {
     }
 }
 
-/// Subdivides the positions [k0, k1] of one side; appends (end position, label) of each accepted
-/// piece in order. Fails with the first unresolved piece.
+/// Safety factor on the predicted piece length.
+const PREDICT: f64 = 0.8;
+
+/// Heuristic (search only): by what factor the piece could be lengthened and still pass the
+/// Taylor-form test of the label nearest to P(m); `None` without a finite prediction. With the projected value v, linear part a·r and
+/// quadratic part b·r² (r the half-length), the test holds while v > a·r + b·r².
+fn step_scale(img: &PieceImage) -> Option<f64> {
+    let (x, y) = (img.v_m.re.mid(), img.v_m.im.mid());
+    if !(x.is_finite() && y.is_finite()) || (x == 0.0 && y == 0.0) {
+        return None;
+    }
+    let n = f64::from(Label::N);
+    let c = (y.atan2(x) / std::f64::consts::TAU * n)
+        .round()
+        .rem_euclid(n) as u8;
+    let l = Label::new(c)?;
+    let u = l.normal();
+    let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+    let v = along(u, &img.v_m).mid();
+    let a = along_product(u, &img.d_m, &img.s).mag();
+    let b = along_product(u, &img.dd_b.scale(&half), &img.s2).mag();
+    if !(v > 0.0 && v.is_finite() && a.is_finite() && b.is_finite()) {
+        return None;
+    }
+    // largest t with a·t + b·t² < v (t = 1 is the current piece)
+    let t = if b > 0.0 {
+        (-a + (a * a + 4.0 * b * v).sqrt()) / (2.0 * b)
+    } else if a > 0.0 {
+        v / a
+    } else {
+        f64::INFINITY
+    };
+    (!t.is_nan()).then_some(t)
+}
+
+/// Walks the positions [k0, k1] of one side, each piece's length predicted from the previous
+/// piece's Taylor form ([`step_scale`]), at most halved after a rejection (lengths are multiples
+/// of `grid`, never shorter). Appends
+/// (end position, label) of each accepted piece in order and counts the evaluations. Fails with
+/// the first piece that cannot be resolved at the minimum length `grid`.
 #[allow(clippy::too_many_arguments)]
-fn subdivide(
+fn walk(
     f: &Compiled<Interval>,
     alpha: &Interval,
     side: Side,
@@ -289,58 +346,62 @@ fn subdivide(
     pos: &Positions,
     k0: u64,
     k1: u64,
-    a: Interval,
-    b: Interval,
-    depth: u32,
-    max_depth: u32,
+    grid: u64,
     out: &mut Vec<(u64, Label)>,
+    evals: &mut usize,
 ) -> Result<(), Unresolved> {
-    let bx = piece_box(side, fixed, a, b);
-    let img = box_image(f, alpha, &bx);
-    if let Some(l) = half_plane_of(&img) {
-        out.push((k1, l));
-        return Ok(());
+    let snap = |h: f64| -> u64 {
+        let g = (h / grid as f64).floor();
+        if g.is_nan() || g < 1.0 {
+            grid
+        } else if g >= ((k1 - k0) / grid) as f64 {
+            k1 - k0
+        } else {
+            g as u64 * grid
+        }
+    };
+    let mut p = k0;
+    let mut a = pos.interval(k0);
+    let mut h = k1 - k0;
+    while p < k1 {
+        // End the piece on a multiple of a power of two ≥ grid near h/32, so that the endpoints
+        // have few significant bits (short exact decimals in the certificate).
+        let mut q = p + h.min(k1 - p);
+        if q < k1 {
+            let t = ((q - p) / 32).max(grid);
+            let quantum = 1u64 << (63 - t.leading_zeros());
+            q = q / quantum * quantum;
+        }
+        let h_now = q - p;
+        let b = pos.interval(q);
+        let bx = piece_box(side, fixed, a, b);
+        let img = piece_image(f, alpha, &bx);
+        *evals += 1;
+        if let Some(l) = img.best_label() {
+            out.push((q, l));
+            p = q;
+            a = b;
+            // no prediction (e.g. an overflowing enclosure): grow by 5/4
+            let t = step_scale(&img).map_or(1.25, |t| (PREDICT * t).clamp(0.5, 4.0));
+            h = snap(h_now as f64 * t);
+        } else {
+            if h_now <= grid {
+                let finite = |x: Interval| x.inf().is_finite() && x.sup().is_finite();
+                return Err(Unresolved {
+                    side,
+                    re: [bx.re.inf(), bx.re.sup()],
+                    im: [bx.im.inf(), bx.im.sup()],
+                    overflow: !(finite(img.v_m.re) && finite(img.v_m.im)),
+                });
+            }
+            let t = step_scale(&img).map_or(0.5, |t| (PREDICT * t).clamp(0.0, 0.5));
+            h = snap(h_now as f64 * t).min(snap(h_now as f64 / 2.0));
+        }
     }
-    if depth >= max_depth || k1 - k0 < 2 {
-        return Err(Unresolved {
-            side,
-            re: [bx.re.inf(), bx.re.sup()],
-            im: [bx.im.inf(), bx.im.sup()],
-        });
-    }
-    let km = k0 + (k1 - k0) / 2;
-    let m = pos.interval(km);
-    subdivide(
-        f,
-        alpha,
-        side,
-        fixed,
-        pos,
-        k0,
-        km,
-        a,
-        m,
-        depth + 1,
-        max_depth,
-        out,
-    )?;
-    subdivide(
-        f,
-        alpha,
-        side,
-        fixed,
-        pos,
-        km,
-        k1,
-        m,
-        b,
-        depth + 1,
-        max_depth,
-        out,
-    )
+    Ok(())
 }
 
-/// The side split first into 2^INITIAL_DEPTH equal pieces (units of parallel work).
+/// Each side is split first into 2^INITIAL_DEPTH equal chunks (units of parallel work).
 const INITIAL_DEPTH: u32 = 3;
 
 fn subdivide_edge(
@@ -348,41 +409,33 @@ fn subdivide_edge(
     alpha: &Interval,
     job: &EdgeJob,
     opts: &CountOptions,
-) -> Result<EdgeSubdivision, Unresolved> {
+) -> Result<(EdgeSubdivision, usize), Unresolved> {
     let pos = Positions::new(&job.start, &job.end);
     let fixed = rational_interval(&job.fixed);
     let max_depth = opts.max_depth.min(POS_BITS - 2);
     let init = INITIAL_DEPTH.min(max_depth);
     let step = 1u64 << (POS_BITS - init);
+    let grid = 1u64 << (POS_BITS - max_depth);
     let chunks: Vec<(u64, u64)> = (0..(1u64 << init))
         .map(|i| (i * step, (i + 1) * step))
         .collect();
-    let run = |&(k0, k1): &(u64, u64)| -> Result<Vec<(u64, Label)>, Unresolved> {
+    let run = |&(k0, k1): &(u64, u64)| -> Result<(Vec<(u64, Label)>, usize), Unresolved> {
         let mut out = Vec::new();
-        subdivide(
-            f,
-            alpha,
-            job.side,
-            fixed,
-            &pos,
-            k0,
-            k1,
-            pos.interval(k0),
-            pos.interval(k1),
-            init,
-            max_depth,
-            &mut out,
+        let mut evals = 0;
+        walk(
+            f, alpha, job.side, fixed, &pos, k0, k1, grid, &mut out, &mut evals,
         )?;
-        Ok(out)
+        Ok((out, evals))
     };
-    let parts: Vec<Vec<(u64, Label)>> = if opts.parallel {
+    let parts: Vec<(Vec<(u64, Label)>, usize)> = if opts.parallel {
         chunks.par_iter().map(run).collect::<Result<_, _>>()?
     } else {
         chunks.iter().map(run).collect::<Result<_, _>>()?
     };
     let mut points = vec![job.start.clone()];
     let mut labels = Vec::new();
-    for (k, l) in parts.into_iter().flatten() {
+    let evaluations = parts.iter().map(|p| p.1).sum();
+    for (k, l) in parts.into_iter().flat_map(|p| p.0) {
         points.push(if k == 1u64 << POS_BITS {
             job.end.clone()
         } else {
@@ -390,12 +443,15 @@ fn subdivide_edge(
         });
         labels.push(l);
     }
-    Ok(EdgeSubdivision {
-        side: job.side,
-        fixed: job.fixed.clone(),
-        points,
-        labels,
-    })
+    Ok((
+        EdgeSubdivision {
+            side: job.side,
+            fixed: job.fixed.clone(),
+            points,
+            labels,
+        },
+        evaluations,
+    ))
 }
 
 /// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
@@ -453,7 +509,7 @@ pub fn count_in_rect(
     });
     let alpha_iv = alpha_interval(alpha);
     let compiled = f.compile::<Interval>(53);
-    let edges: Vec<EdgeSubdivision> = if opts.parallel {
+    let edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
         jobs.par_iter()
             .map(|j| subdivide_edge(&compiled, &alpha_iv, j, opts))
             .collect::<Result<_, _>>()
@@ -463,6 +519,8 @@ pub fn count_in_rect(
             .collect::<Result<_, _>>()
     }
     .map_err(CountError::OnContour)?;
+    let evaluations = edges.iter().map(|e| e.1).sum();
+    let edges: Vec<EdgeSubdivision> = edges.into_iter().map(|e| e.0).collect();
     let mut seq: Vec<Label> = edges
         .iter()
         .flat_map(|e| e.labels.iter().copied())
@@ -471,8 +529,8 @@ pub fn count_in_rect(
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let quarters = winding_quarter_turns(&seq).map_err(CountError::Invalid)?;
-    let count = u64::try_from(quarters / 4)
+    let steps = winding_steps(&seq).map_err(CountError::Invalid)?;
+    let count = u64::try_from(steps / i64::from(Label::N))
         .map_err(|_| CountError::Invalid("negative winding number (inconsistent)".into()))?;
     Ok(CertifiedCount {
         count,
@@ -480,6 +538,7 @@ pub fn count_in_rect(
         rect: r,
         symmetric,
         edges,
+        evaluations,
     })
 }
 
