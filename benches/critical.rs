@@ -49,7 +49,12 @@ fn mpmath_anchor() -> Option<f64> {
     let mut best: Option<f64> = None;
     for _ in 0..3 {
         let o = Command::new("python3").arg(script).output().ok()?;
-        let t: f64 = String::from_utf8_lossy(&o.stdout).lines().last()?.trim().parse().ok()?;
+        let t: f64 = String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .last()?
+            .trim()
+            .parse()
+            .ok()?;
         best = Some(best.map_or(t, |b| b.min(t)));
     }
     best
@@ -59,15 +64,24 @@ fn main() {
     // `cargo test --benches` runs benches with `--test`-like flags; keep that quick
     let quick = std::env::args().any(|a| a == "--test");
     let (n1, n2) = if quick { (50, 10) } else { (1000, 100) };
-    println!("critical set of UAV V2 (distributed kind), best of 5 runs, {} threads", rayon::current_num_threads());
+    println!(
+        "critical set of UAV V2 (distributed kind), best of 5 runs, {} threads",
+        rayon::current_num_threads()
+    );
     let t = run(n1, None, false);
     println!("  {n1:>5} critical points, double precision, Krawczyk + completeness: {:>9.3} ms  (target < 100 ms for 1000)", t.as_secs_f64() * 1e3);
     let t = run(n1, None, true);
-    println!("  {n1:>5} critical points, double precision, with crossings:          {:>9.3} ms", t.as_secs_f64() * 1e3);
+    println!(
+        "  {n1:>5} critical points, double precision, with crossings:          {:>9.3} ms",
+        t.as_secs_f64() * 1e3
+    );
     let t30 = run(n2, Some(30), false);
     println!("  {n2:>5} critical points, 30 digits (MPFR), Krawczyk + completeness:   {:>9.3} ms  (target < 100 ms for 100)", t30.as_secs_f64() * 1e3);
     let t30c = run(n2, Some(30), true);
-    println!("  {n2:>5} critical points, 30 digits (MPFR), with crossings:          {:>9.3} ms", t30c.as_secs_f64() * 1e3);
+    println!(
+        "  {n2:>5} critical points, 30 digits (MPFR), with crossings:          {:>9.3} ms",
+        t30c.as_secs_f64() * 1e3
+    );
     if quick {
         return;
     }

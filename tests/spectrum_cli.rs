@@ -19,7 +19,10 @@ fn stderr(o: &Output) -> String {
 }
 
 fn root(p: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(p).display().to_string()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(p)
+        .display()
+        .to_string()
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -43,7 +46,15 @@ fn committed_certificates_verify() {
 
 #[test]
 fn critical_json_has_contract_fields() {
-    let o = run(&["certify", "crossing", "--component", "V2", "--count", "3", "--json"]);
+    let o = run(&[
+        "certify",
+        "crossing",
+        "--component",
+        "V2",
+        "--count",
+        "3",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["format"], "hopfcert-certificate");
@@ -66,7 +77,15 @@ fn critical_json_has_contract_fields() {
 fn critical_digits_and_beta_max() {
     let f = tmp("v3.json");
     let o = run(&[
-        "certify", "critical", "--component", "V3", "--beta-max", "20", "--digits", "40", "-o",
+        "certify",
+        "critical",
+        "--component",
+        "V3",
+        "--beta-max",
+        "20",
+        "--digits",
+        "40",
+        "-o",
         f.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
@@ -85,8 +104,16 @@ fn stability_json() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["certified"], true);
     assert_eq!(v["first_component"], "V2");
-    let lo: f64 = v["stable_for_alpha_below"][0].as_str().unwrap().parse().unwrap();
-    let hi: f64 = v["stable_for_alpha_below"][1].as_str().unwrap().parse().unwrap();
+    let lo: f64 = v["stable_for_alpha_below"][0]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let hi: f64 = v["stable_for_alpha_below"][1]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!(lo <= 6.010929581875344 && 6.010929581875343 <= hi);
 }
 
@@ -96,7 +123,10 @@ fn certify_all_writes_a_verifiable_certificate() {
     let o = run(&["certify", "all", "-o", f.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s = stdout(&o);
-    assert!(s.contains("first loss of stability: Hopf bifurcation on V2"), "{s}");
+    assert!(
+        s.contains("first loss of stability: Hopf bifurcation on V2"),
+        "{s}"
+    );
     assert!(s.contains("component V0") && s.contains("component V3"));
     assert!(s.contains("time:"));
     let o = run(&["verify", f.to_str().unwrap()]);
@@ -137,9 +167,23 @@ fn bad_inputs_are_clear_errors() {
     let o = run(&["certify", "critical", "--component", "V9"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("V9"), "{}", stderr(&o));
-    let o = run(&["certify", "critical", "--component", "V2", "--beta-max", "-3"]);
+    let o = run(&[
+        "certify",
+        "critical",
+        "--component",
+        "V2",
+        "--beta-max",
+        "-3",
+    ]);
     assert_eq!(o.status.code(), Some(2));
-    let o = run(&["certify", "critical", "--component", "V2", "--beta-max", "abc"]);
+    let o = run(&[
+        "certify",
+        "critical",
+        "--component",
+        "V2",
+        "--beta-max",
+        "abc",
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--beta-max"));
     let o = run(&["certify", "critical", "--component", "V2", "--count", "0"]);
@@ -163,9 +207,19 @@ fn non_affine_model_is_not_certified() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let comp = stdout(&o)
         .lines()
-        .find_map(|l| l.trim().strip_prefix("P_").map(|r| r.split('(').next().unwrap().to_string()))
+        .find_map(|l| {
+            l.trim()
+                .strip_prefix("P_")
+                .map(|r| r.split('(').next().unwrap().to_string())
+        })
         .unwrap();
-    let o = run(&["certify", "critical", f.to_str().unwrap(), "--component", &comp]);
+    let o = run(&[
+        "certify",
+        "critical",
+        f.to_str().unwrap(),
+        "--component",
+        &comp,
+    ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("affine"), "{}", stderr(&o));
 }

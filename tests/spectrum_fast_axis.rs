@@ -10,15 +10,22 @@ use rand::{Rng, SeedableRng};
 
 fn within(x: &CInterval, y: &MpCInterval) -> bool {
     // the MP point value (tiny box) must lie inside the double enclosure
-    x.re.inf() <= y.re.inf_f64() && y.re.sup_f64() <= x.re.sup()
-        && x.im.inf() <= y.im.inf_f64() && y.im.sup_f64() <= x.im.sup()
+    x.re.inf() <= y.re.inf_f64()
+        && y.re.sup_f64() <= x.re.sup()
+        && x.im.inf() <= y.im.inf_f64()
+        && y.im.sup_f64() <= x.im.sup()
 }
 
 #[test]
 fn fast_axis_encloses_mpfr_values() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-    for f in ["uav_octahedron.toml", "markets_chartists.toml", "markets_momentum.toml", "wright.toml"] {
+    for f in [
+        "uav_octahedron.toml",
+        "markets_chartists.toml",
+        "markets_momentum.toml",
+        "wright.toml",
+    ] {
         let m = hopfcert::model::load(&dir.join(f)).unwrap();
         for c in &m.components {
             let s = split_affine(&m.charfn(c)).unwrap();
@@ -34,15 +41,30 @@ fn fast_axis_encloses_mpfr_values() {
                     let x = lo + t * w;
                     let bm = MpInterval::from_f64(x, 200);
                     let g = s.axis_jet::<MpCInterval>(&bm);
-                    for (a, e) in [(&j.q, &g.q), (&j.q1, &g.q1), (&j.q2, &g.q2), (&j.r, &g.r), (&j.r1, &g.r1), (&j.r2, &g.r2)] {
+                    for (a, e) in [
+                        (&j.q, &g.q),
+                        (&j.q1, &g.q1),
+                        (&j.q2, &g.q2),
+                        (&j.r, &g.r),
+                        (&j.r1, &g.r1),
+                        (&j.r2, &g.r2),
+                    ] {
                         assert!(within(a, e), "{f} {}: β = {x}: {a:?} ∌ {e:?}", c.name);
                     }
                 }
                 // and it is not much wider than the generic double evaluation
                 let gd = s.axis_jet::<CInterval>(&b);
-                assert!(j.g().wid_f64() <= 4.0 * gd.g().wid_f64() + 1e-11 * (1.0 + lo), "{f}: width {b:?} {:?} {:?}", j.g(), gd.g());
+                assert!(
+                    j.g().wid_f64() <= 4.0 * gd.g().wid_f64() + 1e-11 * (1.0 + lo),
+                    "{f}: width {b:?} {:?} {:?}",
+                    j.g(),
+                    gd.g()
+                );
             }
-            assert!(checked > 100, "{f}: only {checked} pieces were fast-evaluated");
+            assert!(
+                checked > 100,
+                "{f}: only {checked} pieces were fast-evaluated"
+            );
         }
     }
     let _ = <CInterval as ComplexScalar>::zero(53);

@@ -24,7 +24,12 @@ fn reference(file: &str) -> Value {
 }
 
 fn example(file: &str) -> Model {
-    model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(file)).unwrap()
+    model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples")
+            .join(file),
+    )
+    .unwrap()
 }
 
 fn q(s: &str) -> Rational {
@@ -45,7 +50,7 @@ fn component_by_aj<'a>(m: &'a Model, aj: &str) -> &'a Component {
 
 /// `lo ≤ x ≤ hi` for the decimal interval `iv`, widened by `rel_slack·|x|`.
 fn inside(iv: &[String; 2], x: &Rational, rel_slack: &Rational) -> bool {
-    let slack = Rational::from(x.clone().abs() * rel_slack);
+    let slack = x.clone().abs() * rel_slack;
     q(&iv[0]) - slack.clone() <= *x && *x <= q(&iv[1]) + slack
 }
 
@@ -76,19 +81,38 @@ fn check_application(model_file: &str, ref_file: &str) {
         .unwrap();
         assert!(run.problems.is_empty(), "{:?}", run.problems);
         let pts = rc["critical_points"].as_array().unwrap();
-        assert_eq!(run.points.len(), pts.len(), "{model_file} a_j = {}", rc["a_j"]);
+        assert_eq!(
+            run.points.len(),
+            pts.len(),
+            "{model_file} a_j = {}",
+            rc["a_j"]
+        );
         let zero = Rational::new();
         for (c, p) in run.points.iter().zip(pts) {
             let beta = q(p["beta"].as_str().unwrap());
             let alpha = q(p["alpha"].as_str().unwrap());
             assert_eq!(c.n as u64, p["n"].as_u64().unwrap());
-            assert!(inside(&c.beta, &beta, &zero), "{model_file} n={} β {:?} ∌ {beta}", c.n, c.beta);
-            assert!(inside(&c.alpha, &alpha, &zero), "{model_file} n={} α {:?}", c.n, c.alpha);
+            assert!(
+                inside(&c.beta, &beta, &zero),
+                "{model_file} n={} β {:?} ∌ {beta}",
+                c.n,
+                c.beta
+            );
+            assert!(
+                inside(&c.alpha, &alpha, &zero),
+                "{model_file} n={} α {:?}",
+                c.n,
+                c.alpha
+            );
             let x = c.crossing.as_ref().unwrap();
             assert_eq!(x.sign as i64, p["crossing_sign"].as_i64().unwrap());
             assert_eq!(x.crossing_number, p["crossing_number_t"].as_i64().unwrap());
             let re = q(p["re_dlambda_dalpha"].as_str().unwrap());
-            assert!(inside(&x.re_dlambda_dalpha, &re, &Rational::from((1, 1_000_000_000_000u64))));
+            assert!(inside(
+                &x.re_dlambda_dalpha,
+                &re,
+                &Rational::from((1, 1_000_000_000_000u64))
+            ));
         }
         // completeness: the 12 listed points are all critical points up to the cover's end
         let last = q(pts.last().unwrap()["beta"].as_str().unwrap());
@@ -104,7 +128,10 @@ fn uav_octahedron_first_12_per_component() {
 
 #[test]
 fn markets_chartists_first_12_per_component() {
-    check_application("markets_chartists.toml", "markets_chartists_pseudoneutral.json");
+    check_application(
+        "markets_chartists.toml",
+        "markets_chartists_pseudoneutral.json",
+    );
 }
 
 #[test]
@@ -112,7 +139,12 @@ fn markets_momentum_first_12_per_component() {
     check_application("markets_momentum.toml", "markets_momentum_neutral.json");
 }
 
-fn digits_run(model_file: &str, ref_file: &str, which: usize, count: usize) -> Vec<(CriticalPointClaim, Value)> {
+fn digits_run(
+    model_file: &str,
+    ref_file: &str,
+    which: usize,
+    count: usize,
+) -> Vec<(CriticalPointClaim, Value)> {
     let m = example(model_file);
     let r = reference(ref_file);
     let rc = &r["components"][which];
@@ -142,7 +174,11 @@ fn check_digits(model_file: &str, ref_file: &str, which: usize, count: usize) {
         assert_eq!(c.digits, Some(40));
         for (iv, key) in [(&c.beta, "beta"), (&c.alpha, "alpha")] {
             let x = q(p[key].as_str().unwrap());
-            assert!(inside(iv, &x, &slack), "{model_file} n={} {key}: {iv:?} vs {x}", c.n);
+            assert!(
+                inside(iv, &x, &slack),
+                "{model_file} n={} {key}: {iv:?} vs {x}",
+                c.n
+            );
             assert!(rel_width(iv) <= 1e-38, "{key} width {}", rel_width(iv));
         }
         let re = q(p["re_dlambda_dalpha"].as_str().unwrap());
@@ -154,17 +190,32 @@ fn check_digits(model_file: &str, ref_file: &str, which: usize, count: usize) {
 
 #[test]
 fn uav_digits_40() {
-    check_digits("uav_octahedron.toml", "uav_octahedron_distributed.json", 1, 12);
+    check_digits(
+        "uav_octahedron.toml",
+        "uav_octahedron_distributed.json",
+        1,
+        12,
+    );
 }
 
 #[test]
 fn chartists_digits_40() {
-    check_digits("markets_chartists.toml", "markets_chartists_pseudoneutral.json", 1, 4);
+    check_digits(
+        "markets_chartists.toml",
+        "markets_chartists_pseudoneutral.json",
+        1,
+        4,
+    );
 }
 
 #[test]
 fn momentum_digits_40() {
-    check_digits("markets_momentum.toml", "markets_momentum_neutral.json", 1, 4);
+    check_digits(
+        "markets_momentum.toml",
+        "markets_momentum_neutral.json",
+        1,
+        4,
+    );
 }
 
 #[test]
@@ -209,8 +260,11 @@ fn seed_printed_values_truncated() {
         for (iv, printed) in [(&c.alpha, alpha), (&c.beta, beta)] {
             let decimals = printed.split('.').nth(1).unwrap().len() as u32;
             let lo = q(printed);
-            let hi = Rational::from(&lo + Rational::from((1, 10u64.pow(decimals))));
-            assert!(q(&iv[0]) >= lo && q(&iv[1]) < hi, "{name}: {iv:?} vs {printed}");
+            let hi = lo.clone() + Rational::from((1, 10u64.pow(decimals)));
+            assert!(
+                q(&iv[0]) >= lo && q(&iv[1]) < hi,
+                "{name}: {iv:?} vs {printed}"
+            );
         }
     }
 }

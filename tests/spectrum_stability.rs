@@ -23,7 +23,12 @@ fn reference(file: &str) -> Value {
 }
 
 fn example(file: &str) -> Model {
-    model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(file)).unwrap()
+    model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples")
+            .join(file),
+    )
+    .unwrap()
 }
 
 fn q(s: &str) -> Rational {
@@ -53,11 +58,23 @@ fn check(model_file: &str, ref_file: &str) {
     let r = reference(ref_file);
     let (cert, st) = stability_certificate(&m);
     let rep = verify_certificate(&cert);
-    assert!(rep.ok(), "{:?} {:?}", rep.errors, rep.outcomes.iter().filter(|o| o.result.is_err()).collect::<Vec<_>>());
+    assert!(
+        rep.ok(),
+        "{:?} {:?}",
+        rep.errors,
+        rep.outcomes
+            .iter()
+            .filter(|o| o.result.is_err())
+            .collect::<Vec<_>>()
+    );
     let first = &r["global_alpha_order"]["points"][0];
     let alpha = q(first["alpha"].as_str().unwrap());
     let (lo, hi) = (q(&st.claim.alpha_hat[0]), q(&st.claim.alpha_hat[1]));
-    assert!(lo <= alpha && alpha <= hi, "{model_file}: α̂ {:?} vs {alpha}", st.claim.alpha_hat);
+    assert!(
+        lo <= alpha && alpha <= hi,
+        "{model_file}: α̂ {:?} vs {alpha}",
+        st.claim.alpha_hat
+    );
     assert_eq!(st.claim.loss, "hopf");
     // the first component, matched by a_j
     let label = first["component"].as_str().unwrap();
@@ -67,8 +84,14 @@ fn check(model_file: &str, ref_file: &str) {
         .iter()
         .find(|c| c["label"] == label)
         .unwrap();
-    assert_eq!(a_j_of(&m, &st.claim.first_component), q(rc["a_j"].as_str().unwrap()));
-    assert_eq!(st.claim.first_n, Some(first["n"].as_u64().unwrap() as usize));
+    assert_eq!(
+        a_j_of(&m, &st.claim.first_component),
+        q(rc["a_j"].as_str().unwrap())
+    );
+    assert_eq!(
+        st.claim.first_n,
+        Some(first["n"].as_u64().unwrap() as usize)
+    );
 }
 
 #[test]
@@ -78,7 +101,10 @@ fn uav_stability() {
 
 #[test]
 fn chartists_stability() {
-    check("markets_chartists.toml", "markets_chartists_pseudoneutral.json");
+    check(
+        "markets_chartists.toml",
+        "markets_chartists_pseudoneutral.json",
+    );
 }
 
 #[test]
@@ -179,7 +205,7 @@ fn wright_hopf_points() {
     let pi = rug::Float::with_val(prec, rug::float::Constant::Pi);
     for (k, c) in run.points.iter().enumerate() {
         // π/2 + 2kπ to 200 bits, widened by 2^-150: an enclosure of the exact value
-        let v = Rational::from(pi.to_rational().unwrap() * Rational::from((4 * k as i64 + 1, 2)));
+        let v = pi.to_rational().unwrap() * Rational::from((4 * k as i64 + 1, 2));
         let eps = Rational::from((1, rug::Integer::from(1) << 150));
         for iv in [&c.alpha, &c.beta] {
             assert!(q(&iv[0]) < Rational::from(&v - &eps) && Rational::from(&v + &eps) < q(&iv[1]));

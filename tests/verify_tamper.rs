@@ -70,7 +70,11 @@ fn shifted_box_fails() {
     p.beta = ["3.4375".into(), "3.453125".into()];
     let r = verify_certificate(&c);
     assert!(!r.ok());
-    let why = r.outcomes.iter().find_map(|o| o.result.clone().err()).unwrap();
+    let why = r
+        .outcomes
+        .iter()
+        .find_map(|o| o.result.clone().err())
+        .unwrap();
     assert!(why.contains("Krawczyk"), "{why}");
 }
 
@@ -85,7 +89,10 @@ fn altered_endpoint_fails() {
         let lo = p.beta[0].clone();
         p.beta[1] = lo.clone();
         p.beta[0] = lo;
-        assert!(!verifies(&c), "{digits:?}: degenerate box accepted (was {hi})");
+        assert!(
+            !verifies(&c),
+            "{digits:?}: degenerate box accepted (was {hi})"
+        );
     }
 }
 
@@ -102,7 +109,11 @@ fn flipped_sign_fails() {
 #[test]
 fn wrong_crossing_number_fails() {
     let mut c = certificate("V2", 2, None);
-    first_point(&mut c).crossing.as_mut().unwrap().crossing_number = 1;
+    first_point(&mut c)
+        .crossing
+        .as_mut()
+        .unwrap()
+        .crossing_number = 1;
     assert!(!verifies(&c));
 }
 
@@ -164,7 +175,10 @@ fn cover_tampering_fails() {
 fn altered_model_fails() {
     let mut c = certificate("V2", 2, None);
     c.model.source_toml = c.model.source_toml.replace("a = \"1\"", "a = \"1.5\"");
-    assert!(c.model.source_toml.contains("1.5"), "the model text changed");
+    assert!(
+        c.model.source_toml.contains("1.5"),
+        "the model text changed"
+    );
     assert!(!verifies(&c));
 }
 
@@ -174,6 +188,10 @@ fn unknown_component_fails_cleanly() {
     first_point(&mut c).component = "V9".into();
     let r = verify_certificate(&c);
     assert!(!r.ok());
-    let why = r.outcomes.iter().find_map(|o| o.result.clone().err()).unwrap();
+    let why = r
+        .outcomes
+        .iter()
+        .find_map(|o| o.result.clone().err())
+        .unwrap();
     assert!(why.contains("V9"), "{why}");
 }

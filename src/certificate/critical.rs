@@ -111,10 +111,12 @@ pub struct CompletenessClaim {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct StabilityComponent {
     pub component: String,
-    /// Every root `iβ` of `P_j(α, ·)` with `α ∈ [0, alpha_hat_hi]` has `|β| ≤ frequency_bound`
-    /// (checked by [`FrequencyBound`] on the terms).
+    /// Every root λ of `P_j(α, ·)` with `Re λ ≥ 0` and `α ∈ [0, alpha_hat_hi]` has
+    /// `|λ| < frequency_bound` (exact; `verify` re-proves it with the a-priori modulus bound), so
+    /// every imaginary root `iβ` there has `|β| < frequency_bound`.
     pub frequency_bound: String,
-    /// Certified: `P_j(α, 0) ≠ 0` for all `α ∈ [0, alpha_hat]`, unless `steady_state_alpha` is set.
+    /// The steady-state α (`P_j(α, 0) = 0`, α > 0) when there is one; otherwise
+    /// `P_j(α, 0) ≠ 0` for all `α ∈ [0, alpha_hat]` (checked by `verify`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steady_state_alpha: Option<DecInterval>,
 }

@@ -103,7 +103,10 @@ pub fn parse_dec<R: crate::interval::RealScalar>(s: &[String; 2], prec: u32) -> 
     if prec <= 53 {
         let (a, b) = (crate::interval::rat_down(&lo), crate::interval::rat_up(&hi));
         if !(a.is_finite() && b.is_finite()) {
-            return Err(format!("interval [{}, {}] is out of the double range", s[0], s[1]));
+            return Err(format!(
+                "interval [{}, {}] is out of the double range",
+                s[0], s[1]
+            ));
         }
         return Ok(R::from_f64_bounds(a, b, 53));
     }

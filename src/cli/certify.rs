@@ -45,7 +45,9 @@ pub fn parse_range(count: Option<usize>, beta_max: Option<&str>) -> Result<Range
             if v.is_finite() && v > 0.0 {
                 Ok(Range::BetaMax(v))
             } else {
-                Err(format!("--beta-max must be a positive finite number, got {b:?}"))
+                Err(format!(
+                    "--beta-max must be a positive finite number, got {b:?}"
+                ))
             }
         }
         (None, None) => Ok(Range::Count(DEFAULT_COUNT)),
@@ -59,11 +61,7 @@ pub fn certain_digits(iv: &[String; 2]) -> String {
     if a == b {
         return a.clone();
     }
-    let n = a
-        .chars()
-        .zip(b.chars())
-        .take_while(|(x, y)| x == y)
-        .count();
+    let n = a.chars().zip(b.chars()).take_while(|(x, y)| x == y).count();
     let p: String = a.chars().take(n).collect();
     if p.is_empty() || p == "-" {
         format!("[{a}, {b}]")
@@ -204,7 +202,10 @@ fn add_runs(cert: &mut Certificate, runs: &[ComponentRun]) {
             run.component.clone(),
             serde_json::Value::String(run.completeness.beta_max.clone()),
         );
-        if min.as_ref().is_none_or(|(b, _)| run.set.complete_up_to < *b) {
+        if min
+            .as_ref()
+            .is_none_or(|(b, _)| run.set.complete_up_to < *b)
+        {
             min = Some((run.set.complete_up_to, run.completeness.beta_max.clone()));
         }
     }
@@ -226,12 +227,18 @@ fn add_stability(cert: &mut Certificate, st: &Stability) {
     add_runs(cert, &st.runs);
     cert.claims.push(Claim::Stability(st.claim.clone()));
     let c = &st.claim;
+    cert.summary.insert(
+        "stable_for_alpha_below".into(),
+        serde_json::json!(c.alpha_hat),
+    );
+    cert.summary.insert(
+        "first_component".into(),
+        serde_json::json!(c.first_component),
+    );
     cert.summary
-        .insert("stable_for_alpha_below".into(), serde_json::json!(c.alpha_hat));
+        .insert("certified".into(), serde_json::json!(true));
     cert.summary
-        .insert("first_component".into(), serde_json::json!(c.first_component));
-    cert.summary.insert("certified".into(), serde_json::json!(true));
-    cert.summary.insert("loss".into(), serde_json::json!(c.loss));
+        .insert("loss".into(), serde_json::json!(c.loss));
     if let Some(n) = c.first_n {
         cert.summary.insert("first_n".into(), serde_json::json!(n));
     }
@@ -273,7 +280,8 @@ fn stability_text(st: &Stability) -> String {
 
 fn not_certified_doc(m: &Model, e: &StabilityError) -> Certificate {
     let mut cert = Certificate::new(m);
-    cert.summary.insert("certified".into(), serde_json::json!(false));
+    cert.summary
+        .insert("certified".into(), serde_json::json!(false));
     cert.summary
         .insert("reason".into(), serde_json::json!(e.to_string()));
     cert
@@ -326,7 +334,8 @@ fn all(a: AllArgs) -> i32 {
         Err(e) => {
             code = EXIT_NOT_CERTIFIED;
             text.push_str(&format!("stability: {e}\n"));
-            cert.summary.insert("certified".into(), serde_json::json!(false));
+            cert.summary
+                .insert("certified".into(), serde_json::json!(false));
             cert.summary
                 .insert("reason".into(), serde_json::json!(e.to_string()));
             let opts = Options {

@@ -154,6 +154,8 @@ pub fn r_zero_beta<R: RealScalar>(k: u64, tau: &Rational, prec: u32) -> R {
 
 type Iv = inari::Interval;
 type Ci = crate::interval::CInterval;
+/// `(cos βτ, sin βτ)` per delay.
+type Trig = Vec<(Iv, Iv)>;
 
 /// One term `c · λ^k · K(λ)` of Q or R.
 #[derive(Clone, Debug)]
@@ -215,7 +217,11 @@ impl FastAxis {
                         Some((true, idx(tau)))
                     }
                 };
-                out.push(FastTerm { c, k: t.power, kern });
+                out.push(FastTerm {
+                    c,
+                    k: t.power,
+                    kern,
+                });
             }
             out
         };
@@ -241,7 +247,7 @@ impl FastAxis {
     }
 
     /// `(cos βτ, sin βτ)` over `b` and at the midpoint of `b`, for every delay τ.
-    fn trig(&self, b: Iv) -> (Vec<(Iv, Iv)>, Vec<(Iv, Iv)>) {
+    fn trig(&self, b: Iv) -> (Trig, Trig) {
         let m = b.mid();
         let mi = Iv::from_f64(m, 53);
         let d = b - mi;
@@ -279,7 +285,8 @@ impl FastAxis {
                         // Φ λ = 1 − E  ⇒  Φ' = (τE − Φ)/λ,  Φ'' = (−τ²E − 2Φ')/λ
                         let f0 = (civ(one, Iv::zero(53)) - e) * *inv_lam;
                         let f1 = (ci_scale(&e, tau) - f0) * *inv_lam;
-                        let f2 = (ci_scale(&e, -(tau * tau)) - ci_scale(&f1, Iv::from_f64(2.0, 53)))
+                        let f2 = (ci_scale(&e, -(tau * tau))
+                            - ci_scale(&f1, Iv::from_f64(2.0, 53)))
                             * *inv_lam;
                         (f0, f1, f2)
                     }
@@ -325,13 +332,20 @@ impl FastAxis {
         };
         let [q, q1, q2] = self.sum(&self.q, &lam, &inv, trig);
         let [r, r1, r2] = self.sum(&self.r, &lam, &inv, trig);
-        AxisJet { q, q1, q2, r, r1, r2 }
+        AxisJet {
+            q,
+            q1,
+            q2,
+            r,
+            r1,
+            r2,
+        }
     }
 
     /// The trigonometry of the piece `b`, from which [`FastPiece::jet`] and
     /// [`FastPiece::mid_jet`] follow; `None` near β = 0.
     pub fn piece(&self, b: Iv) -> Option<FastPiece<'_>> {
-        if b.inf() < self.beta_min || !(b.sup() < 1e300) {
+        if b.inf() < self.beta_min || b.sup().is_nan() || b.sup() >= 1e300 {
             return None;
         }
         let (over, at) = self.trig(b);
@@ -346,7 +360,7 @@ impl FastAxis {
     /// Encloses the values and λ-derivatives of Q and R at every `λ = iβ`, β ∈ `b`, and (second)
     /// at the midpoint `b.mid()`; `None` near β = 0 (use [`AffineSplit::axis_jet`] there).
     pub fn jets(&self, b: Iv) -> Option<(AxisJet<Ci>, AxisJet<Ci>)> {
-        if b.inf() < self.beta_min || !(b.sup() < 1e300) {
+        if b.inf() < self.beta_min || b.sup().is_nan() || b.sup() >= 1e300 {
             return None;
         }
         let (over, at) = self.trig(b);
@@ -357,7 +371,7 @@ impl FastAxis {
     /// Encloses the values and λ-derivatives of Q and R at every `λ = iβ`, β ∈ `b`; `None` near
     /// β = 0 (use [`AffineSplit::axis_jet`] there).
     pub fn jet(&self, b: Iv) -> Option<AxisJet<Ci>> {
-        if b.inf() < self.beta_min || !(b.sup() < 1e300) {
+        if b.inf() < self.beta_min || b.sup().is_nan() || b.sup() >= 1e300 {
             return None;
         }
         let (over, _) = self.trig(b);
@@ -405,7 +419,7 @@ fn next_down(x: f64) -> f64 {
 pub fn sin_cos_enclosure(u: Iv) -> (Iv, Iv) {
     let (lo, hi) = (u.inf(), u.sup());
     let du = (Iv::from_f64(hi, 53) - Iv::from_f64(lo, 53)).sup();
-    if !(lo.is_finite() && hi.is_finite()) || lo.abs() > 1e15 || !(du < 1e-3) {
+    if !(lo.is_finite() && hi.is_finite()) || lo.abs() > 1e15 || du.is_nan() || du >= 1e-3 {
         return (u.cos(), u.sin());
     }
     let mut s = rug::Float::with_val(53, lo);

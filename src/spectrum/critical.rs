@@ -15,6 +15,11 @@ use super::krawczyk::{krawczyk, Box2};
 use crate::charfn::{CharFn, Kernel};
 use crate::interval::{CInterval, RealScalar};
 
+/// A piece of the cover with the Krawczyk box of its critical point, if it holds one.
+pub type PieceResult = (CoverPiece, Option<Box2<Interval>>);
+/// The outcome of one piece test: `None` means subdivide.
+type TestOutcome = Option<(Proof, Option<Box2<Interval>>)>;
+
 /// What was proven about one β-piece (mirrors `certificate::critical::PieceProof`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Proof {
@@ -134,7 +139,7 @@ impl Search {
     }
 
     /// Tests one piece; `Ok(None)` means: subdivide.
-    fn test_piece(&self, a: f64, b: f64) -> Result<Option<(Proof, Option<Box2<Interval>>)>, String> {
+    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, String> {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
@@ -335,8 +340,12 @@ impl Search {
             let mut k = xm[i] - (yi(i, 0) * fv[0] + yi(i, 1) * fv[1]);
             for col in 0..2 {
                 let yj = yi(i, 0) * j[0][col] + yi(i, 1) * j[1][col];
-                let m = if i == col { Interval::one(53) - yj } else { -yj };
-                k = k + m * (xs[col] - xm[col]);
+                let m = if i == col {
+                    Interval::one(53) - yj
+                } else {
+                    -yj
+                };
+                k += m * (xs[col] - xm[col]);
             }
             let (c0, r) = (xs[i].mid(), xs[i].rad());
             let half = Interval::from_f64_bounds(c0 - 0.5 * r, c0 + 0.5 * r, 53);
@@ -349,7 +358,7 @@ impl Search {
 
     /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed; if a zero of g sits on a
     /// grid point, retries once with a shifted grid.
-    pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<PieceResult>, CriticalError> {
         self.cover_chunk_grid(lo, hi, 0.0)
             .or_else(|_| self.cover_chunk_grid(lo, hi, 0.381966))
     }
@@ -359,12 +368,16 @@ impl Search {
         lo: f64,
         hi: f64,
         shift: f64,
-    ) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    ) -> Result<Vec<PieceResult>, CriticalError> {
         // left to right with step control: grow the piece after a success, halve it after a
         // failure (endpoints stay dyadic when the chunk's are)
         let mut out = Vec::new();
         let wmax = 4.0 * self.h0;
-        let mut w = if shift == 0.0 { self.h0 } else { self.h0 * shift };
+        let mut w = if shift == 0.0 {
+            self.h0
+        } else {
+            self.h0 * shift
+        };
         let mut a = lo;
         let mut streak = 0u32;
         while a < hi {
@@ -374,10 +387,20 @@ impl Search {
             }
             match self
                 .test_piece(a, b)
-                .map_err(|reason| CriticalError::Undecided { lo: a, hi: b, reason })?
-            {
+                .map_err(|reason| CriticalError::Undecided {
+                    lo: a,
+                    hi: b,
+                    reason,
+                })? {
                 Some((proof, bx)) => {
-                    out.push((CoverPiece { lo: a, hi: b, proof }, bx));
+                    out.push((
+                        CoverPiece {
+                            lo: a,
+                            hi: b,
+                            proof,
+                        },
+                        bx,
+                    ));
                     a = b;
                     // grow only after two successes in a row
                     if streak >= 1 {
@@ -388,13 +411,14 @@ impl Search {
                 None => {
                     streak = 0;
                     w = 0.5 * (b - a);
-                    if !(a + w > a) || w <= 1e-13 * b.abs().max(1.0) {
+                    if a + w <= a || w.is_nan() || w <= 1e-13 * b.abs().max(1.0) {
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
-                            reason: "no test succeeded down to the minimal piece width (a multiple \
+                            reason:
+                                "no test succeeded down to the minimal piece width (a multiple \
                                      or tangential zero, or R and Q vanishing together?)"
-                                .into(),
+                                    .into(),
                         });
                     }
                 }
@@ -404,12 +428,21 @@ impl Search {
     }
 
     /// Covers `[lo, hi]` by chunks in parallel.
-    fn cover_parallel(&self, lo: f64, hi: f64, chunk: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    fn cover_parallel(
+        &self,
+        lo: f64,
+        hi: f64,
+        chunk: f64,
+    ) -> Result<Vec<PieceResult>, CriticalError> {
         let n = (((hi - lo) / chunk).ceil() as usize).max(1);
         let bounds: Vec<(f64, f64)> = (0..n)
             .map(|i| {
                 let a = if i == 0 { lo } else { lo + chunk * i as f64 };
-                let b = if i + 1 == n { hi } else { lo + chunk * (i + 1) as f64 };
+                let b = if i + 1 == n {
+                    hi
+                } else {
+                    lo + chunk * (i + 1) as f64
+                };
                 (a, b)
             })
             .collect();
@@ -425,7 +458,7 @@ impl Search {
         let chunk = self.h0 * 32.0;
         let raw = match range {
             Range::BetaMax(bmax) => {
-                if !(bmax > 0.0) || !bmax.is_finite() {
+                if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
                     return Err(CriticalError::BadRequest(format!(
                         "--beta-max must be a positive number, got {bmax}"
                     )));
@@ -438,11 +471,15 @@ impl Search {
                     Range::Count(n) => (n, self.beta_cap),
                     Range::BetaMax(_) => unreachable!(),
                 };
-                if !(cap > 0.0) {
-                    return Err(CriticalError::BadRequest(format!("β bound {cap} must be positive")));
+                if cap.is_nan() || cap <= 0.0 {
+                    return Err(CriticalError::BadRequest(format!(
+                        "β bound {cap} must be positive"
+                    )));
                 }
                 if n == 0 {
-                    return Err(CriticalError::BadRequest("--count must be at least 1".into()));
+                    return Err(CriticalError::BadRequest(
+                        "--count must be at least 1".into(),
+                    ));
                 }
                 let mut all = Vec::new();
                 let mut found = 0usize;
@@ -515,4 +552,3 @@ fn next_up(x: f64) -> f64 {
     let b = x.to_bits();
     f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
 }
-

@@ -5,9 +5,9 @@
 //! the crossing number is `t = t₋ − t₊ = −sign · m_j`.
 
 use super::krawczyk::Box2;
-use rug::ops::Pow;
 use crate::charfn::CharFn;
 use crate::interval::{ComplexScalar, RealScalar};
+use rug::ops::Pow;
 
 /// A certified crossing.
 #[derive(Clone, Debug, PartialEq)]
@@ -119,7 +119,7 @@ pub fn root_count_crosscheck(
     };
     let bc = snap(beta, &pow10(ke - 3));
     let mag = (dl.0 * dl.0 + dl.1 * dl.1).sqrt();
-    if !(mag > 0.0) || !mag.is_finite() {
+    if mag.is_nan() || mag <= 0.0 || !mag.is_finite() {
         return Err("dλ/dα vanishes".into());
     }
     let kd = (eps.to_f64() / (100.0 * mag)).log10().floor() as i32;

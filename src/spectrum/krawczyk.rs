@@ -16,7 +16,11 @@ pub struct Box2<R> {
 }
 
 /// Contains `F(α, β) = (Re P, Im P)(α, iβ)` for all points of the box.
-pub fn residual<C: ComplexScalar>(p: &CharFn, alpha: &C::Real, beta: &C::Real) -> (C::Real, C::Real) {
+pub fn residual<C: ComplexScalar>(
+    p: &CharFn,
+    alpha: &C::Real,
+    beta: &C::Real,
+) -> (C::Real, C::Real) {
     let prec = beta.prec();
     let lam = C::new(C::Real::zero(prec), beta.clone());
     let v = p.eval::<C>(alpha, &lam);

@@ -21,7 +21,11 @@ pub fn written_digits(digits: u32) -> u32 {
 
 /// The decimal record of `x` (outward, `sig` digits or exact/directed for doubles) and the set it
 /// stands for when read back at `prec` bits: exactly what a certificate records and `verify` reads.
-pub fn record<R: RealScalar>(x: &R, sig: Option<u32>, prec: u32) -> Result<(R, DecInterval), String> {
+pub fn record<R: RealScalar>(
+    x: &R,
+    sig: Option<u32>,
+    prec: u32,
+) -> Result<(R, DecInterval), String> {
     let s = dec_pair(x, sig);
     Ok((parse_dec::<R>(&s, prec)?, s))
 }

@@ -13,8 +13,8 @@ use crate::certificate::critical::{
 };
 use crate::certificate::{dec_pair, dec_pair_f64};
 use crate::charfn::CharFn;
-use crate::interval::{f64_decimal, MpCInterval, RealScalar};
 use crate::interval::real::f64_decimal_directed;
+use crate::interval::{f64_decimal, MpCInterval, RealScalar};
 use crate::model::{Component, Model};
 
 /// What to certify besides the critical set.
@@ -56,10 +56,7 @@ fn crossing_record<R: RealScalar>(
     bx: &Box2<R>,
     m: usize,
     sig: Option<u32>,
-) -> Result<CrossingRecord, String>
-where
-    R: RealScalar,
-{
+) -> Result<CrossingRecord, String> {
     // dispatch on the real type through its complex rectangle
     let c = crossing_generic(p, bx, m).map_err(|e| e.to_string())?;
     Ok(CrossingRecord {

@@ -92,7 +92,10 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
     for comp in &model.components {
         let p = model.charfn(comp);
         let hp = count_right_half_plane(&p, &zero, &copts).map_err(|e| {
-            StabilityError::NotCertified(format!("component {}: root count at α = 0: {e}", comp.name))
+            StabilityError::NotCertified(format!(
+                "component {}: root count at α = 0: {e}",
+                comp.name
+            ))
         })?;
         if hp.count != 0 {
             return Err(StabilityError::UnstableAtZero {
@@ -102,8 +105,9 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
         }
         root_claims.push(hp.to_claim(&comp.name));
         steady.push(
-            steady_state(&p)
-                .map_err(|e| StabilityError::NotCertified(format!("component {}: {e}", comp.name)))?,
+            steady_state(&p).map_err(|e| {
+                StabilityError::NotCertified(format!("component {}: {e}", comp.name))
+            })?,
         );
     }
     // a steady state bounds α̂ from above: no need to look beyond its frequency bound
@@ -120,7 +124,10 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
                 Rational::from_f64(ss_hi).unwrap_or_default(),
             );
             let b = modulus_bound(&p, &arange, &Rational::new()).map_err(|e| {
-                StabilityError::NotCertified(format!("component {}: frequency bound: {e}", comp.name))
+                StabilityError::NotCertified(format!(
+                    "component {}: frequency bound: {e}",
+                    comp.name
+                ))
             })?;
             Range::CountWithin(count, crate::interval::rat_up(&b))
         } else {
@@ -198,7 +205,12 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
     let claim = StabilityClaim {
         alpha_hat: [lo_s, hi_iv[1].clone()],
         first_component: first,
-        loss: if first_n.is_some() { "hopf" } else { "steady_state" }.into(),
+        loss: if first_n.is_some() {
+            "hopf"
+        } else {
+            "steady_state"
+        }
+        .into(),
         first_n,
         components,
     };

@@ -102,17 +102,31 @@ fn check_point_at<R: RealScalar>(
         }
         let re = re_dlambda(p, &alpha, &beta)
             .ok_or("crossing: P_λ may vanish on the box (multiple root)")?;
-        let s = re.sign().ok_or("crossing: the sign of Re dλ/dα is not determined")?;
+        let s = re
+            .sign()
+            .ok_or("crossing: the sign of Re dλ/dα is not determined")?;
         if s != x.sign {
-            return Err(format!("crossing: recorded sign {}, the box gives {s}", x.sign));
+            return Err(format!(
+                "crossing: recorded sign {}, the box gives {s}",
+                x.sign
+            ));
         }
-        let rec: R = parse_dec(&x.re_dlambda_dalpha, prec).map_err(|e| format!("re_dlambda_dalpha: {e}"))?;
+        let rec: R =
+            parse_dec(&x.re_dlambda_dalpha, prec).map_err(|e| format!("re_dlambda_dalpha: {e}"))?;
         if !re.subset(&rec) {
-            return Err("crossing: the enclosure of Re dλ/dα is not inside the recorded interval".into());
+            return Err(
+                "crossing: the enclosure of Re dλ/dα is not inside the recorded interval".into(),
+            );
         }
         let t = -(x.sign as i64) * comp.multiplicity as i64;
         if let Some(chk) = &x.root_count_check {
-            check_root_counts(chk, &claim.component, comp.multiplicity, x.crossing_number, ctx)?;
+            check_root_counts(
+                chk,
+                &claim.component,
+                comp.multiplicity,
+                x.crossing_number,
+                ctx,
+            )?;
         }
         if x.crossing_number != t {
             return Err(format!(
@@ -147,9 +161,14 @@ fn check_root_counts(
         })
     };
     if !find(&chk.alpha_minus, chk.t_minus) || !find(&chk.alpha_plus, chk.t_plus) {
-        return Err("crossing: the root counts of the cross-check are not in the certificate".into());
+        return Err(
+            "crossing: the root counts of the cross-check are not in the certificate".into(),
+        );
     }
-    let (am, ap) = (parse_dec_or_rational(&chk.alpha_minus)?, parse_dec_or_rational(&chk.alpha_plus)?);
+    let (am, ap) = (
+        parse_dec_or_rational(&chk.alpha_minus)?,
+        parse_dec_or_rational(&chk.alpha_plus)?,
+    );
     if am >= ap {
         return Err("crossing: cross-check needs alpha_minus < alpha_plus".into());
     }
@@ -176,7 +195,10 @@ pub fn check_critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result
         }
         check_point_at::<Interval>(claim, &p, comp, ctx)
     } else if claim.precision_bits > 100_000 {
-        Err(format!("precision_bits {} is unreasonable", claim.precision_bits))
+        Err(format!(
+            "precision_bits {} is unreasonable",
+            claim.precision_bits
+        ))
     } else {
         check_point_at::<MpInterval>(claim, &p, comp, ctx)
     }
@@ -329,15 +351,26 @@ pub fn check_completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<()
             Some(p) if p != lo => return Err(format!("{}: gap or overlap in the cover", where_())),
             _ => {}
         }
-        if !(lo < hi) {
+        if lo >= hi || lo.is_nan() || hi.is_nan() {
             return Err(format!("{}: empty or reversed piece", where_()));
         }
         let (lq, hq) = (
             Rational::from_f64(lo).ok_or("not finite")?,
             Rational::from_f64(hi).ok_or("not finite")?,
         );
-        check_piece(&p, &s, lo, hi, &lq, &hq, &pc.proof, ctx, &claim.component, &mut next_n)
-            .map_err(|e| format!("{}: {e}", where_()))?;
+        check_piece(
+            &p,
+            &s,
+            lo,
+            hi,
+            &lq,
+            &hq,
+            &pc.proof,
+            ctx,
+            &claim.component,
+            &mut next_n,
+        )
+        .map_err(|e| format!("{}: {e}", where_()))?;
         prev = Some(hi);
     }
     let last = prev.and_then(Rational::from_f64).ok_or("no end")?;
@@ -402,18 +435,25 @@ fn check_piece(
             if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
             }
-            let (a, b) = (RealScalar::sign(&g_at(s, lo)), RealScalar::sign(&g_at(s, hi)));
+            let (a, b) = (
+                RealScalar::sign(&g_at(s, lo)),
+                RealScalar::sign(&g_at(s, hi)),
+            );
             if a.is_none() || a != b {
                 return Err("g does not have the same strict sign at both ends".into());
             }
         }
         PieceProof::RZero { k } => {
-            let tau = s.r_phi_tau.as_ref().ok_or("R is not of the form Σ c λ^m (1 − e^{−λτ})/λ")?;
+            let tau = s
+                .r_phi_tau
+                .as_ref()
+                .ok_or("R is not of the form Σ c λ^m (1 − e^{−λτ})/λ")?;
             if *k == 0 || *k > (1u64 << 40) {
                 return Err("k out of range".into());
             }
             let two_pi = Interval::PI * Interval::from_f64(2.0, 53);
-            let bk = two_pi * Interval::from_f64(*k as f64, 53) / <Interval as RealScalar>::from_rational(tau, 53);
+            let bk = two_pi * Interval::from_f64(*k as f64, 53)
+                / <Interval as RealScalar>::from_rational(tau, 53);
             let b = Interval::from_f64_bounds(lo, hi, 53);
             if RealScalar::intersect(&bk, &b).is_none() {
                 return Err("β_k is not in the piece".into());
@@ -428,13 +468,18 @@ fn check_piece(
         }
         PieceProof::CriticalPoint { n } => {
             if *n != *next_n {
-                return Err(format!("critical point {n} out of order (expected {next_n})"));
+                return Err(format!(
+                    "critical point {n} out of order (expected {next_n})"
+                ));
             }
             *next_n += 1;
-            let c = critical_claim(ctx, comp, *n)
-                .ok_or(format!("no critical-point claim {comp} n = {n} in the certificate"))?;
+            let c = critical_claim(ctx, comp, *n).ok_or(format!(
+                "no critical-point claim {comp} n = {n} in the certificate"
+            ))?;
             if !beta_inside(&c.beta)? {
-                return Err(format!("the β-interval of critical point {n} is not inside the piece"));
+                return Err(format!(
+                    "the β-interval of critical point {n} is not inside the piece"
+                ));
             }
             if !holds(&dg_nonzero) {
                 return Err("g' may vanish".into());
@@ -495,7 +540,9 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
             .components
             .iter()
             .find(|c| c.component == *name)
-            .ok_or(format!("component {name} is missing from the stability claim"))?;
+            .ok_or(format!(
+                "component {name} is missing from the stability claim"
+            ))?;
         let p = ctx.model.charfn(comp);
         let s = split(&p).ok_or(format!("{name}: P is not affine in α"))?;
         // 1. the α = 0 half-plane count
@@ -521,7 +568,7 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
         let bi = <Interval as RealScalar>::from_rational(&b, 53);
         let margin = super::roots::modulus_margin(&p, &ai, &Rational::new(), bi)
             .map_err(|e| format!("{name}: frequency bound: {e}"))?;
-        if !(margin > 0.0) {
+        if margin.is_nan() || margin <= 0.0 {
             return Err(format!(
                 "{name}: the frequency bound {} is not proven for α ∈ [0, {}]",
                 sc.frequency_bound, claim.alpha_hat[1]
@@ -536,7 +583,8 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
             ));
         }
         for n in 1..=cover.count {
-            let c = critical_claim(ctx, name, n).ok_or(format!("{name}: critical point {n} missing"))?;
+            let c = critical_claim(ctx, name, n)
+                .ok_or(format!("{name}: critical point {n} missing"))?;
             cands.push((
                 parse_dec_point(&c.alpha[0])?,
                 parse_dec_point(&c.alpha[1])?,
@@ -550,9 +598,16 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
             (Some(iv), Some(a)) => {
                 let rec: Interval = parse_dec(iv, 53)?;
                 if !a.subset(rec) {
-                    return Err(format!("{name}: steady_state_alpha does not enclose −Q(0)/R(0)"));
+                    return Err(format!(
+                        "{name}: steady_state_alpha does not enclose −Q(0)/R(0)"
+                    ));
                 }
-                cands.push((parse_dec_point(&iv[0])?, parse_dec_point(&iv[1])?, name.clone(), None));
+                cands.push((
+                    parse_dec_point(&iv[0])?,
+                    parse_dec_point(&iv[1])?,
+                    name.clone(),
+                    None,
+                ));
             }
             (Some(_), None) => return Err(format!("{name}: R(0) may vanish")),
             (None, own) => {
@@ -574,21 +629,33 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
     for sc in &claim.components {
         component(ctx, &sc.component)?;
     }
-    let lo_min = cands.iter().map(|c| c.0.clone()).min().ok_or("no critical point at all")?;
-    let hi_min = cands.iter().map(|c| c.1.clone()).min().ok_or("no critical point at all")?;
+    let lo_min = cands
+        .iter()
+        .map(|c| c.0.clone())
+        .min()
+        .ok_or("no critical point at all")?;
+    let hi_min = cands
+        .iter()
+        .map(|c| c.1.clone())
+        .min()
+        .ok_or("no critical point at all")?;
     if lo_min != lo_hat || hi_min != hi_hat {
         return Err(format!(
             "alpha_hat [{}, {}] is not [min LO, min HI] of the critical points and steady states",
             claim.alpha_hat[0], claim.alpha_hat[1]
         ));
     }
-    let attains = cands.iter().any(|c| {
-        c.1 == hi_min && c.2 == claim.first_component && c.3 == claim.first_n
-    });
+    let attains = cands
+        .iter()
+        .any(|c| c.1 == hi_min && c.2 == claim.first_component && c.3 == claim.first_n);
     if !attains {
         return Err("first_component / first_n does not attain alpha_hat".into());
     }
-    let want_loss = if claim.first_n.is_some() { "hopf" } else { "steady_state" };
+    let want_loss = if claim.first_n.is_some() {
+        "hopf"
+    } else {
+        "steady_state"
+    };
     if claim.loss != want_loss {
         return Err(format!("loss is {:?}, expected {want_loss:?}", claim.loss));
     }

@@ -75,7 +75,10 @@ fn describe(c: &Claim) -> String {
     match c {
         Claim::CriticalPoint(p) => format!("critical_point {} n={}", p.component, p.n),
         Claim::CriticalSetComplete(p) => {
-            format!("critical_set_complete {} up to β = {}", p.component, p.beta_max)
+            format!(
+                "critical_set_complete {} up to β = {}",
+                p.component, p.beta_max
+            )
         }
         Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
         Claim::RootCount(_) => "root_count".to_string(),
@@ -87,14 +90,20 @@ fn describe(c: &Claim) -> String {
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
     let mut report = Report::default();
-    let model = match crate::model::parse_str(&cert.model.source_toml, "certificate model.source_toml") {
-        Ok(m) => m,
-        Err(e) => {
-            report.errors.push(format!("the recorded model does not parse: {e}"));
-            return report;
-        }
+    let model =
+        match crate::model::parse_str(&cert.model.source_toml, "certificate model.source_toml") {
+            Ok(m) => m,
+            Err(e) => {
+                report
+                    .errors
+                    .push(format!("the recorded model does not parse: {e}"));
+                return report;
+            }
+        };
+    let ctx = Context {
+        model: &model,
+        cert,
     };
-    let ctx = Context { model: &model, cert };
     for (index, claim) in cert.claims.iter().enumerate() {
         let result = match claim {
             Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
