@@ -82,6 +82,12 @@ fn main() {
         "  {n2:>5} critical points, 30 digits (MPFR), with crossings:          {:>9.3} ms",
         t30c.as_secs_f64() * 1e3
     );
+    if let Ok(l) = std::fs::read_to_string("/proc/loadavg") {
+        println!(
+            "  load average (1, 5, 15 min): {}",
+            l.split_whitespace().take(3).collect::<Vec<_>>().join(" ")
+        );
+    }
     if quick {
         return;
     }

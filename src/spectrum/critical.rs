@@ -190,12 +190,16 @@ impl Search {
         if a == 0.0 {
             return Ok(Some((Proof::MonotoneFromZero, None)));
         }
-        let ga = RealScalar::sign(&self.g_point(a));
-        let gb = RealScalar::sign(&self.g_point(b));
+        let (gav, gbv) = (self.g_point(a), self.g_point(b));
+        let ga = RealScalar::sign(&gav);
+        let gb = RealScalar::sign(&gbv);
         match (ga, gb) {
             (Some(x), Some(y)) if x == y => Ok(Some((Proof::MonotoneNoSignChange, None))),
             (Some(x), Some(y)) if x == -y => {
-                let beta0 = self.g_root_f64(a, b, x);
+                // start from the secant through the end values
+                let (u, v) = (gav.mid(), gbv.mid());
+                let start = a - u * (b - a) / (v - u);
+                let beta0 = self.g_root_f64(a, b, x, start);
                 match self.krawczyk_box(beta0, bi)? {
                     Some(bx) => {
                         if bx.alpha.inf() > 0.0 && bx.beta.inf() > 0.0 {
@@ -237,9 +241,13 @@ impl Search {
     }
 
     /// A double near the zero of g in `[a, b]`, where g has sign `sa` at a and −sa at b.
-    fn g_root_f64(&self, a: f64, b: f64, sa: i8) -> f64 {
+    fn g_root_f64(&self, a: f64, b: f64, sa: i8, start: f64) -> f64 {
         let (mut lo, mut hi) = (a, b);
-        let mut x = 0.5 * (a + b);
+        let mut x = if start > a && start < b {
+            start
+        } else {
+            0.5 * (a + b)
+        };
         for _ in 0..80 {
             let (gx, d) = self.g_dg_f64(x);
             let s = if gx > 0.0 { 1 } else { -1 };
