@@ -194,7 +194,7 @@ pub fn check_critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result
             return Err(format!("precision_bits {} < 53", claim.precision_bits));
         }
         check_point_at::<Interval>(claim, &p, comp, ctx)
-    } else if claim.precision_bits > 100_000 {
+    } else if claim.precision_bits > 20_000 {
         Err(format!(
             "precision_bits {} is unreasonable",
             claim.precision_bits
@@ -580,6 +580,11 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
             return Err(format!(
                 "{name}: the critical set is complete only up to {} < frequency bound {}",
                 cover.beta_max, sc.frequency_bound
+            ));
+        }
+        if cover.count > ctx.cert.claims.len() {
+            return Err(format!(
+                "{name}: the cover claims more critical points than the certificate holds"
             ));
         }
         for n in 1..=cover.count {

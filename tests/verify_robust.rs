@@ -1,0 +1,98 @@
+//! `verify` never panics on altered certificates (user input): random edits of numbers, strings
+//! and integers in a real certificate give a verdict (usually "failed"), never a crash.
+
+use hopfcert::model;
+use hopfcert::spectrum::stability::certify_stability;
+use hopfcert::verify::{parse_certificate, verify_certificate};
+use rand::{Rng, SeedableRng};
+use serde_json::Value;
+
+fn leaves(v: &Value, path: Vec<String>, out: &mut Vec<Vec<String>>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                let mut p = path.clone();
+                p.push(k.clone());
+                leaves(x, p, out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                let mut p = path.clone();
+                p.push(i.to_string());
+                leaves(x, p, out);
+            }
+        }
+        _ => out.push(path),
+    }
+}
+
+fn at<'a>(v: &'a mut Value, path: &[String]) -> &'a mut Value {
+    let mut cur = v;
+    for k in path {
+        cur = match cur {
+            Value::Object(m) => m.get_mut(k).unwrap(),
+            Value::Array(a) => &mut a[k.parse::<usize>().unwrap()],
+            _ => unreachable!(),
+        };
+    }
+    cur
+}
+
+#[test]
+fn random_edits_never_panic() {
+    let m = model::default_model();
+    let st = certify_stability(&m, 2).unwrap();
+    let mut cert = hopfcert::certificate::Certificate::new(&m);
+    for r in &st.root_claims {
+        cert.claims
+            .push(hopfcert::certificate::Claim::RootCount(r.clone()));
+    }
+    for run in &st.runs {
+        run.add_to(&mut cert);
+    }
+    cert.claims
+        .push(hopfcert::certificate::Claim::Stability(st.claim.clone()));
+    let base: Value = serde_json::from_str(&cert.to_json()).unwrap();
+    let mut paths = Vec::new();
+    leaves(&base, vec![], &mut paths);
+    // skip the model text: a re-parse failure is covered by the model stage's tests
+    paths.retain(|p| p.first().map(|s| s.as_str()) != Some("model"));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let replacements = [
+        Value::from("0"),
+        Value::from("-1"),
+        Value::from("1e400"),
+        Value::from("abc"),
+        Value::from("1/3"),
+        Value::from(""),
+        Value::from(u64::MAX),
+        Value::from(-7),
+        Value::from(0),
+        Value::Null,
+        Value::from(true),
+    ];
+    let mut failed = 0;
+    for _ in 0..300 {
+        let mut v = base.clone();
+        let p = &paths[rng.gen_range(0..paths.len())];
+        let leaf = at(&mut v, p);
+        *leaf = match leaf {
+            Value::String(s) if !s.is_empty() && rng.gen_bool(0.5) => {
+                // change one character
+                let mut c: Vec<char> = s.chars().collect();
+                let i = rng.gen_range(0..c.len());
+                c[i] = ['0', '9', '-', '.', 'e', '5'][rng.gen_range(0..6)];
+                Value::from(c.into_iter().collect::<String>())
+            }
+            _ => replacements[rng.gen_range(0..replacements.len())].clone(),
+        };
+        let text = serde_json::to_string(&v).unwrap();
+        if let Ok(c) = parse_certificate(&text) {
+            if !verify_certificate(&c).ok() {
+                failed += 1;
+            }
+        }
+    }
+    assert!(failed > 100, "only {failed} of 300 edits were rejected");
+}
