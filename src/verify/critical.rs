@@ -86,6 +86,9 @@ fn check_point_at<R: RealScalar>(
         return Err("the β-interval is not positive".into());
     }
     if let Some(d) = claim.digits {
+        if d > 10_000 {
+            return Err(format!("digits {d} is unreasonable"));
+        }
         if !(alpha.certified_to_digits(d) && beta.certified_to_digits(d)) {
             return Err(format!("the box is not certified to {d} digits"));
         }
