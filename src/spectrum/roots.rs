@@ -321,11 +321,9 @@ fn step_scale(img: &PieceImage) -> Option<f64> {
     if !(v > 0.0 && v.is_finite() && a.is_finite() && b.is_finite()) {
         return None;
     }
-    // largest t with a·t + b·t² < v (t = 1 is the current piece)
-    let t = if b > 0.0 {
-        (-a + (a * a + 4.0 * b * v).sqrt()) / (2.0 * b)
-    } else if a > 0.0 {
-        v / a
+    // largest t with a·t + b·t² < v (t = 1 is the current piece), in the cancellation-free form
+    let t = if a > 0.0 || b > 0.0 {
+        2.0 * v / (a + (a * a + 4.0 * b * v).sqrt())
     } else {
         f64::INFINITY
     };
