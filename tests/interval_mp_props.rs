@@ -38,6 +38,27 @@ proptest! {
         prop_assert!(in_mp(&RealScalar::abs(&x), &Float::with_val(p, xv.abs_ref())));
     }
 
+    /// All nine sign classes of the product (intervals straddling 0 are frequent here).
+    #[test]
+    fn mp_mul_sign_cases(a in (-1.5..1.5f64, 0u32..6, prop::bool::weighted(0.1), 0.0..=1.0f64),
+                         b in (-1.5..1.5f64, 0u32..6, prop::bool::weighted(0.1), 0.0..=1.0f64),
+                         prec in 53u32..=220) {
+        let (x, xv) = mk(a, prec);
+        let (y, yv) = mk(b, prec);
+        let p = w(prec);
+        let prod = x.clone() * y.clone();
+        prop_assert!(in_mp(&prod, &Float::with_val(p, &xv * &yv)));
+        // optimal: the product's endpoints are attained at endpoint products (up to rounding)
+        let ends = [x.lo() * y.lo(), x.lo() * y.hi(), x.hi() * y.lo(), x.hi() * y.hi()]
+            .map(|e| Float::with_val(p, e));
+        let lo = ends.iter().min_by(|u, v| u.partial_cmp(v).unwrap()).unwrap();
+        let hi = ends.iter().max_by(|u, v| u.partial_cmp(v).unwrap()).unwrap();
+        prop_assert!(prod.lo() <= lo && prod.hi() >= hi);
+        let ulp = Float::with_val(p, Float::u_exp(1, 4 - prec as i32));
+        prop_assert!(Float::with_val(p, lo - prod.lo()) <= ulp && Float::with_val(p, prod.hi() - hi) <= ulp);
+        prop_assert!(in_mp(&(x.clone() / y.clone()), &Float::with_val(p, &xv / &yv)) || y.contains_zero());
+    }
+
     #[test]
     fn mp_div(a in mp_side(1e3), b in mp_side(10.0), prec in 53u32..=220) {
         let (x, xv) = mk(a, prec);
@@ -138,5 +159,28 @@ proptest! {
         prop_assert_eq!(lo.parse::<f64>().unwrap(), f.inf());
         prop_assert_eq!(hi.parse::<f64>().unwrap(), f.sup());
         prop_assert!(parse_decimal(&lo).unwrap() <= q && parse_decimal(&hi).unwrap() >= q);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: (cases() / 5).max(100), ..config() })]
+
+    /// Boxes near 0 at high precision: the series path with its remainder bound (a fifth of
+    /// the cases: ~0.3 ms each at 220 bits; φ on MP boxes is also in `mpc_phi_jet`).
+    #[test]
+    fn mpc_phi_near_zero(a in mp_side(1.2), b in mp_side(1.2), prec in 53u32..=220) {
+        let (x, xv) = mk(a, prec);
+        let (y, yv) = mk(b, prec);
+        let z = MpCInterval::new(x, y);
+        let zv = Complex::with_val(w(prec), (xv, yv));
+        let r = phi_ref(&zv);
+        let [v, d1, d2] = phi_jet(&z);
+        prop_assert!(in_mpc(&v, &r[0]), "{:?} {:?} {}", z, v, r[0]);
+        prop_assert!(in_mpc(&d1, &r[1]));
+        prop_assert!(in_mpc(&d2, &r[2]));
+        // tight at high precision: width ≤ 2·(input width)·max(1, e^{−Re z}) + 2^(−prec+8)
+        let bound = (-z.re.inf_f64()).exp().max(1.0);
+        let slack = 2f64.powi(-(prec as i32) + 8);
+        prop_assert!(v.rad_f64() <= 2.0 * z.rad_f64() * bound + slack, "{} {}", v.rad_f64(), z.rad_f64());
     }
 }

@@ -444,38 +444,40 @@ impl<'a> Mul<&'a MpInterval> for &'a MpInterval {
     fn mul(self, rhs: &MpInterval) -> MpInterval {
         let p = self.precision().max(rhs.precision());
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        // sign-case analysis avoids 8 products in the common cases
-        if *a >= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * c, Round::Down), rnd(p, b * d, Round::Up));
-        }
-        if *b <= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * d, Round::Down), rnd(p, a * c, Round::Up));
-        }
-        if *a >= 0 && *d <= 0 {
-            return MpInterval::from_raw(rnd(p, b * c, Round::Down), rnd(p, a * d, Round::Up));
-        }
-        if *b <= 0 && *c >= 0 {
-            return MpInterval::from_raw(rnd(p, a * d, Round::Down), rnd(p, b * c, Round::Up));
-        }
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x * y, Round::Down);
-            let h = rnd(p, x * y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
+        // sign classes: P (lo ≥ 0), N (hi ≤ 0), M (straddles 0); the 9-case table needs two
+        // products except for M·M. NaN from 0·∞ widens to ±∞ in `from_raw`.
+        let class = |lo: &Float, hi: &Float| -> u8 {
+            if *lo >= 0 {
+                0
+            } else if *hi <= 0 {
+                1
+            } else {
+                2
             }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        };
+        let prod = |x: &Float, y: &Float, r: Round| rnd(p, x * y, r);
+        let (lo_pair, hi_pair) = match (class(a, b), class(c, d)) {
+            (0, 0) => ((a, c), (b, d)),
+            (0, 1) => ((b, c), (a, d)),
+            (0, _) => ((b, c), (b, d)),
+            (1, 0) => ((a, d), (b, c)),
+            (1, 1) => ((b, d), (a, c)),
+            (1, _) => ((a, d), (a, c)),
+            (_, 0) => ((a, d), (b, d)),
+            (_, 1) => ((b, c), (a, c)),
+            _ => {
+                let lo = fmin(prod(a, d, Round::Down), prod(b, c, Round::Down));
+                let hi = fmax(prod(a, c, Round::Up), prod(b, d, Round::Up));
+                if lo.is_nan() || hi.is_nan() {
+                    return MpInterval::entire(p);
+                }
+                return MpInterval::from_raw(lo, hi);
+            }
+        };
+        MpInterval::from_raw(
+            prod(lo_pair.0, lo_pair.1, Round::Down),
+            prod(hi_pair.0, hi_pair.1, Round::Up),
+        )
     }
 }
 impl Div for MpInterval {
@@ -493,25 +495,23 @@ impl<'a> Div<&'a MpInterval> for &'a MpInterval {
             return MpInterval::entire(p);
         }
         let (a, b, c, d) = (&self.lo, &self.hi, &rhs.lo, &rhs.hi);
-        let pairs = [(a, c), (a, d), (b, c), (b, d)];
-        let mut lo: Option<Float> = None;
-        let mut hi: Option<Float> = None;
-        for (x, y) in pairs {
-            let l = rnd(p, x / y, Round::Down);
-            let h = rnd(p, x / y, Round::Up);
-            if l.is_nan() || h.is_nan() {
-                return MpInterval::entire(p);
-            }
-            lo = Some(match lo {
-                None => l,
-                Some(v) => fmin(v, l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(v) => fmax(v, h),
-            });
-        }
-        MpInterval::from_raw(lo.unwrap(), hi.unwrap())
+        // 0 ∉ [c, d]: two quotients. For y > 0: lo = a/d (a ≥ 0) or a/c, hi = b/c (b ≥ 0) or
+        // b/d; for y < 0: lo = b/d (b ≥ 0) or b/c, hi = a/c (a ≥ 0) or a/d.
+        let (lo_pair, hi_pair) = if *c > 0 {
+            (
+                if *a >= 0 { (a, d) } else { (a, c) },
+                if *b >= 0 { (b, c) } else { (b, d) },
+            )
+        } else {
+            (
+                if *b >= 0 { (b, d) } else { (b, c) },
+                if *a >= 0 { (a, c) } else { (a, d) },
+            )
+        };
+        MpInterval::from_raw(
+            rnd(p, lo_pair.0 / lo_pair.1, Round::Down),
+            rnd(p, hi_pair.0 / hi_pair.1, Round::Up),
+        )
     }
 }
 
@@ -549,6 +549,15 @@ impl RealScalar for MpInterval {
     }
     fn entire(prec: u32) -> Self {
         MpInterval::entire(prec)
+    }
+    fn mul_ref(&self, y: &Self) -> Self {
+        self * y
+    }
+    fn add_ref(&self, y: &Self) -> Self {
+        self + y
+    }
+    fn sub_ref(&self, y: &Self) -> Self {
+        self - y
     }
     fn inf_f64(&self) -> f64 {
         self.lo.to_f64_round(Round::Down)
@@ -702,10 +711,67 @@ impl RealScalar for MpInterval {
         let sig = (self.precision() as f64 * std::f64::consts::LOG10_2).ceil() as u32 + 2;
         self.to_decimal_pair_digits(sig)
     }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        self.to_decimal_pair_digits(sig)
+    }
     fn certified_to_digits(&self, digits: u32) -> bool {
         match (self.lo.to_rational(), self.hi.to_rational()) {
             (Some(l), Some(h)) => rel_width_ok(&l, &h, digits),
             _ => false,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn format_scaled_cases() {
+        assert_eq!(format_scaled(&Integer::from(12345), 2), "123.45");
+        assert_eq!(format_scaled(&Integer::from(-5), 3), "-0.005");
+        assert_eq!(format_scaled(&Integer::from(120), 1), "12");
+        assert_eq!(format_scaled(&Integer::from(7), -3), "7000");
+        assert_eq!(format_scaled(&Integer::from(0), 4), "0");
+    }
+
+    #[test]
+    fn rational_decimal_directed() {
+        let q = Rational::from((2, 3));
+        assert_eq!(rational_decimal(&q, 5, Round::Down), "0.66666");
+        assert_eq!(rational_decimal(&q, 5, Round::Up), "0.66667");
+        let m = Rational::from((-2, 3));
+        assert_eq!(rational_decimal(&m, 5, Round::Down), "-0.66667");
+        assert_eq!(rational_decimal(&m, 5, Round::Up), "-0.66666");
+        // exact powers of ten sit on the boundary of the exponent estimate
+        assert_eq!(
+            rational_decimal(&Rational::from(1000), 3, Round::Down),
+            "1000"
+        );
+        assert_eq!(
+            rational_decimal(&Rational::from((1, 1000)), 3, Round::Up),
+            "0.001"
+        );
+        assert_eq!(rational_decimal(&Rational::from(999), 2, Round::Up), "1000");
+    }
+
+    #[test]
+    fn mid_and_rad_enclose() {
+        let x = MpInterval::from_f64_bounds(1.0, 1.0 + 1e-15, 64);
+        let m = x.mid_float();
+        assert!(&m >= x.lo() && &m <= x.hi());
+        let r = x.rad_float();
+        assert!(Float::with_val(200, &m - &r) <= *x.lo());
+        assert!(Float::with_val(200, &m + &r) >= *x.hi());
+        assert_eq!(MpInterval::entire(64).mid_float(), 0);
+    }
+
+    #[test]
+    fn nan_widens_to_entire() {
+        let e = MpInterval::entire(64);
+        let z = MpInterval::zero(64);
+        let p = &e * &z; // 0·∞ forms
+        assert!(p.contains_zero());
+        assert!(!(&e / &z).is_bounded());
     }
 }

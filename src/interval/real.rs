@@ -17,7 +17,8 @@ use crate::charfn::RatInterval;
 
 /// Real numbers or real intervals that the generic numerical methods run on.
 pub trait RealScalar:
-    Clone
+    'static
+    + Clone
     + Debug
     + Send
     + Sync
@@ -56,6 +57,22 @@ pub trait RealScalar:
     fn symmetric(r: f64, prec: u32) -> Self;
     /// The working precision in bits (53 for the f64 types).
     fn prec(&self) -> u32;
+    /// Contains `x·y` (by reference; avoids clones for MPFR types).
+    fn mul_ref(&self, y: &Self) -> Self {
+        self.clone() * y.clone()
+    }
+    /// Contains `x + y` (by reference).
+    fn add_ref(&self, y: &Self) -> Self {
+        self.clone() + y.clone()
+    }
+    /// Contains `x − y` (by reference).
+    fn sub_ref(&self, y: &Self) -> Self {
+        self.clone() - y.clone()
+    }
+    /// Contains `self + [−r, r]` (ε-inflation; for f64 the number itself).
+    fn inflate(&self, r: f64) -> Self {
+        self.clone() + Self::symmetric(r, self.prec())
+    }
 
     /// A lower bound of the set (rounded down to a double).
     fn inf_f64(&self) -> f64;
@@ -134,6 +151,32 @@ pub trait RealScalar:
     /// `true` only if the set is proven to determine its value to `digits` significant decimal
     /// digits: 0 is not in it and `hi − lo ≤ 10^(−digits) · min|x|`.
     fn certified_to_digits(&self, digits: u32) -> bool;
+    /// The largest D ≤ 10 000 with `certified_to_digits(D)` (0 if not even one digit is certified).
+    fn certified_digits(&self) -> u32 {
+        if !self.certified_to_digits(0) {
+            return 0;
+        }
+        let (w, m) = (self.wid_f64(), self.mig_f64());
+        let est = if w > 0.0 && m > 0.0 {
+            (m / w).log10().floor().clamp(0.0, 10_000.0) as u32
+        } else {
+            0
+        };
+        let mut d = est.saturating_sub(1);
+        while d > 0 && !self.certified_to_digits(d) {
+            d -= 1;
+        }
+        while d < 10_000 && self.certified_to_digits(d + 1) {
+            d += 1;
+        }
+        d
+    }
+    /// `[LO, HI]` decimal strings with at most `sig` significant digits (at least 1), LO rounded
+    /// down and HI rounded up, so `LO ≤ every point ≤ HI` as exact rationals.
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        let _ = sig;
+        self.to_decimal_pair()
+    }
 }
 
 /// The largest double `≤ q`.
@@ -318,25 +361,25 @@ impl RealScalar for Interval {
         Interval::cosh(*self)
     }
     fn powi(&self, n: u32) -> Self {
-        match i32::try_from(n) {
-            Ok(k) => Interval::powi(*self, k),
-            Err(_) => {
-                // n ≥ 2^31: x^n = (x^(n/2))^2 · x^(n mod 2)
-                let h = RealScalar::powi(self, n / 2);
-                let s = Interval::sqr(h);
-                if n % 2 == 1 {
-                    s * *self
-                } else {
-                    s
-                }
-            }
-        }
+        super::elementary::ipow(*self, n)
     }
     fn to_decimal_pair(&self) -> [String; 2] {
         [
             f64_decimal_directed(self.inf(), Round::Down),
             f64_decimal_directed(self.sup(), Round::Up),
         ]
+    }
+    fn to_decimal_pair_sig(&self, sig: u32) -> [String; 2] {
+        match (
+            Rational::from_f64(self.inf()),
+            Rational::from_f64(self.sup()),
+        ) {
+            (Some(l), Some(h)) => [
+                super::mp::rational_decimal(&l, sig, Round::Down),
+                super::mp::rational_decimal(&h, sig, Round::Up),
+            ],
+            _ => self.to_decimal_pair(),
+        }
     }
     fn certified_to_digits(&self, digits: u32) -> bool {
         let (lo, hi) = (self.inf(), self.sup());
@@ -347,9 +390,10 @@ impl RealScalar for Interval {
     }
 }
 
-/// Below this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
-/// the midpoint and a Taylor remainder; wider intervals use inari's exact-range functions.
-const NARROW: f64 = 1.0 / 64.0;
+/// Up to this radius the f64 elementary functions use one correctly rounded MPFR evaluation at
+/// the midpoint and a third-order Taylor remainder (overestimation ≤ r³/3); wider intervals use
+/// inari's exact-range functions.
+const NARROW: f64 = 0.25;
 
 thread_local! {
     static SCRATCH: std::cell::RefCell<(Float, Float)> =
@@ -382,8 +426,15 @@ fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }
 
-/// Contains `e^m` for the double `m` (MPFR, correctly rounded to nearest, widened by one ulp).
+/// Contains `e^m` for the double `m` (inari series, see `elementary`; else MPFR correctly
+/// rounded to nearest, widened by one ulp).
 fn point_exp(m: f64) -> Interval {
+    if m == 0.0 {
+        return ival(1.0, 1.0);
+    }
+    if let Some(e) = super::elementary::exp_point(m) {
+        return e;
+    }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
         let (a, _) = &mut *s;
@@ -393,8 +444,15 @@ fn point_exp(m: f64) -> Interval {
     })
 }
 
-/// Contains `(sin m, cos m)` for the double `m` (one MPFR call, correctly rounded to nearest).
+/// Contains `(sin m, cos m)` for the double `m` (inari series, see `elementary`; else one MPFR
+/// call, correctly rounded to nearest).
 fn point_sin_cos(m: f64) -> (Interval, Interval) {
+    if m == 0.0 {
+        return (ival(0.0, 0.0), ival(1.0, 1.0));
+    }
+    if let Some(sc) = super::elementary::sin_cos_point(m) {
+        return sc;
+    }
     SCRATCH.with(|s| {
         let mut s = s.borrow_mut();
         let (a, b) = &mut *s;
@@ -404,8 +462,9 @@ fn point_sin_cos(m: f64) -> (Interval, Interval) {
     })
 }
 
-/// Contains `eˣ` for all x in `x`. Narrow intervals: `e^{m+h} ∈ e^m·[1 − r, 1 + r + r²]` for
-/// `|h| ≤ r ≤ 1` (as `e^{−r} ≥ 1 − r` and `e^r ≤ 1 + r + r²`).
+/// Contains `eˣ` for all x in `x`. For radius `r ≤ 1/4`: `e^{m+h} ∈ e^m·[e^{−r}, e^r]` with
+/// `e^{−r} ≥ 1 − r + r²/2 − r³/6` (alternating series) and
+/// `e^r ≤ 1 + r + r²/2 + (r³/6)/(1 − r/4)` (geometric tail bound).
 fn fast_exp(x: Interval) -> Interval {
     if x.is_empty() {
         return x;
@@ -419,13 +478,17 @@ fn fast_exp(x: Interval) -> Interval {
     }
     let rr = ival(r, r);
     let one = ival(1.0, 1.0);
-    let lo = (one - rr).inf();
-    let hi = (one + rr + Interval::sqr(rr)).sup();
+    let r2 = Interval::sqr(rr) * ival(0.5, 0.5);
+    let r3 = super::elementary::ipow(rr, 3) / ival(6.0, 6.0);
+    let lo = (one - rr + r2 - r3).inf();
+    let tail = r3 / (one - rr / ival(4.0, 4.0));
+    let hi = (one + rr + r2 + tail).sup();
     point_exp(m) * ival(lo, hi)
 }
 
-/// Contains `(sin x, cos x)` for all x in `x`. Narrow intervals: Taylor at the midpoint with
-/// Lagrange remainder, `sin(m+h) ∈ sin m + h cos m + [−r²/2, r²/2]` (same for cos).
+/// Contains `(sin x, cos x)` for all x in `x`. For radius `r ≤ 1/4`, Taylor at the midpoint with
+/// Lagrange remainder: `sin(m+h) ∈ sin m + h cos m − (h²/2) sin m + [−r³/6, r³/6]`,
+/// `cos(m+h) ∈ cos m − h sin m − (h²/2) cos m + [−r³/6, r³/6]`, `|h| ≤ r`.
 fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
     if x.is_empty() {
         return (x, x);
@@ -439,11 +502,13 @@ fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
         return (s, c);
     }
     let h = ival(-r, r);
-    let q = (Interval::sqr(ival(r, r)) * ival(0.5, 0.5)).sup();
+    let h2 = Interval::sqr(ival(r, r)) * ival(0.5, 0.5);
+    let h2 = ival(0.0, h2.sup()); // h²/2 ∈ [0, r²/2]
+    let q = (super::elementary::ipow(ival(r, r), 3) / ival(6.0, 6.0)).sup();
     let q = ival(-q, q);
     let unit = ival(-1.0, 1.0);
-    let sin = (s + c * h + q).intersection(unit);
-    let cos = (c - s * h + q).intersection(unit);
+    let sin = (s + c * h - s * h2 + q).intersection(unit);
+    let cos = (c - s * h - c * h2 + q).intersection(unit);
     (sin, cos)
 }
 
@@ -608,5 +673,60 @@ impl RealScalar for f64 {
     }
     fn certified_to_digits(&self, _digits: u32) -> bool {
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn next_up_down() {
+        assert!(next_up(1.0) > 1.0 && next_down(1.0) < 1.0);
+        assert_eq!(next_up(0.0), f64::from_bits(1));
+        assert_eq!(next_down(0.0), -f64::from_bits(1));
+        assert_eq!(next_up(-1.0), -next_down(1.0));
+        assert_eq!(next_up(f64::INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn directed_rational_conversion() {
+        let q = Rational::from((1, 10));
+        assert!(rat_down(&q) < rat_up(&q));
+        assert_eq!(
+            Rational::from_f64(rat_down(&q)).unwrap().cmp(&q),
+            std::cmp::Ordering::Less
+        );
+        let h = Rational::from((1, 2));
+        assert_eq!(rat_down(&h), 0.5);
+        assert_eq!(rat_up(&h), 0.5);
+    }
+
+    #[test]
+    fn directed_f64_decimals() {
+        let x = 0.1f64; // 0.1000000000000000055511151231257827…
+        let up = f64_decimal_directed(x, Round::Up);
+        assert_eq!(up, "0.10000000000000001");
+        assert!(super::super::mp::parse_decimal(&up).unwrap() >= Rational::from_f64(x).unwrap());
+        let lo = f64_decimal_directed(x, Round::Down);
+        assert_eq!(lo, "0.1");
+        for s in [f64_decimal_directed(x, Round::Up), lo] {
+            assert_eq!(s.parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn rel_width() {
+        let one = Rational::from(1);
+        let a = Rational::from((1001, 1000));
+        assert!(rel_width_ok(&one, &a, 3) && !rel_width_ok(&one, &a, 4));
+        assert!(!rel_width_ok(&Rational::from(-1), &one, 0));
+    }
+
+    #[test]
+    fn ival_never_panics() {
+        assert!(ival(f64::NAN, 1.0).is_entire() || ival(f64::NAN, 1.0).inf() == f64::NEG_INFINITY);
+        assert!(!ival(f64::INFINITY, f64::INFINITY).is_empty());
+        assert!(ival(2.0, 1.0).contains(1.5));
     }
 }
