@@ -10,11 +10,15 @@ use inari::Interval;
 use rayon::prelude::*;
 use rug::Rational;
 
-use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet};
-use super::krawczyk::{krawczyk, newton_f64, Box2};
-use super::refine::record;
+use super::axis::{r_zero_beta, split_affine, AffineSplit, AxisJet, FastAxis};
+use super::krawczyk::{krawczyk, Box2};
 use crate::charfn::{CharFn, Kernel};
-use crate::interval::{CInterval, Complex64, RealScalar};
+use crate::interval::{CInterval, RealScalar};
+
+/// A piece of the cover with the Krawczyk box of its critical point, if it holds one.
+pub type PieceResult = (CoverPiece, Option<Box2<Interval>>);
+/// The outcome of one piece test: `None` means subdivide.
+type TestOutcome = Option<(Proof, Option<Box2<Interval>>)>;
 
 /// What was proven about one β-piece (mirrors `certificate::critical::PieceProof`).
 #[derive(Clone, Debug, PartialEq)]
@@ -90,6 +94,7 @@ pub struct Search {
     /// In count mode: give up beyond this β.
     pub beta_cap: f64,
     r_zero_tau_f64: Option<f64>,
+    fast: FastAxis,
 }
 
 impl Search {
@@ -114,6 +119,7 @@ impl Search {
         };
         let r_zero_tau_f64 = split.r_zero_tau.as_ref().map(|t| t.to_f64());
         Ok(Search {
+            fast: FastAxis::new(&split),
             p: p.clone(),
             split,
             h0,
@@ -123,7 +129,9 @@ impl Search {
     }
 
     fn jet(&self, b: Interval) -> AxisJet<CInterval> {
-        self.split.axis_jet::<CInterval>(&b)
+        self.fast
+            .jet(b)
+            .unwrap_or_else(|| self.split.axis_jet::<CInterval>(&b))
     }
 
     fn g_point(&self, b: f64) -> Interval {
@@ -131,12 +139,25 @@ impl Search {
     }
 
     /// Tests one piece; `Ok(None)` means: subdivide.
-    fn test_piece(&self, a: f64, b: f64) -> Result<Option<(Proof, Option<Box2<Interval>>)>, String> {
+    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, String> {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
-        let jb = self.jet(bi);
-        let jm = self.jet(mi);
+        let fp = self.fast.piece(bi);
+        let jb = match &fp {
+            Some(f) => f.jet(),
+            None => self.split.axis_jet::<CInterval>(&bi),
+        };
+        if !jb.g().contains_zero() {
+            return Ok(Some((Proof::GNonzero, None)));
+        }
+        if RealScalar::sign(&jb.re_qr()) == Some(1) {
+            return Ok(Some((Proof::AlphaNegative, None)));
+        }
+        let jm = match &fp {
+            Some(f) => f.mid_jet(),
+            None => self.split.axis_jet::<CInterval>(&mi),
+        };
         let dg_b = jb.dg();
         let off = bi - mi;
         let g = {
@@ -145,9 +166,6 @@ impl Search {
         };
         if !g.contains_zero() {
             return Ok(Some((Proof::GNonzero, None)));
-        }
-        if RealScalar::sign(&jb.re_qr()) == Some(1) {
-            return Ok(Some((Proof::AlphaNegative, None)));
         }
         let dg = {
             let mv = jm.dg() + jb.ddg() * off;
@@ -223,8 +241,7 @@ impl Search {
         let (mut lo, mut hi) = (a, b);
         let mut x = 0.5 * (a + b);
         for _ in 0..80 {
-            let j = self.split.axis_jet::<Complex64>(&x);
-            let gx = j.g();
+            let (gx, d) = self.g_dg_f64(x);
             let s = if gx > 0.0 { 1 } else { -1 };
             if gx == 0.0 {
                 return x;
@@ -234,18 +251,17 @@ impl Search {
             } else {
                 hi = x;
             }
-            let d = j.dg();
-            let nx = x - gx / d;
+            let step = gx / d;
+            if step.abs() <= 4e-16 * x.abs() {
+                return x;
+            }
+            let nx = x - step;
             x = if nx.is_finite() && nx > lo && nx < hi {
                 nx
             } else {
                 0.5 * (lo + hi)
             };
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs() || (x - lo).abs().min((hi - x).abs()) == 0.0
-            {
-                break;
-            }
-            if (gx / d).abs() <= 1e-16 * x.abs() {
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs() {
                 break;
             }
         }
@@ -253,34 +269,96 @@ impl Search {
     }
 
     /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β inside `piece`.
+    /// `(g, g')` near β (doubles near the midpoints of rigorous enclosures; a guess only).
+    fn g_dg_f64(&self, x: f64) -> (f64, f64) {
+        let j = self.jet(Interval::from_f64(x, 53));
+        (j.g().mid(), j.dg().mid())
+    }
+
+    /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β well inside `piece`.
     fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Result<Option<Box2<Interval>>, String> {
-        let j = self.split.axis_jet::<Complex64>(&beta0);
-        let alpha0 = j.alpha();
+        let j = self.jet(Interval::from_f64(beta0, 53));
+        let alpha0 = j.alpha().mid();
         if !alpha0.is_finite() {
             return Ok(None);
         }
-        let (a, b) = newton_f64(&self.p, alpha0, beta0, 4).unwrap_or((alpha0, beta0));
+        let (a, b) = (alpha0, beta0);
+        // keep a few ulps between the box and the piece's ends (the record rounds outward)
+        let inner = {
+            let (mut lo, mut hi) = (piece.inf(), piece.sup());
+            for _ in 0..4 {
+                lo = next_up(lo);
+                hi = -next_up(-hi);
+            }
+            if lo >= hi {
+                return Ok(None);
+            }
+            Interval::from_f64_bounds(lo, hi, 53)
+        };
         for rel in [1e-14, 1e-12, 1e-10, 1e-8, 1e-6] {
             let ra = rel * a.abs().max(1e-300);
             let rb = rel * b.abs();
-            let rec = |x: Interval| record(&x, None, 53).map(|r| r.0);
             let x = Box2 {
-                alpha: rec(Interval::from_f64_bounds(a - ra, a + ra, 53))?,
-                beta: rec(Interval::from_f64_bounds(b - rb, b + rb, 53))?,
+                alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
+                beta: Interval::from_f64_bounds(b - rb, b + rb, 53),
             };
-            if !RealScalar::interior(&x.beta, &piece) {
+            if !RealScalar::interior(&x.beta, &inner) {
                 break;
             }
-            if krawczyk::<CInterval>(&self.p, &x).is_some() {
+            if self.krawczyk_fast(&x) {
                 return Ok(Some(x));
             }
         }
         Ok(None)
     }
 
+    /// The Krawczyk test for `F = (Re, Im)(Q + αR)(iβ)` with the fast axis evaluation, required
+    /// with margin: `K(X)` inside the middle half of X (so the outward-rounded record, a few ulps
+    /// wider, passes the generic test of `verify` too). Falls back to the generic test.
+    fn krawczyk_fast(&self, x: &Box2<Interval>) -> bool {
+        let Some((jb, jm)) = self.fast.jets(x.beta) else {
+            return krawczyk::<CInterval>(&self.p, x).is_some();
+        };
+        let am = Interval::from_f64(x.alpha.mid(), 53);
+        // F(x̃) = Q + α̃ R at the midpoint; J(X) columns P_α = R, ∂_β P = i(Q_λ + α R_λ)
+        let f = jm.q + jm.r.scale(&am);
+        let pa = jb.r;
+        let pl = jb.q1 + jb.r1.scale(&x.alpha);
+        let pb = pl.mul_i();
+        let j = [[pa.re, pb.re], [pa.im, pb.im]];
+        let (a, b, c, d) = (j[0][0].mid(), j[0][1].mid(), j[1][0].mid(), j[1][1].mid());
+        let det = a * d - b * c;
+        if !(det.is_finite() && det != 0.0) {
+            return false;
+        }
+        let y = [[d / det, -b / det], [-c / det, a / det]];
+        let yi = |i: usize, k: usize| Interval::from_f64(y[i][k], 53);
+        let fv = [f.re, f.im];
+        let xm = [am, Interval::from_f64(x.beta.mid(), 53)];
+        let xs = [x.alpha, x.beta];
+        for i in 0..2 {
+            let mut k = xm[i] - (yi(i, 0) * fv[0] + yi(i, 1) * fv[1]);
+            for col in 0..2 {
+                let yj = yi(i, 0) * j[0][col] + yi(i, 1) * j[1][col];
+                let m = if i == col {
+                    Interval::one(53) - yj
+                } else {
+                    -yj
+                };
+                k += m * (xs[col] - xm[col]);
+            }
+            let (c0, r) = (xs[i].mid(), xs[i].rad());
+            let half = Interval::from_f64_bounds(c0 - 0.5 * r, c0 + 0.5 * r, 53);
+            if !RealScalar::interior(&k, &half) {
+                return false;
+            }
+        }
+        true
+    }
+
     /// Covers `[lo, hi]` (a chunk) by pieces, subdividing as needed; if a zero of g sits on a
     /// grid point, retries once with a shifted grid.
-    pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    pub fn cover_chunk(&self, lo: f64, hi: f64) -> Result<Vec<PieceResult>, CriticalError> {
         self.cover_chunk_grid(lo, hi, 0.0)
             .or_else(|_| self.cover_chunk_grid(lo, hi, 0.381966))
     }
@@ -290,43 +368,59 @@ impl Search {
         lo: f64,
         hi: f64,
         shift: f64,
-    ) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    ) -> Result<Vec<PieceResult>, CriticalError> {
+        // left to right with step control: grow the piece after a success, halve it after a
+        // failure (endpoints stay dyadic when the chunk's are)
         let mut out = Vec::new();
-        // explicit stack of pieces, processed left to right
-        let mut stack: Vec<(f64, f64)> = Vec::new();
-        let n0 = (((hi - lo) / self.h0).ceil() as usize).max(1);
-        let w = (hi - lo) / (n0 as f64);
-        let point = |i: usize| -> f64 {
-            if i == 0 {
-                lo
-            } else if i == n0 {
-                hi
-            } else {
-                lo + w * ((i as f64) - shift)
-            }
+        let wmax = 4.0 * self.h0;
+        let mut w = if shift == 0.0 {
+            self.h0
+        } else {
+            self.h0 * shift
         };
-        for i in (0..n0).rev() {
-            stack.push((point(i), point(i + 1)));
-        }
-        while let Some((a, b)) = stack.pop() {
-            let res = self
+        let mut a = lo;
+        let mut streak = 0u32;
+        while a < hi {
+            let mut b = a + w;
+            if b >= hi || hi - b < 0.25 * w {
+                b = hi;
+            }
+            match self
                 .test_piece(a, b)
-                .map_err(|reason| CriticalError::Undecided { lo: a, hi: b, reason })?;
-            match res {
-                Some((proof, bx)) => out.push((CoverPiece { lo: a, hi: b, proof }, bx)),
+                .map_err(|reason| CriticalError::Undecided {
+                    lo: a,
+                    hi: b,
+                    reason,
+                })? {
+                Some((proof, bx)) => {
+                    out.push((
+                        CoverPiece {
+                            lo: a,
+                            hi: b,
+                            proof,
+                        },
+                        bx,
+                    ));
+                    a = b;
+                    // grow only after two successes in a row
+                    if streak >= 1 {
+                        w = (2.0 * w).min(wmax);
+                    }
+                    streak += 1;
+                }
                 None => {
-                    let m = 0.5 * (a + b);
-                    if !(m > a && m < b) || b - a <= 1e-13 * b.abs().max(1.0) {
+                    streak = 0;
+                    w = 0.5 * (b - a);
+                    if a + w <= a || w.is_nan() || w <= 1e-13 * b.abs().max(1.0) {
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
-                            reason: "no test succeeded down to the minimal piece width (a multiple \
+                            reason:
+                                "no test succeeded down to the minimal piece width (a multiple \
                                      or tangential zero, or R and Q vanishing together?)"
-                                .into(),
+                                    .into(),
                         });
                     }
-                    stack.push((m, b));
-                    stack.push((a, m));
                 }
             }
         }
@@ -334,12 +428,21 @@ impl Search {
     }
 
     /// Covers `[lo, hi]` by chunks in parallel.
-    fn cover_parallel(&self, lo: f64, hi: f64, chunk: f64) -> Result<Vec<(CoverPiece, Option<Box2<Interval>>)>, CriticalError> {
+    fn cover_parallel(
+        &self,
+        lo: f64,
+        hi: f64,
+        chunk: f64,
+    ) -> Result<Vec<PieceResult>, CriticalError> {
         let n = (((hi - lo) / chunk).ceil() as usize).max(1);
         let bounds: Vec<(f64, f64)> = (0..n)
             .map(|i| {
                 let a = if i == 0 { lo } else { lo + chunk * i as f64 };
-                let b = if i + 1 == n { hi } else { lo + chunk * (i + 1) as f64 };
+                let b = if i + 1 == n {
+                    hi
+                } else {
+                    lo + chunk * (i + 1) as f64
+                };
                 (a, b)
             })
             .collect();
@@ -355,7 +458,7 @@ impl Search {
         let chunk = self.h0 * 32.0;
         let raw = match range {
             Range::BetaMax(bmax) => {
-                if !(bmax > 0.0) || !bmax.is_finite() {
+                if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
                     return Err(CriticalError::BadRequest(format!(
                         "--beta-max must be a positive number, got {bmax}"
                     )));
@@ -368,11 +471,15 @@ impl Search {
                     Range::Count(n) => (n, self.beta_cap),
                     Range::BetaMax(_) => unreachable!(),
                 };
-                if !(cap > 0.0) {
-                    return Err(CriticalError::BadRequest(format!("β bound {cap} must be positive")));
+                if cap.is_nan() || cap <= 0.0 {
+                    return Err(CriticalError::BadRequest(format!(
+                        "β bound {cap} must be positive"
+                    )));
                 }
                 if n == 0 {
-                    return Err(CriticalError::BadRequest("--count must be at least 1".into()));
+                    return Err(CriticalError::BadRequest(
+                        "--count must be at least 1".into(),
+                    ));
                 }
                 let mut all = Vec::new();
                 let mut found = 0usize;
@@ -433,4 +540,15 @@ impl Search {
 /// Certified critical set of `p` in `range` (see [`CriticalSet`] for what is guaranteed).
 pub fn critical_set(p: &CharFn, range: Range) -> Result<CriticalSet, CriticalError> {
     Search::new(p)?.run(range)
+}
+
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
 }

@@ -5,9 +5,9 @@
 //! the crossing number is `t = t₋ − t₊ = −sign · m_j`.
 
 use super::krawczyk::Box2;
-use rug::ops::Pow;
 use crate::charfn::CharFn;
 use crate::interval::{ComplexScalar, RealScalar};
+use rug::ops::Pow;
 
 /// A certified crossing.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,6 +47,21 @@ pub fn dlambda_dalpha<C: ComplexScalar>(
         .checked_div(&j.d_l)
         .ok_or(CrossingError::MultipleRoot)?;
     Ok((q.re(), q.im()))
+}
+
+/// Encloses `dλ/dα = −R/(Q_λ + α R_λ)` on the box with the fast axis evaluation of an affine P
+/// (see [`super::axis::FastAxis`]); `None` where it does not apply or `P_λ` may vanish.
+pub fn dlambda_dalpha_fast(
+    fast: &super::axis::FastAxis,
+    bx: &Box2<inari::Interval>,
+) -> Option<(inari::Interval, inari::Interval)> {
+    let j = fast.jet(bx.beta)?;
+    let pl = j.q1 + j.r1.scale(&bx.alpha);
+    if pl.contains_zero() {
+        return None;
+    }
+    let q = (-j.r).checked_div(&pl)?;
+    Some((q.re, q.im))
 }
 
 /// The crossing at a critical point in `bx` (the box must hold it; see
@@ -104,7 +119,7 @@ pub fn root_count_crosscheck(
     };
     let bc = snap(beta, &pow10(ke - 3));
     let mag = (dl.0 * dl.0 + dl.1 * dl.1).sqrt();
-    if !(mag > 0.0) || !mag.is_finite() {
+    if mag.is_nan() || mag <= 0.0 || !mag.is_finite() {
         return Err("dλ/dα vanishes".into());
     }
     let kd = (eps.to_f64() / (100.0 * mag)).log10().floor() as i32;
