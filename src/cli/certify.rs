@@ -155,6 +155,7 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
     };
     let run = match certify_component(&m, &comp, range, &opts) {
         Ok(r) => r,
+        Err(e @ crate::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
         Err(e) => {
             eprintln!("hopfcert: component {}: {e}", comp.name);
             return EXIT_NOT_CERTIFIED;

@@ -74,6 +74,9 @@ pub enum CriticalError {
     BadRequest(String),
 }
 
+/// The largest cover a request may ask for (in initial pieces).
+pub const MAX_PIECES: f64 = 1e7;
+
 /// How far to look.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Range {
@@ -469,6 +472,13 @@ impl Search {
                 if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
                     return Err(CriticalError::BadRequest(format!(
                         "--beta-max must be a positive number, got {bmax}"
+                    )));
+                }
+                if bmax / self.h0 > MAX_PIECES {
+                    return Err(CriticalError::BadRequest(format!(
+                        "--beta-max {bmax} is too large for this model: the cover would need more \
+                         than {MAX_PIECES:e} pieces of width {}",
+                        self.h0
                     )));
                 }
                 self.cover_parallel(0.0, bmax, chunk)?
