@@ -217,3 +217,35 @@ fn wright_hopf_points() {
     // and nothing in between: the cover is complete
     assert_eq!(run.completeness.count, 8);
 }
+
+/// Wright's equation: at α = 0 the root λ = 0 sits on the imaginary axis, so stability is certified
+/// on (0, α̂) with α̂ = π/2 (published: for 0 < α < π/2 every root has Re λ < 0), the root count
+/// taken at a base α in (0, α̂).
+#[test]
+fn wright_stability_on_open_interval() {
+    let m = example("wright.toml");
+    let (cert, st) = stability_certificate(&m);
+    assert!(verify_certificate(&cert).ok());
+    assert_eq!(st.claim.loss, "hopf");
+    let base = q(st.claim.base_alpha.as_deref().expect("base α"));
+    let (lo, hi) = (q(&st.claim.alpha_hat[0]), q(&st.claim.alpha_hat[1]));
+    let half_pi = q("1.5707963267948966192313216916397514");
+    assert!(lo < half_pi && half_pi < hi);
+    assert!(base > 0 && base < lo);
+    // claiming α = 0 included (no base) has no root count behind it
+    let mut bad = cert.clone();
+    for c in bad.claims.iter_mut() {
+        if let Claim::Stability(s) = c {
+            s.base_alpha = None;
+        }
+    }
+    assert!(!verify_certificate(&bad).ok());
+    // a base α beyond α̂
+    let mut bad = cert;
+    for c in bad.claims.iter_mut() {
+        if let Claim::Stability(s) = c {
+            s.base_alpha = Some("2".into());
+        }
+    }
+    assert!(!verify_certificate(&bad).ok());
+}

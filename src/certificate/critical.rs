@@ -136,6 +136,10 @@ pub struct StabilityClaim {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub first_n: Option<usize>,
     pub components: Vec<StabilityComponent>,
+    /// When `P_j(0, 0) = 0` (a root at λ = 0 for α = 0, e.g. Wright's equation): the root counts
+    /// are at this α in `(0, α̂)` and the claim is for every α in `(0, α̂)` (0 excluded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base_alpha: Option<String>,
 }
 
 /// The contract's summary entry for a critical point (`critical_points[...]` in the JSON): the

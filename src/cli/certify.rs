@@ -240,6 +240,10 @@ fn add_stability(cert: &mut Certificate, st: &Stability) {
         .insert("certified".into(), serde_json::json!(true));
     cert.summary
         .insert("loss".into(), serde_json::json!(c.loss));
+    cert.summary.insert(
+        "alpha_zero_included".into(),
+        serde_json::json!(c.base_alpha.is_none()),
+    );
     if let Some(n) = c.first_n {
         cert.summary.insert("first_n".into(), serde_json::json!(n));
     }
@@ -248,9 +252,20 @@ fn add_stability(cert: &mut Certificate, st: &Stability) {
 fn stability_text(st: &Stability) -> String {
     let c = &st.claim;
     let mut out = format!(
-        "consensus stable for every 0 ≤ α < α̂, α̂ ∈ [{}, {}]\n",
-        c.alpha_hat[0], c.alpha_hat[1]
+        "consensus stable for every {} α < α̂, α̂ ∈ [{}, {}]\n",
+        if c.base_alpha.is_some() {
+            "0 <"
+        } else {
+            "0 ≤"
+        },
+        c.alpha_hat[0],
+        c.alpha_hat[1]
     );
+    if let Some(b) = &c.base_alpha {
+        out.push_str(&format!(
+            "  (α = 0 has the root λ = 0; the right-half-plane counts are at α = {b})\n"
+        ));
+    }
     match c.first_n {
         Some(n) => {
             let beta = st
@@ -272,8 +287,10 @@ fn stability_text(st: &Stability) -> String {
     }
     for sc in &c.components {
         out.push_str(&format!(
-            "  {}: every root with Re λ ≥ 0 and α ∈ [0, α̂] has |λ| < {}; Re λ ≥ 0 root count 0 at α = 0\n",
-            sc.component, sc.frequency_bound
+            "  {}: every root with Re λ ≥ 0 and α ∈ [0, α̂] has |λ| < {}; Re λ ≥ 0 root count 0 at α = {}\n",
+            sc.component,
+            sc.frequency_bound,
+            c.base_alpha.as_deref().unwrap_or("0")
         ));
     }
     out

@@ -53,8 +53,9 @@ fn rat_of(s: &str) -> Result<Rational, StabilityError> {
 }
 
 /// `Some(enclosure)` of the steady-state α > 0 with `P_j(α, 0) = 0`; `None` if there is none
-/// with α ≥ 0 (proven); `Err` if undecided.
-fn steady_state(p: &crate::charfn::CharFn) -> Result<Option<Interval>, String> {
+/// with α > 0 (proven), and then the flag says whether λ = 0 may be a root at α = 0 itself;
+/// `Err` if undecided.
+fn steady_state(p: &crate::charfn::CharFn) -> Result<(Option<Interval>, bool), String> {
     let s = split_affine(p).ok_or("P is not affine in α")?;
     let z = CInterval::zero();
     let a0 = Interval::zero(53);
@@ -64,16 +65,18 @@ fn steady_state(p: &crate::charfn::CharFn) -> Result<Option<Interval>, String> {
         return if q0.contains_zero() {
             Err("Q(0) and R(0) may both vanish".into())
         } else if r0 == Interval::zero(53) {
-            Ok(None)
+            Ok((None, false))
         } else {
             Err("R(0) may vanish".into())
         };
     }
     let a = -(q0 / r0);
     match RealScalar::sign(&a) {
-        Some(1) => Ok(Some(a)),
-        Some(_) => Ok(None),
-        None => Err("the steady-state α may be 0 (a root at λ = 0 for α = 0)".into()),
+        Some(1) => Ok((Some(a), false)),
+        Some(_) => Ok((None, false)),
+        // α_ss ≤ 0 and possibly 0: a root at λ = 0 for α = 0 only
+        None if a.sup() <= 0.0 => Ok((None, true)),
+        None => Err("the steady-state α may be 0 or positive (undecided)".into()),
     }
 }
 
@@ -89,7 +92,16 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
     let mut root_claims = Vec::new();
     let mut runs = Vec::new();
     let mut steady: Vec<Option<Interval>> = Vec::new();
+    let mut origin = false;
     for comp in &model.components {
+        let p = model.charfn(comp);
+        let (ss, at_origin) = steady_state(&p)
+            .map_err(|e| StabilityError::NotCertified(format!("component {}: {e}", comp.name)))?;
+        steady.push(ss);
+        origin |= at_origin;
+    }
+    // λ = 0 may be a root at α = 0: count at a base α in (0, α̂) instead (stability on (0, α̂))
+    for comp in model.components.iter().filter(|_| !origin) {
         let p = model.charfn(comp);
         let hp = count_right_half_plane(&p, &zero, &copts).map_err(|e| {
             StabilityError::NotCertified(format!(
@@ -104,11 +116,6 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
             });
         }
         root_claims.push(hp.to_claim(&comp.name));
-        steady.push(
-            steady_state(&p).map_err(|e| {
-                StabilityError::NotCertified(format!("component {}: {e}", comp.name))
-            })?,
-        );
     }
     // a steady state bounds α̂ from above: no need to look beyond its frequency bound
     let ss_hi = steady
@@ -202,6 +209,35 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
     }
     let (_, hi_iv, first, first_n) = best.expect("a candidate exists");
     let (_, lo_s) = lo_min.expect("a candidate exists");
+    // base α for the root counts when α = 0 itself has a root at λ = 0
+    let mut base_alpha = None;
+    if origin {
+        let lo_q = rat_of(&lo_s)?;
+        let half = Rational::from(&lo_q / 2u32);
+        let a0 = crate::interval::rational_decimal(&half, 3, rug::float::Round::Down);
+        let a0q = rat_of(&a0)?;
+        if a0q <= 0 {
+            return Err(StabilityError::NotCertified("no base α in (0, α̂)".into()));
+        }
+        let ai = RatInterval::point(a0q);
+        for comp in &model.components {
+            let p = model.charfn(comp);
+            let hp = count_right_half_plane(&p, &ai, &copts).map_err(|e| {
+                StabilityError::NotCertified(format!(
+                    "component {}: root count at α = {a0}: {e}",
+                    comp.name
+                ))
+            })?;
+            if hp.count != 0 {
+                return Err(StabilityError::NotCertified(format!(
+                    "component {} has {} root(s) with Re λ ≥ 0 at α = {a0}",
+                    comp.name, hp.count
+                )));
+            }
+            root_claims.push(hp.to_claim(&comp.name));
+        }
+        base_alpha = Some(a0);
+    }
     let claim = StabilityClaim {
         alpha_hat: [lo_s, hi_iv[1].clone()],
         first_component: first,
@@ -213,6 +249,7 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
         .into(),
         first_n,
         components,
+        base_alpha,
     };
     Ok(Stability {
         claim,

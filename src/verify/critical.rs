@@ -535,6 +535,17 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
     }
     let arange = RatInterval::new(Rational::new(), hi_hat.clone());
     let ai = super::roots::alpha_interval(&arange);
+    // the α of the root counts: 0, or a base α in (0, α̂) when α = 0 has a root at λ = 0
+    let base = match &claim.base_alpha {
+        None => Rational::new(),
+        Some(b) => {
+            let q = parse_dec_point(b)?;
+            if q <= 0 || q >= lo_hat {
+                return Err("base_alpha must lie in (0, α̂)".into());
+            }
+            q
+        }
+    };
     // (lo, hi, component, n) of every candidate
     let mut cands: Vec<(Rational, Rational, String, Option<usize>)> = Vec::new();
     for comp in &ctx.model.components {
@@ -552,8 +563,8 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
         let has_count = ctx.cert.claims.iter().any(|c| match c {
             Claim::RootCount(r) => {
                 r.component == *name
-                    && parse_dec_point(&r.alpha[0]).ok() == Some(Rational::new())
-                    && parse_dec_point(&r.alpha[1]).ok() == Some(Rational::new())
+                    && parse_dec_or_rational(&r.alpha[0]).ok().as_ref() == Some(&base)
+                    && parse_dec_or_rational(&r.alpha[1]).ok().as_ref() == Some(&base)
                     && parse_dec_point(&r.rect.re_min).ok() == Some(Rational::new())
                     && r.half_plane_radius.is_some()
                     && r.count == 0
@@ -562,7 +573,7 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
         });
         if !has_count {
             return Err(format!(
-                "{name}: no root-count claim with count 0 on Re λ ≥ 0 at α = 0"
+                "{name}: no root-count claim with count 0 on Re λ ≥ 0 at α = {base}"
             ));
         }
         // 2. the frequency bound
@@ -620,7 +631,10 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
             (Some(_), None) => return Err(format!("{name}: R(0) may vanish")),
             (None, own) => {
                 // no root at λ = 0 for α ∈ [0, α̂_hi]: P(α, 0) = Q(0) + α R(0) ≠ 0 there
-                let neg = own.map(|a| a.sup() < 0.0).unwrap_or(false);
+                // with a base α > 0, a steady state at α ≤ 0 is harmless on (0, α̂)
+                let neg = own
+                    .map(|a| a.sup() < 0.0 || (claim.base_alpha.is_some() && a.sup() <= 0.0))
+                    .unwrap_or(false);
                 if !neg {
                     let z = CInterval::new(Interval::zero(53), Interval::zero(53));
                     let v = p.eval::<CInterval>(&ai, &z);
