@@ -7,6 +7,9 @@
 //! - [`crossing`]: sign of `Re dλ/dα` and the crossing number.
 //! - [`refine`]: `--digits D` with the MPFR twin.
 //! - [`report`]: from a model component to certificate claims.
+//! - [`resonance`]: every mode k and component i with a root at i·k·β₀ at a critical point
+//!   (excluded by interval evaluation, matched to a certified critical point, or not certified):
+//!   the k-resonant crossing numbers the degree stage needs.
 //! - [`roots`], [`bounds`]: argument-principle root counts and a-priori modulus bounds.
 
 pub mod axis;
@@ -16,6 +19,7 @@ pub mod crossing;
 pub mod krawczyk;
 pub mod refine;
 pub mod report;
+pub mod resonance;
 pub mod roots;
 pub mod stability;
 

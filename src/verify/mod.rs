@@ -82,8 +82,46 @@ fn describe(c: &Claim) -> String {
         }
         Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
         Claim::RootCount(_) => "root_count".to_string(),
-        Claim::Degree(_) => "degree".to_string(),
+        Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
     }
+}
+
+/// Ties a degree claim to the certificate's own critical-point claims: if the certificate holds
+/// the critical point (`component`, `n`) with a crossing, the degree claim's α must be that
+/// point's α-interval and its mode-1 crossing number on `component` must be that point's. `Err`
+/// with the reason on a mismatch; `Ok` when the certificate has no such point (nothing to tie).
+fn check_degree_against_points(
+    c: &crate::certificate::degree::DegreeClaim,
+    ctx: &Context,
+) -> Result<(), String> {
+    let point = ctx.cert.claims.iter().find_map(|x| match x {
+        Claim::CriticalPoint(p) if p.component == c.component && p.n == c.n => Some(p),
+        _ => None,
+    });
+    let Some(p) = point else { return Ok(()) };
+    if p.alpha != c.alpha {
+        return Err(format!(
+            "α {:?} differs from the critical point's {:?}",
+            c.alpha, p.alpha
+        ));
+    }
+    if let Some(x) = &p.crossing {
+        let t: i64 = c
+            .components
+            .iter()
+            .filter(|r| r.component == c.component)
+            .flat_map(|r| r.crossings.iter())
+            .filter(|(k, _)| *k == 1)
+            .map(|(_, t)| *t)
+            .sum();
+        if t != x.crossing_number {
+            return Err(format!(
+                "mode-1 crossing number {t} on {} differs from the critical point's {}",
+                c.component, x.crossing_number
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
@@ -110,7 +148,8 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
-            Claim::Degree(_) => Err("no checker for degree claims in this build".into()),
+            Claim::Degree(c) => crate::degree::claim::check_claim(&model, c)
+                .and_then(|()| check_degree_against_points(c, &ctx)),
         };
         report.outcomes.push(ClaimOutcome {
             index,
