@@ -1,4 +1,5 @@
-//! `hopfcert degree basic|twisted --group SPEC --irrep K [--fold L] [--json]`.
+//! `hopfcert degree basic|twisted --group SPEC --irrep K [--fold L] [--json]` and
+//! `hopfcert degree classify [MODEL] (--component NAME --n N | --alpha A --crossing NAME:K:T …)`.
 
 use super::*;
 use crate::degree::report::GroupDegrees;
@@ -60,7 +61,6 @@ fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
 
 fn classify(a: &ClassifyArgs) -> i32 {
     use crate::degree::classify::SymmetricSystem;
-    use crate::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
     let model = match crate::model::load_or_default(a.model.as_deref()) {
         Ok(m) => m,
         Err(e) => return bad_input(e),
@@ -71,7 +71,163 @@ fn classify(a: &ClassifyArgs) -> i32 {
             model.name
         ));
     };
-    let (alo, ahi) = match parse_alpha(&a.alpha) {
+    if a.kappa == 0 {
+        return bad_input("--kappa must be at least 1");
+    }
+    let sys = match SymmetricSystem::new(net.agents, &net.generators) {
+        Ok(s) => s,
+        Err(e) => return internal(e),
+    };
+    match &a.component {
+        Some(name) => classify_certified(a, &model, &sys, name, a.n.unwrap_or(0)),
+        None => classify_by_hand(a, &model, &sys),
+    }
+}
+
+/// `--component NAME --n N`: certify the point, its resonances and crossings, then classify.
+fn classify_certified(
+    a: &ClassifyArgs,
+    model: &crate::model::Model,
+    sys: &crate::degree::classify::SymmetricSystem,
+    name: &str,
+    n: usize,
+) -> i32 {
+    use crate::spectrum::report::{certify_component, Options};
+    use crate::spectrum::resonance::resonances;
+    let comp = match model.component(name) {
+        Ok(c) => c.clone(),
+        Err(e) => return bad_input(format!("--component: {e}")),
+    };
+    if n == 0 {
+        return bad_input(
+            "--n must be at least 1 (critical points are numbered from 1 by increasing β)",
+        );
+    }
+    if n > 100_000 {
+        return bad_input(format!("--n {n} is too large (at most 100000)"));
+    }
+    let opts = Options {
+        digits: None,
+        crossing: true,
+    };
+    let run = match certify_component(model, &comp, crate::spectrum::Range::Count(n), &opts) {
+        Ok(r) => r,
+        Err(e @ crate::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
+        Err(e) => {
+            eprintln!("hopfcert: component {}: {e}", comp.name);
+            return EXIT_NOT_CERTIFIED;
+        }
+    };
+    let Some(point) = run.points.iter().find(|p| p.n == n).cloned() else {
+        eprintln!(
+            "hopfcert: not certified: component {} has only {} critical point(s) with β ≤ {}",
+            comp.name,
+            run.points.len(),
+            run.completeness.beta_max
+        );
+        return EXIT_NOT_CERTIFIED;
+    };
+    if point.crossing.is_none() {
+        let why: Vec<&str> = run
+            .problems
+            .iter()
+            .filter(|(k, _)| *k == n)
+            .map(|(_, w)| w.as_str())
+            .collect();
+        eprintln!(
+            "hopfcert: not certified: the crossing at {} n = {n} is not certified: {}",
+            comp.name,
+            why.join("; ")
+        );
+        return EXIT_NOT_CERTIFIED;
+    }
+    let res = match resonances(model, &point, std::slice::from_ref(&run)) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!(
+                "hopfcert: not certified: resonances at {} n = {n}: {e}",
+                comp.name
+            );
+            return EXIT_NOT_CERTIFIED;
+        }
+    };
+    if !res.certified() {
+        for p in res.problems() {
+            eprintln!("hopfcert: not certified: resonance {p}");
+        }
+        return EXIT_NOT_CERTIFIED;
+    }
+    let given = res.crossings();
+    let cp = match crate::degree::claim::crossings_of(model, sys, &point.alpha, &given) {
+        Ok(c) => c,
+        Err(e) => return internal(e),
+    };
+    let cl = match sys.classify(&cp, a.kappa) {
+        Ok(c) => c,
+        Err(e) => return internal(e),
+    };
+    let alpha_text = format!("[{}, {}]", point.alpha[0], point.alpha[1]);
+    if a.json {
+        let doc = json!({
+            "model": model.name,
+            "group": sys.degrees.group_json(),
+            "critical_point": point,
+            "alpha": point.alpha,
+            "kappa": a.kappa,
+            "resonances": res,
+            "components": cp.components,
+            "classification": cl,
+        });
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        return EXIT_OK;
+    }
+    outln!(
+        "critical point {} n = {n}: α₀ ∈ {alpha_text}, β₀ ∈ [{}, {}], crossing number {}",
+        comp.name,
+        point.beta[0],
+        point.beta[1],
+        point
+            .crossing
+            .as_ref()
+            .map(|x| x.crossing_number)
+            .unwrap_or(0)
+    );
+    for (c, b, k) in &res.bounds {
+        let hits: Vec<String> = res
+            .modes
+            .iter()
+            .filter(|m| m.component == *c)
+            .filter_map(|m| match m.status {
+                crate::spectrum::resonance::ModeStatus::Matched { n, t } => {
+                    Some(format!("k = {} matches {c} n = {n} (t = {t})", m.k))
+                }
+                _ => None,
+            })
+            .collect();
+        outln!(
+            "  resonances on {c}: |λ| < {b} for Re λ ≥ 0, modes k ≤ {k} checked; {}",
+            if hits.is_empty() {
+                "all excluded".to_string()
+            } else {
+                hits.join(", ")
+            }
+        );
+    }
+    print_classification(model, sys, &cp, &cl, &alpha_text);
+    EXIT_OK
+}
+
+/// `--alpha A --crossing NAME:K:T …`: crossing numbers given by hand.
+fn classify_by_hand(
+    a: &ClassifyArgs,
+    model: &crate::model::Model,
+    sys: &crate::degree::classify::SymmetricSystem,
+) -> i32 {
+    use crate::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
+    let Some(alpha) = a.alpha.as_deref() else {
+        return bad_input("give --component NAME --n N, or --alpha A with --crossing NAME:K:T");
+    };
+    let (alo, ahi) = match parse_alpha(alpha) {
         Ok(x) => x,
         Err(e) => return bad_input(e),
     };
@@ -87,10 +243,6 @@ fn classify(a: &ClassifyArgs) -> i32 {
             return bad_input(format!("--crossing: {e}"));
         }
     }
-    let sys = match SymmetricSystem::new(net.agents, &net.generators) {
-        Ok(s) => s,
-        Err(e) => return internal(e),
-    };
     let mut comps = Vec::new();
     for c in &model.components {
         let k: Option<usize> = c.name.strip_prefix('V').and_then(|s| s.parse().ok());
@@ -122,7 +274,7 @@ fn classify(a: &ClassifyArgs) -> i32 {
         let doc = json!({
             "model": model.name,
             "group": sys.degrees.group_json(),
-            "alpha": a.alpha,
+            "alpha": alpha,
             "kappa": a.kappa,
             "components": cp.components,
             "classification": cl,
@@ -130,50 +282,75 @@ fn classify(a: &ClassifyArgs) -> i32 {
         outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
         return EXIT_OK;
     }
-    outln!(
-        "model {}: Γ = Γ0 × Z2 of order {}, α₀ = {}",
+    print_classification(model, sys, &cp, &cl, alpha);
+    EXIT_OK
+}
+
+/// The human text of a classification: ω_G, the reduced invariant, orbit types and patterns.
+pub fn classification_text(
+    model: &crate::model::Model,
+    sys: &crate::degree::classify::SymmetricSystem,
+    cp: &crate::degree::invariant::CriticalPointCrossings,
+    cl: &crate::degree::classify::Classification,
+    alpha: &str,
+) -> String {
+    let mut out = format!(
+        "model {}: Γ = Γ0 × Z2 of order {}, α₀ = {}\n",
         model.name,
         sys.degrees.group.order(),
-        a.alpha
+        alpha
     );
     for c in &cp.components {
-        outln!(
-            "  {}: zero mode P(α₀, 0) {:?}, crossings {:?}",
-            c.component,
-            c.zero_mode,
-            c.crossings
-        );
+        out.push_str(&format!(
+            "  {}: zero mode P(α₀, 0) {:?}, crossings {:?}\n",
+            c.component, c.zero_mode, c.crossings
+        ));
     }
     if !cl.invariant_known {
-        outln!("ω_G is not determined (a zero-mode sign is unknown); orbit types below are those of the reduced invariant");
+        out.push_str("ω_G is not determined (a zero-mode sign is unknown); orbit types below are those of the reduced invariant\n");
     }
-    outln!(
-        "ω_G = {}",
+    out.push_str(&format!(
+        "ω_G = {}\n",
         format_sum(cl.orbit_types.iter().map(|o| (o.coeff, o.name.clone())))
-    );
-    outln!(
-        "reduced (κ = {}) = {}",
+    ));
+    out.push_str(&format!(
+        "reduced (κ = {}) = {}\n",
         cl.kappa,
         format_sum(cl.reduced_terms.iter().map(|(_, n, c)| (*c, n.clone())))
-    );
+    ));
     for o in &cl.orbit_types {
         let dims: Vec<String> = o
             .fixed_dims
             .iter()
             .map(|(n, d)| format!("dim_C {n}^H = {d}"))
             .collect();
-        outln!(
-            "  {:>3} ({}){}  {}",
+        out.push_str(&format!(
+            "  {:>3} ({}){}  {}\n",
             o.coeff,
             o.name,
             if o.maximal { "  maximal" } else { "" },
             dims.join(", ")
-        );
+        ));
         if let Some(p) = &o.pattern {
-            outln!("        pattern: {}", p.text);
+            out.push_str(&format!("        pattern: {}\n", p.text));
         }
     }
-    EXIT_OK
+    out
+}
+
+fn print_classification(
+    model: &crate::model::Model,
+    sys: &crate::degree::classify::SymmetricSystem,
+    cp: &crate::degree::invariant::CriticalPointCrossings,
+    cl: &crate::degree::classify::Classification,
+    alpha: &str,
+) {
+    use std::io::Write;
+    let _ = write!(
+        std::io::stdout(),
+        "{}",
+        classification_text(model, sys, cp, cl, alpha)
+    );
 }
 
 fn load(a: &DegreeArgs) -> Result<GroupDegrees, i32> {

@@ -209,18 +209,36 @@ pub enum DegreeCommand {
     /// The twisted basic degree deg_{V_{l,j}} in A₁ᵗ(Γ × S¹).
     Twisted(DegreeArgs),
     /// ω_G at a critical point of a network model, its orbit types and oscillation patterns.
+    ///
+    /// Certified form: `--component NAME --n N` certifies critical point N (by increasing β) of
+    /// the component with its crossing, proves for every mode k ≥ 1 and component i below the
+    /// a-priori modulus bound that P_i(α₀, i·k·β₀) ≠ 0 (interval evaluation on the box) or finds
+    /// the certified critical point of i whose box meets (α₀, k·β₀) (a resonance), and takes the
+    /// crossing numbers t = −sign·m_i from the certified crossings. Exit 1 if a point, crossing
+    /// or resonance cannot be certified. Hand form: `--alpha A --crossing NAME:K:T …` with the
+    /// crossing numbers given as input. Prints ω_G, the fixed-point-reduced invariant, the orbit
+    /// types (maximal ones marked, fixed dimensions) and the oscillation patterns of the maximal
+    /// ones; `--json` for all of it (with the resonance proof in the certified form).
     Classify(ClassifyArgs),
 }
 
+/// Arguments of `degree classify` (two forms, see the command's help).
 #[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("source").required(true).args(["component", "crossings"])))]
 pub struct ClassifyArgs {
     /// Model file with a [network] (the embedded UAV octahedron when left out).
     pub model: Option<PathBuf>,
-    /// The critical α₀ (decimal, rational, or LO,HI): decides the zero-mode signs P_j(α₀, 0).
-    #[arg(long, allow_hyphen_values = true)]
-    pub alpha: String,
-    /// NAME:K:T — crossing number T of component NAME at mode K (repeat for resonances).
-    #[arg(long = "crossing", required = true, allow_hyphen_values = true)]
+    /// Certified form: the component of the critical point (e.g. V2).
+    #[arg(long, requires = "n", conflicts_with_all = ["alpha", "crossings"])]
+    pub component: Option<String>,
+    /// Certified form: the index N ≥ 1 of the critical point by increasing β.
+    #[arg(long, requires = "component")]
+    pub n: Option<usize>,
+    /// Hand form: the critical α₀ (decimal, rational, or LO,HI): decides the zero-mode signs P_j(α₀, 0).
+    #[arg(long, allow_hyphen_values = true, requires = "crossings")]
+    pub alpha: Option<String>,
+    /// Hand form: NAME:K:T — crossing number T of component NAME at mode K (repeat for resonances).
+    #[arg(long = "crossing", allow_hyphen_values = true, requires = "alpha")]
     pub crossings: Vec<String>,
     /// κ of the fixed-point reduction ⟨(e, −1, e^{iπ/κ})⟩.
     #[arg(long, default_value_t = 1)]
