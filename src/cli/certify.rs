@@ -343,10 +343,15 @@ fn all(a: AllArgs) -> i32 {
     let mut cert = Certificate::new(&m);
     let mut text = format!("model {}\n", m.name);
     let mut code = EXIT_OK;
+    let mut first_hopf: Option<(String, usize)> = None;
     let runs: Vec<ComponentRun> = match certify_stability(&m, DEFAULT_COUNT) {
         Ok(st) => {
             add_stability(&mut cert, &st);
             text.push_str(&stability_text(&st));
+            first_hopf = st
+                .claim
+                .first_n
+                .map(|n| (st.claim.first_component.clone(), n));
             st.runs
         }
         Err(e) => {
@@ -378,6 +383,10 @@ fn all(a: AllArgs) -> i32 {
             code = EXIT_NOT_CERTIFIED;
         }
     }
+    if let Err(e) = add_degrees(&m, &runs, first_hopf.as_ref(), &mut cert, &mut text) {
+        text.push_str(&format!("degree: not certified: {e}\n"));
+        code = EXIT_NOT_CERTIFIED;
+    }
     let path = a
         .output
         .clone()
@@ -396,4 +405,115 @@ fn all(a: AllArgs) -> i32 {
         println!("time: {:.3} s", t0.elapsed().as_secs_f64());
     }
     code
+}
+
+/// The summary entry of a degree claim (`degree[...]` in the JSON): its own data, so `verify`
+/// can compare the two.
+pub fn degree_summary_entry(
+    c: &crate::certificate::degree::DegreeClaim,
+    first_hopf: bool,
+) -> serde_json::Value {
+    crate::certificate::degree::summary_entry(c, first_hopf)
+}
+
+/// Adds the degree claims of the first critical point (by β) of each component and of the first
+/// Hopf point to `cert`, with the summary's `degree` list, and their text to `text`. Models
+/// without a network get a note and no claim. `Err` (not certified) on the first point whose
+/// crossings or resonances cannot be certified; the claims of the other points are kept.
+fn add_degrees(
+    m: &Model,
+    runs: &[ComponentRun],
+    first_hopf: Option<&(String, usize)>,
+    cert: &mut Certificate,
+    text: &mut String,
+) -> Result<(), String> {
+    use crate::certificate::Claim;
+    use crate::degree::at_point::degree_at_point;
+    use crate::degree::classify::SymmetricSystem;
+    let Some(net) = m.network.as_ref() else {
+        text.push_str("\ndegree: the model has no [network]; no symmetry classification\n");
+        return Ok(());
+    };
+    let sys = SymmetricSystem::new(net.agents, &net.generators).map_err(|e| e.to_string())?;
+    let mut points: Vec<&crate::certificate::critical::CriticalPointClaim> = Vec::new();
+    for run in runs {
+        if let Some(p) = run.points.first() {
+            points.push(p);
+        }
+    }
+    if let Some((c, n)) = first_hopf {
+        if let Some(p) = runs
+            .iter()
+            .filter(|r| r.component == *c)
+            .flat_map(|r| r.points.iter())
+            .find(|p| p.n == *n)
+        {
+            if !points
+                .iter()
+                .any(|q| q.component == p.component && q.n == p.n)
+            {
+                points.push(p);
+            }
+        }
+    }
+    text.push_str(&format!(
+        "\ndegree (Γ = Γ0 × Z2 of order {}; ω_G at the first critical point of each component{}):\n",
+        sys.degrees.group.order(),
+        if first_hopf.is_some() {
+            " and at the first Hopf point"
+        } else {
+            ""
+        }
+    ));
+    let mut entries = Vec::new();
+    let mut failure: Option<String> = None;
+    for p in points {
+        let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
+        match degree_at_point(m, &sys, p, runs, 1) {
+            Ok(d) => {
+                let omega = crate::cli::degree::format_sum(
+                    d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())),
+                );
+                let res = d.resonances.crossings();
+                text.push_str(&format!(
+                    "  {} n = {}{}: crossings {:?}; ω_G = {}\n",
+                    p.component,
+                    p.n,
+                    if is_hopf { " (first Hopf point)" } else { "" },
+                    res,
+                    if d.claim.invariant_known {
+                        omega
+                    } else {
+                        "not determined (a zero-mode sign is unknown)".into()
+                    }
+                ));
+                if is_hopf {
+                    for o in d.classification.orbit_types.iter().filter(|o| o.maximal) {
+                        text.push_str(&format!(
+                            "      maximal ({}), coefficient {}\n",
+                            o.name, o.coeff
+                        ));
+                        if let Some(pat) = &o.pattern {
+                            text.push_str(&format!("        pattern: {}\n", pat.text));
+                        }
+                    }
+                }
+                entries.push(degree_summary_entry(&d.claim, is_hopf));
+                cert.claims.push(Claim::Degree(d.claim));
+            }
+            Err(e) => {
+                text.push_str(&format!(
+                    "  {} n = {}: not certified: {e}\n",
+                    p.component, p.n
+                ));
+                failure.get_or_insert(format!("{} n = {}: {e}", p.component, p.n));
+            }
+        }
+    }
+    cert.summary
+        .insert("degree".into(), serde_json::Value::Array(entries));
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
 }

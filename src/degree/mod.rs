@@ -27,9 +27,12 @@
 //!   function at λ = 0).
 //! - [`classify`]: `SymmetricSystem` (Γ0 × Z2 of a network), `classify` (orbit types, maximal
 //!   ones, fixed dimensions, oscillation patterns).
+//! - [`at_point`]: `degree_at_point` — certified resonances and crossings at a critical point
+//!   (from `spectrum::resonance`), the claim and the classification, end to end.
 //! - [`claim`]: the certificate's `DegreeClaim`: `degree_claim` builds it, `check_claim`
 //!   re-checks it through twisted marks.
 
+pub mod at_point;
 pub mod basic;
 pub mod burnside;
 pub mod claim;

@@ -124,6 +124,39 @@ fn check_degree_against_points(
     Ok(())
 }
 
+/// The summary's `degree` list (when present) against the degree claims: each entry must be
+/// the summary entry of a degree claim of the certificate (same component and n).
+fn check_degree_summary(ctx: &Context) -> Vec<String> {
+    use crate::certificate::degree::summary_entry;
+    let mut errs = Vec::new();
+    let Some(v) = ctx.cert.summary.get("degree") else {
+        return errs;
+    };
+    let Some(list) = v.as_array() else {
+        return vec!["degree is not a list".into()];
+    };
+    for (i, e) in list.iter().enumerate() {
+        let comp = e.get("component").and_then(|c| c.as_str()).unwrap_or("");
+        let n = e.get("n").and_then(|n| n.as_u64()).unwrap_or(0) as usize;
+        let hopf = e
+            .get("first_hopf")
+            .and_then(|h| h.as_bool())
+            .unwrap_or(false);
+        let claim = ctx.cert.claims.iter().find_map(|x| match x {
+            Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
+            _ => None,
+        });
+        match claim {
+            None => errs.push(format!("degree[{i}] ({comp} n={n}) has no degree claim")),
+            Some(d) if summary_entry(d, hopf) != *e => {
+                errs.push(format!("degree[{i}] ({comp} n={n}) differs from its claim"))
+            }
+            Some(_) => {}
+        }
+    }
+    errs
+}
+
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
@@ -158,5 +191,6 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
         });
     }
     report.errors.extend(critical::check_summary(&ctx));
+    report.errors.extend(check_degree_summary(&ctx));
     report
 }
