@@ -1,0 +1,380 @@
+//! Integration of the spectral core with the degree stage: crossing numbers and resonances from
+//! certified critical points, `degree classify --component NAME --n N`, degree claims in
+//! `certify all` and their re-check by `verify`.
+//!
+//! Expected values: the UAV V2 fold-1 invariant is issue 4's four terms
+//! (Z6^{Z1} ×^{V4} A4^p) + (Z2 ×^{D4^d̂} D4^p) + (Z2 ×^{D4} D4^p) − (Z2 ×^{V4} V4^p), times the
+//! crossing number t = −1 (distributed kind, seed-errata item 2), as in tests/degree_classify.rs.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use hopfcert::spectrum::report::{certify_component, Options};
+use hopfcert::spectrum::resonance::{resonances, ModeStatus};
+use hopfcert::spectrum::Range;
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+        .args(args)
+        .output()
+        .expect("run hopfcert")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hopfcert-integrate-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+fn root(p: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(p)
+        .display()
+        .to_string()
+}
+
+fn crossing_opts() -> Options {
+    Options {
+        digits: None,
+        crossing: true,
+    }
+}
+
+type Clusters = Vec<(Vec<u64>, Option<(i64, u64)>, bool)>;
+
+fn clusters(o: &serde_json::Value) -> Clusters {
+    let mut v: Clusters = o["pattern"]["clusters"]
+        .as_array()
+        .expect("a maximal type carries a pattern")
+        .iter()
+        .map(|c| {
+            let agents = c["agents"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|a| a.as_u64().unwrap())
+                .collect();
+            let phase = c["phase"]
+                .as_array()
+                .map(|p| (p[0].as_i64().unwrap(), p[1].as_u64().unwrap()));
+            (agents, phase, c["at_rest"].as_bool().unwrap())
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn classify_v2_first_point_from_the_spectral_core() {
+    let o = run(&[
+        "degree",
+        "classify",
+        "--component",
+        "V2",
+        "--n",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    // the crossing numbers came from the certified point: only (V2, k = 1, t = −1)
+    let comps = v["components"].as_array().unwrap();
+    for c in comps {
+        let want = if c["component"] == "V2" {
+            serde_json::json!([[1, -1]])
+        } else {
+            serde_json::json!([])
+        };
+        assert_eq!(c["crossings"], want, "{}", c["component"]);
+        assert_eq!(c["zero_mode"], "positive");
+    }
+    assert_eq!(v["critical_point"]["crossing"]["crossing_number"], -1);
+    let cl = &v["classification"];
+    assert_eq!(cl["invariant_known"], true);
+    let types = cl["orbit_types"].as_array().unwrap();
+    let mut got: Vec<(i64, String, bool)> = types
+        .iter()
+        .map(|o| {
+            (
+                o["coeff"].as_i64().unwrap(),
+                o["name"].as_str().unwrap().to_string(),
+                o["maximal"].as_bool().unwrap(),
+            )
+        })
+        .collect();
+    got.sort();
+    let want: Vec<(i64, String, bool)> = vec![
+        (-1, "Z2^{Z1} ×^{D4^d̂} D4^p".into(), true),
+        (-1, "Z2^{Z1} ×^{D4} D4^p".into(), true),
+        (-1, "Z6^{Z1} ×^{V4} A4^p".into(), true),
+        (1, "Z2^{Z1} ×^{V4} V4^p".into(), false),
+    ];
+    assert_eq!(got, want);
+    let by = |name: &str| types.iter().find(|o| o["name"] == name).unwrap();
+    // travelling wave: the three antipodal pairs with phase lags 0, 1/3, −1/3 of the period
+    let tw = clusters(by("Z6^{Z1} ×^{V4} A4^p"));
+    assert_eq!(
+        tw,
+        vec![
+            (vec![1, 3], Some((0, 1)), false),
+            (vec![2, 4], Some((1, 3)), false),
+            (vec![5, 6], Some((-1, 3)), false),
+        ]
+    );
+    // standing wave: one pair against the other four, in anti-phase
+    assert_eq!(
+        clusters(by("Z2^{Z1} ×^{D4} D4^p")),
+        vec![
+            (vec![1, 3], Some((0, 1)), false),
+            (vec![2, 4, 5, 6], Some((1, 2)), false)
+        ]
+    );
+    // twisted standing wave: one pair at rest, the other two in anti-phase
+    let tsw = clusters(by("Z2^{Z1} ×^{D4^d̂} D4^p"));
+    assert_eq!(tsw.len(), 3);
+    assert_eq!(tsw.iter().filter(|c| c.2).count(), 1);
+    let mut moving: Vec<(i64, u64)> = tsw.iter().filter(|c| !c.2).map(|c| c.1.unwrap()).collect();
+    moving.sort();
+    assert_eq!(moving, vec![(0, 1), (1, 2)]);
+    // the resonance proof: every mode but (V2, 1) excluded
+    for m in v["resonances"]["modes"].as_array().unwrap() {
+        if m["component"] == "V2" && m["k"] == 1 {
+            assert_eq!(m["status"], "matched");
+            assert_eq!(m["n"], 1);
+        } else {
+            assert_eq!(m["status"], "excluded", "{m}");
+        }
+    }
+}
+
+#[test]
+fn classify_text_and_hand_form() {
+    let o = run(&["degree", "classify", "--component", "V2", "--n", "1"]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = stdout(&o);
+    assert!(s.contains("resonances on V3"), "{s}");
+    assert!(s.contains("ω_G = "), "{s}");
+    assert!(s.contains("maximal") && s.contains("pattern: "), "{s}");
+    assert!(s.contains("phase shift 1/3 period"), "{s}");
+    // the hand form still works and agrees
+    let h = run(&[
+        "degree",
+        "classify",
+        "--alpha",
+        "6.0109295818,6.0109295819",
+        "--crossing",
+        "V2:1:-1",
+    ]);
+    assert_eq!(h.status.code(), Some(0));
+    let line = |t: &str| {
+        t.lines()
+            .find(|l| l.starts_with("ω_G = "))
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(line(&s), line(&stdout(&h)));
+    // bad input
+    let b = run(&["degree", "classify", "--component", "V9", "--n", "1"]);
+    assert_eq!(b.status.code(), Some(2));
+    let b = run(&["degree", "classify", "--component", "V2", "--n", "0"]);
+    assert_eq!(b.status.code(), Some(2));
+}
+
+/// The UAV's first critical points: no resonance — for every component i and mode k up to the
+/// modulus bound, P_i(α₀, i k β₀) ≠ 0 is proven, except the point itself (i = j, k = 1).
+#[test]
+fn uav_first_points_have_no_resonance() {
+    let m = hopfcert::model::default_model();
+    let runs: Vec<_> = m
+        .components
+        .iter()
+        .map(|c| certify_component(&m, c, Range::Count(1), &crossing_opts()).unwrap())
+        .collect();
+    for run in &runs {
+        let p = &run.points[0];
+        let r = resonances(&m, p, &runs).unwrap();
+        assert!(r.certified());
+        assert_eq!(r.crossings(), vec![(run.component.clone(), 1, -1)]);
+        assert_eq!(r.bounds.len(), 3);
+        let excluded = r
+            .modes
+            .iter()
+            .filter(|x| x.status == ModeStatus::Excluded)
+            .count();
+        assert_eq!(excluded + 1, r.modes.len());
+    }
+}
+
+/// A constructed exact resonance: P_A = λ² + (α − 1)λ + 1 has its critical point at (α, β) =
+/// (1, 1), P_B = λ² + (α − 1)λ + 4 at (1, 2) = (α₀, 2β₀): mode k = 2 on B is resonant with A's
+/// point, mode 1 on B is excluded. Re λ = (1 − α)/2 on both pairs: Re dλ/dα = −1/2, t = +1.
+#[test]
+fn constructed_resonance_is_matched() {
+    let text = r#"
+name = "resonant pair"
+kind = "quasipolynomial"
+[[component]]
+name = "A"
+mu = "0"
+[[component.term]]
+coeff = "1"
+power = 2
+[[component.term]]
+coeff = ["-1", "1"]
+power = 1
+[[component.term]]
+coeff = "1"
+[[component]]
+name = "B"
+mu = "0"
+[[component.term]]
+coeff = "1"
+power = 2
+[[component.term]]
+coeff = ["-1", "1"]
+power = 1
+[[component.term]]
+coeff = "4"
+"#;
+    let m = hopfcert::model::parse_str(text, "resonant.toml").unwrap();
+    let a = m.component("A").unwrap();
+    let run = certify_component(&m, a, Range::Count(1), &crossing_opts()).unwrap();
+    let p = &run.points[0];
+    assert_eq!(p.crossing.as_ref().unwrap().crossing_number, 1);
+    // the B run is certified by the resonance search itself (not given)
+    let r = resonances(&m, p, std::slice::from_ref(&run)).unwrap();
+    assert!(r.certified(), "{:?}", r.problems());
+    let mut c = r.crossings();
+    c.sort();
+    assert_eq!(c, vec![("A".into(), 1, 1), ("B".into(), 2, 1)]);
+    let b1 = r
+        .modes
+        .iter()
+        .find(|x| x.component == "B" && x.k == 1)
+        .unwrap();
+    assert_eq!(b1.status, ModeStatus::Excluded);
+    // a nearly resonant B (c = 4 + 10⁻³): k = 2 is now excluded
+    let near = text.replacen("coeff = \"4\"", "coeff = \"4.001\"", 1);
+    let m2 = hopfcert::model::parse_str(&near, "near.toml").unwrap();
+    let r2 = resonances(&m2, p, std::slice::from_ref(&run)).unwrap();
+    assert!(r2.certified());
+    assert_eq!(r2.crossings(), vec![("A".into(), 1, 1)]);
+}
+
+fn degree_claims(v: &serde_json::Value) -> Vec<&serde_json::Value> {
+    v["claims"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["type"] == "degree")
+        .collect()
+}
+
+#[test]
+fn certify_all_has_degrees_and_verify_rechecks_them() {
+    let f = tmp("uav.json");
+    let o = run(&["certify", "all", "-o", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = stdout(&o);
+    assert!(s.contains("degree (Γ = Γ0 × Z2 of order 48"), "{s}");
+    assert!(s.contains("V2 n = 1 (first Hopf point)"), "{s}");
+    assert!(s.contains("maximal (Z6^{Z1} ×^{V4} A4^p)"), "{s}");
+    assert!(s.contains("phase shift 1/3 period"), "{s}");
+    let o = run(&["verify", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let text = std::fs::read_to_string(&f).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let d = degree_claims(&v);
+    assert_eq!(d.len(), 3, "first point of V0, V2, V3");
+    assert_eq!(v["degree"].as_array().unwrap().len(), 3);
+    assert!(v["degree"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|e| e["component"] == "V2" && e["first_hopf"] == true));
+
+    let tamper = |edit: &dyn Fn(&mut serde_json::Value), what: &str| {
+        let mut w = v.clone();
+        edit(&mut w);
+        let g = tmp(&format!("tampered-{what}.json"));
+        std::fs::write(&g, serde_json::to_string(&w).unwrap()).unwrap();
+        let o = run(&["verify", g.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(1), "{what}: {}", stdout(&o));
+    };
+    let first_degree = |w: &mut serde_json::Value| -> usize {
+        w["claims"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|c| c["type"] == "degree" && c["component"] == "V2")
+            .unwrap()
+    };
+    tamper(
+        &|w| {
+            let i = first_degree(w);
+            let c = &mut w["claims"][i]["invariant"][0]["coeff"];
+            *c = serde_json::json!(c.as_i64().unwrap() + 1);
+        },
+        "coefficient",
+    );
+    tamper(
+        &|w| {
+            let i = first_degree(w);
+            w["claims"][i]["invariant"].as_array_mut().unwrap().pop();
+        },
+        "dropped-term",
+    );
+    // a crossing number that is not the critical point's (the degree alone would re-check)
+    tamper(
+        &|w| {
+            let i = first_degree(w);
+            let comps = w["claims"][i]["components"].as_array_mut().unwrap();
+            let v2 = comps.iter_mut().find(|c| c["component"] == "V2").unwrap();
+            v2["crossings"] = serde_json::json!([[1, 1]]);
+            let inv: Vec<serde_json::Value> = w["claims"][i]["invariant"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|t| {
+                    let mut t = t.clone();
+                    t["coeff"] = serde_json::json!(-t["coeff"].as_i64().unwrap());
+                    t
+                })
+                .collect();
+            w["claims"][i]["invariant"] = serde_json::json!(inv.clone());
+            w["claims"][i]["reduced"] = serde_json::json!(inv);
+        },
+        "crossing",
+    );
+    tamper(
+        &|w| {
+            let e = &mut w["degree"][0]["orbit_types"][0]["coeff"];
+            *e = serde_json::json!(e.as_i64().unwrap() + 1);
+        },
+        "summary",
+    );
+}
+
+#[test]
+fn committed_certificates_carry_verified_degree_claims() {
+    for f in [
+        "certificates/uav_octahedron.json",
+        "certificates/markets_chartists.json",
+        "certificates/markets_momentum.json",
+    ] {
+        let text = std::fs::read_to_string(root(f)).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert!(degree_claims(&v).len() >= 3, "{f}");
+        let o = run(&["verify", &root(f)]);
+        assert_eq!(o.status.code(), Some(0), "{f}: {}", stdout(&o));
+    }
+}
