@@ -22,7 +22,7 @@ use super::critical::Range;
 use super::report::{box_f64, certify_component, ComponentRun, Options};
 use crate::certificate::critical::CriticalPointClaim;
 use crate::charfn::RatInterval;
-use crate::interval::CInterval;
+use crate::interval::{CInterval, RealScalar};
 use crate::model::{exact_string, Model};
 
 /// What was proven about one (component, mode).
@@ -117,7 +117,7 @@ fn rat(x: f64) -> Rational {
 pub fn excluded(p: &crate::charfn::CharFn, alpha: Interval, beta: Interval, k: u32) -> bool {
     let kb = Interval::try_from((k as f64, k as f64)).map(|ki| ki * beta);
     let Ok(kb) = kb else { return false };
-    let lam = CInterval::new(Interval::try_from((0.0, 0.0)).unwrap_or(kb - kb), kb);
+    let lam = CInterval::new(<Interval as RealScalar>::zero(53), kb);
     let v: CInterval = p.eval::<CInterval>(&alpha, &lam);
     !v.contains_zero()
 }
