@@ -378,3 +378,73 @@ fn committed_certificates_carry_verified_degree_claims() {
         assert_eq!(o.status.code(), Some(0), "{f}: {}", stdout(&o));
     }
 }
+
+/// The resonance record makes the crossing lists themselves re-checkable: a claim with an extra
+/// crossing number (its invariant recomputed consistently, so the degree check alone passes),
+/// a dropped mode, or a mode marked matched without a meeting box fails `verify`.
+#[test]
+fn resonance_record_is_rechecked() {
+    use hopfcert::certificate::degree::ModeRecord;
+    use hopfcert::certificate::Claim;
+    let f = tmp("uav-res.json");
+    let o = run(&["certify", "all", "-o", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0));
+    let text = std::fs::read_to_string(&f).unwrap();
+    let cert = hopfcert::verify::parse_certificate(&text).unwrap();
+    assert!(hopfcert::verify::verify_certificate(&cert).ok());
+    let idx = cert
+        .claims
+        .iter()
+        .position(|c| matches!(c, Claim::Degree(d) if d.component == "V2"))
+        .unwrap();
+    let Claim::Degree(orig) = &cert.claims[idx] else {
+        unreachable!()
+    };
+    let record = orig.resonance.clone().unwrap();
+    let fails = |claim: hopfcert::certificate::degree::DegreeClaim, what: &str| {
+        let mut c = cert.clone();
+        c.claims[idx] = Claim::Degree(claim);
+        c.summary.remove("degree");
+        let r = hopfcert::verify::verify_certificate(&c);
+        assert!(!r.ok(), "{what} was accepted");
+    };
+    // an extra crossing on V0 at mode 1, with a consistent invariant and the record's mode
+    // flipped to matched
+    let m = hopfcert::model::default_model();
+    let mut extra = hopfcert::degree::claim::degree_claim(
+        &m,
+        "V2",
+        1,
+        &orig.alpha,
+        &[("V2".into(), 1, -1), ("V0".into(), 1, -1)],
+        1,
+    )
+    .unwrap();
+    hopfcert::degree::claim::check_claim(&m, &extra).unwrap();
+    let mut rec = record.clone();
+    rec.components[0].modes[0] = ModeRecord::Matched { k: 1, n: 1, t: -1 };
+    extra.resonance = Some(rec);
+    fails(
+        extra.clone(),
+        "extra crossing (matched without a meeting box)",
+    );
+    extra.resonance = Some(record.clone());
+    fails(extra, "extra crossing (record says excluded)");
+    // a dropped mode
+    let mut bad = orig.clone();
+    let mut rec = record.clone();
+    rec.components[2].modes.clear();
+    bad.resonance = Some(rec);
+    fails(bad, "dropped mode");
+    // a frequency bound that is not proven
+    let mut bad = orig.clone();
+    let mut rec = record;
+    rec.components[0].frequency_bound = "0.5".into();
+    rec.components[0].modes.clear();
+    bad.resonance = Some(rec);
+    fails(bad, "unproven frequency bound");
+    // the untouched claim still verifies without its summary entry
+    let mut c = cert.clone();
+    c.summary.remove("degree");
+    assert!(hopfcert::verify::verify_certificate(&c).ok());
+}

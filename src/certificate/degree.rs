@@ -54,6 +54,40 @@ pub struct DegreeClaim {
     pub invariant_known: bool,
     pub invariant: Vec<DegreeTermRecord>,
     pub reduced: Vec<DegreeTermRecord>,
+    /// The proof that `components[..].crossings` are all the k-resonant crossing numbers at the
+    /// critical point (absent for crossing numbers given by hand).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resonance: Option<ResonanceRecord>,
+}
+
+/// What was proven about one mode k on one component at the critical point (α₀, β₀).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum ModeRecord {
+    /// 0 ∉ the interval enclosure of P_i(α, i·k·β) over the box α₀ × β₀.
+    Excluded { k: u32 },
+    /// The certificate's critical point (component, `n`) has its box meeting α₀ × k·β₀ and the
+    /// crossing number `t`.
+    Matched { k: u32, n: usize, t: i64 },
+}
+
+/// The modes checked on one component.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct ResonanceComponent {
+    pub component: String,
+    /// Exact: every root with Re λ ≥ 0 of P_i(α, ·), α ∈ α₀, has |λ| < this bound.
+    pub frequency_bound: String,
+    /// Every k = 1 ..= ⌊frequency_bound / inf β₀⌋, in order.
+    pub modes: Vec<ModeRecord>,
+}
+
+/// Claim that the recorded crossing numbers are exactly the k-resonant ones at the critical
+/// point `beta` (with the claim's `alpha`): every component, every mode below its frequency
+/// bound, excluded or matched.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct ResonanceRecord {
+    pub beta: DecInterval,
+    pub components: Vec<ResonanceComponent>,
 }
 
 /// The contract-style summary entry of a degree claim (`degree[...]` at the top level of the

@@ -6,7 +6,7 @@ use super::claim::{crossings_of, degree_claim};
 use super::classify::{Classification, SymmetricSystem};
 use super::invariant::CriticalPointCrossings;
 use crate::certificate::critical::CriticalPointClaim;
-use crate::certificate::degree::DegreeClaim;
+use crate::certificate::degree::{DegreeClaim, ModeRecord, ResonanceComponent, ResonanceRecord};
 use crate::model::Model;
 use crate::spectrum::report::ComponentRun;
 use crate::spectrum::resonance::{resonances, Resonances};
@@ -42,7 +42,7 @@ pub fn degree_at_point(
     }
     let given = res.crossings();
     let cp = crossings_of(model, sys, &point.alpha, &given).map_err(|e| e.to_string())?;
-    let claim = degree_claim(
+    let mut claim = degree_claim(
         model,
         &point.component,
         point.n,
@@ -51,6 +51,7 @@ pub fn degree_at_point(
         kappa,
     )
     .map_err(|e| e.to_string())?;
+    claim.resonance = Some(resonance_record(point, &res));
     let classification = sys.classify(&cp, kappa).map_err(|e| e.to_string())?;
     Ok(PointDegree {
         resonances: res,
@@ -58,4 +59,30 @@ pub fn degree_at_point(
         claim,
         classification,
     })
+}
+
+/// The certificate record of a certified resonance analysis (only excluded and matched modes).
+fn resonance_record(point: &CriticalPointClaim, res: &Resonances) -> ResonanceRecord {
+    use crate::spectrum::resonance::ModeStatus;
+    ResonanceRecord {
+        beta: point.beta.clone(),
+        components: res
+            .bounds
+            .iter()
+            .map(|(c, b, _)| ResonanceComponent {
+                component: c.clone(),
+                frequency_bound: b.clone(),
+                modes: res
+                    .modes
+                    .iter()
+                    .filter(|m| m.component == *c)
+                    .filter_map(|m| match m.status {
+                        ModeStatus::Excluded => Some(ModeRecord::Excluded { k: m.k }),
+                        ModeStatus::Matched { n, t } => Some(ModeRecord::Matched { k: m.k, n, t }),
+                        ModeStatus::NotCertified { .. } => None,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
 }

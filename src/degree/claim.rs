@@ -149,6 +149,7 @@ pub fn degree_claim(
         invariant_known: omega.is_some(),
         invariant: omega.as_ref().map(|w| records(&sys, w)).unwrap_or_default(),
         reduced: records(&sys, &reduced),
+        resonance: None,
     })
 }
 

@@ -6,6 +6,7 @@
 //! its recorded data, and checks that the contract's summary fields agree with the claims.
 
 pub mod critical;
+pub mod degree;
 pub mod roots;
 
 use crate::certificate::{Certificate, Claim, FORMAT, VERSION};
@@ -182,7 +183,8 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Degree(c) => crate::degree::claim::check_claim(&model, c)
-                .and_then(|()| check_degree_against_points(c, &ctx)),
+                .and_then(|()| check_degree_against_points(c, &ctx))
+                .and_then(|()| degree::check_resonance(c, &ctx)),
         };
         report.outcomes.push(ClaimOutcome {
             index,
