@@ -374,6 +374,10 @@ fn committed_certificates_carry_verified_degree_claims() {
         let text = std::fs::read_to_string(root(f)).unwrap();
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert!(degree_claims(&v).len() >= 3, "{f}");
+        assert!(
+            degree_claims(&v).iter().all(|c| c["resonance"].is_object()),
+            "{f}: every degree claim carries its resonance record"
+        );
         let o = run(&["verify", &root(f)]);
         assert_eq!(o.status.code(), Some(0), "{f}: {}", stdout(&o));
     }
