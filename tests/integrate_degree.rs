@@ -452,3 +452,18 @@ fn resonance_record_is_rechecked() {
     c.summary.remove("degree");
     assert!(hopfcert::verify::verify_certificate(&c).ok());
 }
+
+/// `first_hopf` in the summary is tied to the stability claim.
+#[test]
+fn first_hopf_flag_is_checked() {
+    let text = std::fs::read_to_string(root("certificates/uav_octahedron.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let list = v["degree"].as_array_mut().unwrap();
+    let e = list.iter_mut().find(|e| e["component"] == "V0").unwrap();
+    e["first_hopf"] = serde_json::json!(true);
+    let g = tmp("tampered-first-hopf.json");
+    std::fs::write(&g, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = run(&["verify", g.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    assert!(stdout(&o).contains("first_hopf"), "{}", stdout(&o));
+}

@@ -107,9 +107,11 @@ pub fn check_resonance(c: &DegreeClaim, ctx: &Context) -> Result<(), String> {
                     }
                     match &q.crossing {
                         Some(x) if x.crossing_number == *t => {}
-                        _ => return Err(format!(
+                        _ => {
+                            return Err(format!(
                             "resonance {name} k={k}: t = {t} is not the crossing number of n={n}"
-                        )),
+                        ))
+                        }
                     }
                     matched.push((k, *t));
                 }

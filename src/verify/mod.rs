@@ -126,7 +126,8 @@ fn check_degree_against_points(
 }
 
 /// The summary's `degree` list (when present) against the degree claims: each entry must be
-/// the summary entry of a degree claim of the certificate (same component and n).
+/// the summary entry of a degree claim of the certificate (same component and n), and
+/// `first_hopf` must hold exactly for the stability claim's first Hopf point.
 fn check_degree_summary(ctx: &Context) -> Vec<String> {
     use crate::certificate::degree::summary_entry;
     let mut errs = Vec::new();
@@ -143,6 +144,14 @@ fn check_degree_summary(ctx: &Context) -> Vec<String> {
             .get("first_hopf")
             .and_then(|h| h.as_bool())
             .unwrap_or(false);
+        let is_first = ctx.cert.claims.iter().any(|x| {
+            matches!(x, Claim::Stability(s) if s.first_component == comp && s.first_n == Some(n))
+        });
+        if hopf != is_first {
+            errs.push(format!(
+                "degree[{i}] ({comp} n={n}): first_hopf = {hopf} disagrees with the stability claim"
+            ));
+        }
         let claim = ctx.cert.claims.iter().find_map(|x| match x {
             Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
             _ => None,
