@@ -469,7 +469,27 @@ fn add_degrees(
     let mut failure: Option<String> = None;
     for p in points {
         let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
-        match degree_at_point(m, &sys, p, runs, 1) {
+        // a resonance matched to a point outside this certificate's critical sets could not be
+        // re-checked by `verify`: report it as not certified here
+        let in_cert = |c: &str, n: usize| {
+            cert.claims
+                .iter()
+                .any(|x| matches!(x, Claim::CriticalPoint(q) if q.component == c && q.n == n))
+        };
+        let result = degree_at_point(m, &sys, p, runs, 1).and_then(|d| {
+            for mode in &d.resonances.modes {
+                if let crate::spectrum::resonance::ModeStatus::Matched { n, .. } = mode.status {
+                    if !in_cert(&mode.component, n) {
+                        return Err(format!(
+                            "resonance {} k={} matches {} n = {n}, beyond the certified critical sets",
+                            mode.component, mode.k, mode.component
+                        ));
+                    }
+                }
+            }
+            Ok(d)
+        });
+        match result {
             Ok(d) => {
                 let omega = crate::cli::degree::format_sum(
                     d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())),

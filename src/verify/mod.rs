@@ -4,6 +4,12 @@
 //! code that found the answers (`spectrum`, `degree` search code). It re-parses the model text
 //! recorded in the certificate, rebuilds the characteristic functions, re-checks every claim from
 //! its recorded data, and checks that the contract's summary fields agree with the claims.
+//!
+//! Degree claims: the coefficients are re-checked by `degree::claim::check_claim` through twisted
+//! marks (fixed-point dimensions from characters — not the recurrence that produced them), the
+//! claim's α and mode-1 crossing number are tied to the certificate's critical-point claim, and
+//! its resonance record (every mode k below the a-priori frequency bound excluded by interval
+//! evaluation or matched to a critical point of the certificate) by [`degree`].
 
 pub mod critical;
 pub mod degree;
