@@ -467,3 +467,34 @@ fn first_hopf_flag_is_checked() {
     assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
     assert!(stdout(&o).contains("first_hopf"), "{}", stdout(&o));
 }
+
+/// Never a guess: on a box too wide to separate (α ∈ [5, 7], β ∈ [3, 4] around the V2 point),
+/// the V3 mode 1 is neither excluded (the enclosure is wide) nor matched (V3's point has
+/// α ≈ 7.25, outside), so the analysis is not certified and says where.
+#[test]
+fn undecidable_resonance_is_not_certified() {
+    let m = hopfcert::model::default_model();
+    let runs: Vec<_> = m
+        .components
+        .iter()
+        .map(|c| certify_component(&m, c, Range::Count(1), &crossing_opts()).unwrap())
+        .collect();
+    let mut wide = runs[1].points[0].clone();
+    assert_eq!(wide.component, "V2");
+    wide.alpha = ["5".into(), "7".into()];
+    wide.beta = ["3".into(), "4".into()];
+    let r = resonances(&m, &wide, &runs).unwrap();
+    assert!(!r.certified());
+    assert!(
+        r.problems().iter().any(|p| p.starts_with("V3 k=1")),
+        "{:?}",
+        r.problems()
+    );
+    // and the degree stage refuses it
+    let g = hopfcert::degree::classify::SymmetricSystem::new(
+        6,
+        &m.network.as_ref().unwrap().generators,
+    )
+    .unwrap();
+    assert!(hopfcert::degree::at_point::degree_at_point(&m, &g, &wide, &runs, 1).is_err());
+}
