@@ -25,7 +25,7 @@ fn expand(real: &[Rational], pairs: &[(Rational, Rational)]) -> Vec<Rational> {
     }
     for (a, b) in pairs {
         let q = Rational::from(a * a) + Rational::from(b * b);
-        c = mul(&c, &[q, Rational::from(-2 * a.clone()), Rational::from(1)]);
+        c = mul(&c, &[q, -2 * a.clone(), Rational::from(1)]);
     }
     c
 }
