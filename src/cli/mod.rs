@@ -253,7 +253,8 @@ pub struct SimulateArgs {
     /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
     #[arg(long)]
     pub verified: bool,
-    /// const:X or const:X1,...,Xn
+    /// const:X, const:X1,...,Xn or fn:EXPR (of t, agent i from 0, n, pi; + - * / ^k, sin cos
+    /// exp tanh), e.g. fn:0.1*sin(2*t)+0.01*i; default: the model's [history] x, else const:0
     #[arg(long, allow_hyphen_values = true)]
     pub history: Option<String>,
     /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in

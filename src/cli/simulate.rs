@@ -35,6 +35,15 @@ pub fn load_system(path: Option<&std::path::Path>) -> Result<System, String> {
     System::from_model(&m).map_err(|e| e.to_string())
 }
 
+/// [`load_system`] and the model's `[history]` function as a `fn:` history spec, if any.
+pub fn load_system_with_history(
+    path: Option<&std::path::Path>,
+) -> Result<(System, Option<String>), String> {
+    let m = model::load_or_default(path).map_err(|e| e.to_string())?;
+    let sys = System::from_model(&m).map_err(|e| e.to_string())?;
+    Ok((sys, m.history.map(|x| format!("fn:{x}"))))
+}
+
 /// The history from `--history` (default `const:0`) and `--perturb`.
 pub fn build_history(
     sys: &System,
@@ -100,13 +109,15 @@ fn progress_bar(total: f64) -> Option<indicatif::ProgressBar> {
 }
 
 fn run_inner(a: SimulateArgs) -> Result<i32, String> {
-    let sys = load_system(a.model.as_deref())?;
+    let (sys, model_history) = load_system_with_history(a.model.as_deref())?;
     let alpha = parse_konst("alpha", &a.alpha)?;
     let t_end = parse_f64("t-end", &a.t_end)?;
     if !positive(t_end) {
         return Err(format!("--t-end {t_end} must be positive"));
     }
-    let hist = build_history(&sys, a.history.as_deref(), a.perturb.as_deref())?;
+    // --history overrides the model file's [history] table
+    let spec = a.history.clone().or(model_history);
+    let hist = build_history(&sys, spec.as_deref(), a.perturb.as_deref())?;
     let dde = sys.dde(alpha).map_err(|e| e.to_string())?;
     let step = a
         .step
@@ -126,7 +137,7 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     if !positive(dt) {
         return Err(format!("--dt {dt} must be positive"));
     }
-    if hist.constant.iter().all(|&c| c == 0.0) && hist.modes.is_empty() {
+    if hist.constant.iter().all(|&c| c == 0.0) && hist.is_constant() {
         eprintln!("hopfcert: note: the history is the consensus x = 0, an equilibrium; use --history or --perturb to leave it");
     }
     let (t, x, bounds) = if a.verified {

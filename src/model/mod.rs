@@ -270,6 +270,8 @@ pub struct Model {
     pub network: Option<Network>,
     pub components: Vec<Component>,
     pub nonlinearity: Nonlinearity,
+    /// The `[history] x = "EXPR"` function (checked syntax; used by `simulate` only).
+    pub history: Option<String>,
     /// The exact text of the model file (certificates embed it; `verify` re-parses it).
     pub source_toml: String,
     /// Where the text came from (a path, or [`DEFAULT_MODEL_ORIGIN`]); used in messages.

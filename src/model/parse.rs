@@ -20,6 +20,7 @@ const TOP_KEYS: &[&str] = &[
     "parameters",
     "network",
     "nonlinearity",
+    "history",
     "component",
     "term",
 ];
@@ -27,6 +28,7 @@ const NETWORK_KEYS: &[&str] = &["agents", "symmetry", "coupling", "description"]
 const COMPONENT_KEYS: &[&str] = &["name", "mu", "dim", "multiplicity", "term", "note"];
 const TERM_KEYS: &[&str] = &["coeff", "power", "kernel", "tau", "note"];
 const NONLINEARITY_KEYS: &[&str] = &["f", "h", "g"];
+const HISTORY_KEYS: &[&str] = &["x", "description"];
 
 struct Ctx<'a> {
     text: &'a str,
@@ -228,6 +230,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         None => None,
     };
     let nonlinearity = parse_nonlinearity(&cx, top.get("nonlinearity"))?;
+    let history = parse_history(&cx, top.get("history"))?;
 
     // Quasipolynomial terms, at the top level and per component.
     let terms = match top.get("term") {
@@ -315,6 +318,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         network,
         components,
         nonlinearity,
+        history,
         source_toml: text.to_owned(),
         origin: origin.to_owned(),
         terms,
@@ -578,6 +582,32 @@ fn parse_nonlinearity(cx: &Ctx, node: Option<&Node>) -> R<Nonlinearity> {
         }
     }
     Ok(nl)
+}
+
+/// `[history] x = "EXPR"`: the initial function x_i(t) on [−τmax, 0] in the language of
+/// [`crate::simulate::histfn`], checked here (the error gives the key, line and column).
+fn parse_history(cx: &Ctx, node: Option<&Node>) -> R<Option<String>> {
+    let Some(node) = node else {
+        return Ok(None);
+    };
+    let t = cx.table("history", node)?;
+    cx.check_keys("history", t, HISTORY_KEYS)?;
+    let Some(v) = t.get("x") else {
+        return Err(cx.err(
+            "history",
+            Some(node),
+            "missing key `x`: the history function, e.g. x = \"0.1*sin(2*t) + 0.01*i\" (t ≤ 0 the time, i the agent from 0)",
+        ));
+    };
+    let s = cx.string("history.x", v)?;
+    crate::simulate::histfn::Expr::parse(s).map_err(|e| {
+        cx.err(
+            "history.x",
+            Some(v),
+            format!("invalid history expression `{s}` {e}"),
+        )
+    })?;
+    Ok(Some(s.to_owned()))
 }
 
 fn parse_component(

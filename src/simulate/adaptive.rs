@@ -143,7 +143,7 @@ impl Past<'_> {
         if a < 0.0 {
             let e = b.min(0.0);
             // history part: exact for the constant, trapezoid-free for modes via their antiderivative
-            acc += self.hist.constant[i] * (e - a);
+            acc += self.hist.constant[i] * (e - a) + self.hist.func_integral(i, a, e);
             for m in &self.hist.modes {
                 if m.omega != 0.0 {
                     acc += m.amp[i]

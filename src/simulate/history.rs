@@ -1,6 +1,8 @@
 //! Initial histories on [−τmax, 0]: constants, harmonic patterns (a direction per agent with a
-//! phase, as an oscillation pattern of a fixed-point subspace gives), and uniform noise.
+//! phase, as an oscillation pattern of a fixed-point subspace gives), functions of t and the
+//! agent index ([`super::histfn`]), and uniform noise.
 
+use super::histfn::Expr;
 use super::SimError;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -13,11 +15,13 @@ pub struct Mode {
     pub phase: Vec<f64>,
 }
 
-/// A history x(t) = c + Σ_modes amp cos(ω t + phase) for t ≤ 0.
+/// A history x_i(t) = c_i + Σ_modes amp_i cos(ω t + phase_i) + f(t, i) for t ≤ 0.
 #[derive(Clone, Debug, PartialEq)]
 pub struct History {
     pub constant: Vec<f64>,
     pub modes: Vec<Mode>,
+    /// An optional function f(t, i) of the time and the (0-based) agent index, with its text.
+    pub func: Option<(String, Expr)>,
 }
 
 impl History {
@@ -25,7 +29,21 @@ impl History {
         History {
             constant: c,
             modes: vec![],
+            func: None,
         }
+    }
+
+    /// The history x_i(t) = f(t, i) for `n` agents, f in the language of [`super::histfn`].
+    pub fn function(text: &str, n: usize) -> Result<History, SimError> {
+        let e = Expr::parse(text).map_err(|e| SimError::BadHistory(format!("'fn:{text}' {e}")))?;
+        let mut h = History::constant(vec![0.0; n]);
+        h.func = Some((text.to_owned(), e));
+        Ok(h)
+    }
+
+    /// True when the history is a constant (no modes, no function).
+    pub fn is_constant(&self) -> bool {
+        self.modes.is_empty() && self.func.is_none()
     }
 
     pub fn len(&self) -> usize {
@@ -36,12 +54,16 @@ impl History {
         self.constant.is_empty()
     }
 
-    /// Parses `const:X` (every agent at X) or `const:X1,…,Xn` for a system of n agents.
+    /// Parses `const:X` (every agent at X), `const:X1,…,Xn` for a system of n agents, or
+    /// `fn:EXPR` (a function of t and the agent index i, see [`super::histfn`]).
     pub fn parse(spec: &str, n: usize) -> Result<History, SimError> {
         let bad = |m: String| Err(SimError::BadHistory(m));
+        if let Some(rest) = spec.strip_prefix("fn:") {
+            return History::function(rest, n);
+        }
         let Some(rest) = spec.strip_prefix("const:") else {
             return bad(format!(
-                "unknown history '{spec}': expected const:X or const:X1,...,X{n}"
+                "unknown history '{spec}': expected const:X, const:X1,...,X{n} or fn:EXPR (e.g. fn:0.1*sin(2*t)+0.01*i)"
             ));
         };
         let vals = parse_list(rest).map_err(|e| SimError::BadHistory(format!("'{spec}': {e}")))?;
@@ -171,6 +193,9 @@ impl History {
         for m in &self.modes {
             v += m.amp[i] * (m.omega * t + m.phase[i]).cos();
         }
+        if let Some((_, f)) = &self.func {
+            v += f.value(t, i, self.len());
+        }
         v
     }
 
@@ -189,10 +214,44 @@ impl History {
                 fac *= wh / (k as f64 + 1.0);
             }
         }
+        if let Some((_, f)) = &self.func {
+            for (ck, fk) in c.iter_mut().zip(f.jet::<f64>(t0, h, i, self.len(), order)) {
+                *ck += fk;
+            }
+        }
         c
     }
 
-    /// A bound on the truncation error of [`History::jet`] on a step of length h.
+    /// ∫_a^b f(t, i) dt of the function part (0 without one): composite Taylor quadrature,
+    /// pieces of length ≤ 1/8 and degree-24 jets at their midpoints (error of the order of the
+    /// neglected Taylor terms, ~ f^{(25)}·16^{−25}/25! per unit length; floating point).
+    pub fn func_integral(&self, i: usize, a: f64, b: f64) -> f64 {
+        let Some((_, f)) = &self.func else {
+            return 0.0;
+        };
+        if b <= a {
+            return 0.0;
+        }
+        let pieces = ((b - a) * 8.0).ceil().max(1.0) as usize;
+        let w = (b - a) / pieces as f64;
+        let mut acc = 0.0;
+        for p in 0..pieces {
+            let mid = a + (p as f64 + 0.5) * w;
+            let c = f.jet::<f64>(mid, 0.5 * w, i, self.len(), 24);
+            // ∫_{-1}^{1} σ^k dσ = 2/(k+1) for even k
+            let s: f64 = c
+                .iter()
+                .step_by(2)
+                .enumerate()
+                .map(|(j, ck)| ck * 2.0 / (2 * j + 1) as f64)
+                .sum();
+            acc += 0.5 * w * s;
+        }
+        acc
+    }
+
+    /// A bound on the truncation error of the modes' part of [`History::jet`] on a step of
+    /// length h (the function part is not bounded here; the verified mode encloses it).
     pub fn jet_error(&self, i: usize, h: f64, order: usize) -> f64 {
         let mut e = 0.0;
         for m in &self.modes {

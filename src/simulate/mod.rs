@@ -6,6 +6,8 @@
 //!   neutral d/dt term), generic over the scalar ([`series::Coeff`]: `f64` or affine forms).
 //! - [`system`] — [`System`] (kind, parameters, network, nonlinearities; [`System::from_model`])
 //!   compiled to a [`Dde`]; also Mackey–Glass, Wright and the scalar linear distributed equation.
+//! - [`histfn`] — the history-function language (`fn:0.1*sin(2*t)+0.01*i`), Taylor jets of it
+//!   in `f64` and rigorous interval step enclosures.
 //! - [`history`] — constant histories, oscillation patterns (a complex amplitude per agent at a
 //!   frequency: the plug-in point for fixed-point-subspace patterns), seeded uniform noise.
 //! - [`taylor`] (fast mode): fixed grid h dividing every delay, one Taylor polynomial per step in
@@ -24,6 +26,7 @@
 pub mod adaptive;
 pub mod affine;
 pub mod experiment;
+pub mod histfn;
 pub mod history;
 pub mod output;
 pub mod plot;

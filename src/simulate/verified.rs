@@ -180,7 +180,42 @@ fn horner_aff(coef: &[Aff], rem: Interval, s: Interval) -> Interval {
     acc.range()
 }
 
-/// Integrates `dde` from a constant history with rigorous enclosures. Every returned bound
+/// The stored enclosure of the history on the step [t0, t0 + h]: the constant exactly, plus a
+/// function part by [`super::histfn::Expr::enclose_step`] (Lagrange remainder in `rem`), and the
+/// step integral h·(Σ c_j/(j+1) + rem/(N+2)), which contains ∫ x over the step.
+fn history_slot(hist: &History, t0: f64, h: f64, order: usize) -> Result<Slot, SimError> {
+    let n = hist.len();
+    let mut coef = vec![];
+    let mut rem = vec![];
+    let mut integ = vec![];
+    for i in 0..n {
+        let mut c = vec![Aff::zero(); order + 1];
+        c[0] = Aff::point(hist.constant[i]);
+        let mut r = pt(0.0);
+        if let Some((text, f)) = &hist.func {
+            let (fc, fr) = f.enclose_step(t0, h, i, n, order).ok_or_else(|| {
+                SimError::BadHistory(format!(
+                    "'fn:{text}' has no finite Taylor enclosure on [{t0}, {}] for agent {i} (a pole or overflow?)",
+                    t0 + h
+                ))
+            })?;
+            for (cj, fj) in c.iter_mut().zip(fc) {
+                *cj = cj.clone() + Aff::from_interval(fj);
+            }
+            r = fr;
+        }
+        let mut s = Aff::from_interval(r / pt((order + 2) as f64));
+        for (j, cj) in c.iter().enumerate() {
+            s = s + cj.div_int(j as i64 + 1);
+        }
+        integ.push(s * Aff::point(h));
+        coef.push(c);
+        rem.push(r);
+    }
+    Ok(Slot { coef, rem, integ })
+}
+
+/// Integrates `dde` from a constant or function history with rigorous enclosures. Every returned bound
 /// contains the exact solution's value at that time (given the enclosed parameters); returns
 /// an error when an enclosure cannot be continued (the Picard test fails or blows up).
 pub fn enclose(
@@ -199,7 +234,7 @@ pub fn enclose(
     }
     if !hist.modes.is_empty() {
         return Err(SimError::BadHistory(
-            "verified mode supports constant histories only".into(),
+            "verified mode supports constant and fn: histories only, not wave patterns (write the pattern as fn:..., e.g. fn:0.01*cos(2*t+2*pi*i/n))".into(),
         ));
     }
     let order = opts.order;
@@ -242,24 +277,12 @@ pub fn enclose(
     let pmax = lags.iter().cloned().max().unwrap_or(0);
     let len = pmax + 1;
     let slot = |k: i64| ((k + pmax as i64).rem_euclid(len as i64)) as usize;
-    let hist_slot = {
-        let coef: Vec<Vec<Aff>> = (0..n)
-            .map(|i| {
-                let mut c = vec![Aff::zero(); order + 1];
-                c[0] = Aff::point(hist.constant[i]);
-                c
-            })
-            .collect();
-        let integ = (0..n)
-            .map(|i| Aff::from_interval(pt(hist.constant[i]) * pt(h)))
-            .collect();
-        Slot {
-            coef,
-            rem: vec![pt(0.0); n],
-            integ,
-        }
-    };
-    let mut ring = vec![hist_slot; len];
+    let mut ring = Vec::with_capacity(len);
+    for j in 0..len {
+        // slot j holds the history step k = j − pmax (slot pmax is overwritten by step 0)
+        let k = j as i64 - pmax as i64;
+        ring.push(history_slot(hist, (k.min(-1)) as f64 * h, h, order)?);
+    }
     let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
     let mut mem: Vec<Vec<Aff>> = wlags
         .iter()
@@ -275,7 +298,21 @@ pub fn enclose(
                 .collect()
         })
         .collect();
-    let mut x0: Vec<Aff> = (0..n).map(|i| Aff::point(hist.constant[i])).collect();
+    let mut x0: Vec<Aff> = match &hist.func {
+        None => (0..n).map(|i| Aff::point(hist.constant[i])).collect(),
+        Some((text, f)) => (0..n)
+            .map(|i| {
+                let z = Interval::try_from((0.0, 0.0)).unwrap();
+                let v = f.jet(z, pt(1.0), i, n, 0)[0] + pt(hist.constant[i]);
+                if v.is_empty() || !v.inf().is_finite() || !v.sup().is_finite() {
+                    return Err(SimError::BadHistory(format!(
+                        "'fn:{text}' has no finite enclosure at t = 0 for agent {i}"
+                    )));
+                }
+                Ok(Aff::from_interval(v))
+            })
+            .collect::<Result<_, _>>()?,
+    };
     let mut next_sym: u32 = 0;
     let mut live: usize = 0;
     let mut point_tape = Tape::<Aff>::new(&dde.expr, order);

@@ -1,0 +1,655 @@
+//! History functions: a small, safe expression language in the time `t` and the agent index
+//! `i` (0-based), e.g. `0.1*sin(2*t) + 0.01*i`.
+//!
+//! Grammar (whitespace is ignored):
+//! ```text
+//! expr  := term (('+' | '-') term)*
+//! term  := unary (('*' | '/') unary)*
+//! unary := '-' unary | power
+//! power := atom ('^' INTEGER)?          exponent: an integer literal in −16..=16 (may be signed)
+//! atom  := NUMBER | 't' | 'i' | 'n' | 'pi' | FUNC '(' expr ')' | '(' expr ')'
+//! FUNC  := sin | cos | exp | tanh
+//! ```
+//! `n` is the number of agents. The text is parsed once into an [`Expr`] tree; the integrators
+//! evaluate Taylor jets of it ([`Expr::jet`]) by the usual automatic-differentiation
+//! recurrences, generic over `f64` and [`Interval`] ([`Expr::enclose_step`] gives a rigorous
+//! Taylor enclosure of the function on a step). Parsing never panics: the input length and the
+//! nesting depth are bounded.
+
+use inari::Interval;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Longest accepted expression (bytes) and deepest nesting.
+const MAX_LEN: usize = 4096;
+const MAX_DEPTH: usize = 64;
+const MAX_POW: i32 = 16;
+
+/// A parse error: the 1-based column (in characters) and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ExprError {
+    pub column: usize,
+    pub message: String,
+}
+
+impl fmt::Display for ExprError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "at column {}: {}", self.column, self.message)
+    }
+}
+
+impl std::error::Error for ExprError {}
+
+/// The elementary functions of the language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Func {
+    Sin,
+    Cos,
+    Exp,
+    Tanh,
+}
+
+/// An expression tree. Number literals keep their text, so interval evaluation encloses the
+/// decimal as written.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    Num(f64, String),
+    T,
+    I,
+    N,
+    Pi,
+    Neg(Box<Expr>),
+    Add(Box<Expr>, Box<Expr>),
+    Sub(Box<Expr>, Box<Expr>),
+    Mul(Box<Expr>, Box<Expr>),
+    Div(Box<Expr>, Box<Expr>),
+    Pow(Box<Expr>, i32),
+    Call(Func, Box<Expr>),
+}
+
+struct Parser<'a> {
+    chars: Vec<(usize, char)>,
+    pos: usize,
+    depth: usize,
+    _src: &'a str,
+}
+
+impl Parser<'_> {
+    fn col(&self) -> usize {
+        self.pos + 1
+    }
+    fn err<T>(&self, m: impl Into<String>) -> Result<T, ExprError> {
+        Err(ExprError {
+            column: self.col(),
+            message: m.into(),
+        })
+    }
+    fn skip_ws(&mut self) {
+        while self.pos < self.chars.len() && self.chars[self.pos].1.is_whitespace() {
+            self.pos += 1;
+        }
+    }
+    fn peek(&mut self) -> Option<char> {
+        self.skip_ws();
+        self.chars.get(self.pos).map(|c| c.1)
+    }
+    fn enter(&mut self) -> Result<(), ExprError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return self.err(format!("expression nested deeper than {MAX_DEPTH} levels"));
+        }
+        Ok(())
+    }
+    fn expr(&mut self) -> Result<Expr, ExprError> {
+        self.enter()?;
+        let mut a = self.term()?;
+        while let Some(c @ ('+' | '-')) = self.peek() {
+            self.pos += 1;
+            let b = self.term()?;
+            a = if c == '+' {
+                Expr::Add(Box::new(a), Box::new(b))
+            } else {
+                Expr::Sub(Box::new(a), Box::new(b))
+            };
+        }
+        self.depth -= 1;
+        Ok(a)
+    }
+    fn term(&mut self) -> Result<Expr, ExprError> {
+        let mut a = self.unary()?;
+        while let Some(c @ ('*' | '/')) = self.peek() {
+            self.pos += 1;
+            let b = self.unary()?;
+            a = if c == '*' {
+                Expr::Mul(Box::new(a), Box::new(b))
+            } else {
+                Expr::Div(Box::new(a), Box::new(b))
+            };
+        }
+        Ok(a)
+    }
+    fn unary(&mut self) -> Result<Expr, ExprError> {
+        if self.peek() == Some('-') {
+            self.pos += 1;
+            self.enter()?;
+            let a = self.unary()?;
+            self.depth -= 1;
+            return Ok(Expr::Neg(Box::new(a)));
+        }
+        if self.peek() == Some('+') {
+            self.pos += 1;
+        }
+        let a = self.atom()?;
+        if self.peek() == Some('^') {
+            self.pos += 1;
+            let start = self.col();
+            let neg = match self.peek() {
+                Some('-') => {
+                    self.pos += 1;
+                    true
+                }
+                Some('+') => {
+                    self.pos += 1;
+                    false
+                }
+                _ => false,
+            };
+            self.skip_ws();
+            let mut digits = String::new();
+            while let Some(&(_, c)) = self.chars.get(self.pos) {
+                if !c.is_ascii_digit() {
+                    break;
+                }
+                digits.push(c);
+                self.pos += 1;
+            }
+            let fractional = matches!(self.chars.get(self.pos).map(|c| c.1), Some('.' | 'e' | 'E'));
+            let k: Option<i32> = digits
+                .parse()
+                .ok()
+                .filter(|k: &i32| *k <= MAX_POW && !fractional);
+            let Some(k) = k else {
+                return Err(ExprError {
+                    column: start,
+                    message: format!(
+                        "the exponent after '^' must be an integer literal in -{MAX_POW}..={MAX_POW}"
+                    ),
+                });
+            };
+            return Ok(Expr::Pow(Box::new(a), if neg { -k } else { k }));
+        }
+        Ok(a)
+    }
+    fn atom(&mut self) -> Result<Expr, ExprError> {
+        let Some(c) = self.peek() else {
+            return self.err("unexpected end of the expression: expected a number, t, i, n, pi, a function or '('");
+        };
+        if c == '(' {
+            self.pos += 1;
+            let e = self.expr()?;
+            if self.peek() != Some(')') {
+                return self.err("expected ')'");
+            }
+            self.pos += 1;
+            return Ok(e);
+        }
+        if c.is_ascii_digit() || c == '.' {
+            return self.number();
+        }
+        if c.is_ascii_alphabetic() {
+            let start = self.pos;
+            let mut name = String::new();
+            while let Some(&(_, c)) = self.chars.get(self.pos) {
+                if !(c.is_ascii_alphanumeric() || c == '_') {
+                    break;
+                }
+                name.push(c);
+                self.pos += 1;
+            }
+            let f = match name.as_str() {
+                "t" => return Ok(Expr::T),
+                "i" => return Ok(Expr::I),
+                "n" => return Ok(Expr::N),
+                "pi" => return Ok(Expr::Pi),
+                "sin" => Func::Sin,
+                "cos" => Func::Cos,
+                "exp" => Func::Exp,
+                "tanh" => Func::Tanh,
+                _ => {
+                    return Err(ExprError {
+                        column: start + 1,
+                        message: format!(
+                            "unknown name '{name}': expected t, i (agent index, from 0), n (agents), pi, or one of sin, cos, exp, tanh"
+                        ),
+                    })
+                }
+            };
+            if self.peek() != Some('(') {
+                return self.err(format!("expected '(' after '{name}'"));
+            }
+            self.pos += 1;
+            let e = self.expr()?;
+            if self.peek() != Some(')') {
+                return self.err(format!("expected ')' closing '{name}('"));
+            }
+            self.pos += 1;
+            return Ok(Expr::Call(f, Box::new(e)));
+        }
+        self.err(format!("unexpected character '{c}'"))
+    }
+    fn number(&mut self) -> Result<Expr, ExprError> {
+        let start = self.pos;
+        let mut s = String::new();
+        let take_digits = |p: &mut Self, s: &mut String| {
+            let mut any = false;
+            while let Some(&(_, c)) = p.chars.get(p.pos) {
+                if !c.is_ascii_digit() {
+                    break;
+                }
+                s.push(c);
+                p.pos += 1;
+                any = true;
+            }
+            any
+        };
+        let mut any = take_digits(self, &mut s);
+        if self.chars.get(self.pos).map(|c| c.1) == Some('.') {
+            s.push('.');
+            self.pos += 1;
+            any |= take_digits(self, &mut s);
+        }
+        if !any {
+            return self.err("a number needs digits");
+        }
+        if let Some('e' | 'E') = self.chars.get(self.pos).map(|c| c.1) {
+            s.push('e');
+            self.pos += 1;
+            if let Some(c @ ('+' | '-')) = self.chars.get(self.pos).map(|c| c.1) {
+                s.push(c);
+                self.pos += 1;
+            }
+            if !take_digits(self, &mut s) {
+                return self.err("the exponent of a number needs digits");
+            }
+        }
+        match s.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Expr::Num(v, s)),
+            _ => Err(ExprError {
+                column: start + 1,
+                message: format!("the number '{s}' is not finite"),
+            }),
+        }
+    }
+}
+
+/// The scalar operations the jet recurrences need; `f64` (floating point) and [`Interval`]
+/// (every operation encloses the exact result).
+pub trait JetNum:
+    Clone
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The literal `text` (value `v` rounded to nearest); intervals enclose the decimal.
+    fn lit(v: f64, text: &str) -> Self;
+    /// An exactly representable integer.
+    fn int(k: i64) -> Self;
+    fn pi() -> Self;
+    fn sin(&self) -> Self;
+    fn cos(&self) -> Self;
+    fn exp(&self) -> Self;
+    fn tanh(&self) -> Self;
+}
+
+impl JetNum for f64 {
+    fn lit(v: f64, _: &str) -> f64 {
+        v
+    }
+    fn int(k: i64) -> f64 {
+        k as f64
+    }
+    fn pi() -> f64 {
+        std::f64::consts::PI
+    }
+    fn sin(&self) -> f64 {
+        f64::sin(*self)
+    }
+    fn cos(&self) -> f64 {
+        f64::cos(*self)
+    }
+    fn exp(&self) -> f64 {
+        f64::exp(*self)
+    }
+    fn tanh(&self) -> f64 {
+        f64::tanh(*self)
+    }
+}
+
+impl JetNum for Interval {
+    fn lit(v: f64, text: &str) -> Interval {
+        format!("[{text}]")
+            .parse::<Interval>()
+            .ok()
+            .filter(|x| !x.is_empty())
+            .unwrap_or_else(|| {
+                // unreachable for lexed literals; widen the rounded value by one ulp each side
+                let lo = v - v.abs() * f64::EPSILON - f64::MIN_POSITIVE;
+                let hi = v + v.abs() * f64::EPSILON + f64::MIN_POSITIVE;
+                Interval::try_from((lo, hi)).unwrap_or(Interval::ENTIRE)
+            })
+    }
+    fn int(k: i64) -> Interval {
+        // |k| ≤ 2^53 in every use (orders, agent indices), hence exact
+        let v = k as f64;
+        Interval::try_from((v, v)).unwrap_or(Interval::ENTIRE)
+    }
+    fn pi() -> Interval {
+        Interval::PI
+    }
+    fn sin(&self) -> Interval {
+        Interval::sin(*self)
+    }
+    fn cos(&self) -> Interval {
+        Interval::cos(*self)
+    }
+    fn exp(&self) -> Interval {
+        Interval::exp(*self)
+    }
+    fn tanh(&self) -> Interval {
+        Interval::tanh(*self)
+    }
+}
+
+fn jmul<C: JetNum>(a: &[C], b: &[C]) -> Vec<C> {
+    (0..a.len())
+        .map(|k| {
+            let mut s = a[0].clone() * b[k].clone();
+            for j in 1..=k {
+                s = s + a[j].clone() * b[k - j].clone();
+            }
+            s
+        })
+        .collect()
+}
+
+fn jdiv<C: JetNum>(a: &[C], b: &[C]) -> Vec<C> {
+    let mut q: Vec<C> = Vec::with_capacity(a.len());
+    for k in 0..a.len() {
+        let mut s = a[k].clone();
+        for j in 1..=k {
+            s = s - b[j].clone() * q[k - j].clone();
+        }
+        q.push(s / b[0].clone());
+    }
+    q
+}
+
+impl Expr {
+    /// Parses `text`; the error gives the column and what was expected.
+    pub fn parse(text: &str) -> Result<Expr, ExprError> {
+        if text.len() > MAX_LEN {
+            return Err(ExprError {
+                column: 1,
+                message: format!("the expression is longer than {MAX_LEN} bytes"),
+            });
+        }
+        let mut p = Parser {
+            chars: text.char_indices().collect(),
+            pos: 0,
+            depth: 0,
+            _src: text,
+        };
+        if p.peek().is_none() {
+            return p.err("empty expression");
+        }
+        let e = p.expr()?;
+        if let Some(c) = p.peek() {
+            return p.err(format!("unexpected '{c}' after a complete expression"));
+        }
+        Ok(e)
+    }
+
+    /// The value at time `t` for agent `i` of `n` (floating point).
+    pub fn value(&self, t: f64, i: usize, n: usize) -> f64 {
+        self.jet::<f64>(t, 1.0, i, n, 0)[0]
+    }
+
+    /// Scaled Taylor coefficients c_k = f^{(k)}(t)·h^k/k!, k = 0..=order, at a time `t` (for
+    /// intervals: every c_k encloses the coefficient at every point of `t`).
+    pub fn jet<C: JetNum>(&self, t: C, h: C, i: usize, n: usize, order: usize) -> Vec<C> {
+        let len = order + 1;
+        let zero = C::int(0);
+        let konst = |v: C| {
+            let mut c = vec![zero.clone(); len];
+            c[0] = v;
+            c
+        };
+        match self {
+            Expr::Num(v, s) => konst(C::lit(*v, s)),
+            Expr::I => konst(C::int(i as i64)),
+            Expr::N => konst(C::int(n as i64)),
+            Expr::Pi => konst(C::pi()),
+            Expr::T => {
+                let mut c = konst(t);
+                if len > 1 {
+                    c[1] = h;
+                }
+                c
+            }
+            Expr::Neg(a) => a.jet(t, h, i, n, order).into_iter().map(|x| -x).collect(),
+            Expr::Add(a, b) | Expr::Sub(a, b) => {
+                let x = a.jet(t.clone(), h.clone(), i, n, order);
+                let y = b.jet(t, h, i, n, order);
+                let add = matches!(self, Expr::Add(..));
+                x.into_iter()
+                    .zip(y)
+                    .map(|(p, q)| if add { p + q } else { p - q })
+                    .collect()
+            }
+            Expr::Mul(a, b) => jmul(
+                &a.jet(t.clone(), h.clone(), i, n, order),
+                &b.jet(t, h, i, n, order),
+            ),
+            Expr::Div(a, b) => jdiv(
+                &a.jet(t.clone(), h.clone(), i, n, order),
+                &b.jet(t, h, i, n, order),
+            ),
+            Expr::Pow(a, k) => {
+                let x = a.jet(t, h, i, n, order);
+                let mut p = konst(C::int(1));
+                for _ in 0..k.unsigned_abs() {
+                    p = jmul(&p, &x);
+                }
+                if *k < 0 {
+                    p = jdiv(&konst(C::int(1)), &p);
+                }
+                p
+            }
+            Expr::Call(f, a) => {
+                let x = a.jet(t, h, i, n, order);
+                // j·x_j, the coefficients of t·x'(t) (scaled)
+                let dx: Vec<C> = (0..len).map(|j| C::int(j as i64) * x[j].clone()).collect();
+                let conv = |u: &[C], k: usize| {
+                    let mut s = dx[1].clone() * u[k - 1].clone();
+                    for j in 2..=k {
+                        s = s + dx[j].clone() * u[k - j].clone();
+                    }
+                    s / C::int(k as i64)
+                };
+                match f {
+                    Func::Exp => {
+                        let mut e = vec![x[0].exp()];
+                        for k in 1..len {
+                            let v = conv(&e, k);
+                            e.push(v);
+                        }
+                        e
+                    }
+                    Func::Sin | Func::Cos => {
+                        let mut s = vec![x[0].sin()];
+                        let mut c = vec![x[0].cos()];
+                        for k in 1..len {
+                            let sk = conv(&c, k);
+                            let ck = -conv(&s, k);
+                            s.push(sk);
+                            c.push(ck);
+                        }
+                        if *f == Func::Sin {
+                            s
+                        } else {
+                            c
+                        }
+                    }
+                    Func::Tanh => {
+                        // y' = u x' with u = 1 − y²
+                        let y0 = x[0].tanh();
+                        let mut y = vec![y0.clone()];
+                        let mut u = vec![C::int(1) - y0.clone() * y0];
+                        for k in 1..len {
+                            let yk = conv(&u, k);
+                            y.push(yk);
+                            let mut sq = y[0].clone() * y[k].clone();
+                            for j in 1..=k {
+                                sq = sq + y[j].clone() * y[k - j].clone();
+                            }
+                            u.push(-sq);
+                        }
+                        y
+                    }
+                }
+            }
+        }
+    }
+
+    /// A rigorous Taylor enclosure of the function on the step [t0, t0 + h]: coefficients
+    /// c_0..c_order enclosing the scaled Taylor coefficients at t0 and `rem` enclosing the scaled
+    /// coefficient of order + 1 at every point of the step, so that f(t0 + σh) ∈ Σ c_k σ^k +
+    /// rem·σ^{order+1} for σ ∈ [0, 1] (Taylor's theorem, Lagrange remainder). Returns None when
+    /// an enclosure is not finite (e.g. a division by an interval containing 0).
+    pub fn enclose_step(
+        &self,
+        t0: f64,
+        h: f64,
+        i: usize,
+        n: usize,
+        order: usize,
+    ) -> Option<(Vec<Interval>, Interval)> {
+        let p = |x: f64| Interval::try_from((x, x)).ok();
+        let (ti, hi) = (p(t0)?, p(h)?);
+        let tr = p(t0)?.convex_hull(p(t0)? + hi);
+        let c = self.jet(ti, hi, i, n, order);
+        let r = self.jet(tr, hi, i, n, order + 1)[order + 1];
+        let fin = |x: &Interval| !x.is_empty() && x.inf().is_finite() && x.sup().is_finite();
+        if c.iter().all(fin) && fin(&r) {
+            Some((c, r))
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_and_evaluates() {
+        let e = Expr::parse("0.1*sin(2*t)+0.01*i").unwrap();
+        assert!((e.value(0.3, 2, 6) - (0.1 * (0.6f64).sin() + 0.02)).abs() < 1e-16);
+        let e = Expr::parse(" -t^2 / (1 + t^2) + exp(-t) * cos(pi*i/n) - tanh(t)^-1 ").unwrap();
+        let t = 0.7f64;
+        let v = -t * t / (1.0 + t * t) + (-t).exp() * (std::f64::consts::PI * 1.0 / 3.0).cos()
+            - 1.0 / t.tanh();
+        assert!((e.value(t, 1, 3) - v).abs() < 1e-14);
+        assert!((Expr::parse("2e-1").unwrap().value(0.0, 0, 1) - 0.2).abs() == 0.0);
+    }
+
+    #[test]
+    fn errors_say_where() {
+        for (s, col, word) in [
+            ("", 1, "empty"),
+            ("0.1*sinx(t)", 5, "unknown name 'sinx'"),
+            ("1 +", 4, "end"),
+            ("(t", 3, "')'"),
+            ("t^0.5", 3, "exponent"),
+            ("t^99", 3, "exponent"),
+            ("2 t", 3, "unexpected 't'"),
+            ("t # 1", 3, "unexpected"),
+            ("1e", 3, "exponent"),
+            ("sin t", 5, "'('"),
+            ("1e999", 1, "not finite"),
+        ] {
+            let e = Expr::parse(s).unwrap_err();
+            assert!(
+                e.message.contains(word) && e.column == col,
+                "{s:?}: {e} (column {})",
+                e.column
+            );
+        }
+        let deep = "(".repeat(500) + "t" + &")".repeat(500);
+        assert!(Expr::parse(&deep).unwrap_err().message.contains("nested"));
+        let long = "t+".repeat(3000) + "t";
+        assert!(Expr::parse(&long).is_err());
+    }
+
+    /// The jets are the Taylor coefficients: compare with a finite difference-free check,
+    /// the polynomial against the function, and with known series.
+    #[test]
+    fn jets_are_taylor_coefficients() {
+        let e = Expr::parse("exp(sin(t)) * tanh(0.5*t) / (2 + cos(3*t)) + t^3").unwrap();
+        let (t0, h) = (-0.4, 0.05);
+        let c = e.jet::<f64>(t0, h, 0, 1, 24);
+        for s in [0.0, 0.25, 0.5, 1.0] {
+            let p: f64 = c.iter().rev().fold(0.0, |a, ck| a * s + ck);
+            assert!((p - e.value(t0 + s * h, 0, 1)).abs() < 1e-15, "{s}");
+        }
+        // exp(t): 1/k!
+        let c = Expr::parse("exp(t)")
+            .unwrap()
+            .jet::<f64>(0.0, 1.0, 0, 1, 10);
+        let mut f = 1.0;
+        for (k, ck) in c.iter().enumerate() {
+            if k > 0 {
+                f *= k as f64;
+            }
+            assert!((ck - 1.0 / f).abs() < 1e-16);
+        }
+        // tanh(t) = t − t³/3 + 2t⁵/15 − …
+        let c = Expr::parse("tanh(t)")
+            .unwrap()
+            .jet::<f64>(0.0, 1.0, 0, 1, 5);
+        assert!((c[1] - 1.0).abs() < 1e-16 && (c[3] + 1.0 / 3.0).abs() < 1e-16);
+        assert!((c[5] - 2.0 / 15.0).abs() < 1e-16 && c[2].abs() < 1e-16);
+    }
+
+    #[test]
+    fn step_enclosure_contains_the_function() {
+        let e = Expr::parse("0.1*sin(2*t) + 0.01*i + exp(-t)/(3+t)").unwrap();
+        let (t0, h, order) = (-1.0, 0.25, 6);
+        let (c, r) = e.enclose_step(t0, h, 2, 4, order).unwrap();
+        for k in 0..=64 {
+            let s = k as f64 / 64.0;
+            let si = Interval::try_from((s, s)).unwrap();
+            let mut acc = r;
+            for ck in c.iter().rev() {
+                acc = acc * si + *ck;
+            }
+            // the exact value, computed with the interval jet at the point
+            let ti =
+                Interval::try_from((t0, t0)).unwrap() + Interval::try_from((s * h, s * h)).unwrap();
+            let v = e.jet(ti, Interval::try_from((1.0, 1.0)).unwrap(), 2, 4, 0)[0];
+            assert!(
+                !(acc.inf() > v.sup() || acc.sup() < v.inf()),
+                "{s}: {acc:?} vs {v:?}"
+            );
+        }
+        assert!(r.wid() < 1e-5 && r.mag() > 0.0);
+        // a pole on the step: no enclosure
+        assert!(Expr::parse("1/t")
+            .unwrap()
+            .enclose_step(-0.1, 0.25, 0, 1, 4)
+            .is_none());
+    }
+}
