@@ -323,7 +323,8 @@ fn incommensurate_delays_use_the_adaptive_path() {
 
 #[test]
 fn pattern_perturbation_selects_the_branch() {
-    // exactly symmetric standing-wave start: agents 1-4 move together against 5-6
+    // exactly symmetric standing-wave start, the degree stage's representative of the orbit:
+    // {1,3} against {2,4,5,6} at half the amplitude (the built-in (−1,−1,−1,−1,2,2) up to symmetry)
     let out = bin()
         .args([
             "simulate",
@@ -352,12 +353,14 @@ fn pattern_perturbation_selects_the_branch() {
         .map(|s| s.parse().unwrap())
         .collect();
     assert!(
-        (last[1] - last[2]).abs() < 1e-9
-            && (last[1] - last[4]).abs() < 1e-9
-            && (last[5] - last[6]).abs() < 1e-9
+        (last[1] - last[3]).abs() < 1e-9
+            && (last[2] - last[4]).abs() < 1e-9
+            && (last[2] - last[5]).abs() < 1e-9
+            && (last[5] - last[6]).abs() < 1e-9,
+        "{last:?}"
     );
     assert!(
-        (last[5] + 2.0 * last[1]).abs() < 0.2 * last[5].abs() + 1e-9,
+        (last[1] + 2.0 * last[2]).abs() < 0.2 * last[1].abs() + 1e-9,
         "{last:?}"
     );
     let out = bin()

@@ -87,7 +87,8 @@ pub struct BranchesArgs {
     /// Length of the measurement windows.
     #[arg(long, default_value = "50")]
     pub window: String,
-    /// NAME=A1@P1,...,An@Pn (amplitude @ phase in degrees), repeatable; built in for the embedded model's V2.
+    /// NAME=A1@P1,...,An@Pn (amplitude @ phase in degrees), repeatable; default: the degree
+    /// stage's patterns of the component (one per maximal orbit type at fold 1).
     #[arg(long = "pattern")]
     pub patterns: Vec<String>,
     #[arg(long)]
@@ -258,7 +259,8 @@ pub struct SimulateArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub history: Option<String>,
     /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in
-    /// degrees), `pattern:NAME[:EPS]` (built-in UAV V2 patterns); several joined by `+`
+    /// degrees), `pattern:[COMP/]SEL[:EPS[:BETA]]` (the degree stage's pattern SEL = index, P<k>
+    /// or orbit type name of component COMP; UAV V2: standing/twisted/travelling); joined by `+`
     #[arg(long)]
     pub perturb: Option<String>,
     /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).

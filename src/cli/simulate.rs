@@ -35,18 +35,12 @@ pub fn load_system(path: Option<&std::path::Path>) -> Result<System, String> {
     System::from_model(&m).map_err(|e| e.to_string())
 }
 
-/// [`load_system`] and the model's `[history]` function as a `fn:` history spec, if any.
-pub fn load_system_with_history(
-    path: Option<&std::path::Path>,
-) -> Result<(System, Option<String>), String> {
-    let m = model::load_or_default(path).map_err(|e| e.to_string())?;
-    let sys = System::from_model(&m).map_err(|e| e.to_string())?;
-    Ok((sys, m.history.map(|x| format!("fn:{x}"))))
-}
-
-/// The history from `--history` (default `const:0`) and `--perturb`.
+/// The history from `--history` (default `const:0`) and `--perturb`; `alpha` (the run's α)
+/// decides the zero-mode signs when `pattern:` perturbations ask the degree stage.
 pub fn build_history(
+    m: &model::Model,
     sys: &System,
+    alpha: &str,
     history: Option<&str>,
     perturb: Option<&str>,
 ) -> Result<History, String> {
@@ -58,7 +52,7 @@ pub fn build_history(
         for part in p.split('+') {
             let part = part.trim();
             if let Some(rest) = part.strip_prefix("pattern:") {
-                h.perturb(&pattern_wave(sys, rest)?)
+                h.perturb(&pattern_wave(m, sys, alpha, rest)?)
                     .map_err(|e| e.to_string())?;
             } else {
                 h.perturb(part).map_err(|e| e.to_string())?;
@@ -68,31 +62,119 @@ pub fn build_history(
     Ok(h)
 }
 
-/// `pattern:NAME[:EPS]` as a `wave:` perturbation: the built-in oscillation patterns of the
-/// embedded UAV model's V2 (standing, twisted, travelling; see `simulate::experiment`) at β₀.
-fn pattern_wave(sys: &System, rest: &str) -> Result<String, String> {
-    let (name, eps) = match rest.split_once(':') {
-        Some((nm, e)) => (nm, parse_f64("perturb", e)?),
-        None => (rest, 0.01),
-    };
+/// True for the embedded UAV model's system (its V2 has the built-in patterns and β₀).
+fn is_uav(sys: &System) -> bool {
     let uav = System::uav_octahedron();
-    if !(sys.n == 6 && sys.coupling == uav.coupling && sys.kind == uav.kind) {
-        return Err("pattern:NAME is built in for the embedded UAV model only; use wave:OMEGA:A1@P1,... for others".into());
+    sys.n == 6
+        && sys.kind == uav.kind
+        && sys.coupling == uav.coupling
+        && (sys.a, sys.b, sys.tau) == (uav.a, uav.b, uav.tau)
+}
+
+/// β₀ of the embedded UAV model's V2 (first critical point; seed-errata "Holds" digits).
+const UAV_V2_BETA: f64 = 3.4310143;
+
+/// The oscillation patterns of `component` from the degree stage
+/// ([`crate::simulate::experiment::degree_patterns`]) at α = `alpha`; on the embedded UAV
+/// model's V2 each is named after the built-in pattern in its group orbit (standing, twisted,
+/// travelling).
+pub fn component_patterns(
+    m: &model::Model,
+    sys: &System,
+    component: &str,
+    alpha: &str,
+) -> Result<Vec<crate::simulate::experiment::Pattern>, String> {
+    use crate::simulate::experiment::{degree_patterns, group_closure, orbit_similarity};
+    let q = model::number::parse_exact(alpha).map_err(|e| format!("--alpha '{alpha}': {e}"))?;
+    let mut pats = degree_patterns(m, component, &q).map_err(|e| e.to_string())?;
+    if component == "V2" && is_uav(sys) {
+        if let Some(net) = &m.network {
+            let group = group_closure(&net.generators, net.agents);
+            for p in pats.iter_mut() {
+                for b in crate::simulate::experiment::uav_v2_patterns() {
+                    if orbit_similarity(p, &b, &group) > 1.0 - 1e-9 {
+                        p.name = b.name.clone();
+                    }
+                }
+            }
+        }
     }
-    let pats = crate::simulate::experiment::uav_v2_patterns();
-    let p = pats.iter().find(|p| p.name == name).ok_or_else(|| {
-        let names: Vec<&str> = pats.iter().map(|p| p.name.as_str()).collect();
-        format!(
-            "unknown pattern '{name}': the UAV model's V2 has {}",
-            names.join(", ")
-        )
-    })?;
+    Ok(pats)
+}
+
+/// `pattern:[COMP/]SEL[:EPS[:BETA]]` as a `wave:` perturbation: the degree stage's pattern SEL
+/// (1-based index, `P<k>`, the orbit type's name as `degree classify` prints it, or on the UAV's
+/// V2 standing/twisted/travelling) of component COMP (default V2 on the embedded UAV model) at
+/// frequency BETA (default β₀ of the UAV's V2), size EPS (default 0.01).
+fn pattern_wave(m: &model::Model, sys: &System, alpha: &str, rest: &str) -> Result<String, String> {
+    let fields: Vec<&str> = rest.split(':').collect();
+    if fields.len() > 3 {
+        return Err(format!(
+            "--perturb pattern:{rest}: expected pattern:[COMP/]SEL[:EPS[:BETA]]"
+        ));
+    }
+    let eps = match fields.get(1) {
+        Some(e) => parse_f64("perturb", e)?,
+        None => 0.01,
+    };
+    let (comp, sel) = match fields[0].split_once('/') {
+        Some((c, s)) => (c.trim(), s.trim()),
+        None if is_uav(sys) => ("V2", fields[0].trim()),
+        None => {
+            return Err(format!(
+                "--perturb pattern:{rest}: name the component, pattern:COMP/SEL[:EPS:BETA] (e.g. pattern:V1/1:0.01:0.5); the components are {}",
+                m.components.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+            ))
+        }
+    };
+    let beta = match fields.get(2) {
+        Some(b) => parse_f64("perturb", b)?,
+        None if comp == "V2" && is_uav(sys) => UAV_V2_BETA,
+        None => {
+            return Err(format!(
+                "--perturb pattern:{rest}: give the frequency β₀ of {comp}'s critical point (see `certify critical`): pattern:{comp}/{sel}:{eps}:BETA"
+            ))
+        }
+    };
+    let pats = component_patterns(m, sys, comp, alpha)?;
+    let strip = |s: &str| {
+        s.trim()
+            .trim_start_matches('(')
+            .trim_end_matches(')')
+            .to_string()
+    };
+    let idx: Option<usize> = sel
+        .strip_prefix('P')
+        .unwrap_or(sel)
+        .parse::<usize>()
+        .ok()
+        .filter(|&k| k >= 1 && k <= pats.len())
+        .map(|k| k - 1);
+    let p = match idx {
+        Some(k) => &pats[k],
+        None => pats
+            .iter()
+            .find(|p| p.name == sel || strip(&p.orbit_type) == strip(sel))
+            .ok_or_else(|| {
+                let list: Vec<String> = pats
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| format!("{} = {} {}", k + 1, p.name, p.orbit_type))
+                    .collect();
+                let names: Vec<&str> = pats.iter().map(|p| p.name.as_str()).collect();
+                format!(
+                    "unknown pattern '{sel}' of {comp}: the degree stage gives {} (by index or orbit type: {})",
+                    names.join(", "),
+                    list.join("; ")
+                )
+            })?,
+    };
     let amax = p.z.iter().map(|&(a, b)| a.hypot(b)).fold(0.0, f64::max);
     let items: Vec<String> =
         p.z.iter()
             .map(|&(a, b)| format!("{}@{}", a.hypot(b) / amax, b.atan2(a).to_degrees()))
             .collect();
-    Ok(format!("wave:3.4310143:{}:{eps}", items.join(",")))
+    Ok(format!("wave:{beta}:{}:{eps}", items.join(",")))
 }
 
 fn progress_bar(total: f64) -> Option<indicatif::ProgressBar> {
@@ -109,7 +191,9 @@ fn progress_bar(total: f64) -> Option<indicatif::ProgressBar> {
 }
 
 fn run_inner(a: SimulateArgs) -> Result<i32, String> {
-    let (sys, model_history) = load_system_with_history(a.model.as_deref())?;
+    let m = model::load_or_default(a.model.as_deref()).map_err(|e| e.to_string())?;
+    let sys = System::from_model(&m).map_err(|e| e.to_string())?;
+    let model_history = m.history.as_ref().map(|x| format!("fn:{x}"));
     let alpha = parse_konst("alpha", &a.alpha)?;
     let t_end = parse_f64("t-end", &a.t_end)?;
     if !positive(t_end) {
@@ -117,7 +201,7 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     }
     // --history overrides the model file's [history] table
     let spec = a.history.clone().or(model_history);
-    let hist = build_history(&sys, spec.as_deref(), a.perturb.as_deref())?;
+    let hist = build_history(&m, &sys, &a.alpha, spec.as_deref(), a.perturb.as_deref())?;
     let dde = sys.dde(alpha).map_err(|e| e.to_string())?;
     let step = a
         .step
@@ -342,21 +426,14 @@ pub fn branches(args: BranchesArgs) -> i32 {
 }
 
 fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
-    use crate::simulate::experiment::{
-        group_closure, run_branches, uav_v2_patterns, BranchSettings, Pattern,
-    };
+    use crate::simulate::experiment::{group_closure, run_branches, BranchSettings, Pattern};
     let m = model::load_or_default(a.model.as_deref()).map_err(|e| e.to_string())?;
     m.component(&a.component).map_err(|e| e.to_string())?;
     let sys = System::from_model(&m).map_err(|e| e.to_string())?;
-    let uav = System::uav_octahedron();
-    let is_uav_v2 = a.component == "V2"
-        && sys.n == 6
-        && sys.kind == uav.kind
-        && sys.coupling == uav.coupling
-        && (sys.a, sys.b, sys.tau) == (uav.a, uav.b, uav.tau);
+    let is_uav_v2 = a.component == "V2" && is_uav(&sys);
     // first critical point of the embedded model's V2 (seed-errata "Holds", reproduced digits)
     let (alpha_c, beta_c) = if is_uav_v2 {
-        (Some(6.0109295), Some(3.4310143))
+        (Some(6.0109295), Some(UAV_V2_BETA))
     } else {
         (None, None)
     };
@@ -376,10 +453,10 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
             .map(|p| Pattern::parse(p, sys.n))
             .collect::<Result<_, _>>()
             .map_err(|e| e.to_string())?
-    } else if is_uav_v2 {
-        uav_v2_patterns()
     } else {
-        return Err(format!("no built-in oscillation patterns for component {} of this model: give them with --pattern NAME=A1@P1,...", a.component));
+        // the degree stage's patterns at the first critical point (fold 1, t = −m_j)
+        let alpha_text = a.alpha.clone().unwrap_or_else(|| "6.2".into());
+        component_patterns(&m, &sys, &a.component, &alpha_text)?
     };
     let group = match &m.network {
         Some(net) => group_closure(&net.generators, net.agents),
@@ -429,6 +506,11 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
             "critical alpha ≈ {c} (alpha/critical = {:.4})",
             alpha.mid / c
         );
+    }
+    for p in &patterns {
+        if !p.orbit_type.is_empty() {
+            println!("pattern {}: orbit type {}", p.name, p.orbit_type);
+        }
     }
     println!("starts: kick {kick} along each pattern, uniform noise {noise} per agent; t in [0, {t_end}], windows of {window}; floating point, not certified");
     println!(

@@ -21,6 +21,8 @@ pub struct Pattern {
     pub name: String,
     /// (re, im) per agent.
     pub z: Vec<(f64, f64)>,
+    /// The maximal orbit type it comes from, as `degree classify` names it (empty if unknown).
+    pub orbit_type: String,
 }
 
 impl Pattern {
@@ -59,6 +61,7 @@ impl Pattern {
         Ok(Pattern {
             name: name.trim().to_string(),
             z,
+            orbit_type: String::new(),
         })
     }
 }
@@ -78,10 +81,12 @@ pub fn uav_v2_patterns() -> Vec<Pattern> {
         Pattern {
             name: "standing".into(),
             z: pr(&[-1.0, -1.0, -1.0, -1.0, 2.0, 2.0]),
+            orbit_type: "Z2^{Z1} ×^{D4} D4^p".into(),
         },
         Pattern {
             name: "twisted".into(),
             z: pr(&[-1.0, 1.0, -1.0, 1.0, 0.0, 0.0]),
+            orbit_type: "Z2^{Z1} ×^{D4^d̂} D4^p".into(),
         },
         Pattern {
             name: "travelling".into(),
@@ -89,8 +94,138 @@ pub fn uav_v2_patterns() -> Vec<Pattern> {
                 .iter()
                 .map(|c: &Complex64| (c.re, c.im))
                 .collect(),
+            orbit_type: "Z6^{Z1} ×^{V4} A4^p".into(),
         },
     ]
+}
+
+/// The oscillation patterns of `component` from the degree stage: the classification at a
+/// critical point of that component alone with crossing number −m_j at fold 1 (zero-mode signs
+/// at `alpha`), one pattern per maximal orbit type with a non-zero fixed space there; agent a
+/// moves as Re(z_a e^{iβt}) with z_a = (|w_a|/|w_ref|)·e^{2πi·phase_a}. Floating point (the
+/// phases are exact fractions in the classification, rounded here). Names are `P1`, `P2`, …
+/// in the classification's order; [`Pattern::orbit_type`] holds the orbit type's name.
+pub fn degree_patterns(
+    model: &crate::model::Model,
+    component: &str,
+    alpha: &rug::Rational,
+) -> Result<Vec<Pattern>, SimError> {
+    use crate::degree::classify::SymmetricSystem;
+    use crate::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
+    let bad = |m: String| SimError::BadOption(m);
+    let target = model.component(component).map_err(|e| bad(e.to_string()))?;
+    let net = model.network.as_ref().ok_or_else(|| {
+        bad(format!(
+            "model {}: patterns from the degree stage need a [network] (the symmetry of the agents)",
+            model.name
+        ))
+    })?;
+    let sys = SymmetricSystem::new(net.agents, &net.generators)
+        .map_err(|e| SimError::Failed(format!("degree stage: {e}")))?;
+    let mut comps = vec![];
+    for c in &model.components {
+        let k: Option<usize> = c.name.strip_prefix('V').and_then(|s| s.parse().ok());
+        let Some(irrep) = k.and_then(|k| sys.antipodal_irrep.get(k).copied()) else {
+            return Err(bad(format!(
+                "component {} is not named V<k> after an irreducible of the network's group",
+                c.name
+            )));
+        };
+        comps.push(ComponentCrossings {
+            component: c.name.clone(),
+            irrep,
+            multiplicity: c.multiplicity as u32,
+            zero_mode: zero_mode_sign(&model.charfn(c), alpha, alpha),
+            crossings: if c.name == target.name {
+                vec![(1, -(c.multiplicity as i64))]
+            } else {
+                vec![]
+            },
+        });
+    }
+    let cl = sys
+        .classify(&CriticalPointCrossings { components: comps }, 1)
+        .map_err(|e| SimError::Failed(format!("degree stage: {e}")))?;
+    let mut out = vec![];
+    for ot in cl.orbit_types.iter().filter(|o| o.maximal && o.fold == 1) {
+        let Some(p) = &ot.pattern else { continue };
+        if p.component != target.name {
+            continue;
+        }
+        let mut z = vec![(0.0, 0.0); net.agents];
+        for a in &p.agents {
+            if a.at_rest || a.agent == 0 || a.agent > net.agents {
+                continue;
+            }
+            let c = Complex64::from_polar(
+                a.relative_amplitude,
+                2.0 * std::f64::consts::PI * a.phase_float,
+            );
+            z[a.agent - 1] = (c.re, c.im);
+        }
+        out.push(Pattern {
+            name: format!("P{}", out.len() + 1),
+            z,
+            orbit_type: ot.name.clone(),
+        });
+    }
+    if out.is_empty() {
+        return Err(bad(format!(
+            "the degree stage gives no maximal orbit type with a pattern on component {component}"
+        )));
+    }
+    Ok(out)
+}
+
+/// The best cosine similarity of `a` with the orbit of `b` under `group` and complex
+/// conjugation (1: the same pattern up to symmetry, overall phase and time reversal).
+pub fn orbit_similarity(a: &Pattern, b: &Pattern, group: &[Vec<usize>]) -> f64 {
+    let (za, zb) = (a.zc(), b.zc());
+    let n = za.len();
+    let norm = |v: &[Complex64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    let (na, nb) = (norm(&za), norm(&zb));
+    if na == 0.0 || nb == 0.0 || zb.len() != n {
+        return 0.0;
+    }
+    let mut best: f64 = 0.0;
+    for g in group {
+        let mut gp = vec![Complex64::new(0.0, 0.0); n];
+        for i in 0..n {
+            gp[g[i]] = zb[i];
+        }
+        for conj in [false, true] {
+            let ip: Complex64 = (0..n)
+                .map(|i| za[i] * if conj { gp[i] } else { gp[i].conj() })
+                .sum();
+            best = best.max(ip.norm() / (na * nb));
+        }
+    }
+    best
+}
+
+/// The spatial relations x_{g(a)} ≡ s·x_a (s = ±1; g in `group`) that fix the pattern
+/// (z_{g(a)} = s·z_a for every agent, to 1e−9 relative), as triples (a, g(a), s) without
+/// repetition: an exactly symmetric start keeps them for all time, the system being
+/// equivariant and odd. Spatio-temporal symmetries (a permutation with a phase shift) are not
+/// listed: the initial-value problem does not keep them exactly.
+pub fn pattern_relations(p: &Pattern, group: &[Vec<usize>]) -> Vec<(usize, usize, f64)> {
+    let z = p.zc();
+    let n = z.len();
+    let big = z.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let mut out: Vec<(usize, usize, f64)> = vec![];
+    for g in group.iter().filter(|g| g.len() == n) {
+        for s in [1.0, -1.0] {
+            if (0..n).all(|a| (z[g[a]] - z[a] * s).norm() <= 1e-9 * big) {
+                for (a, &ga) in g.iter().enumerate() {
+                    let r = (a.min(ga), a.max(ga), s);
+                    if (ga != a || s < 0.0) && !out.contains(&r) {
+                        out.push(r);
+                    }
+                }
+            }
+        }
+    }
+    out
 }
 
 /// All elements of the permutation group generated by `gens` (0-based images), by closure.
