@@ -652,4 +652,34 @@ mod tests {
             .enclose_step(-0.1, 0.25, 0, 1, 4)
             .is_none());
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        /// The step enclosure contains the function (its rigorous point value) on the whole step,
+        /// and its polynomial matches the floating-point jet.
+        #[test]
+        fn step_enclosure_contains_random_functions(
+            a in -3.0f64..3.0, b in -4.0f64..4.0, c in -1.0f64..1.0,
+            t0 in -5.0f64..0.0, h in 0.01f64..0.5, order in 1usize..12,
+        ) {
+            let text = format!("{a}*sin({b}*t) + exp({c}*t)/(2+cos(t)) - tanh({a}*t)^2*i");
+            let e = Expr::parse(&text).unwrap();
+            let (cs, r) = e.enclose_step(t0, h, 1, 3, order).unwrap();
+            let pt = |x: f64| Interval::try_from((x, x)).unwrap();
+            for k in 0..=16 {
+                let s = k as f64 / 16.0;
+                let mut acc = r;
+                for ck in cs.iter().rev() {
+                    acc = acc * pt(s) + *ck;
+                }
+                let v = e.jet(pt(t0) + pt(s) * pt(h), pt(1.0), 1, 3, 0)[0];
+                proptest::prop_assert!(acc.inf() <= v.sup() && v.inf() <= acc.sup(),
+                    "{text} at s = {s}: {acc:?} vs {v:?}");
+            }
+            let f = e.jet::<f64>(t0, h, 1, 3, order);
+            for (ck, fk) in cs.iter().zip(&f) {
+                proptest::prop_assert!(ck.inf() - 1e-12 * (1.0 + fk.abs()) <= *fk && *fk <= ck.sup() + 1e-12 * (1.0 + fk.abs()));
+            }
+        }
+    }
 }
