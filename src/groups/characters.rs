@@ -116,6 +116,9 @@ impl CharacterTable {
                 limit: MAX_STORED_COEFFICIENTS,
             });
         }
+        if g.is_abelian() {
+            return Self::new_abelian(g, cc, e);
+        }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
         while !(p > order && is_prime(p)) {
@@ -348,6 +351,64 @@ impl CharacterTable {
         };
         table.verify()?;
         Ok(table)
+    }
+
+    /// The table of an abelian group from its linear characters ([`super::abelian`]), proven
+    /// complete by exact exponent arithmetic; GAP's order of characters as in [`Self::new`].
+    fn new_abelian(g: &PermGroup, cc: ConjugacyClasses, e: u64) -> Result<Self, GroupError> {
+        let rows = super::abelian::linear_character_exponents(g, &cc, e)?;
+        let r = rows.len();
+        let fld = CycField::new(e);
+        let roots = fld.all_roots();
+        // rank of ζ_e^k in GAP's order of cyclotomics
+        let forms: Vec<NormalForm> = (0..e as usize)
+            .map(|k| {
+                let mut d = vec![0i64; e as usize];
+                d[k] = 1;
+                super::cyclotomic::gap_normal_form(e, &d)
+            })
+            .collect();
+        let mut by_rank: Vec<usize> = (0..e as usize).collect();
+        by_rank.sort_by(|&a, &b| gap_cmp_forms(forms[a].0, &forms[a].1, forms[b].0, &forms[b].1));
+        let mut rank = vec![0u64; e as usize];
+        for (i, &k) in by_rank.iter().enumerate() {
+            rank[k] = i as u64;
+        }
+        let ranked: Vec<Vec<u64>> = rows
+            .iter()
+            .map(|row| row.iter().map(|&x| rank[x as usize]).collect())
+            .collect();
+        let mut idx: Vec<usize> = (0..r).collect();
+        idx.sort_by(|&a, &b| {
+            let ta = rows[a].iter().all(|&x| x == 0);
+            let tb = rows[b].iter().all(|&x| x == 0);
+            tb.cmp(&ta).then_with(|| ranked[a].cmp(&ranked[b]))
+        });
+        let rows: Vec<Vec<u64>> = idx.into_iter().map(|k| rows[k].clone()).collect();
+        let row_index: std::collections::HashMap<&[u64], usize> = rows
+            .iter()
+            .enumerate()
+            .map(|(k, row)| (row.as_slice(), k))
+            .collect();
+        let mut chars = Vec::with_capacity(r);
+        for row in &rows {
+            let conj_row: Vec<u64> = row.iter().map(|&x| (e - x) % e).collect();
+            let conjugate = *row_index
+                .get(conj_row.as_slice())
+                .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
+            chars.push(Character {
+                degree: 1,
+                values: row.iter().map(|&x| roots[x as usize].clone()).collect(),
+                indicator: if conj_row == *row { 1 } else { 0 },
+                conjugate,
+            });
+        }
+        Ok(CharacterTable {
+            classes: cc,
+            characters: chars,
+            field: fld,
+            group_order: g.order() as u64,
+        })
     }
 
     /// Checks: r characters, `Σ χ(1)² = |Γ|`, the set of rows closed under Galois conjugation

@@ -60,6 +60,7 @@
 //! (`subgroups.rs`). Characters by Dixon's method modulo a prime, lifted to exact cyclotomics
 //! and verified (`characters.rs`).
 
+pub mod abelian;
 pub mod bits;
 pub mod catalogue;
 pub mod characters;
