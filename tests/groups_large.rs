@@ -52,3 +52,102 @@ fn cyclic_values_are_the_roots_of_unity() {
     // indicators: exactly the trivial and the sign character are real
     assert_eq!(t.characters.iter().filter(|c| c.indicator == 1).count(), 2);
 }
+
+/// Exact row orthogonality ⟨χ_a, χ_b⟩ = δ_ab |Γ| for the given pairs, and column orthogonality
+/// for the given pairs of classes, by plain cyclotomic arithmetic (independent of the method).
+fn check_orthogonality(t: &CharacterTable, rows: &[(usize, usize)], cols: &[(usize, usize)]) {
+    let f = &t.field;
+    let n = t.group_order as i64;
+    for &(a, b) in rows {
+        let mut acc = f.int(0);
+        for j in 0..t.classes.len() {
+            let x = f.mul(
+                &t.characters[a].values[j],
+                &f.conj(&t.characters[b].values[j]),
+            );
+            acc = f.add(&acc, &f.scale(&x, t.classes.size(j) as i64));
+        }
+        assert_eq!(acc, f.int(if a == b { n } else { 0 }), "rows {a}, {b}");
+    }
+    for &(j, k) in cols {
+        let mut acc = f.int(0);
+        for c in &t.characters {
+            acc = f.add(&acc, &f.mul(&c.values[j], &f.conj(&c.values[k])));
+        }
+        let want = if j == k {
+            n / t.classes.size(j) as i64
+        } else {
+            0
+        };
+        assert_eq!(acc, f.int(want), "classes {j}, {k}");
+    }
+}
+
+/// Pairs (i, j) spread over 0..r (first, last, and a deterministic sample).
+fn pairs(r: usize) -> Vec<(usize, usize)> {
+    let mut out = vec![(0, 0), (0, r - 1), (r - 1, r - 1), (1, 1), (1, 2)];
+    let mut x = 12345usize;
+    for _ in 0..12 {
+        x = (x * 1103515245 + 12345) % (1 << 31);
+        let i = x % r;
+        x = (x * 1103515245 + 12345) % (1 << 31);
+        out.push((i, x % r));
+    }
+    out
+}
+
+#[test]
+fn z1000_and_z2xz1000() {
+    for spec in ["Z1000", "Z2xZ1000", "Z1999"] {
+        let t = table(spec);
+        let n = t.group_order;
+        let r = t.len();
+        assert_eq!(r as u64, n, "{spec}");
+        assert_eq!(
+            t.characters
+                .iter()
+                .map(|c| c.degree * c.degree)
+                .sum::<u64>(),
+            n
+        );
+        assert!(t.characters[0]
+            .values
+            .iter()
+            .all(|v| v.as_integer() == Some(1)));
+        check_orthogonality(&t, &pairs(r), &pairs(r));
+        // conjugates and indicators agree with the values
+        for &(a, _) in &pairs(r)[..10] {
+            let c = &t.characters[a];
+            let cj = &t.characters[c.conjugate];
+            assert!(c
+                .values
+                .iter()
+                .zip(&cj.values)
+                .all(|(x, y)| t.field.conj(x) == *y));
+            assert_eq!(c.indicator != 0, c.conjugate == a);
+        }
+    }
+}
+
+/// Timings of the character table (run with `--ignored --nocapture`; not a check).
+#[test]
+#[ignore]
+fn timings() {
+    let specs = std::env::var("SPECS").unwrap_or_else(|_| {
+        "Z200 Z1000 Z1999 Z2xZ1000 D100 D250 D1000 D250xZ2 S4xS4xZ2 A5xA4xZ2 Z2xZ2xZ2xZ2xZ2xZ2xZ2xZ2xZ2xZ2 Z5xZ5xZ5xZ2".into()
+    });
+    for spec in specs.split_whitespace() {
+        let t0 = std::time::Instant::now();
+        let g = parse_group_spec(spec).unwrap();
+        let t1 = t0.elapsed();
+        let t = CharacterTable::new(&g);
+        println!(
+            "{spec}: group {t1:?}, table {:?}: {}",
+            t0.elapsed() - t1,
+            match t {
+                Ok(t) => format!("{} characters", t.len()),
+                Err(e) => e.to_string(),
+            }
+        );
+    }
+}

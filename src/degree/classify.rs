@@ -108,7 +108,7 @@ impl SymmetricSystem {
             .values
             .iter()
             .map(|v| {
-                let mut coeffs = v.c.clone();
+                let mut coeffs = v.coefficients();
                 coeffs.resize(ct0.field.n as usize, 0);
                 Cyclo { coeffs }.lift(e)
             })

@@ -165,7 +165,7 @@ impl DegreeEngine {
             .values
             .iter()
             .map(|v| {
-                let mut coeffs = v.c.clone();
+                let mut coeffs = v.coefficients();
                 coeffs.resize(e as usize, 0);
                 Cyclo { coeffs }
             })

@@ -109,15 +109,15 @@ impl CharacterTable {
         let e = g.exponent();
         let r = cc.len();
         let phi = super::cyclotomic::euler_phi(e) as usize;
+        if g.is_abelian() {
+            return Self::new_abelian(g, cc, e);
+        }
         if r.saturating_mul(r).saturating_mul(phi) > MAX_STORED_COEFFICIENTS {
             return Err(GroupError::TableTooLarge {
                 classes: r,
                 conductor: e,
                 limit: MAX_STORED_COEFFICIENTS,
             });
-        }
-        if g.is_abelian() {
-            return Self::new_abelian(g, cc, e);
         }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
@@ -471,7 +471,7 @@ impl CharacterTable {
             units = grp;
         }
         // bound on |σ(defect)| for every embedding σ
-        let l1 = |v: &Cyclotomic| v.c.iter().map(|x| x.unsigned_abs() as u128).sum::<u128>();
+        let l1 = |v: &Cyclotomic| v.l1_norm();
         let lmax = self
             .characters
             .iter()
@@ -492,9 +492,9 @@ impl CharacterTable {
         let zinv = f.pow(z, e - 1);
         let zpi: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(zinv, k)).collect();
         let embed = |v: &Cyclotomic, pw: &[u64]| -> u64 {
-            v.c.iter()
-                .zip(pw)
-                .fold(0u64, |acc, (&c, &w)| f.add(acc, f.mul(f.from_i64(c), w)))
+            v.terms().iter().fold(0u64, |acc, &(k, c)| {
+                f.add(acc, f.mul(f.from_i64(c), pw[k as usize]))
+            })
         };
         let x: Vec<Vec<u64>> = self
             .characters

@@ -41,35 +41,49 @@ pub fn factor(mut n: u64) -> Vec<(u64, u32)> {
     out
 }
 
-/// The cyclotomic polynomial Φ_n, coefficients from degree 0 (monic, integer).
+/// The cyclotomic polynomial Φ_n, coefficients from degree 0 (monic, integer), by
+/// `Φ_n = Π_{d | n} (x^d − 1)^{μ(n/d)}` (exact integer arithmetic).
 pub fn cyclotomic_polynomial(n: u64) -> Vec<i64> {
-    // Φ_n = (x^n − 1) / Π_{d | n, d < n} Φ_d
-    let mut num = vec![0i64; n as usize + 1];
-    num[0] = -1;
-    num[n as usize] = 1;
-    for d in 1..n {
-        if n % d == 0 {
-            let den = cyclotomic_polynomial(d);
-            num = poly_div_exact(&num, &den);
+    let primes: Vec<u64> = factor(n).iter().map(|&(p, _)| p).collect();
+    let mut up = Vec::new();
+    let mut down = Vec::new();
+    // square-free divisors s of n: μ(s) = (−1)^ω(s), d = n / s
+    for mask in 0u32..(1 << primes.len()) {
+        let mut sq = 1;
+        for (i, &p) in primes.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                sq *= p;
+            }
+        }
+        if mask.count_ones() % 2 == 0 {
+            up.push(n / sq);
+        } else {
+            down.push(n / sq);
         }
     }
-    num
-}
-
-fn poly_div_exact(num: &[i64], den: &[i64]) -> Vec<i64> {
-    let mut r = num.to_vec();
-    let dn = den.len() - 1;
-    let qn = r.len() - 1 - dn;
-    let mut q = vec![0i64; qn + 1];
-    for i in (0..=qn).rev() {
-        let c = r[i + dn]; // den is monic
-        q[i] = c;
-        for (j, &dj) in den.iter().enumerate() {
-            r[i + j] -= c * dj;
+    let mut poly = vec![1i64];
+    for d in up {
+        // multiply by x^d − 1
+        let d = d as usize;
+        let mut out = vec![0i64; poly.len() + d];
+        for (i, &c) in poly.iter().enumerate() {
+            out[i + d] += c;
+            out[i] -= c;
         }
+        poly = out;
     }
-    debug_assert!(r.iter().all(|&x| x == 0));
-    q
+    for d in down {
+        // divide exactly by x^d − 1: p_i = q_{i−d} − q_i, so q_i = q_{i−d} − p_i from the bottom
+        let d = d as usize;
+        let qn = poly.len() - d;
+        let mut q = vec![0i64; qn];
+        for i in 0..qn {
+            let below = if i >= d { q[i - d] } else { 0 };
+            q[i] = below - poly[i];
+        }
+        poly = q;
+    }
+    poly
 }
 
 /// The field `Q(ζ_n)` in its power basis.
@@ -79,74 +93,102 @@ pub struct CycField {
     pub n: u64,
     /// φ(n), the dimension.
     pub phi: usize,
-    poly: Vec<i64>,
+    /// Φ_n without its leading term: `(degree, coefficient)`, non-zero coefficients only.
+    tail: Vec<(usize, i64)>,
 }
 
-/// An element of `Q(ζ_n)` with integer power-basis coefficients (length φ(n)), canonical.
+/// An element of `Q(ζ_n)`: integer power-basis coefficients (basis `1, ζ, …, ζ^{φ(n)−1}`,
+/// reduced mod Φ_n, hence canonical), stored sparsely: only the non-zero ones, by increasing
+/// exponent.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub struct Cyclotomic {
     /// The field: `Q(ζ_n)`.
     pub n: u64,
-    /// Power-basis coefficients, reduced mod Φ_n.
-    pub c: Vec<i64>,
+    /// `(k, c_k)` with `c_k ≠ 0`, `k < φ(n)`, increasing k.
+    terms: Vec<(u32, i64)>,
 }
 
 impl CycField {
     /// `Q(ζ_n)`, n ≥ 1.
     pub fn new(n: u64) -> Self {
         let poly = cyclotomic_polynomial(n);
-        CycField {
-            n,
-            phi: poly.len() - 1,
-            poly,
-        }
+        let phi = poly.len() - 1;
+        debug_assert_eq!(phi as u64, euler_phi(n));
+        let tail = poly[..phi]
+            .iter()
+            .enumerate()
+            .filter(|(_, &c)| c != 0)
+            .map(|(k, &c)| (k, c))
+            .collect();
+        CycField { n, phi, tail }
     }
     /// The element `Σ_k dense[k] ζ^k` (any length), reduced.
     pub fn from_dense(&self, dense: &[i64]) -> Cyclotomic {
-        let n = self.n as usize;
-        let mut v = vec![0i64; n.max(self.phi)];
-        for (k, &x) in dense.iter().enumerate() {
-            v[k % n] += x;
-        }
-        self.reduce(v)
+        self.from_terms(
+            dense
+                .iter()
+                .enumerate()
+                .filter(|(_, &x)| x != 0)
+                .map(|(k, &x)| (k as u64, x)),
+        )
     }
-    fn reduce(&self, mut v: Vec<i64>) -> Cyclotomic {
-        let phi = self.phi;
-        for i in (phi..v.len()).rev() {
-            let c = v[i];
+    /// The element `Σ c ζ^k` over the given `(k, c)` (any exponents, repeats allowed), reduced.
+    pub fn from_terms(&self, terms: impl IntoIterator<Item = (u64, i64)>) -> Cyclotomic {
+        let mut map = std::collections::BTreeMap::new();
+        for (k, c) in terms {
             if c != 0 {
-                for j in 0..=phi {
-                    v[i - phi + j] -= c * self.poly[j];
-                }
+                *map.entry(k % self.n).or_insert(0i64) += c;
             }
         }
-        v.truncate(phi);
-        Cyclotomic { n: self.n, c: v }
+        self.reduce_map(map)
+    }
+    fn reduce_map(&self, mut map: std::collections::BTreeMap<u64, i64>) -> Cyclotomic {
+        let phi = self.phi as u64;
+        while let Some((&top, &c)) = map.last_key_value() {
+            if top < phi {
+                break;
+            }
+            map.remove(&top);
+            if c == 0 {
+                continue;
+            }
+            // ζ^top = −Σ tail_j ζ^{top − φ + j}
+            for &(j, pj) in &self.tail {
+                let k = top - phi + j as u64;
+                let e = map.entry(k).or_insert(0);
+                *e -= c * pj;
+            }
+        }
+        Cyclotomic {
+            n: self.n,
+            terms: map
+                .into_iter()
+                .filter(|&(_, c)| c != 0)
+                .map(|(k, c)| (k as u32, c))
+                .collect(),
+        }
     }
     /// The integer `q`.
     pub fn int(&self, q: i64) -> Cyclotomic {
-        let mut c = vec![0; self.phi];
-        c[0] = q;
-        Cyclotomic { n: self.n, c }
+        Cyclotomic {
+            n: self.n,
+            terms: if q == 0 { Vec::new() } else { vec![(0, q)] },
+        }
     }
     /// `ζ_n^k`.
     pub fn root(&self, k: u64) -> Cyclotomic {
-        let mut d = vec![0i64; self.n as usize];
-        d[(k % self.n) as usize] = 1;
-        self.from_dense(&d)
+        self.from_terms([(k, 1)])
     }
-    /// `ζ · a` (a shift and one reduction step).
+    /// `ζ · a`.
     pub fn mul_zeta(&self, a: &Cyclotomic) -> Cyclotomic {
-        let phi = self.phi;
-        let mut c = vec![0i64; phi];
-        c[1..phi].copy_from_slice(&a.c[..phi - 1]);
-        let top = a.c[phi - 1];
-        if top != 0 {
-            for j in 0..phi {
-                c[j] -= top * self.poly[j];
-            }
+        let phi = self.phi as u32;
+        if a.terms.last().is_none_or(|&(k, _)| k + 1 < phi) {
+            return Cyclotomic {
+                n: self.n,
+                terms: a.terms.iter().map(|&(k, c)| (k + 1, c)).collect(),
+            };
         }
-        Cyclotomic { n: self.n, c }
+        self.from_terms(a.terms.iter().map(|&(k, c)| (k as u64 + 1, c)))
     }
     /// All powers `ζ^0, …, ζ^{n−1}`, reduced.
     pub fn all_roots(&self) -> Vec<Cyclotomic> {
@@ -159,25 +201,48 @@ impl CycField {
         }
         out
     }
-    /// `a + b`.
-    pub fn add(&self, a: &Cyclotomic, b: &Cyclotomic) -> Cyclotomic {
+    fn merge(&self, a: &Cyclotomic, b: &Cyclotomic, sign: i64) -> Cyclotomic {
+        let (x, y) = (&a.terms, &b.terms);
+        let mut out = Vec::with_capacity(x.len() + y.len());
+        let (mut i, mut j) = (0, 0);
+        while i < x.len() || j < y.len() {
+            if j == y.len() || (i < x.len() && x[i].0 < y[j].0) {
+                out.push(x[i]);
+                i += 1;
+            } else if i == x.len() || y[j].0 < x[i].0 {
+                out.push((y[j].0, sign * y[j].1));
+                j += 1;
+            } else {
+                let c = x[i].1 + sign * y[j].1;
+                if c != 0 {
+                    out.push((x[i].0, c));
+                }
+                i += 1;
+                j += 1;
+            }
+        }
         Cyclotomic {
             n: self.n,
-            c: a.c.iter().zip(&b.c).map(|(x, y)| x + y).collect(),
+            terms: out,
         }
+    }
+    /// `a + b`.
+    pub fn add(&self, a: &Cyclotomic, b: &Cyclotomic) -> Cyclotomic {
+        self.merge(a, b, 1)
     }
     /// `a − b`.
     pub fn sub(&self, a: &Cyclotomic, b: &Cyclotomic) -> Cyclotomic {
-        Cyclotomic {
-            n: self.n,
-            c: a.c.iter().zip(&b.c).map(|(x, y)| x - y).collect(),
-        }
+        self.merge(a, b, -1)
     }
     /// `q · a` for an integer q.
     pub fn scale(&self, a: &Cyclotomic, q: i64) -> Cyclotomic {
         Cyclotomic {
             n: self.n,
-            c: a.c.iter().map(|x| x * q).collect(),
+            terms: if q == 0 {
+                Vec::new()
+            } else {
+                a.terms.iter().map(|&(k, c)| (k, c * q)).collect()
+            },
         }
     }
     /// `a · b`.
@@ -188,24 +253,18 @@ impl CycField {
         if let Some(q) = b.as_integer() {
             return self.scale(a, q);
         }
-        let mut v = vec![0i64; 2 * self.phi];
-        for (i, &x) in a.c.iter().enumerate() {
-            if x != 0 {
-                for (j, &y) in b.c.iter().enumerate() {
-                    v[i + j] += x * y;
-                }
+        let mut map = std::collections::BTreeMap::new();
+        for &(i, x) in &a.terms {
+            for &(j, y) in &b.terms {
+                *map.entry((i as u64 + j as u64) % self.n).or_insert(0i64) += x * y;
             }
         }
-        self.reduce(v)
+        self.reduce_map(map)
     }
     /// The image under the Galois automorphism `ζ ↦ ζ^t` (t coprime to n).
     pub fn galois(&self, a: &Cyclotomic, t: u64) -> Cyclotomic {
         let n = self.n;
-        let mut d = vec![0i64; n as usize];
-        for (k, &x) in a.c.iter().enumerate() {
-            d[((k as u64 * t) % n) as usize] += x;
-        }
-        self.from_dense(&d)
+        self.from_terms(a.terms.iter().map(|&(k, c)| ((k as u64 * t) % n, c)))
     }
     /// The complex conjugate.
     pub fn conj(&self, a: &Cyclotomic) -> Cyclotomic {
@@ -216,33 +275,56 @@ impl CycField {
 impl Cyclotomic {
     /// `Some(q)` if the number is the integer q.
     pub fn as_integer(&self) -> Option<i64> {
-        if self.c[1..].iter().all(|&x| x == 0) {
-            Some(self.c[0])
-        } else {
-            None
+        match self.terms.as_slice() {
+            [] => Some(0),
+            [(0, q)] => Some(*q),
+            _ => None,
         }
     }
     /// Whether the number is zero.
     pub fn is_zero(&self) -> bool {
-        self.c.iter().all(|&x| x == 0)
+        self.terms.is_empty()
+    }
+    /// The non-zero power-basis coefficients `(k, c_k)` (number = Σ c_k ζ_n^k, k < φ(n)),
+    /// by increasing k.
+    pub fn terms(&self) -> &[(u32, i64)] {
+        &self.terms
+    }
+    /// All power-basis coefficients `c_0, …, c_{φ(n)−1}` (dense).
+    pub fn coefficients(&self) -> Vec<i64> {
+        let mut c = vec![0i64; euler_phi(self.n) as usize];
+        for &(k, x) in &self.terms {
+            c[k as usize] = x;
+        }
+        c
+    }
+    /// The L1 norm of the power-basis coefficients (bounds |σ(z)| for every embedding σ).
+    pub fn l1_norm(&self) -> u128 {
+        self.terms
+            .iter()
+            .map(|&(_, c)| c.unsigned_abs() as u128)
+            .sum()
     }
     /// A floating-point approximation `(re, im)` (not rigorous; for display).
     pub fn to_f64(&self) -> (f64, f64) {
         let mut re = 0.0;
         let mut im = 0.0;
-        for (k, &x) in self.c.iter().enumerate() {
-            if x != 0 {
-                let t = 2.0 * std::f64::consts::PI * k as f64 / self.n as f64;
-                re += x as f64 * t.cos();
-                im += x as f64 * t.sin();
-            }
+        for &(k, x) in &self.terms {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / self.n as f64;
+            re += x as f64 * t.cos();
+            im += x as f64 * t.sin();
         }
         let clean = |v: f64| if v.abs() < 1e-12 { 0.0 } else { v };
         (clean(re), clean(im))
     }
     /// The GAP normal form: conductor N and Zumbroich coefficients indexed by exponent 0..N−1.
     pub fn gap_normal_form(&self) -> (u64, Vec<i64>) {
-        gap_normal_form(self.n, &self.c)
+        let len = self.terms.last().map_or(1, |&(k, _)| k as usize + 1);
+        let mut d = vec![0i64; len];
+        for &(k, x) in &self.terms {
+            d[k as usize] = x;
+        }
+        gap_normal_form(self.n, &d)
     }
     /// The number as GAP prints it (`E(5)^2+E(5)^3`, `-E(3)^2`, `-1`).
     pub fn to_gap_string(&self) -> String {
@@ -508,5 +590,61 @@ mod tests {
         assert_eq!(f3.root(2).gap_cmp(&f3.root(1)), Ordering::Less);
         assert_eq!(f3.int(1).gap_cmp(&f3.root(1)), Ordering::Less);
         assert_eq!(f3.int(-1).gap_cmp(&f3.int(1)), Ordering::Less);
+    }
+}
+
+#[cfg(test)]
+mod poly_tests {
+    use super::*;
+
+    /// x^n − 1 = Π_{d | n} Φ_d(x), for every n ≤ 300 (and the degree is φ(n)).
+    #[test]
+    fn cyclotomic_polynomials_multiply_to_x_n_minus_1() {
+        for n in 1..=300u64 {
+            let mut prod = vec![1i64];
+            for d in (1..=n).filter(|d| n % d == 0) {
+                let f = cyclotomic_polynomial(d);
+                assert_eq!(f.len() as u64 - 1, euler_phi(d));
+                let mut out = vec![0i64; prod.len() + f.len() - 1];
+                for (i, &a) in prod.iter().enumerate() {
+                    for (j, &b) in f.iter().enumerate() {
+                        out[i + j] += a * b;
+                    }
+                }
+                prod = out;
+            }
+            let mut want = vec![0i64; n as usize + 1];
+            want[0] = -1;
+            want[n as usize] = 1;
+            assert_eq!(prod, want, "n = {n}");
+        }
+    }
+
+    /// Sparse arithmetic agrees with the defining relations: ζ^n = 1, ζ^{n/2} = −1,
+    /// Σ_k ζ^k = 0, and ζ^a ζ^b = ζ^{a+b}.
+    #[test]
+    fn sparse_roots() {
+        for n in [1u64, 2, 3, 4, 12, 30, 100, 210, 1000, 1999] {
+            let f = CycField::new(n);
+            let roots = f.all_roots();
+            assert_eq!(f.mul_zeta(&roots[n as usize - 1]), f.int(1));
+            if n % 2 == 0 {
+                assert_eq!(roots[n as usize / 2], f.int(-1));
+            }
+            let sum = roots.iter().fold(f.int(0), |acc, x| f.add(&acc, x));
+            assert_eq!(sum, f.int(if n == 1 { 1 } else { 0 }));
+            for (a, b) in [(1u64, 2u64), (n / 2, n / 3 + 1), (n - 1, n - 1)] {
+                let (a, b) = (a % n, b % n);
+                assert_eq!(
+                    f.mul(&roots[a as usize], &roots[b as usize]),
+                    roots[((a + b) % n) as usize]
+                );
+                assert_eq!(f.root(a + b), roots[((a + b) % n) as usize]);
+            }
+            assert_eq!(
+                f.conj(&roots[1 % n as usize]),
+                roots[(n as usize - 1) % n as usize]
+            );
+        }
     }
 }

@@ -280,10 +280,7 @@ fn enclose_real(z: &Cyclotomic) -> Result<Interval, GroupError> {
     let nv = Interval::try_from((nn, nn)).expect("finite");
     let mut re = Interval::try_from((0.0, 0.0)).expect("finite");
     let mut im = re;
-    for (k, &c) in z.c.iter().enumerate() {
-        if c == 0 {
-            continue;
-        }
+    for &(k, c) in z.terms() {
         let kv = Interval::try_from((k as f64, k as f64)).expect("finite");
         let cv = Interval::try_from((c as f64, c as f64)).expect("finite");
         let ang = two_pi * kv / nv;
