@@ -137,7 +137,8 @@ fn commands_print_contract_json() {
 
 #[test]
 fn oversized_inputs_are_refused() {
-    let (code, _, err) = hopfcert(&["group", "characters", "--group", "Z1000"]);
+    // 5040² values exceed the stored-table limit (Z1000 and every group of order ≤ 2000 fit)
+    let (code, _, err) = hopfcert(&["group", "characters", "--group", "Z5040"]);
     assert_eq!(code, 2);
     assert!(err.contains("character table is too large"), "{err}");
     let g = parse_group_spec("Z2xZ2xZ2xZ2xZ2xZ2").unwrap();

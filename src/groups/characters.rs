@@ -25,7 +25,7 @@ use std::rc::Rc;
 /// A GAP normal form: conductor and Zumbroich coefficients.
 type NormalForm = (u64, Vec<i64>);
 
-/// The largest table stored: classes² · φ(exponent) integer coefficients.
+/// The largest table stored: classes² values (each a sparse cyclotomic number).
 pub const MAX_STORED_COEFFICIENTS: usize = 25_000_000;
 
 /// Type of an irreducible character by its Frobenius–Schur indicator.
@@ -108,16 +108,15 @@ impl CharacterTable {
         let order = g.order() as u64;
         let e = g.exponent();
         let r = cc.len();
-        let phi = super::cyclotomic::euler_phi(e) as usize;
-        if g.is_abelian() {
-            return Self::new_abelian(g, cc, e);
-        }
-        if r.saturating_mul(r).saturating_mul(phi) > MAX_STORED_COEFFICIENTS {
+        if r.saturating_mul(r) > MAX_STORED_COEFFICIENTS {
             return Err(GroupError::TableTooLarge {
                 classes: r,
                 conductor: e,
                 limit: MAX_STORED_COEFFICIENTS,
             });
+        }
+        if g.is_abelian() {
+            return Self::new_abelian(g, cc, e);
         }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
@@ -233,47 +232,97 @@ impl CharacterTable {
                 });
                 continue;
             }
-            // lift each value from eigenvalue multiplicities
-            let mut values = Vec::with_capacity(r);
-            for j in 0..r {
+            // lift each value from the eigenvalues of ρ(g), g of order o: their characteristic
+            // polynomial mod p comes from the power sums χ(g^t), t = 1..d (Newton), its roots are
+            // found among the o-th roots of unity. Classes of powers g^l inherit the eigenvalues
+            // λ ↦ λ^l, so only classes of largest order in their cyclic group are lifted.
+            let mut eig: Vec<Option<Vec<(u64, u64)>>> = vec![None; r]; // (exponent of ζ_e, mult)
+            let mut by_order: Vec<usize> = (0..r).collect();
+            by_order.sort_by_key(|&j| std::cmp::Reverse(cc.orders[j]));
+            for &j in &by_order {
+                if eig[j].is_some() {
+                    continue;
+                }
                 let o = cc.orders[j];
+                let ps: Vec<u64> = (1..=d).map(|t| vals_p[pw[j][(t % o) as usize]]).collect();
+                // elementary symmetric functions: k e_k = Σ_{i=1}^k (−1)^{i−1} e_{k−i} p_i
+                let mut el = vec![1u64];
+                for k in 1..=d as usize {
+                    let mut acc = 0u64;
+                    for i in 1..=k {
+                        let t = f.mul(el[k - i], ps[i - 1]);
+                        acc = if i % 2 == 1 {
+                            f.add(acc, t)
+                        } else {
+                            f.sub(acc, t)
+                        };
+                    }
+                    el.push(f.mul(acc, f.inv(k as u64 % p)));
+                }
+                // poly[i] = coefficient of x^i: x^d − e1 x^{d−1} + e2 x^{d−2} − …
+                let mut poly = vec![0u64; d as usize + 1];
+                for (k, &ek) in el.iter().enumerate() {
+                    poly[d as usize - k] = if k % 2 == 0 { ek } else { f.sub(0, ek) };
+                }
                 let zo = f.pow(z, e / o);
-                let inv_o = f.inv(o % p);
-                let zpow: Vec<u64> = (0..o)
-                    .scan(1u64, |acc, _| {
-                        let cur = *acc;
-                        *acc = f.mul(*acc, zo);
-                        Some(cur)
-                    })
-                    .collect();
-                let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
-                let mut value = fld.int(0);
+                let mut found: Vec<(u64, u64)> = Vec::new();
                 let mut total = 0u64;
+                let mut lam = 1u64;
                 for k in 0..o {
-                    // s = Σ_l χ(g^l) ζ_o^{−kl}; terms < p² < 2⁴⁰, at most 5040 of them
-                    let mut s = 0u64;
-                    let mut idx = 0u64; // −k·l mod o
-                    for &v in &vl {
-                        s += v * zpow[idx as usize];
-                        idx = if idx >= k { idx - k } else { idx + o - k };
+                    // multiplicity of λ = zo^k by repeated synthetic division
+                    loop {
+                        if poly.len() <= 1 {
+                            break;
+                        }
+                        let mut q = vec![0u64; poly.len() - 1];
+                        let mut acc = 0u64;
+                        for i in (0..poly.len()).rev() {
+                            acc = f.add(f.mul(acc, lam), poly[i]);
+                            if i > 0 {
+                                q[i - 1] = acc;
+                            }
+                        }
+                        if acc != 0 {
+                            break;
+                        }
+                        poly = q;
+                        total += 1;
+                        match found.last_mut() {
+                            Some(last) if last.0 == (e / o) * k => last.1 += 1,
+                            _ => found.push(((e / o) * k, 1)),
+                        }
                     }
-                    let m = f.mul(s % p, inv_o);
-                    if m > d {
-                        return Err(GroupError::Internal(format!(
-                            "eigenvalue multiplicity {m} > degree {d}"
-                        )));
+                    if total == d {
+                        break;
                     }
-                    total += m;
-                    if m > 0 {
-                        let root = &roots[((e / o) * k) as usize];
-                        value = fld.add(&value, &fld.scale(root, m as i64));
-                    }
+                    lam = f.mul(lam, zo);
                 }
                 if total != d {
-                    return Err(GroupError::Internal("multiplicities do not add up".into()));
+                    return Err(GroupError::Internal(
+                        "eigenvalues of a class are not roots of unity mod p".into(),
+                    ));
                 }
-                values.push(value);
+                for l in 0..o {
+                    let c = pw[j][l as usize];
+                    if eig[c].is_none() {
+                        let mut m: Vec<(u64, u64)> =
+                            found.iter().map(|&(x, mult)| (x * l % e, mult)).collect();
+                        m.sort_unstable();
+                        eig[c] = Some(m);
+                    }
+                }
             }
+            let values: Vec<Cyclotomic> = eig
+                .iter()
+                .map(|m| {
+                    fld.from_terms(
+                        m.as_ref()
+                            .expect("every class is a power of itself")
+                            .iter()
+                            .map(|&(x, mult)| (x, mult as i64)),
+                    )
+                })
+                .collect();
             chars.push(Character {
                 degree: d,
                 values,

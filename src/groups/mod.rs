@@ -111,7 +111,7 @@ pub enum GroupError {
     #[error("the group has more than {limit} subgroups (the limit of this command)")]
     TooManySubgroups { limit: usize },
     /// The character table is larger than this implementation stores.
-    #[error("the character table is too large ({classes} classes, values in Q(E({conductor}))): more than {limit} stored coefficients")]
+    #[error("the character table is too large ({classes} classes, values in Q(E({conductor}))): more than {limit} stored values (classes²)")]
     TableTooLarge {
         classes: usize,
         conductor: u64,
