@@ -559,10 +559,8 @@ impl CharacterTable {
         for a in 0..r {
             let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
             for b in 0..r {
-                let mut acc = 0u64;
-                for j in 0..r {
-                    acc = (acc + xa[j] * xc[b][j]) % p;
-                }
+                let acc =
+                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64;
                 let want = if a == b { n % p } else { 0 };
                 if acc != want {
                     return Err(GroupError::Internal(format!(
@@ -573,10 +571,8 @@ impl CharacterTable {
         }
         for j in 0..r {
             for k in j..r {
-                let mut acc = 0u64;
-                for a in 0..r {
-                    acc = (acc + x[a][j] * xc[a][k]) % p;
-                }
+                let acc =
+                    ((0..r).map(|a| (x[a][j] * xc[a][k]) as u128).sum::<u128>() % p as u128) as u64;
                 let want = if j == k {
                     (n / self.classes.size(j) as u64) % p
                 } else {
@@ -821,7 +817,8 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
                 .map(|s| {
                     rows[t]
                         .iter()
-                        .fold(0u64, |acc, &(k, x)| (acc + x * basis[s][k]) % f.p)
+                        .fold(0u64, |acc, &(k, x)| acc + x * basis[s][k])
+                        % f.p
                 })
                 .collect()
         })
@@ -829,17 +826,75 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
     let _ = r;
     let cp = f.charpoly(&a);
     let roots = f.roots(&cp);
+    // Krylov vectors u_t = A^t v of a fixed pseudo-random v: for a simple eigenvalue λ,
+    // q_λ(A) v with q_λ = charpoly / (x − λ) lies in its (1-dimensional) eigenspace; it is
+    // checked to be a non-zero eigenvector, else the eigenspace is found by elimination.
+    let deflate = |poly: &[u64], lam: u64| -> (Vec<u64>, u64) {
+        let mut q = vec![0u64; poly.len() - 1];
+        let mut acc = 0u64;
+        for i in (0..poly.len()).rev() {
+            acc = f.add(f.mul(acc, lam), poly[i]);
+            if i > 0 {
+                q[i - 1] = acc;
+            }
+        }
+        (q, acc)
+    };
+    let mut krylov: Option<Vec<Vec<u64>>> = None;
     let mut out = Vec::new();
     let mut total = 0;
     for lam in roots {
-        let shifted: Vec<Vec<u64>> = (0..d)
-            .map(|t| {
-                (0..d)
-                    .map(|s| if s == t { f.sub(a[t][s], lam) } else { a[t][s] })
-                    .collect()
-            })
-            .collect();
-        let ns = f.nullspace(&shifted);
+        let (q, rem) = deflate(&cp, lam);
+        debug_assert_eq!(rem, 0);
+        let simple = d > 1 && deflate(&q, lam).1 != 0;
+        let mut ns: Vec<Vec<u64>> = Vec::new();
+        if simple {
+            let u = krylov.get_or_insert_with(|| {
+                let mut x = 0x9E37_79B9u64;
+                let mut cur: Vec<u64> = (0..d)
+                    .map(|_| {
+                        x = x
+                            .wrapping_mul(6364136223846793005)
+                            .wrapping_add(1442695040888963407);
+                        (x >> 33) % f.p
+                    })
+                    .collect();
+                let mut us = Vec::with_capacity(d);
+                for _ in 0..d {
+                    let next: Vec<u64> = (0..d)
+                        .map(|t| (0..d).fold(0u64, |acc, s| acc + a[t][s] * cur[s]) % f.p)
+                        .collect();
+                    us.push(cur);
+                    cur = next;
+                }
+                us
+            });
+            let mut w = vec![0u64; d];
+            for (t, &qt) in q.iter().enumerate() {
+                if qt != 0 {
+                    for s in 0..d {
+                        w[s] = (w[s] + qt * u[t][s]) % f.p;
+                    }
+                }
+            }
+            let is_eigen = w.iter().any(|&x| x != 0)
+                && (0..d).all(|t| {
+                    (0..d).fold(0u64, |acc, s| acc + a[t][s] * w[s]) % f.p == f.mul(lam, w[t])
+                });
+            if is_eigen {
+                ns.push(w);
+            }
+        }
+        if ns.is_empty() {
+            let shifted: Vec<Vec<u64>> = (0..d)
+                .map(|t| {
+                    (0..d)
+                        .map(|s| if s == t { f.sub(a[t][s], lam) } else { a[t][s] })
+                        .collect()
+                })
+                .collect();
+            ns = f.nullspace(&shifted);
+        }
         total += ns.len();
         let vecs: Vec<Vec<u64>> = ns
             .iter()
