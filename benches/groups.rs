@@ -24,7 +24,23 @@ fn lattice(c: &mut Criterion) {
 fn characters(c: &mut Criterion) {
     let mut grp = c.benchmark_group("characters");
     grp.sample_size(10);
-    for spec in ["S4xZ2", "S5xZ2", "S6", "S4xS4xZ2", "A5xA4xZ2", "D100"] {
+    for spec in [
+        "S4xZ2",
+        "S5xZ2",
+        "S6",
+        "S4xS4xZ2",
+        "A5xA4xZ2",
+        "D100",
+        "D250",
+        "D250xZ2",
+        "D1000",
+        "Z200",
+        "Z1000",
+        "Z1999",
+        "Z2xZ1000",
+        "Z5xZ5xZ5xZ2",
+        "Z2xZ2xZ2xZ2xZ2xZ2xZ2xZ2xZ2xZ2",
+    ] {
         grp.bench_function(spec, |b| {
             b.iter(|| {
                 let g = parse_group_spec(spec).unwrap();

@@ -129,6 +129,75 @@ fn z1000_and_z2xz1000() {
     }
 }
 
+/// D_n (order 2n, n even): 4 linear characters and n/2 − 1 of degree 2; each 2-dimensional
+/// character is E(n)^k + E(n)^−k on the rotation r, for k = 1..n/2−1 each once (the standard
+/// construction), and 0 on reflections.
+#[test]
+fn d1000_table_and_known_values() {
+    let n = 1000u64;
+    let g = parse_group_spec("D1000").unwrap();
+    let t = CharacterTable::new(&g).unwrap();
+    let r = t.len();
+    assert_eq!(r as u64, n / 2 + 3);
+    assert_eq!(t.characters.iter().filter(|c| c.degree == 1).count(), 4);
+    assert_eq!(
+        t.characters.iter().filter(|c| c.degree == 2).count() as u64,
+        n / 2 - 1
+    );
+    assert_eq!(
+        t.characters
+            .iter()
+            .map(|c| c.degree * c.degree)
+            .sum::<u64>(),
+        2 * n
+    );
+    let rot = Perm::parse_cycles(
+        &format!(
+            "({})",
+            (1..=n).map(|k| k.to_string()).collect::<Vec<_>>().join(",")
+        ),
+        n as usize,
+    )
+    .unwrap();
+    let x = g.index_of(&rot).unwrap();
+    let j = t.classes.class_of[x];
+    let f = &t.field;
+    let zeta = |k: u64| {
+        let m = f.n / n;
+        f.root((k % n) * m)
+    };
+    let mut ks: Vec<u64> = t
+        .characters
+        .iter()
+        .filter(|c| c.degree == 2)
+        .map(|c| {
+            (1..n / 2)
+                .find(|&k| c.values[j] == f.add(&zeta(k), &zeta(n - k)))
+                .expect("a 2-dimensional value E(n)^k + E(n)^-k")
+        })
+        .collect();
+    ks.sort();
+    assert_eq!(ks, (1..n / 2).collect::<Vec<_>>());
+    // on a reflection every 2-dimensional character vanishes
+    let refl = g
+        .generator_indices()
+        .iter()
+        .copied()
+        .find(|&s| g.element_order(s) == 2)
+        .unwrap();
+    let jr = t.classes.class_of[refl];
+    assert!(t
+        .characters
+        .iter()
+        .filter(|c| c.degree == 2)
+        .all(|c| c.values[jr].is_zero()));
+    check_orthogonality(&t, &pairs(r), &pairs(r));
+    // GAP notation of a value: E(1000)^k + E(1000)^-k prints in the Zumbroich basis of its
+    // conductor; ζ_4 + ζ_4^{-1} = 0 and ζ_3-type values never occur (n = 1000)
+    assert_eq!(f.add(&zeta(250), &zeta(750)).to_gap_string(), "0");
+    assert_eq!(f.add(&zeta(125), &zeta(875)).to_gap_string(), "E(8)-E(8)^3");
+}
+
 /// Timings of the character table (run with `--ignored --nocapture`; not a check).
 #[test]
 #[ignore]
