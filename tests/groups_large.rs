@@ -198,6 +198,72 @@ fn d1000_table_and_known_values() {
     assert_eq!(f.add(&zeta(125), &zeta(875)).to_gap_string(), "E(8)-E(8)^3");
 }
 
+/// The table of A×B (built by the catalogue on disjoint points, A first) is the tensor product of
+/// the factors' tables: its rows are exactly χ_A(a)·χ_B(b) on the class of (a, b).
+#[test]
+fn product_table_is_the_tensor_product() {
+    for (sa, sb) in [
+        ("D5", "Z3"),
+        ("S4", "Z4"),
+        ("A4", "D4"),
+        ("D25", "Z2"),
+        ("Q8", "S3"),
+    ] {
+        let ga = parse_group_spec(sa).unwrap();
+        let gb = parse_group_spec(sb).unwrap();
+        let g = parse_group_spec(&format!("{sa}x{sb}")).unwrap();
+        let (ta, tb, t) = (
+            CharacterTable::new(&ga).unwrap(),
+            CharacterTable::new(&gb).unwrap(),
+            CharacterTable::new(&g).unwrap(),
+        );
+        let f = &t.field;
+        let lift = |v: &hopfcert::groups::Cyclotomic| {
+            let m = f.n / v.n;
+            f.from_terms(v.terms().iter().map(|&(k, c)| (k as u64 * m, c)))
+        };
+        let (da, db) = (ga.degree(), gb.degree());
+        // (class in A, class in B) of each class of A×B, by restricting the representative
+        let split: Vec<(usize, usize)> = t
+            .classes
+            .reps
+            .iter()
+            .map(|&x| {
+                let img = g.element(x).images().to_vec();
+                let pa = Perm::from_images(img[..da].to_vec()).unwrap();
+                let pb = Perm::from_images(img[da..].iter().map(|&y| y - da).collect()).unwrap();
+                assert_eq!(img.len(), da + db);
+                (
+                    ta.classes.class_of[ga.index_of(&pa).unwrap()],
+                    tb.classes.class_of[gb.index_of(&pb).unwrap()],
+                )
+            })
+            .collect();
+        let mut want: Vec<Vec<String>> = Vec::new();
+        for ca in &ta.characters {
+            for cb in &tb.characters {
+                want.push(
+                    split
+                        .iter()
+                        .map(|&(i, j)| {
+                            f.mul(&lift(&ca.values[i]), &lift(&cb.values[j]))
+                                .to_gap_string()
+                        })
+                        .collect(),
+                );
+            }
+        }
+        let mut got: Vec<Vec<String>> = t
+            .characters
+            .iter()
+            .map(|c| c.values.iter().map(|v| v.to_gap_string()).collect())
+            .collect();
+        want.sort();
+        got.sort();
+        assert_eq!(got, want, "{sa}x{sb}");
+    }
+}
+
 /// Timings of the character table (run with `--ignored --nocapture`; not a check).
 #[test]
 #[ignore]
