@@ -556,11 +556,16 @@ impl CharacterTable {
             .map(|c| c.values.iter().map(|v| embed(v, &zpi)).collect())
             .collect();
         let sizes: Vec<u64> = (0..r).map(|k| self.classes.size(k) as u64 % p).collect();
+        // products < p² < 2⁵², at most 5040 < 2¹² of them: u64 sums cannot overflow
+        let small = p < (1 << 26) && r < (1 << 12);
         for a in 0..r {
             let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
             for b in 0..r {
-                let acc =
-                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64;
+                let acc = if small {
+                    (0..r).map(|j| xa[j] * xc[b][j]).sum::<u64>() % p
+                } else {
+                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64
+                };
                 let want = if a == b { n % p } else { 0 };
                 if acc != want {
                     return Err(GroupError::Internal(format!(
@@ -571,8 +576,11 @@ impl CharacterTable {
         }
         for j in 0..r {
             for k in j..r {
-                let acc =
-                    ((0..r).map(|a| (x[a][j] * xc[a][k]) as u128).sum::<u128>() % p as u128) as u64;
+                let acc = if small {
+                    (0..r).map(|a| x[a][j] * xc[a][k]).sum::<u64>() % p
+                } else {
+                    ((0..r).map(|a| (x[a][j] * xc[a][k]) as u128).sum::<u128>() % p as u128) as u64
+                };
                 let want = if j == k {
                     (n / self.classes.size(j) as u64) % p
                 } else {
