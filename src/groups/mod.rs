@@ -47,8 +47,10 @@
 //!   irreducible built from χ, `fixed_dim_of(&h, &psi)`, `real_irreps()` ([`RealIrrep`]),
 //!   `linear_characters()`, `as_root_of_unity(&v) -> Option<(k, m)>`,
 //!   `decompose_integer_class_function(&psi)`, `verify()`, `verify_exact()`.
-//! - [`Cyclotomic`]: `to_gap_string()`, `to_f64()`, `as_integer()`, `gap_cmp`; arithmetic via
-//!   its [`CycField`] (`add`, `sub`, `mul`, `scale`, `conj`, `galois`, `root`, `int`).
+//! - [`Cyclotomic`]: `to_gap_string()`, `to_f64()`, `as_integer()`, `is_zero()`, `gap_cmp`,
+//!   `terms()` (the non-zero power-basis coefficients `(k, c_k)` of Q(ζ_n), stored sparsely),
+//!   `coefficients()` (all φ(n) of them, dense); arithmetic via its [`CycField`] (`add`, `sub`,
+//!   `mul`, `scale`, `conj`, `galois`, `root`, `int`, `from_dense`, `from_terms`).
 //! - [`decompose_network`]`(agents, generators, coupling) -> Result<Vec<`[`DecomposedComponent`]`>,
 //!   GroupError>`: `name` (`V<irrep>`), `irrep`, `dim`, `multiplicity`, `mu` (RatInterval:
 //!   a point when rational), `mu_exact`, `kind`.
@@ -57,8 +59,11 @@
 //! Elements by closure with a multiplication table built from the BFS tree (no hashing per
 //! product). Subgroups by cyclic extension: joins of class representatives with cyclic
 //! subgroups of prime-power order (one per N(H)-orbit), told apart exactly by element bitsets
-//! (`subgroups.rs`). Characters by Dixon's method modulo a prime, lifted to exact cyclotomics
-//! and verified (`characters.rs`).
+//! (`subgroups.rs`). Characters of abelian groups directly as homomorphisms to the roots of
+//! unity, proven by exponent arithmetic (`abelian.rs`); of other groups by Dixon's method modulo
+//! a prime (eigenvectors of simple eigenvalues from Krylov vectors), values lifted from the
+//! eigenvalues of ρ(g) (Newton's identities on χ(g^t); powers of g inherit them) and verified
+//! (`characters.rs`).
 
 pub mod abelian;
 pub mod bits;
