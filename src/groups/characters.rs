@@ -2,9 +2,12 @@
 //!
 //! Method: the class multiplication coefficients give commuting class matrices `M_i`; their
 //! common eigenvectors modulo a prime `p ≡ 1 (mod exp Γ)`, `p > |Γ|`, are the central characters
-//! `ω_χ`; `χ(1)` follows from the norm, `χ(g)` from `ω`; the exact value
-//! `χ(g) = Σ_k m_k ζ_o^k` (o = order of g) is lifted from the eigenvalue multiplicities `m_k`,
-//! integers in `[0, χ(1)]` recovered from their residues. The result is then checked exactly in
+//! `ω_χ` (a simple eigenvalue's eigenvector comes from Krylov vectors, others by elimination);
+//! `χ(1)` follows from the norm, `χ(g)` from `ω`; the exact value `χ(g) = Σ_k m_k ζ_o^k`
+//! (o = order of g) is lifted from the eigenvalues of ρ(g) mod p: the roots, among the o-th roots
+//! of unity, of the characteristic polynomial given by the power sums `χ(g^t)` (Newton); the
+//! classes of the powers `g^l` inherit the eigenvalues `λ^l`. Abelian groups skip all this: their
+//! linear characters are built and proven directly ([`super::abelian`]). The result is then checked exactly in
 //! `Q(ζ_e)`: row and column orthogonality, `Σ χ(1)² = |Γ|`; any failure is an error, never a table.
 //!
 //! Order of the classes: [`ConjugacyClasses`]. Order of the characters (GAP's, as in the
