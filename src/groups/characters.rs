@@ -2,9 +2,12 @@
 //!
 //! Method: the class multiplication coefficients give commuting class matrices `M_i`; their
 //! common eigenvectors modulo a prime `p ≡ 1 (mod exp Γ)`, `p > |Γ|`, are the central characters
-//! `ω_χ`; `χ(1)` follows from the norm, `χ(g)` from `ω`; the exact value
-//! `χ(g) = Σ_k m_k ζ_o^k` (o = order of g) is lifted from the eigenvalue multiplicities `m_k`,
-//! integers in `[0, χ(1)]` recovered from their residues. The result is then checked exactly in
+//! `ω_χ` (a simple eigenvalue's eigenvector comes from Krylov vectors, others by elimination);
+//! `χ(1)` follows from the norm, `χ(g)` from `ω`; the exact value `χ(g) = Σ_k m_k ζ_o^k`
+//! (o = order of g) is lifted from the eigenvalues of ρ(g) mod p: the roots, among the o-th roots
+//! of unity, of the characteristic polynomial given by the power sums `χ(g^t)` (Newton); the
+//! classes of the powers `g^l` inherit the eigenvalues `λ^l`. Abelian groups skip all this: their
+//! linear characters are built and proven directly ([`super::abelian`]). The result is then checked exactly in
 //! `Q(ζ_e)`: row and column orthogonality, `Σ χ(1)² = |Γ|`; any failure is an error, never a table.
 //!
 //! Order of the classes: [`ConjugacyClasses`]. Order of the characters (GAP's, as in the
@@ -25,7 +28,7 @@ use std::rc::Rc;
 /// A GAP normal form: conductor and Zumbroich coefficients.
 type NormalForm = (u64, Vec<i64>);
 
-/// The largest table stored: classes² · φ(exponent) integer coefficients.
+/// The largest table stored: classes² values (each a sparse cyclotomic number).
 pub const MAX_STORED_COEFFICIENTS: usize = 25_000_000;
 
 /// Type of an irreducible character by its Frobenius–Schur indicator.
@@ -108,13 +111,15 @@ impl CharacterTable {
         let order = g.order() as u64;
         let e = g.exponent();
         let r = cc.len();
-        let phi = super::cyclotomic::euler_phi(e) as usize;
-        if r.saturating_mul(r).saturating_mul(phi) > MAX_STORED_COEFFICIENTS {
+        if r.saturating_mul(r) > MAX_STORED_COEFFICIENTS {
             return Err(GroupError::TableTooLarge {
                 classes: r,
                 conductor: e,
                 limit: MAX_STORED_COEFFICIENTS,
             });
+        }
+        if g.is_abelian() {
+            return Self::new_abelian(g, cc, e);
         }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
@@ -230,47 +235,97 @@ impl CharacterTable {
                 });
                 continue;
             }
-            // lift each value from eigenvalue multiplicities
-            let mut values = Vec::with_capacity(r);
-            for j in 0..r {
+            // lift each value from the eigenvalues of ρ(g), g of order o: their characteristic
+            // polynomial mod p comes from the power sums χ(g^t), t = 1..d (Newton), its roots are
+            // found among the o-th roots of unity. Classes of powers g^l inherit the eigenvalues
+            // λ ↦ λ^l, so only classes of largest order in their cyclic group are lifted.
+            let mut eig: Vec<Option<Vec<(u64, u64)>>> = vec![None; r]; // (exponent of ζ_e, mult)
+            let mut by_order: Vec<usize> = (0..r).collect();
+            by_order.sort_by_key(|&j| std::cmp::Reverse(cc.orders[j]));
+            for &j in &by_order {
+                if eig[j].is_some() {
+                    continue;
+                }
                 let o = cc.orders[j];
+                let ps: Vec<u64> = (1..=d).map(|t| vals_p[pw[j][(t % o) as usize]]).collect();
+                // elementary symmetric functions: k e_k = Σ_{i=1}^k (−1)^{i−1} e_{k−i} p_i
+                let mut el = vec![1u64];
+                for k in 1..=d as usize {
+                    let mut acc = 0u64;
+                    for i in 1..=k {
+                        let t = f.mul(el[k - i], ps[i - 1]);
+                        acc = if i % 2 == 1 {
+                            f.add(acc, t)
+                        } else {
+                            f.sub(acc, t)
+                        };
+                    }
+                    el.push(f.mul(acc, f.inv(k as u64 % p)));
+                }
+                // poly[i] = coefficient of x^i: x^d − e1 x^{d−1} + e2 x^{d−2} − …
+                let mut poly = vec![0u64; d as usize + 1];
+                for (k, &ek) in el.iter().enumerate() {
+                    poly[d as usize - k] = if k % 2 == 0 { ek } else { f.sub(0, ek) };
+                }
                 let zo = f.pow(z, e / o);
-                let inv_o = f.inv(o % p);
-                let zpow: Vec<u64> = (0..o)
-                    .scan(1u64, |acc, _| {
-                        let cur = *acc;
-                        *acc = f.mul(*acc, zo);
-                        Some(cur)
-                    })
-                    .collect();
-                let vl: Vec<u64> = (0..o as usize).map(|l| vals_p[pw[j][l]]).collect();
-                let mut value = fld.int(0);
+                let mut found: Vec<(u64, u64)> = Vec::new();
                 let mut total = 0u64;
+                let mut lam = 1u64;
                 for k in 0..o {
-                    // s = Σ_l χ(g^l) ζ_o^{−kl}; terms < p² < 2⁴⁰, at most 5040 of them
-                    let mut s = 0u64;
-                    let mut idx = 0u64; // −k·l mod o
-                    for &v in &vl {
-                        s += v * zpow[idx as usize];
-                        idx = if idx >= k { idx - k } else { idx + o - k };
+                    // multiplicity of λ = zo^k by repeated synthetic division
+                    loop {
+                        if poly.len() <= 1 {
+                            break;
+                        }
+                        let mut q = vec![0u64; poly.len() - 1];
+                        let mut acc = 0u64;
+                        for i in (0..poly.len()).rev() {
+                            acc = f.add(f.mul(acc, lam), poly[i]);
+                            if i > 0 {
+                                q[i - 1] = acc;
+                            }
+                        }
+                        if acc != 0 {
+                            break;
+                        }
+                        poly = q;
+                        total += 1;
+                        match found.last_mut() {
+                            Some(last) if last.0 == (e / o) * k => last.1 += 1,
+                            _ => found.push(((e / o) * k, 1)),
+                        }
                     }
-                    let m = f.mul(s % p, inv_o);
-                    if m > d {
-                        return Err(GroupError::Internal(format!(
-                            "eigenvalue multiplicity {m} > degree {d}"
-                        )));
+                    if total == d {
+                        break;
                     }
-                    total += m;
-                    if m > 0 {
-                        let root = &roots[((e / o) * k) as usize];
-                        value = fld.add(&value, &fld.scale(root, m as i64));
-                    }
+                    lam = f.mul(lam, zo);
                 }
                 if total != d {
-                    return Err(GroupError::Internal("multiplicities do not add up".into()));
+                    return Err(GroupError::Internal(
+                        "eigenvalues of a class are not roots of unity mod p".into(),
+                    ));
                 }
-                values.push(value);
+                for l in 0..o {
+                    let c = pw[j][l as usize];
+                    if eig[c].is_none() {
+                        let mut m: Vec<(u64, u64)> =
+                            found.iter().map(|&(x, mult)| (x * l % e, mult)).collect();
+                        m.sort_unstable();
+                        eig[c] = Some(m);
+                    }
+                }
             }
+            let values: Vec<Cyclotomic> = eig
+                .iter()
+                .map(|m| {
+                    fld.from_terms(
+                        m.as_ref()
+                            .expect("every class is a power of itself")
+                            .iter()
+                            .map(|&(x, mult)| (x, mult as i64)),
+                    )
+                })
+                .collect();
             chars.push(Character {
                 degree: d,
                 values,
@@ -350,6 +405,64 @@ impl CharacterTable {
         Ok(table)
     }
 
+    /// The table of an abelian group from its linear characters ([`super::abelian`]), proven
+    /// complete by exact exponent arithmetic; GAP's order of characters as in [`Self::new`].
+    fn new_abelian(g: &PermGroup, cc: ConjugacyClasses, e: u64) -> Result<Self, GroupError> {
+        let rows = super::abelian::linear_character_exponents(g, &cc, e)?;
+        let r = rows.len();
+        let fld = CycField::new(e);
+        let roots = fld.all_roots();
+        // rank of ζ_e^k in GAP's order of cyclotomics
+        let forms: Vec<NormalForm> = (0..e as usize)
+            .map(|k| {
+                let mut d = vec![0i64; e as usize];
+                d[k] = 1;
+                super::cyclotomic::gap_normal_form(e, &d)
+            })
+            .collect();
+        let mut by_rank: Vec<usize> = (0..e as usize).collect();
+        by_rank.sort_by(|&a, &b| gap_cmp_forms(forms[a].0, &forms[a].1, forms[b].0, &forms[b].1));
+        let mut rank = vec![0u64; e as usize];
+        for (i, &k) in by_rank.iter().enumerate() {
+            rank[k] = i as u64;
+        }
+        let ranked: Vec<Vec<u64>> = rows
+            .iter()
+            .map(|row| row.iter().map(|&x| rank[x as usize]).collect())
+            .collect();
+        let mut idx: Vec<usize> = (0..r).collect();
+        idx.sort_by(|&a, &b| {
+            let ta = rows[a].iter().all(|&x| x == 0);
+            let tb = rows[b].iter().all(|&x| x == 0);
+            tb.cmp(&ta).then_with(|| ranked[a].cmp(&ranked[b]))
+        });
+        let rows: Vec<Vec<u64>> = idx.into_iter().map(|k| rows[k].clone()).collect();
+        let row_index: std::collections::HashMap<&[u64], usize> = rows
+            .iter()
+            .enumerate()
+            .map(|(k, row)| (row.as_slice(), k))
+            .collect();
+        let mut chars = Vec::with_capacity(r);
+        for row in &rows {
+            let conj_row: Vec<u64> = row.iter().map(|&x| (e - x) % e).collect();
+            let conjugate = *row_index
+                .get(conj_row.as_slice())
+                .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
+            chars.push(Character {
+                degree: 1,
+                values: row.iter().map(|&x| roots[x as usize].clone()).collect(),
+                indicator: if conj_row == *row { 1 } else { 0 },
+                conjugate,
+            });
+        }
+        Ok(CharacterTable {
+            classes: cc,
+            characters: chars,
+            field: fld,
+            group_order: g.order() as u64,
+        })
+    }
+
     /// Checks: r characters, `Σ χ(1)² = |Γ|`, the set of rows closed under Galois conjugation
     /// (exactly), row and column orthogonality modulo a prime `p ≡ 1 (mod e)` larger than a bound
     /// on every complex embedding of the orthogonality defects — which, with Galois closure,
@@ -410,7 +523,7 @@ impl CharacterTable {
             units = grp;
         }
         // bound on |σ(defect)| for every embedding σ
-        let l1 = |v: &Cyclotomic| v.c.iter().map(|x| x.unsigned_abs() as u128).sum::<u128>();
+        let l1 = |v: &Cyclotomic| v.l1_norm();
         let lmax = self
             .characters
             .iter()
@@ -431,9 +544,9 @@ impl CharacterTable {
         let zinv = f.pow(z, e - 1);
         let zpi: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(zinv, k)).collect();
         let embed = |v: &Cyclotomic, pw: &[u64]| -> u64 {
-            v.c.iter()
-                .zip(pw)
-                .fold(0u64, |acc, (&c, &w)| f.add(acc, f.mul(f.from_i64(c), w)))
+            v.terms().iter().fold(0u64, |acc, &(k, c)| {
+                f.add(acc, f.mul(f.from_i64(c), pw[k as usize]))
+            })
         };
         let x: Vec<Vec<u64>> = self
             .characters
@@ -446,13 +559,16 @@ impl CharacterTable {
             .map(|c| c.values.iter().map(|v| embed(v, &zpi)).collect())
             .collect();
         let sizes: Vec<u64> = (0..r).map(|k| self.classes.size(k) as u64 % p).collect();
+        // products < p² < 2⁵², at most 5040 < 2¹² of them: u64 sums cannot overflow
+        let small = p < (1 << 26) && r < (1 << 12);
         for a in 0..r {
             let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
             for b in 0..r {
-                let mut acc = 0u64;
-                for j in 0..r {
-                    acc = (acc + xa[j] * xc[b][j]) % p;
-                }
+                let acc = if small {
+                    (0..r).map(|j| xa[j] * xc[b][j]).sum::<u64>() % p
+                } else {
+                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64
+                };
                 let want = if a == b { n % p } else { 0 };
                 if acc != want {
                     return Err(GroupError::Internal(format!(
@@ -463,10 +579,11 @@ impl CharacterTable {
         }
         for j in 0..r {
             for k in j..r {
-                let mut acc = 0u64;
-                for a in 0..r {
-                    acc = (acc + x[a][j] * xc[a][k]) % p;
-                }
+                let acc = if small {
+                    (0..r).map(|a| x[a][j] * xc[a][k]).sum::<u64>() % p
+                } else {
+                    ((0..r).map(|a| (x[a][j] * xc[a][k]) as u128).sum::<u128>() % p as u128) as u64
+                };
                 let want = if j == k {
                     (n / self.classes.size(j) as u64) % p
                 } else {
@@ -711,7 +828,8 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
                 .map(|s| {
                     rows[t]
                         .iter()
-                        .fold(0u64, |acc, &(k, x)| (acc + x * basis[s][k]) % f.p)
+                        .fold(0u64, |acc, &(k, x)| acc + x * basis[s][k])
+                        % f.p
                 })
                 .collect()
         })
@@ -719,17 +837,75 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
     let _ = r;
     let cp = f.charpoly(&a);
     let roots = f.roots(&cp);
+    // Krylov vectors u_t = A^t v of a fixed pseudo-random v: for a simple eigenvalue λ,
+    // q_λ(A) v with q_λ = charpoly / (x − λ) lies in its (1-dimensional) eigenspace; it is
+    // checked to be a non-zero eigenvector, else the eigenspace is found by elimination.
+    let deflate = |poly: &[u64], lam: u64| -> (Vec<u64>, u64) {
+        let mut q = vec![0u64; poly.len() - 1];
+        let mut acc = 0u64;
+        for i in (0..poly.len()).rev() {
+            acc = f.add(f.mul(acc, lam), poly[i]);
+            if i > 0 {
+                q[i - 1] = acc;
+            }
+        }
+        (q, acc)
+    };
+    let mut krylov: Option<Vec<Vec<u64>>> = None;
     let mut out = Vec::new();
     let mut total = 0;
     for lam in roots {
-        let shifted: Vec<Vec<u64>> = (0..d)
-            .map(|t| {
-                (0..d)
-                    .map(|s| if s == t { f.sub(a[t][s], lam) } else { a[t][s] })
-                    .collect()
-            })
-            .collect();
-        let ns = f.nullspace(&shifted);
+        let (q, rem) = deflate(&cp, lam);
+        debug_assert_eq!(rem, 0);
+        let simple = d > 1 && deflate(&q, lam).1 != 0;
+        let mut ns: Vec<Vec<u64>> = Vec::new();
+        if simple {
+            let u = krylov.get_or_insert_with(|| {
+                let mut x = 0x9E37_79B9u64;
+                let mut cur: Vec<u64> = (0..d)
+                    .map(|_| {
+                        x = x
+                            .wrapping_mul(6364136223846793005)
+                            .wrapping_add(1442695040888963407);
+                        (x >> 33) % f.p
+                    })
+                    .collect();
+                let mut us = Vec::with_capacity(d);
+                for _ in 0..d {
+                    let next: Vec<u64> = (0..d)
+                        .map(|t| (0..d).fold(0u64, |acc, s| acc + a[t][s] * cur[s]) % f.p)
+                        .collect();
+                    us.push(cur);
+                    cur = next;
+                }
+                us
+            });
+            let mut w = vec![0u64; d];
+            for (t, &qt) in q.iter().enumerate() {
+                if qt != 0 {
+                    for s in 0..d {
+                        w[s] = (w[s] + qt * u[t][s]) % f.p;
+                    }
+                }
+            }
+            let is_eigen = w.iter().any(|&x| x != 0)
+                && (0..d).all(|t| {
+                    (0..d).fold(0u64, |acc, s| acc + a[t][s] * w[s]) % f.p == f.mul(lam, w[t])
+                });
+            if is_eigen {
+                ns.push(w);
+            }
+        }
+        if ns.is_empty() {
+            let shifted: Vec<Vec<u64>> = (0..d)
+                .map(|t| {
+                    (0..d)
+                        .map(|s| if s == t { f.sub(a[t][s], lam) } else { a[t][s] })
+                        .collect()
+                })
+                .collect();
+            ns = f.nullspace(&shifted);
+        }
         total += ns.len();
         let vecs: Vec<Vec<u64>> = ns
             .iter()
