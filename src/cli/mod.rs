@@ -272,6 +272,13 @@ pub struct SimulateArgs {
     /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
     #[arg(long)]
     pub verified: bool,
+    /// Taylor order K of the verified steps, 1..=40 (default 8; remainder of order K+1).
+    #[arg(long = "order", requires = "verified")]
+    pub order: Option<String>,
+    /// Bound N on the live noise symbols of the verified affine forms, at least the number of
+    /// agents (default 24 per agent); more symbols, less wrapping, slower steps.
+    #[arg(long = "symbols", requires = "verified")]
+    pub symbols: Option<String>,
     /// const:X, const:X1,...,Xn or fn:EXPR (of t, agent i from 0, n, pi; + - * / ^k, sin cos
     /// exp tanh), e.g. fn:0.1*sin(2*t)+0.01*i; default: the model's [history] x, else const:0
     #[arg(long, allow_hyphen_values = true)]

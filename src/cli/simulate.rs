@@ -224,18 +224,37 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     if hist.constant.iter().all(|&c| c == 0.0) && hist.is_constant() {
         eprintln!("hopfcert: note: the history is the consensus x = 0, an equilibrium; use --history or --perturb to leave it");
     }
-    let (t, x, bounds) = if a.verified {
+    let (t, x) = if a.verified {
         let step = match step {
             Some(h) => h,
             None => crate::simulate::verified::default_step(&dde).ok_or(
                 "no power-of-two step divides every delay exactly: give --step H with H dividing each delay in double precision",
             )?,
         };
-        let opts = crate::simulate::verified::VerifiedOptions {
-            order: 8,
-            step,
-            pool: 24 * sys.n,
+        let order = match a.order.as_deref() {
+            None => 8,
+            Some(s) => match s.trim().parse::<usize>() {
+                Ok(k) if (1..=40).contains(&k) => k,
+                _ => {
+                    return Err(format!(
+                        "--order '{s}': expected an integer Taylor order in 1..=40"
+                    ))
+                }
+            },
         };
+        let pool = match a.symbols.as_deref() {
+            None => 24 * sys.n,
+            Some(s) => match s.trim().parse::<usize>() {
+                Ok(p) if p >= sys.n => p,
+                _ => {
+                    return Err(format!(
+                        "--symbols '{s}': expected an integer number of noise symbols >= {} (the number of agents)",
+                        sys.n
+                    ))
+                }
+            },
+        };
+        let opts = crate::simulate::verified::VerifiedOptions { order, step, pool };
         let run = match crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts) {
             Ok(r) => r,
             // the enclosure could not be continued: not certified (exit 1), not bad input
@@ -246,15 +265,18 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             Err(e) => return Err(e.to_string()),
         };
         eprintln!(
-            "verified: {} steps, h = {}, order {}, max enclosure width {:e}",
-            run.steps, run.h, run.order, run.max_width
+            "verified: {} steps, h = {}, order {}, {} noise symbols",
+            run.steps, run.h, run.order, pool
         );
+        let max_width = run.max_width;
         let mid: Vec<Vec<f64>> = run
             .bounds
             .iter()
             .map(|r| r.iter().map(|&(l, h)| 0.5 * (l + h)).collect())
             .collect();
-        (run.t, mid, Some(run.bounds))
+        let code = finish(&a, &run.t, &mid, Some(&run.bounds))?;
+        eprintln!("verified: max enclosure width {max_width:e}");
+        return Ok(code);
     } else {
         let opts = FastOptions {
             order: 16,
@@ -354,9 +376,9 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
                 s.steps, s.h, s.mean_degree
             );
         }
-        (tr.t, tr.x, None)
+        (tr.t, tr.x)
     };
-    finish(&a, &t, &x, bounds.as_deref())
+    finish(&a, &t, &x, None)
 }
 
 /// `I,J` (1-based agents) as 0-based indices.
