@@ -284,10 +284,11 @@ fn experiment_branches_command_reports_patterns() {
     assert_eq!(out.status.code(), Some(2));
     let out = bin()
         .args(["experiment", "branches", "--component", "V3"])
+        .args(["--t-end", "5", "--window", "10"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha is required"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--window <= --t-end"));
 }
 
 #[test]

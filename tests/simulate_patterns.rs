@@ -177,6 +177,8 @@ fn cli_pattern_perturbations_for_any_component() {
         "pattern:travelling",
         "pattern:V2/3:0.01",
         "pattern:V3/2:0.01:3.67",
+        // β defaults to the certified first critical β of V3
+        "pattern:V3/2:0.01",
         "pattern:V3/Z2^{Z1} ×^{D4^z} D4^p:0.02:3.67",
         "pattern:V3/(Z6^{Z1} ×^{Z1} Z3^p):0.02:3.67+noise:1e-4:2",
     ] {
@@ -186,7 +188,6 @@ fn cli_pattern_perturbations_for_any_component() {
     }
     for (p, want) in [
         ("pattern:V3/9:0.01:3.67", "unknown pattern '9' of V3"),
-        ("pattern:V3/2:0.01", "give the frequency"),
         ("pattern:V7/1:0.01:1", "V7"),
     ] {
         let mut a = base.to_vec();

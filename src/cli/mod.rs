@@ -67,10 +67,12 @@ pub struct BranchesArgs {
     pub model: Option<PathBuf>,
     #[arg(long)]
     pub component: String,
-    /// Coupling strength (default for the embedded model's V2: 6.2, about 3% above critical).
+    /// Coupling strength (default α₀·1.03 with α₀ of the component's first critical point by β,
+    /// certified by the spectral core; the embedded model's V2: 6.2, about 3% above critical).
     #[arg(long)]
     pub alpha: Option<String>,
-    /// β₀ of the component's first critical point (period reference 2π/β₀).
+    /// β₀ of the component's first critical point (period reference 2π/β₀; default: the
+    /// midpoint of its certified β box).
     #[arg(long)]
     pub beta: Option<String>,
     /// Uniform symmetry-breaking noise per agent (0: exactly symmetric starts).

@@ -74,6 +74,29 @@ fn is_uav(sys: &System) -> bool {
 /// β₀ of the embedded UAV model's V2 (first critical point; seed-errata "Holds" digits).
 const UAV_V2_BETA: f64 = 3.4310143;
 
+/// Relative distance above the critical α of the default α in `experiment branches`.
+pub const ALPHA_ABOVE: f64 = 0.03;
+
+/// The first critical point (smallest β) of `component`, certified by the spectral core
+/// ([`crate::spectrum::critical::critical_set`]): the midpoints (α₀, β₀) of its Krawczyk box.
+/// Fails with a message naming the component if the critical set cannot be certified or is empty.
+pub fn first_critical(m: &model::Model, component: &str) -> Result<(f64, f64), String> {
+    use crate::spectrum::critical::{critical_set, Range};
+    let comp = m.component(component).map_err(|e| e.to_string())?;
+    let set = critical_set(&m.charfn(comp), Range::Count(1)).map_err(|e| {
+        format!(
+            "cannot certify the first critical point of {component} (give --alpha and --beta): {e}"
+        )
+    })?;
+    let pt = set.points.first().ok_or_else(|| {
+        format!(
+            "{component} has no critical point with beta <= {} (give --alpha and --beta)",
+            set.complete_up_to
+        )
+    })?;
+    Ok((pt.bx.alpha.mid(), pt.bx.beta.mid()))
+}
+
 /// The oscillation patterns of `component` from the degree stage
 /// ([`crate::simulate::experiment::degree_patterns`]) at α = `alpha`; on the embedded UAV
 /// model's V2 each is named after the built-in pattern in its group orbit (standing, twisted,
@@ -105,7 +128,8 @@ pub fn component_patterns(
 /// `pattern:[COMP/]SEL[:EPS[:BETA]]` as a `wave:` perturbation: the degree stage's pattern SEL
 /// (1-based index, `P<k>`, the orbit type's name as `degree classify` prints it, or on the UAV's
 /// V2 standing/twisted/travelling) of component COMP (default V2 on the embedded UAV model) at
-/// frequency BETA (default β₀ of the UAV's V2), size EPS (default 0.01).
+/// frequency BETA (default: β₀ of COMP's first critical point, certified by the spectral core),
+/// size EPS (default 0.01).
 fn pattern_wave(m: &model::Model, sys: &System, alpha: &str, rest: &str) -> Result<String, String> {
     let fields: Vec<&str> = rest.split(':').collect();
     if fields.len() > 3 {
@@ -131,9 +155,9 @@ fn pattern_wave(m: &model::Model, sys: &System, alpha: &str, rest: &str) -> Resu
         Some(b) => parse_f64("perturb", b)?,
         None if comp == "V2" && is_uav(sys) => UAV_V2_BETA,
         None => {
-            return Err(format!(
-                "--perturb pattern:{rest}: give the frequency β₀ of {comp}'s critical point (see `certify critical`): pattern:{comp}/{sel}:{eps}:BETA"
-            ))
+            first_critical(m, comp)
+                .map_err(|e| format!("--perturb pattern:{rest}: {e}"))?
+                .1
         }
     };
     let pats = component_patterns(m, sys, comp, alpha)?;
@@ -454,20 +478,27 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
     let sys = System::from_model(&m).map_err(|e| e.to_string())?;
     let is_uav_v2 = a.component == "V2" && is_uav(&sys);
     // first critical point of the embedded model's V2 (seed-errata "Holds", reproduced digits)
+    // first critical point: the embedded model's V2 from the seed-errata "Holds" digits, any
+    // other component certified here (only when --alpha or --beta is left out)
     let (alpha_c, beta_c) = if is_uav_v2 {
         (Some(6.0109295), Some(UAV_V2_BETA))
+    } else if a.alpha.is_none() || a.beta.is_none() {
+        let (a0, b0) = first_critical(&m, &a.component)?;
+        (Some(a0), Some(b0))
     } else {
         (None, None)
     };
-    let alpha = match (&a.alpha, alpha_c) {
-        (Some(s), _) => parse_konst("alpha", s)?,
-        (None, Some(_)) => Konst::near(6.2),
-        (None, None) => return Err("--alpha is required (a value slightly above the component's critical alpha; see `certify critical`)".into()),
+    let alpha_text = match (&a.alpha, alpha_c) {
+        (Some(s), _) => s.clone(),
+        (None, _) if is_uav_v2 => "6.2".to_string(),
+        (None, Some(a0)) => format!("{}", a0 * (1.0 + ALPHA_ABOVE)),
+        (None, None) => return Err("--alpha is required".into()),
     };
+    let alpha = parse_konst("alpha", &alpha_text)?;
     let beta0 = match (&a.beta, beta_c) {
         (Some(s), _) => parse_f64("beta", s)?,
         (None, Some(b)) => b,
-        (None, None) => return Err("--beta is required (beta of the component's first critical point; see `certify critical`)".into()),
+        (None, None) => return Err("--beta is required".into()),
     };
     let patterns: Vec<Pattern> = if !a.patterns.is_empty() {
         a.patterns
@@ -477,7 +508,6 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
             .map_err(|e| e.to_string())?
     } else {
         // the degree stage's patterns at the first critical point (fold 1, t = −m_j)
-        let alpha_text = a.alpha.clone().unwrap_or_else(|| "6.2".into());
         component_patterns(&m, &sys, &a.component, &alpha_text)?
     };
     let group = match &m.network {
