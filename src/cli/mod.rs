@@ -271,7 +271,8 @@ pub struct SimulateArgs {
     pub alpha: String,
     #[arg(long)]
     pub t_end: String,
-    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
+    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns. Works with every
+    /// history and perturbation (wave:/pattern: modes enter as c cos(βt) + d sin(βt) functions).
     #[arg(long)]
     pub verified: bool,
     /// Taylor order K of the verified steps, 1..=40 (default 8; remainder of order K+1).

@@ -16,6 +16,7 @@
 //!    into private errors.
 
 use super::affine::Aff;
+use super::histfn::Expr;
 use super::history::History;
 use super::series::{Coeff, StepInputs, Tape};
 use super::system::Dde;
@@ -180,22 +181,61 @@ fn horner_aff(coef: &[Aff], rem: Interval, s: Interval) -> Interval {
     acc.range()
 }
 
+/// The function part of agent i's history as one expression of the language of
+/// [`super::histfn`]: the history's `fn:` part plus its harmonic modes, each mode
+/// amp cos(ωt + φ) rewritten as c cos(ω t) + d sin(ω t) with the doubles c = amp·cos φ,
+/// d = −amp·sin φ and ω written as exact round-trip decimals (so the interval literals contain
+/// them). The verified history is exactly this function (the fast path's cos(ωt + φ) differs
+/// from it by rounding errors only). None when the history is a constant.
+pub fn agent_functions(hist: &History) -> Result<Vec<Option<(String, Expr)>>, SimError> {
+    (0..hist.len())
+        .map(|i| {
+            let mut text: Vec<String> = vec![];
+            if let Some((t, _)) = &hist.func {
+                text.push(format!("({t})"));
+            }
+            for m in &hist.modes {
+                let (c, d) = (m.amp[i] * m.phase[i].cos(), -(m.amp[i] * m.phase[i].sin()));
+                let w = m.omega;
+                text.push(format!("({c:e})*cos(({w:e})*t)+({d:e})*sin(({w:e})*t)"));
+            }
+            if text.is_empty() {
+                return Ok(None);
+            }
+            let text = text.join("+");
+            let e = Expr::parse(&text).map_err(|e| {
+                SimError::BadHistory(format!(
+                    "agent {i}'s history as a function '{text}' does not parse: {e}"
+                ))
+            })?;
+            Ok(Some((text, e)))
+        })
+        .collect()
+}
+
 /// The stored enclosure of the history on the step [t0, t0 + h]: the constant exactly, plus a
-/// function part by [`super::histfn::Expr::enclose_step`] (Lagrange remainder in `rem`), and the
-/// step integral h·(Σ c_j/(j+1) + rem/(N+2)), which contains ∫ x over the step.
-fn history_slot(hist: &History, t0: f64, h: f64, order: usize) -> Result<Slot, SimError> {
+/// function part (`funcs`, from [`agent_functions`]) by [`super::histfn::Expr::enclose_step`]
+/// (Lagrange remainder in `rem`), and the step integral h·(Σ c_j/(j+1) + rem/(N+2)), which
+/// contains ∫ x over the step.
+fn history_slot(
+    hist: &History,
+    funcs: &[Option<(String, Expr)>],
+    t0: f64,
+    h: f64,
+    order: usize,
+) -> Result<Slot, SimError> {
     let n = hist.len();
     let mut coef = vec![];
     let mut rem = vec![];
     let mut integ = vec![];
-    for i in 0..n {
+    for (i, fi) in funcs.iter().enumerate().take(n) {
         let mut c = vec![Aff::zero(); order + 1];
         c[0] = Aff::point(hist.constant[i]);
         let mut r = pt(0.0);
-        if let Some((text, f)) = &hist.func {
+        if let Some((text, f)) = fi {
             let (fc, fr) = f.enclose_step(t0, h, i, n, order).ok_or_else(|| {
                 SimError::BadHistory(format!(
-                    "'fn:{text}' has no finite Taylor enclosure on [{t0}, {}] for agent {i} (a pole or overflow?)",
+                    "the history '{text}' has no finite Taylor enclosure on [{t0}, {}] for agent {i} (a pole or overflow?)",
                     t0 + h
                 ))
             })?;
@@ -215,7 +255,7 @@ fn history_slot(hist: &History, t0: f64, h: f64, order: usize) -> Result<Slot, S
     Ok(Slot { coef, rem, integ })
 }
 
-/// Integrates `dde` from a constant or function history with rigorous enclosures. Every returned bound
+/// Integrates `dde` from a constant, function or wave/pattern history with rigorous enclosures. Every returned bound
 /// contains the exact solution's value at that time (given the enclosed parameters); returns
 /// an error when an enclosure cannot be continued (the Picard test fails or blows up).
 pub fn enclose(
@@ -232,11 +272,8 @@ pub fn enclose(
             hist.len()
         )));
     }
-    if !hist.modes.is_empty() {
-        return Err(SimError::BadHistory(
-            "verified mode supports constant and fn: histories only, not wave patterns (write the pattern as fn:..., e.g. fn:0.01*cos(2*t+2*pi*i/n))".into(),
-        ));
-    }
+    // wave/pattern modes become part of the function history (rigorous literals)
+    let funcs = agent_functions(hist)?;
     let order = opts.order;
     if order == 0 || order > 40 {
         return Err(SimError::BadOption(format!(
@@ -281,7 +318,13 @@ pub fn enclose(
     for j in 0..len {
         // slot j holds the history step k = j − pmax (slot pmax is overwritten by step 0)
         let k = j as i64 - pmax as i64;
-        ring.push(history_slot(hist, (k.min(-1)) as f64 * h, h, order)?);
+        ring.push(history_slot(
+            hist,
+            &funcs,
+            (k.min(-1)) as f64 * h,
+            h,
+            order,
+        )?);
     }
     let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
     let mut mem: Vec<Vec<Aff>> = wlags
@@ -298,21 +341,21 @@ pub fn enclose(
                 .collect()
         })
         .collect();
-    let mut x0: Vec<Aff> = match &hist.func {
-        None => (0..n).map(|i| Aff::point(hist.constant[i])).collect(),
-        Some((text, f)) => (0..n)
-            .map(|i| {
-                let z = Interval::try_from((0.0, 0.0)).unwrap();
+    let mut x0: Vec<Aff> = (0..n)
+        .map(|i| match &funcs[i] {
+            None => Ok(Aff::point(hist.constant[i])),
+            Some((text, f)) => {
+                let z = pt(0.0);
                 let v = f.jet(z, pt(1.0), i, n, 0)[0] + pt(hist.constant[i]);
                 if v.is_empty() || !v.inf().is_finite() || !v.sup().is_finite() {
                     return Err(SimError::BadHistory(format!(
-                        "'fn:{text}' has no finite enclosure at t = 0 for agent {i}"
+                        "the history '{text}' has no finite enclosure at t = 0 for agent {i}"
                     )));
                 }
                 Ok(Aff::from_interval(v))
-            })
-            .collect::<Result<_, _>>()?,
-    };
+            }
+        })
+        .collect::<Result<_, _>>()?;
     let mut next_sym: u32 = 0;
     let mut live: usize = 0;
     let mut point_tape = Tape::<Aff>::new(&dde.expr, order);
