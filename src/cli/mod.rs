@@ -288,7 +288,8 @@ pub struct SimulateArgs {
     pub history: Option<String>,
     /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in
     /// degrees), `pattern:[COMP/]SEL[:EPS[:BETA]]` (the degree stage's pattern SEL = index, P<k>
-    /// or orbit type name of component COMP; UAV V2: standing/twisted/travelling); joined by `+`
+    /// or orbit type name of component COMP; UAV V2: standing/twisted/travelling; BETA defaults
+    /// to β₀ of COMP's certified first critical point); joined by `+`
     #[arg(long)]
     pub perturb: Option<String>,
     /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).
