@@ -67,10 +67,12 @@ pub struct BranchesArgs {
     pub model: Option<PathBuf>,
     #[arg(long)]
     pub component: String,
-    /// Coupling strength (default for the embedded model's V2: 6.2, about 3% above critical).
+    /// Coupling strength (default α₀·1.03 with α₀ of the component's first critical point by β,
+    /// certified by the spectral core; the embedded model's V2: 6.2, about 3% above critical).
     #[arg(long)]
     pub alpha: Option<String>,
-    /// β₀ of the component's first critical point (period reference 2π/β₀).
+    /// β₀ of the component's first critical point (period reference 2π/β₀; default: the
+    /// midpoint of its certified β box).
     #[arg(long)]
     pub beta: Option<String>,
     /// Uniform symmetry-breaking noise per agent (0: exactly symmetric starts).
@@ -269,16 +271,25 @@ pub struct SimulateArgs {
     pub alpha: String,
     #[arg(long)]
     pub t_end: String,
-    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns.
+    /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns. Works with every
+    /// history and perturbation (wave:/pattern: modes enter as c cos(βt) + d sin(βt) functions).
     #[arg(long)]
     pub verified: bool,
+    /// Taylor order K of the verified steps, 1..=40 (default 8; remainder of order K+1).
+    #[arg(long = "order", requires = "verified")]
+    pub order: Option<String>,
+    /// Bound N on the live noise symbols of the verified affine forms, at least the number of
+    /// agents (default 24 per agent); more symbols, less wrapping, slower steps.
+    #[arg(long = "symbols", requires = "verified")]
+    pub symbols: Option<String>,
     /// const:X, const:X1,...,Xn or fn:EXPR (of t, agent i from 0, n, pi; + - * / ^k, sin cos
     /// exp tanh), e.g. fn:0.1*sin(2*t)+0.01*i; default: the model's [history] x, else const:0
     #[arg(long, allow_hyphen_values = true)]
     pub history: Option<String>,
     /// `noise:EPS[:SEED]`, `dir:V1,...,Vn[:EPS]`, `wave:OMEGA:A1@P1,...,An@Pn[:EPS]` (phases in
     /// degrees), `pattern:[COMP/]SEL[:EPS[:BETA]]` (the degree stage's pattern SEL = index, P<k>
-    /// or orbit type name of component COMP; UAV V2: standing/twisted/travelling); joined by `+`
+    /// or orbit type name of component COMP; UAV V2: standing/twisted/travelling; BETA defaults
+    /// to β₀ of COMP's certified first critical point); joined by `+`
     #[arg(long)]
     pub perturb: Option<String>,
     /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).
