@@ -107,6 +107,16 @@ impl CharacterTable {
     /// The complete character table of `g`, exact and verified (see the module documentation).
     /// `Err(Internal)` if a check fails (never a wrong table).
     pub fn new(g: &PermGroup) -> Result<Self, GroupError> {
+        Self::build(g, true)
+    }
+
+    /// The same table as [`Self::new`], always by the general (Dixon) method for non-abelian
+    /// groups, skipping the index-2 Clifford construction; exact and verified. Used by tests.
+    pub fn new_general(g: &PermGroup) -> Result<Self, GroupError> {
+        Self::build(g, false)
+    }
+
+    fn build(g: &PermGroup, clifford: bool) -> Result<Self, GroupError> {
         let cc = ConjugacyClasses::new(g);
         let order = g.order() as u64;
         let e = g.exponent();
@@ -120,6 +130,12 @@ impl CharacterTable {
         }
         if g.is_abelian() {
             return Self::new_abelian(g, cc, e);
+        }
+        if clifford {
+            if let Some(a) = super::index2::abelian_index2_subgroup(g, &cc) {
+                let chars = super::index2::characters(g, &cc, e, &a)?;
+                return Self::from_index2(cc, e, order, chars);
+            }
         }
         // prime p ≡ 1 mod e, p > |Γ|
         let mut p = e + 1;
@@ -333,43 +349,7 @@ impl CharacterTable {
                 conjugate: 0,
             });
         }
-        // sort: trivial first, degree, value lists in GAP's order
-        let mut memo: std::collections::HashMap<Cyclotomic, Rc<NormalForm>> =
-            std::collections::HashMap::new();
-        let forms: Vec<Vec<Rc<NormalForm>>> = chars
-            .iter()
-            .map(|c| {
-                c.values
-                    .iter()
-                    .map(|v| {
-                        memo.entry(v.clone())
-                            .or_insert_with(|| Rc::new(v.gap_normal_form()))
-                            .clone()
-                    })
-                    .collect()
-            })
-            .collect();
-        let trivial: Vec<bool> = chars
-            .iter()
-            .map(|c| c.values.iter().all(|v| v.as_integer() == Some(1)))
-            .collect();
-        let mut idx: Vec<usize> = (0..r).collect();
-        idx.sort_by(|&a, &b| {
-            trivial[b]
-                .cmp(&trivial[a])
-                .then(chars[a].degree.cmp(&chars[b].degree))
-                .then_with(|| {
-                    for j in 0..r {
-                        let (na, va) = &*forms[a][j];
-                        let (nb, vb) = &*forms[b][j];
-                        let o = gap_cmp_forms(*na, va, *nb, vb);
-                        if o != Ordering::Equal {
-                            return o;
-                        }
-                    }
-                    Ordering::Equal
-                })
-        });
+        let idx = gap_order(&chars);
         let mut chars: Vec<Character> = idx.into_iter().map(|k| chars[k].clone()).collect();
         // indicators and conjugates
         let sq: Vec<usize> = (0..r).map(|j| pw[j][2 % pw[j].len()]).collect();
@@ -403,6 +383,77 @@ impl CharacterTable {
         };
         table.verify()?;
         Ok(table)
+    }
+
+    /// The table from the Clifford construction of [`super::index2`]: exact values, GAP's
+    /// order as in [`Self::new`]; completes the proof by checking the rows pairwise distinct.
+    fn from_index2(
+        cc: ConjugacyClasses,
+        e: u64,
+        order: u64,
+        raw: Vec<super::index2::RawCharacter>,
+    ) -> Result<Self, GroupError> {
+        let fld = CycField::new(e);
+        let mut memo: std::collections::HashMap<Vec<u64>, Cyclotomic> =
+            std::collections::HashMap::new();
+        let chars: Vec<Character> = raw
+            .into_iter()
+            .map(|c| Character {
+                degree: c.degree,
+                values: c
+                    .exponents
+                    .into_iter()
+                    .map(|mut ks| {
+                        ks.sort_unstable();
+                        memo.entry(ks)
+                            .or_insert_with_key(|ks| fld.from_terms(ks.iter().map(|&k| (k, 1))))
+                            .clone()
+                    })
+                    .collect(),
+                indicator: c.indicator,
+                conjugate: 0,
+            })
+            .collect();
+        let idx = gap_order(&chars);
+        let mut chars: Vec<Character> = idx.into_iter().map(|k| chars[k].clone()).collect();
+        let row_index: std::collections::HashMap<Vec<Cyclotomic>, usize> = chars
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (c.values.clone(), k))
+            .collect();
+        if row_index.len() != chars.len() {
+            return Err(GroupError::Internal(
+                "index-2 character table: two characters coincide".into(),
+            ));
+        }
+        let mut cmemo: std::collections::HashMap<Cyclotomic, Cyclotomic> =
+            std::collections::HashMap::new();
+        for a in 0..chars.len() {
+            let conj: Vec<Cyclotomic> = chars[a]
+                .values
+                .iter()
+                .map(|v| {
+                    cmemo
+                        .entry(v.clone())
+                        .or_insert_with(|| fld.conj(v))
+                        .clone()
+                })
+                .collect();
+            chars[a].conjugate = *row_index
+                .get(&conj)
+                .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
+            if (chars[a].conjugate == a) != (chars[a].indicator != 0) {
+                return Err(GroupError::Internal(format!(
+                    "indicator of character {a} contradicts its values"
+                )));
+            }
+        }
+        Ok(CharacterTable {
+            classes: cc,
+            characters: chars,
+            field: fld,
+            group_order: order,
+        })
     }
 
     /// The table of an abelian group from its linear characters ([`super::abelian`]), proven
@@ -930,6 +981,50 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
         )));
     }
     Ok(out)
+}
+
+/// The permutation sorting `chars` into GAP's order: trivial first, then by degree, then by the
+/// value lists in class order under GAP's order of cyclotomics.
+fn gap_order(chars: &[Character]) -> Vec<usize> {
+    let r = chars.len();
+    // sort: trivial first, degree, value lists in GAP's order
+    let mut memo: std::collections::HashMap<Cyclotomic, Rc<NormalForm>> =
+        std::collections::HashMap::new();
+    let forms: Vec<Vec<Rc<NormalForm>>> = chars
+        .iter()
+        .map(|c| {
+            c.values
+                .iter()
+                .map(|v| {
+                    memo.entry(v.clone())
+                        .or_insert_with(|| Rc::new(v.gap_normal_form()))
+                        .clone()
+                })
+                .collect()
+        })
+        .collect();
+    let trivial: Vec<bool> = chars
+        .iter()
+        .map(|c| c.values.iter().all(|v| v.as_integer() == Some(1)))
+        .collect();
+    let mut idx: Vec<usize> = (0..r).collect();
+    idx.sort_by(|&a, &b| {
+        trivial[b]
+            .cmp(&trivial[a])
+            .then(chars[a].degree.cmp(&chars[b].degree))
+            .then_with(|| {
+                for j in 0..r {
+                    let (na, va) = &*forms[a][j];
+                    let (nb, vb) = &*forms[b][j];
+                    let o = gap_cmp_forms(*na, va, *nb, vb);
+                    if o != Ordering::Equal {
+                        return o;
+                    }
+                }
+                Ordering::Equal
+            })
+    });
+    idx
 }
 
 #[cfg(test)]

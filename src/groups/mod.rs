@@ -73,6 +73,7 @@ pub mod classes;
 pub mod cyclotomic;
 pub mod decompose;
 pub mod group;
+pub mod index2;
 pub mod modp;
 pub mod perm;
 pub mod schreier;
