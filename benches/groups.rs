@@ -34,6 +34,8 @@ fn characters(c: &mut Criterion) {
         "D250",
         "D250xZ2",
         "D1000",
+        "D999",
+        "D500xZ2",
         "Z200",
         "Z1000",
         "Z1999",

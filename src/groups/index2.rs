@@ -12,6 +12,9 @@
 //! `Σ χ(1)² = |Γ|` (checked here); the caller checks that the rows are pairwise distinct as
 //! exact value lists — then they are all the irreducible characters.
 
+// Index loops mirror the class-wise formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::bits::Bits;
 use super::classes::ConjugacyClasses;
 use super::{GroupError, PermGroup};
