@@ -180,21 +180,7 @@ impl BurnsideRing {
     /// The marks φ_L(a) = Σ_H a_H n(L,H)|W(H)| for every class L (exact).
     pub fn marks(&self, a: &BurnsideElement) -> Result<Vec<i64>, DegreeError> {
         self.check(a)?;
-        let n = self.rank();
-        let mut out = vec![0i64; n];
-        for (l, o) in out.iter_mut().enumerate() {
-            let mut s: i64 = 0;
-            for h in l..n {
-                if a.coeffs[h] != 0 && self.marks[l][h] != 0 {
-                    let t = a.coeffs[h]
-                        .checked_mul(self.marks[l][h])
-                        .ok_or(DegreeError::Overflow)?;
-                    s = s.checked_add(t).ok_or(DegreeError::Overflow)?;
-                }
-            }
-            *o = s;
-        }
-        Ok(out)
+        upper_marks(&self.marks, &a.coeffs)
     }
 
     /// The unique element with the given marks, or an error if the marks are not those of an
@@ -207,19 +193,7 @@ impl BurnsideRing {
                 marks.len()
             )));
         }
-        let mut c = vec![0i64; n];
-        for h in (0..n).rev() {
-            let mut r = marks[h];
-            for k in h + 1..n {
-                if c[k] != 0 && self.marks[h][k] != 0 {
-                    let t = c[k]
-                        .checked_mul(self.marks[h][k])
-                        .ok_or(DegreeError::Overflow)?;
-                    r = r.checked_sub(t).ok_or(DegreeError::Overflow)?;
-                }
-            }
-            c[h] = exact_div(r, self.marks[h][h], || format!("class {h} of A(Γ)"))?;
-        }
+        let c = solve_upper_marks(&self.marks, marks, |h| format!("class {h} of A(Γ)"))?;
         Ok(BurnsideElement { coeffs: c })
     }
 
@@ -279,6 +253,49 @@ impl BurnsideRing {
 }
 
 /// r / d, or an error naming `what` if d does not divide r exactly.
+/// The marks `Σ_{h ≥ l} coeffs[h]·table[l][h]` for every `l`, with `table` upper triangular
+/// (the mark matrix of A(Γ) or of the twisted module). Exact; an overflow is an error.
+pub(crate) fn upper_marks(table: &[Vec<i64>], coeffs: &[i64]) -> Result<Vec<i64>, DegreeError> {
+    let n = coeffs.len();
+    let mut out = vec![0i64; n];
+    for (l, o) in out.iter_mut().enumerate() {
+        let mut s: i64 = 0;
+        for h in l..n {
+            if coeffs[h] != 0 && table[l][h] != 0 {
+                let t = coeffs[h]
+                    .checked_mul(table[l][h])
+                    .ok_or(DegreeError::Overflow)?;
+                s = s.checked_add(t).ok_or(DegreeError::Overflow)?;
+            }
+        }
+        *o = s;
+    }
+    Ok(out)
+}
+
+/// The unique coefficients with the given marks under the upper-triangular `table` (back
+/// substitution, the inverse of [`upper_marks`]); errors if a division is not exact, naming the
+/// class by `what(h)`.
+pub(crate) fn solve_upper_marks(
+    table: &[Vec<i64>],
+    marks: &[i64],
+    what: impl Fn(usize) -> String,
+) -> Result<Vec<i64>, DegreeError> {
+    let n = marks.len();
+    let mut c = vec![0i64; n];
+    for h in (0..n).rev() {
+        let mut r = marks[h];
+        for k in h + 1..n {
+            if c[k] != 0 && table[h][k] != 0 {
+                let t = c[k].checked_mul(table[h][k]).ok_or(DegreeError::Overflow)?;
+                r = r.checked_sub(t).ok_or(DegreeError::Overflow)?;
+            }
+        }
+        c[h] = exact_div(r, table[h][h], || what(h))?;
+    }
+    Ok(c)
+}
+
 pub(crate) fn exact_div(r: i64, d: i64, what: impl FnOnce() -> String) -> Result<i64, DegreeError> {
     if d == 0 || r % d != 0 {
         return Err(DegreeError::NotIntegral(format!(

@@ -9,7 +9,9 @@
 //! (indexed by (K, θ)) serves every fold, and a module element records its fold.
 #![allow(clippy::needless_range_loop)] // triangular solves read best with indices
 
-use super::burnside::{exact_div, to_i64, BurnsideElement, BurnsideRing};
+use super::burnside::{
+    exact_div, solve_upper_marks, to_i64, upper_marks, BurnsideElement, BurnsideRing,
+};
 use super::cyclo::Cyclo;
 use super::lattice::SubgroupClasses;
 use super::table::{gcd, GroupTable, Subgroup};
@@ -399,21 +401,7 @@ impl TwistedModule {
     /// The twisted marks φ_L(b) = Σ_T b_T n(L,T)|W(T)/S¹| (exact).
     pub fn marks(&self, b: &TwistedElement) -> Result<Vec<i64>, DegreeError> {
         self.check(b)?;
-        let n = self.rank();
-        let mut out = vec![0i64; n];
-        for (l, o) in out.iter_mut().enumerate() {
-            let mut s = 0i64;
-            for t in l..n {
-                if b.coeffs[t] != 0 && self.marks[l][t] != 0 {
-                    let v = b.coeffs[t]
-                        .checked_mul(self.marks[l][t])
-                        .ok_or(DegreeError::Overflow)?;
-                    s = s.checked_add(v).ok_or(DegreeError::Overflow)?;
-                }
-            }
-            *o = s;
-        }
-        Ok(out)
+        upper_marks(&self.marks, &b.coeffs)
     }
     /// The unique element at `fold` with these twisted marks; errors if a division is not exact.
     pub fn from_marks(&self, fold: u32, marks: &[i64]) -> Result<TwistedElement, DegreeError> {
@@ -424,19 +412,7 @@ impl TwistedModule {
                 marks.len()
             )));
         }
-        let mut c = vec![0i64; n];
-        for h in (0..n).rev() {
-            let mut r = marks[h];
-            for k in h + 1..n {
-                if c[k] != 0 && self.marks[h][k] != 0 {
-                    let v = c[k]
-                        .checked_mul(self.marks[h][k])
-                        .ok_or(DegreeError::Overflow)?;
-                    r = r.checked_sub(v).ok_or(DegreeError::Overflow)?;
-                }
-            }
-            c[h] = exact_div(r, self.marks[h][h], || format!("twisted class {h}"))?;
-        }
+        let c = solve_upper_marks(&self.marks, marks, |h| format!("twisted class {h}"))?;
         Ok(TwistedElement { fold, coeffs: c })
     }
     /// The twisted basic degree with dim_C V^{H} = `dims[t]` for every twisted class t at `fold`:
