@@ -434,11 +434,12 @@ pub fn enclose(
         // 2. Picard enclosure of x over the step
         let x0r: Vec<Interval> = x0.iter().map(|a| a.range()).collect();
         let hu = pt(h) * unit();
-        let f0 = |y: &[Interval], tape: &mut Tape<Aff>| -> Vec<Interval> {
-            let memr: Vec<Vec<Aff>> = wlags
-                .iter()
-                .enumerate()
-                .map(|(w, _)| {
+        // Range inputs over the step for a rough enclosure `y` of x: the memory integrals grown by
+        // h·(y − x(t − τ)) and the state jets started at `y` (shared by the Picard test and the
+        // remainder).
+        let range_start = |y: &[Interval]| -> (Vec<Vec<Aff>>, Vec<Vec<Aff>>) {
+            let memr: Vec<Vec<Aff>> = (0..wlags.len())
+                .map(|w| {
                     let d = dde.window_delay[w];
                     (0..n)
                         .map(|i| {
@@ -447,13 +448,17 @@ pub fn enclose(
                         .collect()
                 })
                 .collect();
-            let mut xs: Vec<Vec<Aff>> = (0..n)
+            let xs: Vec<Vec<Aff>> = (0..n)
                 .map(|i| {
                     let mut v = vec![Aff::zero(); order + 3];
                     v[0] = Aff::from_interval(y[i]);
                     v
                 })
                 .collect();
+            (memr, xs)
+        };
+        let f0 = |y: &[Interval], tape: &mut Tape<Aff>| -> Vec<Interval> {
+            let (memr, mut xs) = range_start(y);
             let inp = RangeInputs {
                 e: &e,
                 mem: &memr,
@@ -506,23 +511,7 @@ pub fn enclose(
             )));
         }
         // 3. remainder: coefficient N + 1 over the step
-        let memr: Vec<Vec<Aff>> = (0..wlags.len())
-            .map(|w| {
-                let d = dde.window_delay[w];
-                (0..n)
-                    .map(|i| {
-                        Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))
-                    })
-                    .collect()
-            })
-            .collect();
-        let mut xr: Vec<Vec<Aff>> = (0..n)
-            .map(|i| {
-                let mut v = vec![Aff::zero(); order + 3];
-                v[0] = Aff::from_interval(y[i]);
-                v
-            })
-            .collect();
+        let (memr, mut xr) = range_start(&y);
         {
             let inp = RangeInputs {
                 e: &e,
