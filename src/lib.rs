@@ -1,15 +1,19 @@
-//! hopfcert: certified symmetric Hopf bifurcation in delay-differential multi-agent systems.
+//! hopfcert: certified symmetric Hopf bifurcation for delay-differential multi-agent systems.
 //!
-//! The pipeline, one module per stage (see ARCHITECTURE.md):
+//! This crate is the typed facade over the pipeline (see ARCHITECTURE.md); each stage is a crate
+//! of its own, re-exported here under its stage name:
 //! model → charfn → spectrum → groups → degree → certificate → verify; simulate beside it.
+//! [`workflow`] holds the orchestration that joins stages (certify-all, the degree at a critical
+//! point, experiments).
 
-pub mod certificate;
-pub mod charfn;
-pub mod cli;
-pub mod degree;
-pub mod groups;
-pub mod interval;
-pub mod model;
-pub mod simulate;
-pub mod spectrum;
-pub mod verify;
+pub use hopfcert_certificate as certificate;
+pub use hopfcert_charfn as charfn;
+pub use hopfcert_degree as degree;
+pub use hopfcert_groups as groups;
+pub use hopfcert_interval as interval;
+pub use hopfcert_model as model;
+pub use hopfcert_simulate as simulate;
+pub use hopfcert_spectrum as spectrum;
+pub use hopfcert_verify as verify;
+
+pub mod workflow;

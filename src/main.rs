@@ -1,3 +1,5 @@
+mod cli;
+
 fn main() {
     // Behave like a Unix filter: writing to a closed pipe (`hopfcert … | head`) ends the process
     // quietly instead of panicking inside `println!`. Rust ignores SIGPIPE by default.
@@ -6,5 +8,5 @@ fn main() {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    std::process::exit(hopfcert::cli::main());
+    std::process::exit(cli::main());
 }

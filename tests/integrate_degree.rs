@@ -459,5 +459,5 @@ fn undecidable_resonance_is_not_certified() {
         &m.network.as_ref().unwrap().generators,
     )
     .unwrap();
-    assert!(hopfcert::degree::at_point::degree_at_point(&m, &g, &wide, &runs, 1).is_err());
+    assert!(hopfcert::workflow::at_point::degree_at_point(&m, &g, &wide, &runs, 1).is_err());
 }

@@ -1,10 +1,10 @@
 //! Branch-stability experiment on the UAV octahedron's V2 (seed-errata item 11).
 
 use hopfcert::model::default_model;
-use hopfcert::simulate::experiment::{
+use hopfcert::simulate::{Konst, System};
+use hopfcert::workflow::experiment::{
     group_closure, measure, run_branches, uav_v2_patterns, BranchSettings,
 };
-use hopfcert::simulate::{Konst, System};
 
 fn settings(alpha: f64, noise: f64, t_end: f64, seeds: Vec<u64>) -> BranchSettings {
     BranchSettings {

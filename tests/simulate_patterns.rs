@@ -8,11 +8,11 @@ mod common;
 use common::bin;
 
 use hopfcert::model::{default_model, load, Model};
-use hopfcert::simulate::experiment::{
+use hopfcert::simulate::{sample, FastOptions, History, Konst, System};
+use hopfcert::workflow::experiment::{
     degree_patterns, group_closure, measure, orbit_similarity, pattern_relations, uav_v2_patterns,
     Pattern,
 };
-use hopfcert::simulate::{sample, FastOptions, History, Konst, System};
 use rug::Rational;
 
 fn group(m: &Model) -> Vec<Vec<usize>> {

@@ -5,6 +5,7 @@
 mod common;
 use common::bin;
 
+use hopfcert::simulate::histfn::ExprJet;
 use hopfcert::simulate::verified::agent_functions;
 use hopfcert::simulate::History;
 

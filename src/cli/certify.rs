@@ -3,11 +3,11 @@
 use std::path::Path;
 
 use super::*;
-use crate::certificate::Certificate;
-use crate::model::{self, Model};
-use crate::spectrum::report::{certify_component, ComponentRun, Options};
-use crate::spectrum::stability::{certify_stability, Stability, StabilityError};
-use crate::spectrum::Range;
+use hopfcert::certificate::Certificate;
+use hopfcert::model::{self, Model};
+use hopfcert::spectrum::report::{certify_component, ComponentRun, Options};
+use hopfcert::spectrum::stability::{certify_stability, Stability, StabilityError};
+use hopfcert::spectrum::Range;
 
 /// Default number of critical points per component when neither `--count` nor `--beta-max` is given.
 pub const DEFAULT_COUNT: usize = 12;
@@ -155,7 +155,7 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
     };
     let run = match certify_component(&m, &comp, range, &opts) {
         Ok(r) => r,
-        Err(e @ crate::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
+        Err(e @ hopfcert::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
         Err(e) => {
             eprintln!("hopfcert: component {}: {e}", comp.name);
             return EXIT_NOT_CERTIFIED;
@@ -221,7 +221,7 @@ fn add_runs(cert: &mut Certificate, runs: &[ComponentRun]) {
 }
 
 fn add_stability(cert: &mut Certificate, st: &Stability) {
-    use crate::certificate::Claim;
+    use hopfcert::certificate::Claim;
     for r in &st.root_claims {
         cert.claims.push(Claim::RootCount(r.clone()));
     }
@@ -410,10 +410,10 @@ fn all(a: AllArgs) -> i32 {
 /// The summary entry of a degree claim (`degree[...]` in the JSON): its own data, so `verify`
 /// can compare the two.
 pub fn degree_summary_entry(
-    c: &crate::certificate::degree::DegreeClaim,
+    c: &hopfcert::certificate::degree::DegreeClaim,
     first_hopf: bool,
 ) -> serde_json::Value {
-    crate::certificate::degree::summary_entry(c, first_hopf)
+    hopfcert::certificate::degree::summary_entry(c, first_hopf)
 }
 
 /// Adds the degree claims of the first critical point (by β) of each component and of the first
@@ -427,15 +427,15 @@ fn add_degrees(
     cert: &mut Certificate,
     text: &mut String,
 ) -> Result<(), String> {
-    use crate::certificate::Claim;
-    use crate::degree::at_point::degree_at_point;
-    use crate::degree::classify::SymmetricSystem;
+    use hopfcert::certificate::Claim;
+    use hopfcert::degree::classify::SymmetricSystem;
+    use hopfcert::workflow::at_point::degree_at_point;
     let Some(net) = m.network.as_ref() else {
         text.push_str("\ndegree: the model has no [network]; no symmetry classification\n");
         return Ok(());
     };
     let sys = SymmetricSystem::new(net.agents, &net.generators).map_err(|e| e.to_string())?;
-    let mut points: Vec<&crate::certificate::critical::CriticalPointClaim> = Vec::new();
+    let mut points: Vec<&hopfcert::certificate::critical::CriticalPointClaim> = Vec::new();
     for run in runs {
         if let Some(p) = run.points.first() {
             points.push(p);
@@ -478,7 +478,7 @@ fn add_degrees(
         };
         let result = degree_at_point(m, &sys, p, runs, 1).and_then(|d| {
             for mode in &d.resonances.modes {
-                if let crate::spectrum::resonance::ModeStatus::Matched { n, .. } = mode.status {
+                if let hopfcert::spectrum::resonance::ModeStatus::Matched { n, .. } = mode.status {
                     if !in_cert(&mode.component, n) {
                         return Err(format!(
                             "resonance {} k={} matches {} n = {n}, beyond the certified critical sets",

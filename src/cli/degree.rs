@@ -2,7 +2,7 @@
 //! `hopfcert degree classify [MODEL] (--component NAME --n N | --alpha A --crossing NAME:K:T …)`.
 
 use super::*;
-use crate::degree::report::GroupDegrees;
+use hopfcert::degree::report::GroupDegrees;
 use serde_json::json;
 
 /// `println!` that ignores a closed standard output (e.g. piped into `head`).
@@ -46,7 +46,7 @@ fn parse_crossing(s: &str) -> Result<(String, u32, i64), String> {
 }
 
 fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
-    use crate::model::number::parse_exact;
+    use hopfcert::model::number::parse_exact;
     let (lo, hi) = match s.split_once(',') {
         Some((a, b)) => (a, b),
         None => (s, s),
@@ -60,8 +60,8 @@ fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
 }
 
 fn classify(a: &ClassifyArgs) -> i32 {
-    use crate::degree::classify::SymmetricSystem;
-    let model = match crate::model::load_or_default(a.model.as_deref()) {
+    use hopfcert::degree::classify::SymmetricSystem;
+    let model = match hopfcert::model::load_or_default(a.model.as_deref()) {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };
@@ -87,13 +87,13 @@ fn classify(a: &ClassifyArgs) -> i32 {
 /// `--component NAME --n N`: certify the point, its resonances and crossings, then classify.
 fn classify_certified(
     a: &ClassifyArgs,
-    model: &crate::model::Model,
-    sys: &crate::degree::classify::SymmetricSystem,
+    model: &hopfcert::model::Model,
+    sys: &hopfcert::degree::classify::SymmetricSystem,
     name: &str,
     n: usize,
 ) -> i32 {
-    use crate::spectrum::report::{certify_component, Options};
-    use crate::spectrum::resonance::resonances;
+    use hopfcert::spectrum::report::{certify_component, Options};
+    use hopfcert::spectrum::resonance::resonances;
     let comp = match model.component(name) {
         Ok(c) => c.clone(),
         Err(e) => return bad_input(format!("--component: {e}")),
@@ -110,9 +110,9 @@ fn classify_certified(
         digits: None,
         crossing: true,
     };
-    let run = match certify_component(model, &comp, crate::spectrum::Range::Count(n), &opts) {
+    let run = match certify_component(model, &comp, hopfcert::spectrum::Range::Count(n), &opts) {
         Ok(r) => r,
-        Err(e @ crate::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
+        Err(e @ hopfcert::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
         Err(e) => {
             eprintln!("hopfcert: component {}: {e}", comp.name);
             return EXIT_NOT_CERTIFIED;
@@ -158,7 +158,7 @@ fn classify_certified(
         return EXIT_NOT_CERTIFIED;
     }
     let given = res.crossings();
-    let cp = match crate::degree::claim::crossings_of(model, sys, &point.alpha, &given) {
+    let cp = match hopfcert::degree::claim::crossings_of(model, sys, &point.alpha, &given) {
         Ok(c) => c,
         Err(e) => return internal(e),
     };
@@ -198,7 +198,7 @@ fn classify_certified(
             .iter()
             .filter(|m| m.component == *c)
             .filter_map(|m| match m.status {
-                crate::spectrum::resonance::ModeStatus::Matched { n, t } => {
+                hopfcert::spectrum::resonance::ModeStatus::Matched { n, t } => {
                     Some(format!("k = {} matches {c} n = {n} (t = {t})", m.k))
                 }
                 _ => None,
@@ -220,10 +220,10 @@ fn classify_certified(
 /// `--alpha A --crossing NAME:K:T …`: crossing numbers given by hand.
 fn classify_by_hand(
     a: &ClassifyArgs,
-    model: &crate::model::Model,
-    sys: &crate::degree::classify::SymmetricSystem,
+    model: &hopfcert::model::Model,
+    sys: &hopfcert::degree::classify::SymmetricSystem,
 ) -> i32 {
-    use crate::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
+    use hopfcert::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
     let Some(alpha) = a.alpha.as_deref() else {
         return bad_input("give --component NAME --n N, or --alpha A with --crossing NAME:K:T");
     };
@@ -288,10 +288,10 @@ fn classify_by_hand(
 
 /// The human text of a classification: ω_G, the reduced invariant, orbit types and patterns.
 pub fn classification_text(
-    model: &crate::model::Model,
-    sys: &crate::degree::classify::SymmetricSystem,
-    cp: &crate::degree::invariant::CriticalPointCrossings,
-    cl: &crate::degree::classify::Classification,
+    model: &hopfcert::model::Model,
+    sys: &hopfcert::degree::classify::SymmetricSystem,
+    cp: &hopfcert::degree::invariant::CriticalPointCrossings,
+    cl: &hopfcert::degree::classify::Classification,
     alpha: &str,
 ) -> String {
     let mut out = format!(
@@ -339,10 +339,10 @@ pub fn classification_text(
 }
 
 fn print_classification(
-    model: &crate::model::Model,
-    sys: &crate::degree::classify::SymmetricSystem,
-    cp: &crate::degree::invariant::CriticalPointCrossings,
-    cl: &crate::degree::classify::Classification,
+    model: &hopfcert::model::Model,
+    sys: &hopfcert::degree::classify::SymmetricSystem,
+    cp: &hopfcert::degree::invariant::CriticalPointCrossings,
+    cl: &hopfcert::degree::classify::Classification,
     alpha: &str,
 ) {
     use std::io::Write;
@@ -484,9 +484,9 @@ fn twisted(a: &DegreeArgs) -> i32 {
     EXIT_OK
 }
 
-fn internal(e: crate::degree::DegreeError) -> i32 {
+fn internal(e: hopfcert::degree::DegreeError) -> i32 {
     match e {
-        crate::degree::DegreeError::Input(m) => bad_input(m),
+        hopfcert::degree::DegreeError::Input(m) => bad_input(m),
         other => {
             eprintln!("hopfcert: error: the degree could not be computed: {other}");
             EXIT_NOT_CERTIFIED

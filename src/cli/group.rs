@@ -1,7 +1,7 @@
 //! `hopfcert group subgroups|characters --group SPEC [--json]`.
 
 use super::*;
-use crate::groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
+use hopfcert::groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
 use serde_json::{json, Value};
 
 /// `println!` that ignores a closed standard output (e.g. piped into `head`).
@@ -175,9 +175,9 @@ pub fn characters_json(g: &PermGroup, t: &CharacterTable, spec: &str) -> Value {
             })
         })
         .collect();
-    let mut memo: std::collections::HashMap<crate::groups::Cyclotomic, (String, Value)> =
+    let mut memo: std::collections::HashMap<hopfcert::groups::Cyclotomic, (String, Value)> =
         std::collections::HashMap::new();
-    let mut show = |v: &crate::groups::Cyclotomic| -> (String, Value) {
+    let mut show = |v: &hopfcert::groups::Cyclotomic| -> (String, Value) {
         memo.entry(v.clone())
             .or_insert_with(|| {
                 let (re, im) = v.to_f64();
@@ -236,7 +236,7 @@ fn characters(a: &GroupArgs) -> i32 {
     };
     let t = match CharacterTable::new(&g) {
         Ok(t) => t,
-        Err(e @ crate::groups::GroupError::TableTooLarge { .. }) => {
+        Err(e @ hopfcert::groups::GroupError::TableTooLarge { .. }) => {
             return bad_input(format!("--group {}: {e}", a.group))
         }
         Err(e) => {

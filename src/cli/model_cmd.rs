@@ -1,7 +1,7 @@
 //! `hopfcert model show`.
 
 use super::*;
-use crate::model::{self, exact_string, format_charfn, Model};
+use hopfcert::model::{self, exact_string, format_charfn, Model};
 
 /// Runs `model show`; returns the exit code (0, or 2 on a bad model file).
 pub fn show(args: ModelShowArgs) -> i32 {
@@ -143,7 +143,7 @@ fn type_text(m: &Model, c: &model::Component) -> String {
     }
 }
 
-fn interval_text(x: &crate::charfn::RatInterval) -> String {
+fn interval_text(x: &hopfcert::charfn::RatInterval) -> String {
     if x.is_point() {
         exact_string(&x.lo)
     } else {

@@ -5,10 +5,10 @@ use std::time::Instant;
 use serde_json::{json, Map, Value};
 
 use super::*;
-use crate::certificate::{Certificate, Claim, ModelRecord, FORMAT, VERSION};
-use crate::charfn::RatInterval;
-use crate::model::{exact_string, number::parse_exact, Model};
-use crate::spectrum::roots::{count_in_rect, CountError, CountOptions, Rect};
+use hopfcert::certificate::{Certificate, Claim, ModelRecord, FORMAT, VERSION};
+use hopfcert::charfn::RatInterval;
+use hopfcert::model::{exact_string, number::parse_exact, Model};
+use hopfcert::spectrum::roots::{count_in_rect, CountError, CountOptions, Rect};
 
 /// The model as a certificate records it.
 fn model_record(model: &Model) -> ModelRecord {
@@ -23,7 +23,7 @@ fn model_record(model: &Model) -> ModelRecord {
 /// Runs `certify roots`; returns the exit code: 0 certified, 1 not certified (a root may lie on
 /// the contour), 2 bad input.
 pub fn run(args: RootsArgs) -> i32 {
-    let model = match crate::model::load_or_default(args.model.as_deref()) {
+    let model = match hopfcert::model::load_or_default(args.model.as_deref()) {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };

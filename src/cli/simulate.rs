@@ -1,10 +1,10 @@
 //! `hopfcert simulate`: integrate a model's delay system, write CSV and plots.
 
 use super::*;
-use crate::model;
-use crate::simulate::system::konst_of;
-use crate::simulate::taylor::{default_step, sample_with, FastOptions, Grid};
-use crate::simulate::{History, Konst, System};
+use hopfcert::model;
+use hopfcert::simulate::system::konst_of;
+use hopfcert::simulate::taylor::{default_step, sample_with, FastOptions, Grid};
+use hopfcert::simulate::{History, Konst, System};
 use std::io::{IsTerminal, Write};
 
 /// Parses a number given on the command line into an enclosing [`Konst`].
@@ -27,12 +27,6 @@ pub fn run(args: SimulateArgs) -> i32 {
         Ok(code) => code,
         Err(msg) => bad_input(msg),
     }
-}
-
-/// The system, the history and the options shared by `simulate` and `experiment`.
-pub fn load_system(path: Option<&std::path::Path>) -> Result<System, String> {
-    let m = model::load_or_default(path).map_err(|e| e.to_string())?;
-    System::from_model(&m).map_err(|e| e.to_string())
 }
 
 /// The history from `--history` (default `const:0`) and `--perturb`; `alpha` (the run's α)
@@ -78,10 +72,10 @@ const UAV_V2_BETA: f64 = 3.4310143;
 pub const ALPHA_ABOVE: f64 = 0.03;
 
 /// The first critical point (smallest β) of `component`, certified by the spectral core
-/// ([`crate::spectrum::critical::critical_set`]): the midpoints (α₀, β₀) of its Krawczyk box.
+/// ([`hopfcert::spectrum::critical::critical_set`]): the midpoints (α₀, β₀) of its Krawczyk box.
 /// Fails with a message naming the component if the critical set cannot be certified or is empty.
 pub fn first_critical(m: &model::Model, component: &str) -> Result<(f64, f64), String> {
-    use crate::spectrum::critical::{critical_set, Range};
+    use hopfcert::spectrum::critical::{critical_set, Range};
     let comp = m.component(component).map_err(|e| e.to_string())?;
     let set = critical_set(&m.charfn(comp), Range::Count(1)).map_err(|e| {
         format!(
@@ -98,7 +92,7 @@ pub fn first_critical(m: &model::Model, component: &str) -> Result<(f64, f64), S
 }
 
 /// The oscillation patterns of `component` from the degree stage
-/// ([`crate::simulate::experiment::degree_patterns`]) at α = `alpha`; on the embedded UAV
+/// ([`hopfcert::workflow::experiment::degree_patterns`]) at α = `alpha`; on the embedded UAV
 /// model's V2 each is named after the built-in pattern in its group orbit (standing, twisted,
 /// travelling).
 pub fn component_patterns(
@@ -106,15 +100,15 @@ pub fn component_patterns(
     sys: &System,
     component: &str,
     alpha: &str,
-) -> Result<Vec<crate::simulate::experiment::Pattern>, String> {
-    use crate::simulate::experiment::{degree_patterns, group_closure, orbit_similarity};
+) -> Result<Vec<hopfcert::workflow::experiment::Pattern>, String> {
+    use hopfcert::workflow::experiment::{degree_patterns, group_closure, orbit_similarity};
     let q = model::number::parse_exact(alpha).map_err(|e| format!("--alpha '{alpha}': {e}"))?;
     let mut pats = degree_patterns(m, component, &q).map_err(|e| e.to_string())?;
     if component == "V2" && is_uav(sys) {
         if let Some(net) = &m.network {
             let group = group_closure(&net.generators, net.agents);
             for p in pats.iter_mut() {
-                for b in crate::simulate::experiment::uav_v2_patterns() {
+                for b in hopfcert::workflow::experiment::uav_v2_patterns() {
                     if orbit_similarity(p, &b, &group) > 1.0 - 1e-9 {
                         p.name = b.name.clone();
                     }
@@ -251,7 +245,7 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
     let (t, x) = if a.verified {
         let step = match step {
             Some(h) => h,
-            None => crate::simulate::verified::default_step(&dde).ok_or(
+            None => hopfcert::simulate::verified::default_step(&dde).ok_or(
                 "no power-of-two step divides every delay exactly: give --step H with H dividing each delay in double precision",
             )?,
         };
@@ -279,16 +273,16 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
                 }
             },
         };
-        let opts = crate::simulate::verified::VerifiedOptions {
+        let opts = hopfcert::simulate::verified::VerifiedOptions {
             order,
             max_order,
             step,
             pool,
         };
-        let run = match crate::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts) {
+        let run = match hopfcert::simulate::verified::enclose(&dde, &hist, t_end, dt, &opts) {
             Ok(r) => r,
             // the enclosure could not be continued: not certified (exit 1), not bad input
-            Err(e @ crate::simulate::SimError::Failed(_)) => {
+            Err(e @ hopfcert::simulate::SimError::Failed(_)) => {
                 eprintln!("hopfcert: not certified: {e}");
                 return Ok(EXIT_NOT_CERTIFIED);
             }
@@ -327,18 +321,18 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
         }
         if method == "rk" {
             let tol = tol.unwrap_or(1e-10);
-            let ro = crate::simulate::rk::RkOptions {
+            let ro = hopfcert::simulate::rk::RkOptions {
                 rtol: tol,
                 atol: tol * 1e-2,
                 h_max: step,
             };
-            let tr = crate::simulate::taylor::sample_steps(
+            let tr = hopfcert::simulate::taylor::sample_steps(
                 sys.n,
                 &hist,
                 t_end,
                 dt,
                 &mut |_| {},
-                &mut |obs| crate::simulate::rk::integrate_rk(&dde, &hist, t_end, &ro, obs),
+                &mut |obs| hopfcert::simulate::rk::integrate_rk(&dde, &hist, t_end, &ro, obs),
             )
             .map_err(|e| e.to_string())?;
             if let Some(s) = &tr.stats {
@@ -347,7 +341,7 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
             return finish(&a, &tr.t, &tr.x, None);
         }
         let grid = if method == "adaptive" {
-            Err(crate::simulate::SimError::BadOption(String::new()))
+            Err(hopfcert::simulate::SimError::BadOption(String::new()))
         } else {
             grid
         };
@@ -358,19 +352,19 @@ fn run_inner(a: SimulateArgs) -> Result<i32, String> {
                     "hopfcert: note: delays are not commensurate; using the adaptive Taylor path"
                 );
             }
-            let ao = crate::simulate::adaptive::AdaptiveOptions {
+            let ao = hopfcert::simulate::adaptive::AdaptiveOptions {
                 order: 20,
                 tol: tol.unwrap_or(1e-13),
                 h_max: step,
             };
-            let tr = crate::simulate::taylor::sample_steps(
+            let tr = hopfcert::simulate::taylor::sample_steps(
                 sys.n,
                 &hist,
                 t_end,
                 dt,
                 &mut |_| {},
                 &mut |obs| {
-                    crate::simulate::adaptive::integrate_adaptive(&dde, &hist, t_end, &ao, obs)
+                    hopfcert::simulate::adaptive::integrate_adaptive(&dde, &hist, t_end, &ao, obs)
                 },
             )
             .map_err(|e| e.to_string())?;
@@ -429,7 +423,7 @@ fn finish(
     x: &[Vec<f64>],
     bounds: Option<&[Vec<(f64, f64)>]>,
 ) -> Result<i32, String> {
-    let write = |w: &mut dyn Write| crate::simulate::output::write_csv(w, t, x, bounds);
+    let write = |w: &mut dyn Write| hopfcert::simulate::output::write_csv(w, t, x, bounds);
     match &a.output {
         Some(p) => {
             let mut f = std::io::BufWriter::new(
@@ -461,9 +455,11 @@ fn finish(
             Some(spec) => {
                 let n = x.first().map_or(0, |r| r.len());
                 let (i, j) = parse_pair(spec, n)?;
-                crate::simulate::plot::plot_phase(p, &title, x, i, j)?;
+                hopfcert::simulate::plot::plot_phase(p, &title, x, i, j)?;
             }
-            None => crate::simulate::plot::plot_trajectories(p, &title, t, x, widths.as_deref())?,
+            None => {
+                hopfcert::simulate::plot::plot_trajectories(p, &title, t, x, widths.as_deref())?
+            }
         }
     }
     Ok(EXIT_OK)
@@ -478,7 +474,7 @@ pub fn branches(args: BranchesArgs) -> i32 {
 }
 
 fn branches_inner(a: BranchesArgs) -> Result<i32, String> {
-    use crate::simulate::experiment::{group_closure, run_branches, BranchSettings, Pattern};
+    use hopfcert::workflow::experiment::{group_closure, run_branches, BranchSettings, Pattern};
     let m = model::load_or_default(a.model.as_deref()).map_err(|e| e.to_string())?;
     m.component(&a.component).map_err(|e| e.to_string())?;
     let sys = System::from_model(&m).map_err(|e| e.to_string())?;

@@ -2,7 +2,7 @@
 //! Exit 0: every claim of every file verified; 1: some claim failed; 2: a file is unreadable.
 
 use super::*;
-use crate::verify::{parse_certificate, verify_certificate, Report};
+use hopfcert::verify::{parse_certificate, verify_certificate, Report};
 
 fn report_json(file: &str, r: &Report) -> serde_json::Value {
     serde_json::json!({

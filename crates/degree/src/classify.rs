@@ -1,0 +1,511 @@
+//! The symmetric classification of the branches born at a critical point: the orbit types with a
+//! non-zero coefficient in ω_G (each guarantees a branch of periodic solutions with at least that
+//! symmetry), the maximal ones, the fixed-space dimensions, and for maximal types the oscillation
+//! pattern they force on the agents.
+//!
+//! The state space is R^n with Γ0 permuting agents ((γ·x)_{γ(i)} = x_i) and the antipodal Z2
+//! acting as −Id; Γ = Γ0 × Z2 is built on n + 2 points (agents 1..n, the antipodal pair n+1, n+2).
+//! A mode-k solution is x(t) = Re(w e^{ikt}), w ∈ C^n; the twisted group K^{θ,k} fixes it iff
+//! θ(γ)ρ(γ)w = w for all γ ∈ K. A fixed vector is computed exactly in `Z[ζ_E]` as
+//! w = P_θ P_χ v (P_χ = Σ_g conj χ(g) ρ(g), P_θ = Σ_{γ∈K} θ(γ) ρ(γ), v a fixed integer vector), and
+//! each agent's motion x_a(t) = |w_a| cos(kt + arg w_a) is read off exactly: at rest (w_a = 0), or
+//! a phase shift j/E of the period relative to the first moving agent (w_a·conj(w_r)·ζ^{−j} > 0,
+//! certified), with exact equality of amplitudes. Phases that are not such fractions are given
+//! as floating-point numbers and marked so.
+
+use super::cyclo::Cyclo;
+use super::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings, Invariant};
+use super::report::GroupDegrees;
+use super::twisted::twisted_fixed_dim;
+use super::DegreeError;
+use hopfcert_groups::{CharacterTable, Perm, PermGroup};
+use serde::{Deserialize, Serialize};
+
+/// Γ = Γ0 × Z2 of a network with its degree data and the Γ0 ↔ Γ character correspondence.
+pub struct SymmetricSystem {
+    pub agents: usize,
+    /// Degrees of Γ = Γ0 × Z2 on n + 2 points.
+    pub degrees: GroupDegrees,
+    /// Γ0 on the n agents and its character table (component `V<k>` is Γ0's irreducible k).
+    pub gamma0: PermGroup,
+    pub gamma0_characters: CharacterTable,
+    /// For each irreducible k of Γ0, the irreducible χ_k ⊗ sign of Γ (index in Γ's table).
+    pub antipodal_irrep: Vec<usize>,
+}
+
+impl SymmetricSystem {
+    /// Builds Γ0 = ⟨generators⟩ (0-based images of the n agents) and Γ = Γ0 × Z2.
+    pub fn new(agents: usize, generators: &[Vec<usize>]) -> Result<Self, DegreeError> {
+        let n = agents;
+        if n == 0 {
+            return Err(DegreeError::Input(
+                "a network needs at least one agent".into(),
+            ));
+        }
+        let perm =
+            |v: Vec<usize>| Perm::from_images(v).map_err(|e| DegreeError::Input(e.to_string()));
+        let mut g0gens = Vec::new();
+        let mut ggens = Vec::new();
+        for (k, g) in generators.iter().enumerate() {
+            if g.len() != n {
+                return Err(DegreeError::Input(format!(
+                    "symmetry generator {} has {} images, expected {n}",
+                    k + 1,
+                    g.len()
+                )));
+            }
+            g0gens.push(perm(g.clone())?);
+            let mut e = g.clone();
+            e.extend([n, n + 1]);
+            ggens.push(perm(e)?);
+        }
+        let mut c: Vec<usize> = (0..n).collect();
+        c.extend([n + 1, n]);
+        ggens.push(perm(c)?);
+        let gamma0 = PermGroup::new(n, g0gens).map_err(|e| DegreeError::Input(e.to_string()))?;
+        let gamma = PermGroup::new(n + 2, ggens).map_err(|e| DegreeError::Input(e.to_string()))?;
+        let spec = format!(
+            "gens:{}",
+            gamma
+                .generators()
+                .iter()
+                .map(|p| p.to_string())
+                .collect::<Vec<_>>()
+                .join(";")
+        );
+        let degrees = GroupDegrees::from_group(&spec, gamma)?;
+        let gamma0_characters =
+            CharacterTable::new(&gamma0).map_err(|e| DegreeError::Input(e.to_string()))?;
+        let mut sys = SymmetricSystem {
+            agents: n,
+            degrees,
+            gamma0,
+            gamma0_characters,
+            antipodal_irrep: Vec::new(),
+        };
+        sys.antipodal_irrep = (0..sys.gamma0_characters.characters.len())
+            .map(|k| sys.match_irrep(k))
+            .collect::<Result<_, _>>()?;
+        Ok(sys)
+    }
+
+    fn split(&self, g: u32) -> (usize, i64) {
+        let p = self.degrees.engine.table.perm(g);
+        let n = self.agents;
+        let s = if p[n] as usize == n { 1 } else { -1 };
+        let img: Vec<usize> = p[..n].iter().map(|&x| x as usize).collect();
+        let g0 = Perm::from_images(img)
+            .ok()
+            .and_then(|q| self.gamma0.index_of(&q))
+            .unwrap_or(0);
+        (g0, s)
+    }
+
+    fn match_irrep(&self, k: usize) -> Result<usize, DegreeError> {
+        let e = self.degrees.engine.exponent();
+        let ct0 = &self.gamma0_characters;
+        let vals0: Vec<Cyclo> = ct0.characters[k]
+            .values
+            .iter()
+            .map(|v| {
+                let mut coeffs = v.coefficients();
+                coeffs.resize(ct0.field.n as usize, 0);
+                Cyclo { coeffs }.lift(e)
+            })
+            .collect::<Result<_, _>>()?;
+        let order = self.degrees.engine.table.order() as u32;
+        for i in 0..self.degrees.characters.characters.len() {
+            let chi = self.degrees.engine.character(&self.degrees.characters, i)?;
+            let ok = (0..order).all(|g| {
+                let (g0, s) = self.split(g);
+                let want = &vals0[ct0.classes.class_of[g0]];
+                let mut d = chi[g as usize].clone();
+                if want.add_scaled_rotated(&mut d, 0, -s).is_err() {
+                    return false;
+                }
+                d.is_zero()
+            });
+            if ok {
+                return Ok(i);
+            }
+        }
+        Err(DegreeError::Lattice(format!(
+            "no irreducible χ{k} ⊗ sign of Γ0 × Z2"
+        )))
+    }
+
+    /// ρ(g)v for the state-space action ((g·v)_{g(i)} = s(g) v_i).
+    fn act(&self, g: u32, v: &[Cyclo], out: &mut [Cyclo]) -> Result<(), DegreeError> {
+        let p = self.degrees.engine.table.perm(g);
+        let n = self.agents;
+        let s = if p[n] as usize == n { 1 } else { -1 };
+        for i in 0..n {
+            v[i].add_scaled_rotated(&mut out[p[i] as usize], 0, s)?;
+        }
+        Ok(())
+    }
+}
+
+type ClusterKey = (bool, Option<(i64, u64)>, usize, i64);
+
+/// How one agent moves in the pattern.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AgentMotion {
+    /// 1-based agent number.
+    pub agent: usize,
+    pub at_rest: bool,
+    /// Exact phase shift relative to the reference agent, as a fraction p/q of the period in
+    /// (−1/2, 1/2] (x_a(t) has the shape of x_ref(t + (p/q)·T)); None if at rest or not a root of
+    /// unity multiple.
+    pub phase: Option<(i64, u64)>,
+    /// The phase as a float fraction of the period (informative).
+    pub phase_float: f64,
+    /// |w_a| / |w_ref| (informative float).
+    pub relative_amplitude: f64,
+    /// Index of the exact amplitude class (agents with equal |w_a|, exactly).
+    pub amplitude_class: usize,
+}
+
+/// A group of agents that move identically (same phase, same amplitude).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cluster {
+    pub agents: Vec<usize>,
+    pub at_rest: bool,
+    pub phase: Option<(i64, u64)>,
+    /// |w_a| / |w_ref| of the cluster's agents (informative float).
+    pub relative_amplitude: f64,
+    pub relation: String,
+}
+
+/// The oscillation pattern forced by a maximal orbit type on one component.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pattern {
+    pub component: String,
+    pub fold: u32,
+    /// dim_C of the fixed space of the orbit type in U_k ⊗ V_j.
+    pub fixed_dim_c: u64,
+    /// The reference agent (1-based): the first agent that moves.
+    pub reference_agent: usize,
+    pub agents: Vec<AgentMotion>,
+    pub clusters: Vec<Cluster>,
+    /// One line of text: clusters with their phase relations.
+    pub text: String,
+}
+
+/// One orbit type of ω_G with a non-zero coefficient.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OrbitType {
+    pub fold: u32,
+    pub twisted_class: usize,
+    pub name: String,
+    pub coeff: i64,
+    pub maximal: bool,
+    /// (component, dim_C of the fixed space in the component's mode-k isotypic part
+    /// U_k ⊗ V_j ⊗ C^{m_j}) for the components with a non-zero crossing number at this mode.
+    pub fixed_dims: Vec<(String, u64)>,
+    pub pattern: Option<Pattern>,
+}
+
+/// The classification at one critical point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Classification {
+    /// False when a zero-mode sign is unknown (then the orbit types come from the reduced
+    /// invariant, which needs no zero-mode factor).
+    pub invariant_known: bool,
+    pub orbit_types: Vec<OrbitType>,
+    /// The terms of the fixed-point-reduced invariant (κ as given): (fold, name, coeff).
+    pub reduced_terms: Vec<(u32, String, i64)>,
+    pub kappa: u32,
+}
+
+fn frac(j: u64, e: u64) -> (i64, u64) {
+    let g = gcd(j, e);
+    let (mut p, q) = ((j / g) as i64, e / g);
+    if 2 * p as u64 > q {
+        p -= q as i64;
+    }
+    (p, q)
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+fn describe_phase(p: Option<(i64, u64)>, fl: f64) -> String {
+    match p {
+        Some((0, _)) => "in phase".into(),
+        Some((1, 2)) => "anti-phase (1/2 period)".into(),
+        Some((p, q)) => format!("phase shift {p}/{q} period"),
+        None => format!("phase shift ≈ {fl:.4} period (not a rational fraction)"),
+    }
+}
+
+impl SymmetricSystem {
+    /// The pattern of twisted class `t` at fold `fold` on the component of Γ irreducible `irrep`:
+    /// None if the fixed space is zero there.
+    pub fn pattern(
+        &self,
+        component: &str,
+        irrep: usize,
+        t: usize,
+        fold: u32,
+    ) -> Result<Option<Pattern>, DegreeError> {
+        let eng = &self.degrees.engine;
+        let tl = eng.module.lattice();
+        let e = eng.exponent();
+        let n = self.agents;
+        let chi = eng.character(&self.degrees.characters, irrep)?;
+        let dim = twisted_fixed_dim(tl, &eng.classes, t, fold, &chi, fold)?;
+        if dim == 0 {
+            return Ok(None);
+        }
+        let c = &tl.classes[t];
+        let k = &eng.classes.reps[c.subgroup_class];
+        let project = |v: &[Cyclo]| -> Result<Vec<Cyclo>, DegreeError> {
+            // P_χ v
+            let mut a = vec![Cyclo::zero(e); n];
+            for g in 0..eng.table.order() as u32 {
+                let mut tmp = vec![Cyclo::zero(e); n];
+                self.act(g, v, &mut tmp)?;
+                let w = chi[g as usize].conj();
+                for i in 0..n {
+                    let prod = w.mul(&tmp[i])?;
+                    prod.add_scaled_rotated(&mut a[i], 0, 1)?;
+                }
+            }
+            // P_θ a
+            let mut b = vec![Cyclo::zero(e); n];
+            for &x in &k.elems {
+                let mut tmp = vec![Cyclo::zero(e); n];
+                self.act(x, &a, &mut tmp)?;
+                for i in 0..n {
+                    tmp[i].add_scaled_rotated(&mut b[i], c.theta[x as usize], 1)?;
+                }
+            }
+            Ok(b)
+        };
+        let mut candidates: Vec<Vec<Cyclo>> = vec![(0..n)
+            .map(|i| Cyclo::integer(e, 1 + (i * i + 3 * i) as i64 % 17))
+            .collect()];
+        for i in 0..n {
+            candidates.push((0..n).map(|a| Cyclo::integer(e, (a == i) as i64)).collect());
+        }
+        let mut w = None;
+        for v in candidates {
+            let b = project(&v)?;
+            if b.iter().any(|x| !x.is_zero()) {
+                w = Some(b);
+                break;
+            }
+        }
+        let Some(w) = w else {
+            return Err(DegreeError::Lattice(format!(
+                "fixed space of dimension {dim} but every projected vector vanishes"
+            )));
+        };
+        Ok(Some(self.read_pattern(component, fold, dim, &w)?))
+    }
+
+    fn read_pattern(
+        &self,
+        component: &str,
+        fold: u32,
+        dim: u64,
+        w: &[Cyclo],
+    ) -> Result<Pattern, DegreeError> {
+        let e = w[0].modulus();
+        let n = w.len();
+        let r = w.iter().position(|x| !x.is_zero()).unwrap_or(0);
+        let norm = |x: &Cyclo| x.mul(&x.conj());
+        let nr = norm(&w[r])?;
+        let nr_f = nr.to_f64().0.max(1e-300);
+        let mut amp_reps: Vec<Cyclo> = Vec::new();
+        let mut agents = Vec::new();
+        for (a, wa) in w.iter().enumerate() {
+            if wa.is_zero() {
+                agents.push(AgentMotion {
+                    agent: a + 1,
+                    at_rest: true,
+                    phase: None,
+                    phase_float: 0.0,
+                    relative_amplitude: 0.0,
+                    amplitude_class: usize::MAX,
+                });
+                continue;
+            }
+            let q = wa.mul(&w[r].conj())?;
+            let mut phase = None;
+            for j in 0..e {
+                let mut rot = Cyclo::zero(e);
+                q.add_scaled_rotated(&mut rot, (e - j) % e, 1)?;
+                if rot.real_sign() == Some(1) {
+                    phase = Some(frac(j as u64, e as u64));
+                    break;
+                }
+            }
+            let (qr, qi) = q.to_f64();
+            let mut pf = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+            if pf <= -0.5 {
+                pf += 1.0;
+            }
+            let na = norm(wa)?;
+            let class = match amp_reps.iter().position(|x| {
+                let mut d = x.clone();
+                na.add_scaled_rotated(&mut d, 0, -1).is_ok() && d.is_zero()
+            }) {
+                Some(i) => i,
+                None => {
+                    amp_reps.push(na.clone());
+                    amp_reps.len() - 1
+                }
+            };
+            agents.push(AgentMotion {
+                agent: a + 1,
+                at_rest: false,
+                phase,
+                phase_float: pf,
+                relative_amplitude: (na.to_f64().0 / nr_f).sqrt(),
+                amplitude_class: class,
+            });
+        }
+        // clusters: same phase and same amplitude class; the agents at rest together
+        let mut clusters: Vec<Cluster> = Vec::new();
+        let mut keys: Vec<ClusterKey> = Vec::new();
+        for m in &agents {
+            let key = (
+                m.at_rest,
+                m.phase,
+                m.amplitude_class,
+                if m.phase.is_none() && !m.at_rest {
+                    (m.phase_float * 1e6).round() as i64
+                } else {
+                    0
+                },
+            );
+            match keys.iter().position(|k| *k == key) {
+                Some(i) => clusters[i].agents.push(m.agent),
+                None => {
+                    keys.push(key);
+                    clusters.push(Cluster {
+                        agents: vec![m.agent],
+                        at_rest: m.at_rest,
+                        phase: m.phase,
+                        relative_amplitude: m.relative_amplitude,
+                        relation: if m.at_rest {
+                            "at rest".into()
+                        } else {
+                            describe_phase(m.phase, m.phase_float)
+                        },
+                    });
+                }
+            }
+        }
+        let amp_classes = amp_reps.len();
+        let text = clusters
+            .iter()
+            .map(|c| {
+                let names: Vec<String> = c.agents.iter().map(|a| a.to_string()).collect();
+                if amp_classes > 1 && !c.at_rest {
+                    format!(
+                        "{{{}}}: {}, amplitude ×{:.4}",
+                        names.join(","),
+                        c.relation,
+                        c.relative_amplitude
+                    )
+                } else {
+                    format!("{{{}}}: {}", names.join(","), c.relation)
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
+        let text = format!(
+            "{text} (relative to agent {}{})",
+            r + 1,
+            if amp_classes > 1 {
+                ", amplitudes relative to it"
+            } else {
+                ""
+            }
+        );
+        let _ = n;
+        Ok(Pattern {
+            component: component.to_string(),
+            fold,
+            fixed_dim_c: dim,
+            reference_agent: r + 1,
+            agents,
+            clusters,
+            text,
+        })
+    }
+
+    /// The classification at a critical point from its crossing numbers (exact); `kappa` for
+    /// the reduced invariant (1 in most applications).
+    pub fn classify(
+        &self,
+        cp: &CriticalPointCrossings,
+        kappa: u32,
+    ) -> Result<Classification, DegreeError> {
+        let g = &self.degrees;
+        let omega: Option<Invariant> = local_invariant(g, cp)?;
+        let reduced = reduced_invariant(g, cp, kappa)?;
+        let known = omega.is_some();
+        let inv = omega.unwrap_or_else(|| reduced.clone());
+        let tl = g.engine.module.lattice();
+        let terms = inv.terms();
+        let maxi = super::invariant::maximal_terms(g, &inv);
+        let mut out = Vec::new();
+        for &(fold, t, coeff) in &terms {
+            let maximal = maxi.contains(&(fold, t));
+            let mut fixed_dims = Vec::new();
+            let mut pattern = None;
+            for c in &cp.components {
+                let tk: i64 = c
+                    .crossings
+                    .iter()
+                    .filter(|(k, _)| *k == fold)
+                    .map(|(_, x)| *x)
+                    .sum();
+                if tk == 0 {
+                    continue;
+                }
+                let mut d_all = 0;
+                for psi in super::invariant::constituents(g, c.irrep) {
+                    let chi = g.engine.character(&g.characters, psi)?;
+                    d_all += twisted_fixed_dim(tl, &g.engine.classes, t, fold, &chi, fold)?;
+                }
+                fixed_dims.push((c.component.clone(), d_all * c.multiplicity as u64));
+                if maximal && pattern.is_none() && d_all > 0 {
+                    for psi in super::invariant::constituents(g, c.irrep) {
+                        if pattern.is_none() {
+                            pattern = self.pattern(&c.component, psi, t, fold)?;
+                        }
+                    }
+                }
+            }
+            out.push(OrbitType {
+                fold,
+                twisted_class: t,
+                name: g.names.twisted(t, fold),
+                coeff,
+                maximal,
+                fixed_dims,
+                pattern,
+            });
+        }
+        Ok(Classification {
+            invariant_known: known,
+            orbit_types: out,
+            reduced_terms: reduced
+                .terms()
+                .into_iter()
+                .map(|(f, t, c)| (f, g.names.twisted(t, f), c))
+                .collect(),
+            kappa,
+        })
+    }
+}

@@ -1,0 +1,391 @@
+//! The isotypic decomposition of a `[network]` model: Γ0 permuting the agents of R^n.
+//!
+//! Γ0 acts by `(g·x)_{g(i)} = x_i` (the permutation matrices `ρ(g) e_i = e_{g(i)}`). The antipodal
+//! Z2 of the model acts as −Id on all of R^n: it commutes with everything and every Γ0-isotypic
+//! component is an isotypic component of Γ0 × Z2 (the irreducible χ ⊗ sign), so it is added
+//! abstractly and changes no component. The real isotypic component of the real irreducible W
+//! (built from the complex χ, [`RealIrrep`]) is the image of the exact projector
+//! `P_W = (χ(1)/|Γ0|) Σ_g ψ_W(g) ρ(g)` with ψ_W = χ (real type), χ + χ̄ (complex type) or
+//! χ (quaternionic type); it is named `V<k>`, k = the index of χ in the character order of
+//! `group characters` (contract §2.2).
+//!
+//! Checks, exactly: C commutes with every generator (`C[g(i)][g(j)] = C[i][j]`), and (C4): on
+//! each component C acts as a scalar, `C P_W = μ_W P_W`, with `μ_W = tr(C P_W) / dim V_W`.
+
+// Index loops mirror the matrix formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
+use super::characters::{CharType, CharacterTable, RealIrrep};
+use super::cyclotomic::Cyclotomic;
+use super::{GroupError, Perm, PermGroup};
+use hopfcert_interval::RatInterval;
+use inari::Interval;
+use rug::{Integer, Rational};
+
+/// One isotypic component of R^n.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DecomposedComponent {
+    /// `V<irrep>`.
+    pub name: String,
+    /// Index of the complex irreducible character of Γ0 (order of `group characters`).
+    pub irrep: usize,
+    /// Real dimension of the real irreducible representation.
+    pub dim: usize,
+    /// Isotypic multiplicity m_j (the component has dimension `dim · multiplicity`).
+    pub multiplicity: usize,
+    /// The coupling eigenvalue μ_j on the component: a point when rational, otherwise an
+    /// interval with rational endpoints that contains it.
+    pub mu: RatInterval,
+    /// μ_j exactly, as a cyclotomic number in GAP notation (e.g. "1/4", "E(5)+E(5)^4").
+    pub mu_exact: String,
+    /// "real", "complex" or "quaternionic": the type of the complex irreducible.
+    pub kind: String,
+}
+
+/// Decomposes R^n under Γ0 = ⟨generators⟩ (0-based images of agents), checks that `coupling`
+/// (n × n, exact) commutes with every generator and acts as a scalar on every isotypic
+/// component (C4). The components are exact; `mu` contains the exact eigenvalue. `Err` says
+/// which generator, entry or component fails.
+pub fn decompose_network(
+    agents: usize,
+    generators: &[Vec<usize>],
+    coupling: &[Vec<Rational>],
+) -> Result<Vec<DecomposedComponent>, GroupError> {
+    let n = agents;
+    if n == 0 {
+        return Err(GroupError::Network(
+            "a network needs at least one agent".into(),
+        ));
+    }
+    if coupling.len() != n {
+        return Err(GroupError::Network(format!(
+            "coupling has {} rows, expected {n} (one per agent)",
+            coupling.len()
+        )));
+    }
+    for (i, row) in coupling.iter().enumerate() {
+        if row.len() != n {
+            return Err(GroupError::Network(format!(
+                "coupling row {} has {} entries, expected {n}",
+                i + 1,
+                row.len()
+            )));
+        }
+    }
+    let mut perms = Vec::new();
+    for (k, g) in generators.iter().enumerate() {
+        if g.len() != n {
+            return Err(GroupError::Network(format!(
+                "symmetry generator {} has {} images, expected {n} (one per agent)",
+                k + 1,
+                g.len()
+            )));
+        }
+        let p = Perm::from_images(g.clone())
+            .map_err(|e| GroupError::Network(format!("symmetry generator {}: {e}", k + 1)))?;
+        perms.push(p);
+    }
+    // C commutes with every generator
+    for (k, p) in perms.iter().enumerate() {
+        for i in 0..n {
+            for j in 0..n {
+                let a = &coupling[i][j];
+                let b = &coupling[p.apply(i)][p.apply(j)];
+                if a != b {
+                    return Err(GroupError::Network(format!(
+                        "the coupling matrix does not commute with symmetry generator {} {p}: \
+                         C[{},{}] = {a} but C[{},{}] = {b}",
+                        k + 1,
+                        i + 1,
+                        j + 1,
+                        p.apply(i) + 1,
+                        p.apply(j) + 1
+                    )));
+                }
+            }
+        }
+    }
+    let g = PermGroup::new(n, perms)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    let t = CharacterTable::new(&g)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    let fld = &t.field;
+    // integer coupling C' = D C
+    let mut den = Integer::from(1);
+    for row in coupling {
+        for x in row {
+            den = den.lcm(x.denom());
+        }
+    }
+    let cint: Vec<Vec<i64>> = coupling
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|x| {
+                    let v = x.numer() * Integer::from(&den / x.denom());
+                    v.to_i64()
+                })
+                .collect::<Option<Vec<i64>>>()
+        })
+        .collect::<Option<Vec<_>>>()
+        .ok_or_else(|| {
+            GroupError::Network("coupling entries are too large for the exact check".into())
+        })?;
+    let cmax = cint
+        .iter()
+        .flatten()
+        .map(|x| x.unsigned_abs())
+        .max()
+        .unwrap_or(0) as u128;
+    let bound = cmax.max(1) * (n as u128) * (g.order() as u128).pow(2) * (n as u128) * 4;
+    if bound > (1u128 << 60) {
+        return Err(GroupError::Network(
+            "coupling entries (after clearing denominators) are too large for the exact (C4) check"
+                .into(),
+        ));
+    }
+    // permutation character
+    let pi: Vec<i64> = (0..t.classes.len())
+        .map(|j| g.element(t.classes.reps[j]).fixed_points() as i64)
+        .collect();
+    let mult = t.decompose_integer_class_function(&pi)?;
+    let mut out = Vec::new();
+    let mut total_dim = 0usize;
+    for w in t.real_irreps() {
+        let RealIrrep {
+            irrep, kind, dim, ..
+        } = w;
+        let chi = &t.characters[irrep];
+        let m_c = mult[irrep];
+        if m_c == 0 {
+            continue;
+        }
+        let m = match kind {
+            CharType::Quaternionic => {
+                if m_c % 2 != 0 {
+                    return Err(GroupError::Internal(
+                        "odd multiplicity of a quaternionic irreducible in a real representation"
+                            .into(),
+                    ));
+                }
+                m_c / 2
+            }
+            _ => m_c,
+        } as usize;
+        // ψ_W and P' = Σ_g ψ_W(g) ρ(g)
+        let psi: Vec<Cyclotomic> = match kind {
+            CharType::Complex => chi
+                .values
+                .iter()
+                .zip(&t.characters[chi.conjugate].values)
+                .map(|(a, b)| fld.add(a, b))
+                .collect(),
+            _ => chi.values.clone(),
+        };
+        let zero = fld.int(0);
+        let mut p = vec![vec![zero.clone(); n]; n];
+        for x in 0..g.order() {
+            let v = &psi[t.classes.class_of[x]];
+            let e = g.element(x);
+            for b in 0..n {
+                let a = e.apply(b);
+                p[a][b] = fld.add(&p[a][b], v);
+            }
+        }
+        let tr_p: i64 = {
+            let s = (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]));
+            s.as_integer().ok_or_else(|| {
+                GroupError::Internal("trace of a projector is not an integer".into())
+            })?
+        };
+        // C'P'
+        let mut cp = vec![vec![zero.clone(); n]; n];
+        for i in 0..n {
+            for j in 0..n {
+                let mut acc = zero.clone();
+                for k in 0..n {
+                    if cint[i][k] != 0 {
+                        acc = fld.add(&acc, &fld.scale(&p[k][j], cint[i][k]));
+                    }
+                }
+                cp[i][j] = acc;
+            }
+        }
+        let tr_cp = (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &cp[i][i]));
+        let name = format!("V{irrep}");
+        for i in 0..n {
+            for j in 0..n {
+                let lhs = fld.scale(&cp[i][j], tr_p);
+                let rhs = fld.mul(&tr_cp, &p[i][j]);
+                if lhs != rhs {
+                    return Err(GroupError::Network(format!(
+                        "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
+                         isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \
+                         multiplicity {m}); column {} of its projector is not an eigenvector",
+                        chi.degree,
+                        j + 1,
+                        kind_name = kind.name()
+                    )));
+                }
+            }
+        }
+        // μ = tr(C'P') / (tr(P') D)
+        let denom = Integer::from(tr_p) * &den;
+        let (mu, mu_exact) = match tr_cp.as_integer() {
+            Some(q) => {
+                let r = Rational::from((Integer::from(q), denom));
+                let s = r.to_string();
+                (RatInterval::point(r), s)
+            }
+            None => {
+                let iv = enclose_real(&tr_cp)?;
+                let d = denom.to_f64();
+                let dv = Interval::try_from((d, d)).expect("finite");
+                let q = iv / dv;
+                let lo = Rational::from_f64(q.inf()).expect("finite");
+                let hi = Rational::from_f64(q.sup()).expect("finite");
+                let s = format!("({})/{}", tr_cp.to_gap_string(), denom);
+                (RatInterval::new(lo, hi), s)
+            }
+        };
+        let dimv = (dim as usize) * m;
+        if Integer::from(dimv) * Integer::from(g.order()) != Integer::from(tr_p) * chi.degree {
+            return Err(GroupError::Internal(format!(
+                "dimension of {name} is inconsistent"
+            )));
+        }
+        total_dim += dimv;
+        out.push(DecomposedComponent {
+            name,
+            irrep,
+            dim: dim as usize,
+            multiplicity: m,
+            mu,
+            mu_exact,
+            kind: kind.name().to_string(),
+        });
+    }
+    if total_dim != n {
+        return Err(GroupError::Internal(format!(
+            "components add up to dimension {total_dim}, not {n}"
+        )));
+    }
+    Ok(out)
+}
+
+/// An interval containing the real number `z` (a cyclotomic number; `Err` unless z is real).
+fn enclose_real(z: &Cyclotomic) -> Result<Interval, GroupError> {
+    let two_pi = Interval::PI * Interval::try_from((2.0, 2.0)).expect("finite");
+    let nn = z.n as f64;
+    let nv = Interval::try_from((nn, nn)).expect("finite");
+    let mut re = Interval::try_from((0.0, 0.0)).expect("finite");
+    let mut im = re;
+    for &(k, c) in z.terms() {
+        let kv = Interval::try_from((k as f64, k as f64)).expect("finite");
+        let cv = Interval::try_from((c as f64, c as f64)).expect("finite");
+        let ang = two_pi * kv / nv;
+        re += cv * ang.cos();
+        im += cv * ang.sin();
+    }
+    if !im.contains(0.0) {
+        return Err(GroupError::Internal(
+            "coupling eigenvalue is not real".into(),
+        ));
+    }
+    Ok(re)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Rational {
+        s.parse().unwrap()
+    }
+
+    fn octahedron() -> (Vec<Vec<usize>>, Vec<Vec<Rational>>) {
+        let g1 = Perm::parse_cycles("(1,5,3,6)", 6)
+            .unwrap()
+            .images()
+            .to_vec();
+        let g2 = Perm::parse_cycles("(2,6,4,5)", 6)
+            .unwrap()
+            .images()
+            .to_vec();
+        let rows = [
+            ["0", "1/4", "0", "1/4", "1/4", "1/4"],
+            ["1/4", "0", "1/4", "0", "1/4", "1/4"],
+            ["0", "1/4", "0", "1/4", "1/4", "1/4"],
+            ["1/4", "0", "1/4", "0", "1/4", "1/4"],
+            ["1/4", "1/4", "1/4", "1/4", "0", "0"],
+            ["1/4", "1/4", "1/4", "1/4", "0", "0"],
+        ];
+        let c = rows
+            .iter()
+            .map(|r| r.iter().map(|s| q(s)).collect())
+            .collect();
+        (vec![g1, g2], c)
+    }
+
+    #[test]
+    fn uav_octahedron() {
+        let (g, c) = octahedron();
+        let d = decompose_network(6, &g, &c).unwrap();
+        let names: Vec<&str> = d.iter().map(|x| x.name.as_str()).collect();
+        assert_eq!(names, ["V0", "V2", "V3"]);
+        let mus: Vec<Rational> = d.iter().map(|x| x.mu.lo.clone()).collect();
+        assert_eq!(mus, [q("1"), q("-1/2"), q("0")]);
+        assert!(d.iter().all(|x| x.mu.is_point() && x.multiplicity == 1));
+        assert_eq!(d.iter().map(|x| x.dim).collect::<Vec<_>>(), [1, 2, 3]);
+    }
+
+    #[test]
+    fn broken_symmetry_is_named() {
+        let (g, mut c) = octahedron();
+        c[0][1] = q("1/3");
+        let e = decompose_network(6, &g, &c).unwrap_err().to_string();
+        assert!(e.contains("symmetry generator"), "{e}");
+    }
+
+    #[test]
+    fn c4_failure_is_named() {
+        // Z2 swapping agents 1,2 on R^3: agent 3 and (x1+x2) are both trivial: multiplicity 2;
+        // a coupling that commutes but mixes them unevenly breaks (C4).
+        let g = vec![vec![1, 0, 2]];
+        let c = vec![
+            vec![q("0"), q("1"), q("1")],
+            vec![q("1"), q("0"), q("1")],
+            vec![q("1"), q("1"), q("0")],
+        ];
+        let e = decompose_network(3, &g, &c).unwrap_err().to_string();
+        assert!(e.contains("(C4)") && e.contains("V0"), "{e}");
+    }
+
+    #[test]
+    fn irrational_eigenvalue_is_enclosed() {
+        // 5-cycle ring, nearest-neighbour coupling: μ = 2 cos(2πk/5)
+        let g = vec![vec![1, 2, 3, 4, 0]];
+        let mut c = vec![vec![q("0"); 5]; 5];
+        for i in 0..5 {
+            c[i][(i + 1) % 5] = q("1");
+            c[(i + 1) % 5][i] = q("1");
+        }
+        let d = decompose_network(5, &g, &c).unwrap();
+        assert_eq!(d.len(), 3);
+        assert_eq!(d[0].mu, RatInterval::point(q("2")));
+        let want = [
+            2.0 * (2.0 * std::f64::consts::PI / 5.0).cos(),
+            2.0 * (4.0 * std::f64::consts::PI / 5.0).cos(),
+        ];
+        let mut got: Vec<f64> = d[1..].iter().map(|x| x.mu.lo.to_f64()).collect();
+        got.sort_by(|a, b| b.partial_cmp(a).unwrap());
+        for (w, x) in want.iter().zip(&d[1..]) {
+            let _ = x;
+            assert!(got.iter().any(|gv| (gv - w).abs() < 1e-12));
+        }
+        for x in &d[1..] {
+            assert!(!x.mu.is_point() && x.dim == 2);
+            assert!(x.mu.hi.clone() - x.mu.lo.clone() < q("1/1000000000000"));
+        }
+    }
+}

@@ -1,0 +1,713 @@
+//! Model files: parsing, kinds, exact parameters, components, the embedded default model.
+//!
+//! A model file (TOML, contract §2) names a kind, exact parameters, optionally a symmetric network
+//! and/or explicit isotypic components. [`Model::charfn`] turns a component into its characteristic
+//! function in the term language of [`hopfcert_charfn`], built from the exact parameters — the three
+//! memory kinds are written as data (a list of terms), and the fourth kind, `quasipolynomial`, lets a
+//! file give any such list itself. Nothing here evaluates anything: every number stays an exact
+//! rational (or a rational interval) until the arithmetic stage encloses it.
+//!
+//! Every failure on user input is a [`ModelError`] naming the file, the TOML key path and, when
+//! known, the line and column; parsing never panics.
+
+use hopfcert_charfn::{CharFn, Kernel, RatInterval, Term};
+use rug::Rational;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::Path;
+
+mod components;
+pub mod expr;
+pub mod number;
+mod parse;
+pub mod perm;
+pub mod principal;
+mod tree;
+
+pub use components::{derive_components, nullity};
+pub use principal::{principal_part, PrincipalPart};
+
+/// The embedded default model (the dissertation's UAV octahedron, one axis), verbatim.
+pub const DEFAULT_MODEL_TOML: &str = include_str!("../../../examples/uav_octahedron.toml");
+/// The origin string used in errors and records for the embedded default model.
+pub const DEFAULT_MODEL_ORIGIN: &str = "<embedded default model: examples/uav_octahedron.toml>";
+
+/// The memory kind of a model: which characteristic function each component has (contract §2.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// `λ + a_j + α b (1 − e^{−λτ})/λ`.
+    Distributed,
+    /// `λ + γ(e^{−λτ1} − 1) + a_j + α b (1 − e^{−λτ2})/λ`.
+    Pseudoneutral,
+    /// `λ(1 − γ e^{−λτ1}) + a_j + α b (1 − e^{−λτ2})/λ`.
+    Neutral,
+    /// Any list of terms `c(α) λ^k K(λ)` given in the file (see README, "Model files").
+    Quasipolynomial,
+}
+
+impl Kind {
+    /// All kinds, in the order the contract lists them.
+    pub const ALL: [Kind; 4] = [
+        Kind::Distributed,
+        Kind::Pseudoneutral,
+        Kind::Neutral,
+        Kind::Quasipolynomial,
+    ];
+
+    /// The spelling in model files (`kind = "..."`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Distributed => "distributed",
+            Kind::Pseudoneutral => "pseudoneutral",
+            Kind::Neutral => "neutral",
+            Kind::Quasipolynomial => "quasipolynomial",
+        }
+    }
+
+    /// The kind spelled `s`, if any.
+    pub fn from_name(s: &str) -> Option<Kind> {
+        Kind::ALL.into_iter().find(|k| k.as_str() == s)
+    }
+
+    /// The parameters the kind requires (exactly these; the quasipolynomial kind takes any names).
+    pub fn parameter_names(self) -> &'static [&'static str] {
+        match self {
+            Kind::Distributed => &["a", "b", "tau"],
+            Kind::Pseudoneutral | Kind::Neutral => &["a", "b", "gamma", "tau1", "tau2"],
+            Kind::Quasipolynomial => &[],
+        }
+    }
+}
+
+impl fmt::Display for Kind {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The exact parameters of a model, by name.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Params {
+    values: BTreeMap<String, Rational>,
+}
+
+impl Params {
+    /// The parameter `name`, exactly as written in the file.
+    pub fn get(&self, name: &str) -> Option<&Rational> {
+        self.values.get(name)
+    }
+    /// The parameter `name`, or an error naming it (for callers that need it).
+    pub fn require(&self, name: &str) -> Result<&Rational, ModelError> {
+        self.values.get(name).ok_or_else(|| ModelError::Invalid {
+            at: Location::key("<model>", format!("parameters.{name}")),
+            message: format!("the model has no parameter `{name}`"),
+        })
+    }
+    /// All parameters, sorted by name.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, &Rational)> {
+        self.values.iter().map(|(k, v)| (k.as_str(), v))
+    }
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+    pub(crate) fn insert(&mut self, name: String, value: Rational) {
+        self.values.insert(name, value);
+    }
+    /// Self-regulation `a` (all three memory kinds).
+    pub fn a(&self) -> Option<&Rational> {
+        self.get("a")
+    }
+    /// `b = f'(0)` (all three memory kinds).
+    pub fn b(&self) -> Option<&Rational> {
+        self.get("b")
+    }
+    /// Memory window `tau` (distributed kind).
+    pub fn tau(&self) -> Option<&Rational> {
+        self.get("tau")
+    }
+    /// `gamma = g'(0)` (pseudoneutral, neutral).
+    pub fn gamma(&self) -> Option<&Rational> {
+        self.get("gamma")
+    }
+    /// Trend / momentum delay `tau1` (pseudoneutral, neutral).
+    pub fn tau1(&self) -> Option<&Rational> {
+        self.get("tau1")
+    }
+    /// Memory window `tau2` (pseudoneutral, neutral).
+    pub fn tau2(&self) -> Option<&Rational> {
+        self.get("tau2")
+    }
+}
+
+/// A symmetric network of agents: `Gamma_0` generators and the linear coupling `C = Dh(0)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Network {
+    pub agents: usize,
+    /// Generators of `Gamma_0` as 0-based image vectors (`g[i]` is the image of agent `i`).
+    pub generators: Vec<Vec<usize>>,
+    /// `C`, `agents × agents`, row-major, exact; invariant under every generator.
+    pub coupling: Vec<Vec<Rational>>,
+}
+
+/// An isotypic component: `P_j` uses `a_j = a + mu`; `dim` is the dimension of the irreducible
+/// representation, `multiplicity` the isotypic multiplicity `m_j`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Component {
+    pub name: String,
+    /// The coupling eigenvalue on this component: exact (a point) or an enclosure.
+    pub mu: RatInterval,
+    pub dim: usize,
+    pub multiplicity: usize,
+}
+
+/// An odd nonlinearity with slope 1 at 0; the model multiplies the argument by its slope
+/// (`f(x) = F(b x)`, `h(x) = F(C x)`, `g(x) = F(γ x)`). Used by `simulate` only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum OddFn {
+    /// `tanh u` (the default).
+    Tanh,
+    /// `u`.
+    Linear,
+    /// `sin u`.
+    Sin,
+    /// `atan u` (also spelled `"arctan"` in files).
+    Atan,
+}
+
+impl OddFn {
+    /// All odd functions a model file may name.
+    pub const ALL: [OddFn; 4] = [OddFn::Tanh, OddFn::Linear, OddFn::Sin, OddFn::Atan];
+    /// The spelling in model files.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            OddFn::Tanh => "tanh",
+            OddFn::Linear => "linear",
+            OddFn::Sin => "sin",
+            OddFn::Atan => "atan",
+        }
+    }
+    pub fn from_name(s: &str) -> Option<OddFn> {
+        if s == "arctan" {
+            return Some(OddFn::Atan);
+        }
+        OddFn::ALL.into_iter().find(|k| k.as_str() == s)
+    }
+    /// `F(x)` in double precision (non-rigorous; for simulation).
+    pub fn eval_f64(self, x: f64) -> f64 {
+        match self {
+            OddFn::Tanh => x.tanh(),
+            OddFn::Linear => x,
+            OddFn::Sin => x.sin(),
+            OddFn::Atan => x.atan(),
+        }
+    }
+    /// `F'(x)` in double precision (non-rigorous; for simulation).
+    pub fn deriv_f64(self, x: f64) -> f64 {
+        match self {
+            OddFn::Tanh => {
+                let t = x.tanh();
+                1.0 - t * t
+            }
+            OddFn::Linear => 1.0,
+            OddFn::Sin => x.cos(),
+            OddFn::Atan => 1.0 / (1.0 + x * x),
+        }
+    }
+}
+
+/// The three nonlinearities of the memory kinds (contract §2, `[nonlinearity]`); default tanh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Nonlinearity {
+    /// The memory nonlinearity, `f(x) = F(b x)`.
+    pub f: OddFn,
+    /// The coupling nonlinearity, `h(x) = F(C x)`.
+    pub h: OddFn,
+    /// The trend / momentum nonlinearity, `g(x) = F(γ x)` (pseudoneutral, neutral).
+    pub g: OddFn,
+}
+
+impl Default for Nonlinearity {
+    fn default() -> Self {
+        Nonlinearity {
+            f: OddFn::Tanh,
+            h: OddFn::Tanh,
+            g: OddFn::Tanh,
+        }
+    }
+}
+
+/// One coefficient of `c(α) = Σ_m c_m α^m` as a quasipolynomial file writes it: an exact number
+/// (parameters already substituted) or the component's `mu` / `a_j`, possibly negated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CoeffSpec {
+    Value(RatInterval),
+    /// `±mu` of the component.
+    Mu {
+        negate: bool,
+    },
+    /// `±a_j = ±(a + mu)` of the component.
+    AJ {
+        negate: bool,
+    },
+}
+
+/// A term of a quasipolynomial file before the component is known.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermSpec {
+    pub coeff: Vec<CoeffSpec>,
+    pub power: u32,
+    pub kernel: Kernel,
+}
+
+/// A parsed model. Every number is exact, as written in [`Model::source_toml`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    pub name: String,
+    pub kind: Kind,
+    pub params: Params,
+    pub network: Option<Network>,
+    pub components: Vec<Component>,
+    pub nonlinearity: Nonlinearity,
+    /// The `[history] x = "EXPR"` function (checked syntax; used by `simulate` only).
+    pub history: Option<String>,
+    /// The exact text of the model file (certificates embed it; `verify` re-parses it).
+    pub source_toml: String,
+    /// Where the text came from (a path, or [`DEFAULT_MODEL_ORIGIN`]); used in messages.
+    pub origin: String,
+    /// Quasipolynomial kind: the file's top-level `[[term]]` list (empty for the other kinds).
+    pub terms: Vec<TermSpec>,
+    /// Quasipolynomial kind: components that give their own `[[component.term]]` list.
+    pub component_terms: BTreeMap<String, Vec<TermSpec>>,
+}
+
+/// Where in a model file something is: the origin (path), the TOML key path, line and column.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Location {
+    pub origin: String,
+    /// Dotted TOML key path, e.g. `network.coupling[2][3]`; `None` for the whole document.
+    pub key: Option<String>,
+    /// 1-based line and column when known.
+    pub line_col: Option<(usize, usize)>,
+}
+
+impl Location {
+    pub(crate) fn key(origin: &str, key: impl Into<String>) -> Location {
+        Location {
+            origin: origin.to_owned(),
+            key: Some(key.into()),
+            line_col: None,
+        }
+    }
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "{}", self.origin)?;
+        if let Some((l, c)) = self.line_col {
+            write!(f, ":{l}:{c}")?;
+        }
+        if let Some(k) = &self.key {
+            write!(f, ": `{k}`")?;
+        }
+        Ok(())
+    }
+}
+
+/// Everything that can be wrong with a model file, saying what and where.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// The file could not be read.
+    #[error("{origin}: cannot read the model file: {message}")]
+    Io { origin: String, message: String },
+    /// The text is not valid TOML.
+    #[error("{at}: malformed TOML: {message}")]
+    Syntax { at: Location, message: String },
+    /// Valid TOML that is not a valid model (missing or unknown key, wrong type, bad number, …).
+    #[error("{at}: {message}")]
+    Invalid { at: Location, message: String },
+    /// The model needs a stage that is not available yet (e.g. deriving components from a network).
+    #[error("{at}: {message}")]
+    Unsupported { at: Location, message: String },
+    /// `--component NAME` names no component of the model.
+    #[error("{origin}: no component named `{name}`; the model's components are: {}", valid.join(", "))]
+    UnknownComponent {
+        origin: String,
+        name: String,
+        valid: Vec<String>,
+    },
+}
+
+impl ModelError {
+    /// The location of the error, when it has one.
+    pub fn location(&self) -> Option<&Location> {
+        match self {
+            ModelError::Syntax { at, .. }
+            | ModelError::Invalid { at, .. }
+            | ModelError::Unsupported { at, .. } => Some(at),
+            _ => None,
+        }
+    }
+    /// The 1-based line of the error, when known.
+    pub fn line(&self) -> Option<usize> {
+        self.location().and_then(|l| l.line_col).map(|(l, _)| l)
+    }
+    /// The TOML key path of the error, when known.
+    pub fn key(&self) -> Option<&str> {
+        self.location().and_then(|l| l.key.as_deref())
+    }
+}
+
+/// Reads and parses the model file at `path` (errors name the path).
+pub fn load(path: &Path) -> Result<Model, ModelError> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+        origin: origin.clone(),
+        message: e.to_string(),
+    })?;
+    parse_str(&text, &origin)
+}
+
+/// Parses model-file text; `origin` (a path or a description) is used in error messages.
+pub fn parse_str(text: &str, origin: &str) -> Result<Model, ModelError> {
+    parse::parse_model(text, origin)
+}
+
+/// The embedded default model (the UAV octahedron of `examples/uav_octahedron.toml`).
+pub fn default_model() -> Model {
+    // The embedded text is part of the program and covered by tests; failing here is a build defect.
+    parse_str(DEFAULT_MODEL_TOML, DEFAULT_MODEL_ORIGIN).expect("the embedded default model parses")
+}
+
+/// `load(path)` or, for `None`, the embedded default model.
+pub fn load_or_default(path: Option<&Path>) -> Result<Model, ModelError> {
+    match path {
+        Some(p) => load(p),
+        None => Ok(default_model()),
+    }
+}
+
+fn add(x: &RatInterval, y: &RatInterval) -> RatInterval {
+    RatInterval::new(Rational::from(&x.lo + &y.lo), Rational::from(&x.hi + &y.hi))
+}
+
+fn neg(x: &RatInterval) -> RatInterval {
+    RatInterval::new(Rational::from(-&x.hi), Rational::from(-&x.lo))
+}
+
+fn point(q: &Rational) -> RatInterval {
+    RatInterval::point(q.clone())
+}
+
+fn zero() -> Rational {
+    Rational::new()
+}
+
+fn one() -> RatInterval {
+    RatInterval::point(Rational::from(1))
+}
+
+/// Drops trailing exactly-zero α-coefficients; `None` when the whole coefficient is exactly zero.
+fn normalise(mut coeff: Vec<RatInterval>) -> Option<Vec<RatInterval>> {
+    let is_zero = |c: &RatInterval| c.lo == 0 && c.hi == 0;
+    while coeff.last().is_some_and(is_zero) {
+        coeff.pop();
+    }
+    if coeff.is_empty() {
+        None
+    } else {
+        Some(coeff)
+    }
+}
+
+fn push_term(out: &mut Vec<Term>, coeff: Vec<RatInterval>, power: u32, kernel: Kernel) {
+    if let Some(coeff) = normalise(coeff) {
+        out.push(Term {
+            coeff,
+            power,
+            kernel,
+        });
+    }
+}
+
+impl Model {
+    /// The component called `name`, or an error listing the valid names.
+    pub fn component(&self, name: &str) -> Result<&Component, ModelError> {
+        self.components
+            .iter()
+            .find(|c| c.name == name)
+            .ok_or_else(|| ModelError::UnknownComponent {
+                origin: self.origin.clone(),
+                name: name.to_owned(),
+                valid: self.components.iter().map(|c| c.name.clone()).collect(),
+            })
+    }
+
+    /// `a_j = a + mu_j`, exactly (an enclosure when `mu_j` is one). For the quasipolynomial kind
+    /// without a parameter `a`, `a` is taken as 0.
+    pub fn a_j(&self, c: &Component) -> RatInterval {
+        match self.params.a() {
+            Some(a) => add(&point(a), &c.mu),
+            None => c.mu.clone(),
+        }
+    }
+
+    /// The characteristic function of component `c`, as terms (contract §2.1): entire in λ, with
+    /// exact coefficients from the file's parameters and `a_j` = [`Model::a_j`]. Exactly-zero terms
+    /// are left out.
+    pub fn charfn(&self, c: &Component) -> CharFn {
+        let aj = self.a_j(c);
+        let mut terms = Vec::new();
+        let p = &self.params;
+        let b = p.b().cloned().unwrap_or_else(zero);
+        let memory = |out: &mut Vec<Term>, window: Option<&Rational>| {
+            // α b (1 − e^{−λ window})/λ
+            push_term(
+                out,
+                vec![point(&zero()), point(&b)],
+                0,
+                Kernel::Phi {
+                    tau: window.cloned().unwrap_or_else(zero),
+                },
+            );
+        };
+        match self.kind {
+            Kind::Distributed => {
+                push_term(&mut terms, vec![one()], 1, Kernel::One);
+                push_term(&mut terms, vec![aj], 0, Kernel::One);
+                memory(&mut terms, p.tau());
+            }
+            Kind::Pseudoneutral => {
+                // λ + γ e^{−λτ1} + (a_j − γ) + α b φ(τ2)
+                let gamma = p.gamma().cloned().unwrap_or_else(zero);
+                push_term(&mut terms, vec![one()], 1, Kernel::One);
+                push_term(
+                    &mut terms,
+                    vec![point(&gamma)],
+                    0,
+                    Kernel::Exp {
+                        tau: p.tau1().cloned().unwrap_or_else(zero),
+                    },
+                );
+                push_term(
+                    &mut terms,
+                    vec![add(&aj, &neg(&point(&gamma)))],
+                    0,
+                    Kernel::One,
+                );
+                memory(&mut terms, p.tau2());
+            }
+            Kind::Neutral => {
+                // λ − γ λ e^{−λτ1} + a_j + α b φ(τ2)
+                let gamma = p.gamma().cloned().unwrap_or_else(zero);
+                push_term(&mut terms, vec![one()], 1, Kernel::One);
+                push_term(
+                    &mut terms,
+                    vec![point(&Rational::from(-&gamma))],
+                    1,
+                    Kernel::Exp {
+                        tau: p.tau1().cloned().unwrap_or_else(zero),
+                    },
+                );
+                push_term(&mut terms, vec![aj], 0, Kernel::One);
+                memory(&mut terms, p.tau2());
+            }
+            Kind::Quasipolynomial => {
+                let specs = self.component_terms.get(&c.name).unwrap_or(&self.terms);
+                for t in specs {
+                    let coeff = t
+                        .coeff
+                        .iter()
+                        .map(|s| match s {
+                            CoeffSpec::Value(v) => v.clone(),
+                            CoeffSpec::Mu { negate } => {
+                                if *negate {
+                                    neg(&c.mu)
+                                } else {
+                                    c.mu.clone()
+                                }
+                            }
+                            CoeffSpec::AJ { negate } => {
+                                if *negate {
+                                    neg(&aj)
+                                } else {
+                                    aj.clone()
+                                }
+                            }
+                        })
+                        .collect();
+                    push_term(&mut terms, coeff, t.power, t.kernel.clone());
+                }
+            }
+        }
+        CharFn { terms }
+    }
+
+    /// The principal part of component `c`'s characteristic function (see [`principal_part`]);
+    /// for every parsed model it exists and is strongly stable (checked at parse time).
+    pub fn principal_part(&self, c: &Component) -> Result<PrincipalPart, String> {
+        principal_part(&self.charfn(c))
+    }
+
+    /// True if some component's characteristic function is of neutral type.
+    pub fn is_neutral(&self) -> bool {
+        self.components
+            .iter()
+            .any(|c| self.principal_part(c).is_ok_and(|p| p.is_neutral()))
+    }
+
+    /// The largest delay or window over all components' characteristic functions (0 if none).
+    pub fn tau_max(&self) -> Rational {
+        let mut m = zero();
+        for c in &self.components {
+            for t in &self.charfn(c).terms {
+                if let Kernel::Exp { tau } | Kernel::Phi { tau } = &t.kernel {
+                    if *tau > m {
+                        m = tau.clone();
+                    }
+                }
+            }
+        }
+        m
+    }
+
+    /// The contract §3 component list: `[{"name","dim","multiplicity","mu":[LO,HI],"a_j":[LO,HI]}]`,
+    /// intervals as decimal strings that contain the exact values (exact when finite decimals).
+    pub fn components_json(&self) -> serde_json::Value {
+        let list: Vec<serde_json::Value> = self
+            .components
+            .iter()
+            .map(|c| {
+                serde_json::json!({
+                    "name": c.name,
+                    "dim": c.dim,
+                    "multiplicity": c.multiplicity,
+                    "mu": number::interval_decimal(&c.mu, JSON_DIGITS),
+                    "a_j": number::interval_decimal(&self.a_j(c), JSON_DIGITS),
+                    "type": match self.principal_part(c) {
+                        Ok(p) if p.is_neutral() => "neutral",
+                        Ok(_) => "retarded",
+                        Err(_) => "unknown",
+                    },
+                })
+            })
+            .collect();
+        serde_json::Value::Array(list)
+    }
+
+    /// The `model show --json` document (contract §3), with the parameters added as exact strings
+    /// (`"p/q"` or a finite decimal).
+    pub fn show_json(&self) -> serde_json::Value {
+        let mut params = serde_json::Map::new();
+        for (k, v) in self.params.iter() {
+            params.insert(k.to_owned(), serde_json::Value::String(exact_string(v)));
+        }
+        let mut doc = serde_json::json!({
+            "name": self.name,
+            "kind": self.kind.as_str(),
+            "parameters": params,
+            "components": self.components_json(),
+        });
+        if let Some(net) = &self.network {
+            doc["network"] = serde_json::json!({
+                "agents": net.agents,
+                "symmetry": net.generators.iter().map(|g| perm::format_cycles(g)).collect::<Vec<_>>(),
+            });
+        }
+        doc
+    }
+}
+
+/// Significant digits of non-terminating decimals in JSON intervals.
+pub const JSON_DIGITS: u32 = 20;
+
+/// `q` as an exact string: its finite decimal, else `"p/q"`.
+pub fn exact_string(q: &Rational) -> String {
+    number::exact_decimal(q).unwrap_or_else(|| q.to_string())
+}
+
+fn tau_text(tau: &Rational) -> String {
+    if *tau == 1 {
+        String::new()
+    } else {
+        exact_string(tau)
+    }
+}
+
+/// A readable rendering of a characteristic function, e.g. `λ + 2 + α·1·(1 − e^(−1λ))/λ`
+/// (exact coefficients; for display only).
+pub fn format_charfn(f: &CharFn) -> String {
+    let iv = |x: &RatInterval| -> String {
+        if x.is_point() {
+            exact_string(&x.lo)
+        } else {
+            format!("[{}, {}]", exact_string(&x.lo), exact_string(&x.hi))
+        }
+    };
+    let mut parts: Vec<String> = Vec::new();
+    for t in &f.terms {
+        let mut c: Vec<String> = Vec::new();
+        for (m, a) in t.coeff.iter().enumerate() {
+            if a.lo == 0 && a.hi == 0 {
+                continue;
+            }
+            let alpha = match m {
+                0 => String::new(),
+                1 => "α".to_owned(),
+                _ => format!("α^{m}"),
+            };
+            let s = iv(a);
+            c.push(match (s.as_str(), alpha.is_empty()) {
+                (_, true) => s,
+                ("1", false) => alpha,
+                ("-1", false) => format!("-{alpha}"),
+                _ => format!("{s}·{alpha}"),
+            });
+        }
+        let coeff = if c.len() == 1 {
+            c.remove(0)
+        } else {
+            format!("({})", c.join(" + "))
+        };
+        let lam = match t.power {
+            0 => String::new(),
+            1 => "λ".to_owned(),
+            k => format!("λ^{k}"),
+        };
+        let ker = match &t.kernel {
+            Kernel::One => String::new(),
+            Kernel::Exp { tau } => format!("e^(−{}λ)", tau_text(tau)),
+            Kernel::Phi { tau } => format!("(1 − e^(−{}λ))/λ", tau_text(tau)),
+        };
+        let factors: Vec<&str> = [lam.as_str(), ker.as_str()]
+            .into_iter()
+            .filter(|s| !s.is_empty())
+            .collect();
+        let body = factors.join("·");
+        parts.push(match (coeff.as_str(), body.is_empty()) {
+            (_, true) => coeff,
+            ("1", false) => body,
+            ("-1", false) => format!("-{body}"),
+            _ => format!("{coeff}·{body}"),
+        });
+    }
+    if parts.is_empty() {
+        return "0".into();
+    }
+    let mut s = parts[0].clone();
+    for p in &parts[1..] {
+        match p.strip_prefix('-') {
+            Some(rest) => {
+                s.push_str(" − ");
+                s.push_str(rest);
+            }
+            None => {
+                s.push_str(" + ");
+                s.push_str(p);
+            }
+        }
+    }
+    s
+}

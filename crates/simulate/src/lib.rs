@@ -1,0 +1,57 @@
+//! DDE integrator for the three memory kinds (contract §2.1), with a fast mode, an adaptive
+//! mode for incommensurate delays and a verified mode.
+//!
+//! - [`series`] — the right-hand side as an expression DAG and its Taylor-coefficient recurrences
+//!   (automatic differentiation: products, quotients, tanh, sin, atan, memory integrals, the
+//!   neutral d/dt term), generic over the scalar ([`series::Coeff`]: `f64` or affine forms).
+//! - [`system`] — [`System`] (kind, parameters, network, nonlinearities; [`System::from_model`])
+//!   compiled to a [`Dde`]; also Mackey–Glass, Wright and the scalar linear distributed equation.
+//! - [`histfn`] — the history-function language (`fn:0.1*sin(2*t)+0.01*i`), Taylor jets of it
+//!   in `f64` and rigorous interval step enclosures.
+//! - [`history`] — constant histories, oscillation patterns (a complex amplitude per agent at a
+//!   frequency: the plug-in point for fixed-point-subspace patterns), seeded uniform noise.
+//! - [`taylor`] (fast mode): fixed grid h dividing every delay, one Taylor polynomial per step in
+//!   a ring buffer; delayed values are exact evaluations of stored polynomials, breaking points
+//!   are grid points, memory integrals are exact segment integrals; optional variable order.
+//! - [`adaptive`] — variable-step Taylor with dense output and breaking-point tracking, for
+//!   delays without a common grid.
+//! - [`verified`] with [`affine`] — interval Taylor steps with Picard remainder enclosures and
+//!   first-order Taylor models (bounded pool of noise symbols); every reported bound contains
+//!   the exact solution.
+//! - [`experiment`] — branch-stability experiments (which pattern survives noise).
+//! - [`output`], [`plot`] — CSV and SVG/PNG output.
+//!
+//! Floating-point modes (fast, adaptive, experiment) claim nothing; only [`verified`] encloses.
+
+pub mod adaptive;
+pub mod affine;
+pub mod histfn;
+pub mod history;
+pub mod output;
+#[cfg(feature = "plot")]
+pub mod plot;
+pub mod rk;
+pub mod series;
+pub mod system;
+pub mod taylor;
+pub mod verified;
+
+pub use history::History;
+pub use series::{Konst, Shape};
+pub use system::{Dde, Kind, System};
+pub use taylor::{integrate, sample, FastOptions, Trajectory};
+
+/// Errors of the simulate stage; each message says what is wrong.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    #[error("invalid system: {0}")]
+    BadSystem(String),
+    #[error("invalid history: {0}")]
+    BadHistory(String),
+    #[error("invalid perturbation: {0}")]
+    BadPerturb(String),
+    #[error("invalid option: {0}")]
+    BadOption(String),
+    #[error("integration failed: {0}")]
+    Failed(String),
+}

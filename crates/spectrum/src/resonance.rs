@@ -1,0 +1,258 @@
+//! k-resonant crossing numbers at a certified critical point: for the point (α₀, β₀) of
+//! component j, every mode k ≥ 1 and every component i with a root at i·k·β₀ of P_i(α₀, ·).
+//!
+//! Finitely many k: every root of P_i(α, ·) with Re λ ≥ 0, for α in the α-interval α₀, has
+//! |λ| < B_i (the a-priori modulus bound, [`super::bounds::modulus_bound`]), so only
+//! k·β₀ < B_i can hold a root, i.e. k ≤ B_i / inf β₀. For each such (i, k):
+//! - **excluded**: the interval enclosure of P_i(α₀, i·k·β₀) over the whole box (α₀ and β₀ are
+//!   intervals) does not contain 0 — there is no root at i·k·β for the true (α, β) in the box;
+//! - **matched**: the enclosure contains 0 and exactly one certified critical point of component
+//!   i (from a critical set complete beyond sup k·β₀) has its Krawczyk box meeting
+//!   α₀ × k·β₀; its certified crossing number t = −sign·m_i is t_{k,i}. (Meeting boxes that are not
+//!   separated: the invariant is that of a neighbourhood holding both points — an exact resonance,
+//!   or two points closer than their enclosures; for i = j, k = 1 it is the point itself.)
+//! - **not certified**: neither (no box meets, several do, the matched point has no certified
+//!   crossing, or the critical set of i could not be certified that far). Never guessed.
+
+use inari::Interval;
+use rug::Rational;
+
+use super::bounds::modulus_bound;
+use super::critical::Range;
+use super::report::{box_f64, certify_component, ComponentRun, Options};
+use hopfcert_certificate::critical::CriticalPointClaim;
+use hopfcert_charfn::RatInterval;
+use hopfcert_interval::{CInterval, RealScalar};
+use hopfcert_model::{exact_string, Model};
+
+/// What was proven about one (component, mode).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum ModeStatus {
+    /// 0 ∉ enclosure of P_i(α₀, i·k·β₀) over the box: no root there.
+    Excluded,
+    /// The critical point `n` of the component has its box meeting α₀ × k·β₀; `t` is its
+    /// certified crossing number.
+    Matched { n: usize, t: i64 },
+    /// Neither excluded nor matched (the reason says why).
+    NotCertified { reason: String },
+}
+
+/// One (component, mode) check.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct ModeCheck {
+    pub component: String,
+    pub k: u32,
+    #[serde(flatten)]
+    pub status: ModeStatus,
+}
+
+/// The resonance analysis at one critical point.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Resonances {
+    /// The component and index of the critical point analysed.
+    pub component: String,
+    pub n: usize,
+    /// Per component: every root with Re λ ≥ 0 at α ∈ α₀ has |λ| < this bound (exact string),
+    /// and the largest mode checked, k_max = ⌊bound / inf β₀⌋.
+    pub bounds: Vec<(String, String, u32)>,
+    /// Every (component, k ≤ k_max) with its status.
+    pub modes: Vec<ModeCheck>,
+}
+
+impl Resonances {
+    /// True iff every mode is excluded or matched (then [`Self::crossings`] is complete).
+    pub fn certified(&self) -> bool {
+        !self
+            .modes
+            .iter()
+            .any(|m| matches!(m.status, ModeStatus::NotCertified { .. }))
+    }
+
+    /// The (component, k, t_{k,i}) of every matched mode — the complete list of k-resonant
+    /// crossing numbers at the point when [`Self::certified`] holds.
+    pub fn crossings(&self) -> Vec<(String, u32, i64)> {
+        self.modes
+            .iter()
+            .filter_map(|m| match m.status {
+                ModeStatus::Matched { t, .. } => Some((m.component.clone(), m.k, t)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The reasons of the modes that are not certified.
+    pub fn problems(&self) -> Vec<String> {
+        self.modes
+            .iter()
+            .filter_map(|m| match &m.status {
+                ModeStatus::NotCertified { reason } => {
+                    Some(format!("{} k={}: {reason}", m.component, m.k))
+                }
+                _ => None,
+            })
+            .collect()
+    }
+}
+
+/// Why the analysis could not even start.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ResonanceError {
+    #[error("the critical point's box is unreadable or not positive")]
+    BadBox,
+    #[error("component {component}: no a-priori modulus bound: {reason}")]
+    NoBound { component: String, reason: String },
+    #[error("component {component}: {k_max} modes to check exceeds the limit {MAX_MODES}")]
+    TooManyModes { component: String, k_max: u64 },
+}
+
+/// The largest number of modes checked per component.
+pub const MAX_MODES: u64 = 10_000;
+
+fn rat(x: f64) -> Rational {
+    Rational::from_f64(x).unwrap_or_default()
+}
+
+/// Is P_i(α, i·k·β) ≠ 0 for every (α, β) in the box? (rigorous; `false` means "not excluded").
+pub fn excluded(p: &hopfcert_charfn::CharFn, alpha: Interval, beta: Interval, k: u32) -> bool {
+    let kb = Interval::try_from((k as f64, k as f64)).map(|ki| ki * beta);
+    let Ok(kb) = kb else { return false };
+    let lam = CInterval::new(<Interval as RealScalar>::zero(53), kb);
+    let v: CInterval = p.eval::<CInterval>(&alpha, &lam);
+    !v.contains_zero()
+}
+
+/// Every mode k ≥ 1 and component i with a possible root at i·k·β₀ at the critical point
+/// `point` (a certified claim of `point.component`), each excluded, matched to a certified
+/// critical point with its crossing number, or reported not certified (see the module doc).
+/// `runs` are already certified critical sets (with crossings) to reuse; a component's set is
+/// re-certified when it does not reach far enough in β.
+pub fn resonances(
+    model: &Model,
+    point: &CriticalPointClaim,
+    runs: &[ComponentRun],
+) -> Result<Resonances, ResonanceError> {
+    let bx = box_f64(point).ok_or(ResonanceError::BadBox)?;
+    let (alpha, beta) = (bx.alpha, bx.beta);
+    if !(alpha.inf() >= 0.0 && beta.inf() > 0.0) {
+        return Err(ResonanceError::BadBox);
+    }
+    let arange = RatInterval::new(rat(alpha.inf()), rat(alpha.sup()));
+    let mut bounds = Vec::new();
+    let mut modes = Vec::new();
+    for comp in &model.components {
+        let p = model.charfn(comp);
+        let b = modulus_bound(&p, &arange, &Rational::new()).map_err(|reason| {
+            ResonanceError::NoBound {
+                component: comp.name.clone(),
+                reason,
+            }
+        })?;
+        // k β ≥ k inf β₀ ≥ B ⇒ no root: k_max = ⌊B / inf β₀⌋ (exact rationals)
+        let q = Rational::from(&b / &rat(beta.inf()));
+        let k_max = q.floor().numer().to_u64().unwrap_or(u64::MAX);
+        if k_max > MAX_MODES {
+            return Err(ResonanceError::TooManyModes {
+                component: comp.name.clone(),
+                k_max,
+            });
+        }
+        let k_max = k_max as u32;
+        bounds.push((comp.name.clone(), exact_string(&b), k_max));
+        let mut fresh: Option<Result<ComponentRun, String>> = None;
+        for k in 1..=k_max {
+            if excluded(&p, alpha, beta, k) {
+                modes.push(ModeCheck {
+                    component: comp.name.clone(),
+                    k,
+                    status: ModeStatus::Excluded,
+                });
+                continue;
+            }
+            let kb = Interval::try_from((k as f64, k as f64))
+                .map(|ki| ki * beta)
+                .unwrap_or(beta);
+            let need = kb.sup() * (1.0 + 1e-9) + 1e-9;
+            let given = runs
+                .iter()
+                .find(|r| r.component == comp.name && r.set.complete_up_to >= need);
+            let run: Result<&ComponentRun, String> = match given {
+                Some(r) => Ok(r),
+                None => {
+                    let ok = matches!(&fresh, Some(Ok(r)) if r.set.complete_up_to >= need);
+                    if !ok {
+                        let opts = Options {
+                            digits: None,
+                            crossing: true,
+                        };
+                        fresh = Some(
+                            certify_component(model, comp, Range::BetaMax(need * 1.25), &opts)
+                                .map_err(|e| e.to_string()),
+                        );
+                    }
+                    match &fresh {
+                        Some(Ok(r)) => Ok(r),
+                        Some(Err(e)) => Err(e.clone()),
+                        None => Err("internal: no critical set".into()),
+                    }
+                }
+            };
+            let status = match run {
+                Err(e) => ModeStatus::NotCertified {
+                    reason: format!("critical set up to β = {need}: {e}"),
+                },
+                Ok(run) => match_point(run, alpha, kb),
+            };
+            modes.push(ModeCheck {
+                component: comp.name.clone(),
+                k,
+                status,
+            });
+        }
+    }
+    Ok(Resonances {
+        component: point.component.clone(),
+        n: point.n,
+        bounds,
+        modes,
+    })
+}
+
+fn match_point(run: &ComponentRun, alpha: Interval, kb: Interval) -> ModeStatus {
+    let hits: Vec<&CriticalPointClaim> = run
+        .points
+        .iter()
+        .filter(|c| {
+            box_f64(c).is_some_and(|b| {
+                !b.alpha.intersection(alpha).is_empty() && !b.beta.intersection(kb).is_empty()
+            })
+        })
+        .collect();
+    match hits.as_slice() {
+        [] => ModeStatus::NotCertified {
+            reason: format!(
+                "P(α₀, i k β₀) is not excluded by interval evaluation and no certified critical \
+                 point's box meets α ∈ [{}, {}], β ∈ [{}, {}]",
+                alpha.inf(),
+                alpha.sup(),
+                kb.inf(),
+                kb.sup()
+            ),
+        },
+        [c] => match &c.crossing {
+            Some(x) => ModeStatus::Matched {
+                n: c.n,
+                t: x.crossing_number,
+            },
+            None => ModeStatus::NotCertified {
+                reason: format!("critical point n = {} has no certified crossing", c.n),
+            },
+        },
+        _ => ModeStatus::NotCertified {
+            reason: format!(
+                "{} critical points' boxes meet the box; cannot match",
+                hits.len()
+            ),
+        },
+    }
+}

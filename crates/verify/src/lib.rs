@@ -1,0 +1,213 @@
+//! The independent checker behind `hopfcert verify` (trusted base).
+//!
+//! Depends only on `interval`, `charfn`, `model` (and `groups` for degree claims) — never on the
+//! code that found the answers (`spectrum`, `degree` search code). It re-parses the model text
+//! recorded in the certificate, rebuilds the characteristic functions, re-checks every claim from
+//! its recorded data, and checks that the contract's summary fields agree with the claims.
+//!
+//! Degree claims: the coefficients are re-checked by `degree::claim::check_claim` through twisted
+//! marks (fixed-point dimensions from characters — not the recurrence that produced them), the
+//! claim's α and mode-1 crossing number are tied to the certificate's critical-point claim, and
+//! its resonance record (every mode k below the a-priori frequency bound excluded by interval
+//! evaluation or matched to a critical point of the certificate) by [`degree`].
+
+pub mod critical;
+pub mod degree;
+pub mod roots;
+
+use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
+use hopfcert_model::Model;
+
+/// What a stage checker sees: the re-parsed model and the whole certificate.
+pub struct Context<'a> {
+    pub model: &'a Model,
+    pub cert: &'a Certificate,
+}
+
+/// The outcome of re-checking one claim.
+#[derive(Clone, Debug)]
+pub struct ClaimOutcome {
+    /// 0-based position in `claims`.
+    pub index: usize,
+    /// Short description (`critical_point V2 n=1`, …).
+    pub what: String,
+    /// `Err(reason)` if the claim failed.
+    pub result: Result<(), String>,
+}
+
+/// The outcome of verifying one certificate.
+#[derive(Clone, Debug, Default)]
+pub struct Report {
+    pub outcomes: Vec<ClaimOutcome>,
+    /// Failures that belong to no single claim (model text, summary fields).
+    pub errors: Vec<String>,
+}
+
+impl Report {
+    /// `true` iff every claim and every summary field verified.
+    pub fn ok(&self) -> bool {
+        self.errors.is_empty() && self.outcomes.iter().all(|o| o.result.is_ok())
+    }
+}
+
+/// A certificate that cannot even be read (exit code 2).
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    #[error("{0}")]
+    Io(String),
+    #[error("not a hopfcert certificate: {0}")]
+    Format(String),
+}
+
+/// Parses certificate JSON; `Err` if it is not JSON of the certificate format.
+pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
+    let cert: Certificate =
+        serde_json::from_str(text).map_err(|e| ReadError::Format(e.to_string()))?;
+    if cert.format != FORMAT {
+        return Err(ReadError::Format(format!(
+            "format is {:?}, expected {FORMAT:?}",
+            cert.format
+        )));
+    }
+    if cert.version != VERSION {
+        return Err(ReadError::Format(format!(
+            "version {} is not supported (expected {VERSION})",
+            cert.version
+        )));
+    }
+    Ok(cert)
+}
+
+fn describe(c: &Claim) -> String {
+    match c {
+        Claim::CriticalPoint(p) => format!("critical_point {} n={}", p.component, p.n),
+        Claim::CriticalSetComplete(p) => {
+            format!(
+                "critical_set_complete {} up to β = {}",
+                p.component, p.beta_max
+            )
+        }
+        Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
+        Claim::RootCount(_) => "root_count".to_string(),
+        Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
+    }
+}
+
+/// Ties a degree claim to the certificate's own critical-point claims: if the certificate holds
+/// the critical point (`component`, `n`) with a crossing, the degree claim's α must be that
+/// point's α-interval and its mode-1 crossing number on `component` must be that point's. `Err`
+/// with the reason on a mismatch; `Ok` when the certificate has no such point (nothing to tie).
+fn check_degree_against_points(
+    c: &hopfcert_certificate::degree::DegreeClaim,
+    ctx: &Context,
+) -> Result<(), String> {
+    let point = ctx.cert.claims.iter().find_map(|x| match x {
+        Claim::CriticalPoint(p) if p.component == c.component && p.n == c.n => Some(p),
+        _ => None,
+    });
+    let Some(p) = point else { return Ok(()) };
+    if p.alpha != c.alpha {
+        return Err(format!(
+            "α {:?} differs from the critical point's {:?}",
+            c.alpha, p.alpha
+        ));
+    }
+    if let Some(x) = &p.crossing {
+        let t: i64 = c
+            .components
+            .iter()
+            .filter(|r| r.component == c.component)
+            .flat_map(|r| r.crossings.iter())
+            .filter(|(k, _)| *k == 1)
+            .map(|(_, t)| *t)
+            .sum();
+        if t != x.crossing_number {
+            return Err(format!(
+                "mode-1 crossing number {t} on {} differs from the critical point's {}",
+                c.component, x.crossing_number
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The summary's `degree` list (when present) against the degree claims: each entry must be
+/// the summary entry of a degree claim of the certificate (same component and n), and
+/// `first_hopf` must hold exactly for the stability claim's first Hopf point.
+fn check_degree_summary(ctx: &Context) -> Vec<String> {
+    use hopfcert_certificate::degree::summary_entry;
+    let mut errs = Vec::new();
+    let Some(v) = ctx.cert.summary.get("degree") else {
+        return errs;
+    };
+    let Some(list) = v.as_array() else {
+        return vec!["degree is not a list".into()];
+    };
+    for (i, e) in list.iter().enumerate() {
+        let comp = e.get("component").and_then(|c| c.as_str()).unwrap_or("");
+        let n = e.get("n").and_then(|n| n.as_u64()).unwrap_or(0) as usize;
+        let hopf = e
+            .get("first_hopf")
+            .and_then(|h| h.as_bool())
+            .unwrap_or(false);
+        let is_first = ctx.cert.claims.iter().any(|x| {
+            matches!(x, Claim::Stability(s) if s.first_component == comp && s.first_n == Some(n))
+        });
+        if hopf != is_first {
+            errs.push(format!(
+                "degree[{i}] ({comp} n={n}): first_hopf = {hopf} disagrees with the stability claim"
+            ));
+        }
+        let claim = ctx.cert.claims.iter().find_map(|x| match x {
+            Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
+            _ => None,
+        });
+        match claim {
+            None => errs.push(format!("degree[{i}] ({comp} n={n}) has no degree claim")),
+            Some(d) if summary_entry(d, hopf) != *e => {
+                errs.push(format!("degree[{i}] ({comp} n={n}) differs from its claim"))
+            }
+            Some(_) => {}
+        }
+    }
+    errs
+}
+
+/// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
+/// problem becomes a failed claim or an error in the report.
+pub fn verify_certificate(cert: &Certificate) -> Report {
+    let mut report = Report::default();
+    let model =
+        match hopfcert_model::parse_str(&cert.model.source_toml, "certificate model.source_toml") {
+            Ok(m) => m,
+            Err(e) => {
+                report
+                    .errors
+                    .push(format!("the recorded model does not parse: {e}"));
+                return report;
+            }
+        };
+    let ctx = Context {
+        model: &model,
+        cert,
+    };
+    for (index, claim) in cert.claims.iter().enumerate() {
+        let result = match claim {
+            Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
+            Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
+            Claim::Stability(c) => critical::check_stability(c, &ctx),
+            Claim::RootCount(c) => roots::check_root_count(c, &model),
+            Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
+                .and_then(|()| check_degree_against_points(c, &ctx))
+                .and_then(|()| degree::check_resonance(c, &ctx)),
+        };
+        report.outcomes.push(ClaimOutcome {
+            index,
+            what: describe(claim),
+            result,
+        });
+    }
+    report.errors.extend(critical::check_summary(&ctx));
+    report.errors.extend(check_degree_summary(&ctx));
+    report
+}

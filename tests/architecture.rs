@@ -1,0 +1,199 @@
+//! The crate graph is the pipeline: every "Architecture invariant:" line of ARCHITECTURE.md that
+//! speaks about dependencies is checked here against the workspace manifests (normal
+//! dependencies, followed transitively through the workspace crates).
+//!
+//! Two forms are understood (crate names in backticks):
+//! - "Architecture invariant: `A` never depends on `B`, `C`, …" — no path A → … → B;
+//! - "Architecture invariant: `A` depends only on `B`, `C`, …" — every workspace crate and every
+//!   external crate that A reaches through workspace crates is listed (or is A itself).
+//!
+//! Other invariant lines (about code, not the graph) must say so with "(code)" and are listed
+//! only.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// name → (workspace dependencies, external dependencies), normal `[dependencies]` only.
+type Graph = BTreeMap<String, (BTreeSet<String>, BTreeSet<String>)>;
+
+fn manifest(path: &Path) -> toml::Table {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text.parse::<toml::Table>()
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn add_package(graph: &mut Graph, m: &toml::Table) {
+    let name = m["package"]["name"]
+        .as_str()
+        .expect("package.name")
+        .to_string();
+    let mut ws = BTreeSet::new();
+    let mut ext = BTreeSet::new();
+    if let Some(deps) = m.get("dependencies").and_then(|d| d.as_table()) {
+        for (k, v) in deps {
+            let is_path = v.as_table().is_some_and(|t| t.contains_key("path"));
+            if is_path {
+                ws.insert(k.clone());
+            } else {
+                ext.insert(k.clone());
+            }
+        }
+    }
+    graph.insert(name, (ws, ext));
+}
+
+fn workspace_graph() -> Graph {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut graph = Graph::new();
+    add_package(&mut graph, &manifest(&root.join("Cargo.toml")));
+    for entry in std::fs::read_dir(root.join("crates")).expect("crates/") {
+        let dir = entry.expect("entry").path();
+        let m = dir.join("Cargo.toml");
+        if m.exists() {
+            add_package(&mut graph, &manifest(&m));
+        }
+    }
+    graph
+}
+
+/// Every crate (workspace and external) reachable from `from` through workspace crates.
+fn reach(graph: &Graph, from: &str) -> BTreeSet<String> {
+    let mut seen = BTreeSet::new();
+    let mut todo = vec![from.to_string()];
+    while let Some(c) = todo.pop() {
+        let Some((ws, ext)) = graph.get(&c) else {
+            continue;
+        };
+        for d in ws {
+            if seen.insert(d.clone()) {
+                todo.push(d.clone());
+            }
+        }
+        seen.extend(ext.iter().cloned());
+    }
+    seen
+}
+
+fn backticked(s: &str) -> Vec<String> {
+    s.split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
+}
+
+#[derive(Debug)]
+enum Rule {
+    Never(String, Vec<String>),
+    Only(String, Vec<String>),
+}
+
+fn invariants() -> Vec<Rule> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md");
+    let text = std::fs::read_to_string(&path).expect("ARCHITECTURE.md");
+    let mut rules = Vec::new();
+    for line in text.lines() {
+        let Some(rest) = line.split("Architecture invariant:").nth(1) else {
+            continue;
+        };
+        if rest.contains("(code)") {
+            continue;
+        }
+        let (form, split) = if rest.contains("never depends on") {
+            ("never", "never depends on")
+        } else if rest.contains("depends only on") {
+            ("only", "depends only on")
+        } else {
+            panic!("ARCHITECTURE.md: an invariant line this test cannot read: {line:?}");
+        };
+        let (head, tail) = rest.split_once(split).expect("split");
+        let subject = backticked(head);
+        assert_eq!(subject.len(), 1, "one subject crate in {line:?}");
+        let objects = backticked(tail);
+        assert!(!objects.is_empty(), "no crates named in {line:?}");
+        let s = subject[0].clone();
+        rules.push(if form == "never" {
+            Rule::Never(s, objects)
+        } else {
+            Rule::Only(s, objects)
+        });
+    }
+    rules
+}
+
+#[test]
+fn the_invariants_of_architecture_md_hold() {
+    let graph = workspace_graph();
+    let rules = invariants();
+    assert!(
+        rules.len() >= 5,
+        "ARCHITECTURE.md should state the crate boundaries ({} dependency invariants found)",
+        rules.len()
+    );
+    let mut broken = Vec::new();
+    for r in &rules {
+        match r {
+            Rule::Never(a, bs) => {
+                assert!(graph.contains_key(a), "unknown crate `{a}` in an invariant");
+                let got = reach(&graph, a);
+                for b in bs {
+                    if got.contains(b) {
+                        broken.push(format!("`{a}` depends on `{b}`"));
+                    }
+                }
+            }
+            Rule::Only(a, allowed) => {
+                assert!(graph.contains_key(a), "unknown crate `{a}` in an invariant");
+                for d in reach(&graph, a) {
+                    if !allowed.contains(&d) {
+                        broken.push(format!("`{a}` depends on `{d}`, which is not allowed"));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        broken.is_empty(),
+        "architecture invariants broken:\n{}",
+        broken.join("\n")
+    );
+}
+
+#[test]
+fn the_checker_links_no_search_simulation_plotting_or_cli_crate() {
+    let graph = workspace_graph();
+    let got = reach(&graph, "hopfcert-verify");
+    for bad in [
+        "hopfcert-spectrum",
+        "hopfcert-simulate",
+        "hopfcert",
+        "plotters",
+        "indicatif",
+        "clap",
+    ] {
+        assert!(!got.contains(bad), "hopfcert-verify reaches {bad}");
+    }
+}
+
+#[test]
+fn the_crate_graph_is_acyclic() {
+    let graph = workspace_graph();
+    for name in graph.keys() {
+        assert!(
+            !reach(&graph, name).contains(name),
+            "{name} depends on itself through a cycle"
+        );
+    }
+}
+
+/// The test can fail: a graph with a forbidden edge is caught by the same rules.
+#[test]
+fn a_forbidden_edge_is_detected() {
+    let mut graph = workspace_graph();
+    graph
+        .get_mut("hopfcert-certificate")
+        .expect("certificate crate")
+        .0
+        .insert("hopfcert-spectrum".into());
+    assert!(reach(&graph, "hopfcert-verify").contains("hopfcert-spectrum"));
+}
