@@ -371,7 +371,9 @@ fn resonance_record_is_rechecked() {
     let fails = |claim: hopfcert::certificate::degree::DegreeClaim, what: &str| {
         let mut c = cert.clone();
         c.claims[idx] = Claim::Degree(claim);
-        c.summary.remove("degree");
+        if let Some(s) = c.summary.spectrum_mut() {
+            s.degree = None;
+        }
         let r = hopfcert::verify::verify_certificate(&c);
         assert!(!r.ok(), "{what} was accepted");
     };
@@ -412,7 +414,9 @@ fn resonance_record_is_rechecked() {
     fails(bad, "unproven frequency bound");
     // the untouched claim still verifies without its summary entry
     let mut c = cert.clone();
-    c.summary.remove("degree");
+    if let Some(s) = c.summary.spectrum_mut() {
+        s.degree = None;
+    }
     assert!(hopfcert::verify::verify_certificate(&c).ok());
 }
 

@@ -107,8 +107,11 @@ fn cli_certify_roots_json_is_a_certificate() {
     assert_eq!(code, 0, "{err}");
     let cert: Certificate = serde_json::from_str(&out).unwrap();
     assert_eq!(cert.format, "hopfcert-certificate");
-    assert_eq!(cert.summary["certified"], true);
-    let n = cert.summary["count"].as_u64().unwrap();
+    let hopfcert::certificate::Summary::RootCount(summary) = &cert.summary else {
+        panic!("not a root-count summary: {:?}", cert.summary)
+    };
+    assert!(summary.certified);
+    let n = summary.count;
     assert_eq!(n, claim("V2", "20", "-1,3,-6,6").count);
     // verify from the certificate alone: re-parse the recorded model text
     let m = hopfcert::model::parse_str(&cert.model.source_toml, "certificate").unwrap();

@@ -31,7 +31,7 @@ fn stability_certificate(m: &Model) -> (Certificate, hopfcert::spectrum::stabili
         cert.claims.push(Claim::RootCount(r.clone()));
     }
     for run in &st.runs {
-        run.add_to(&mut cert);
+        hopfcert::workflow::certify::add_run(&mut cert, run);
     }
     cert.claims.push(Claim::Stability(st.claim.clone()));
     (cert, st)

@@ -49,7 +49,7 @@ fn random_edits_never_panic() {
             .push(hopfcert::certificate::Claim::RootCount(r.clone()));
     }
     for run in &st.runs {
-        run.add_to(&mut cert);
+        hopfcert::workflow::certify::add_run(&mut cert, run);
     }
     cert.claims
         .push(hopfcert::certificate::Claim::Stability(st.claim.clone()));

@@ -22,12 +22,18 @@ fn certificate(component: &str, count: usize, digits: Option<u32>) -> Certificat
     )
     .unwrap();
     let mut cert = Certificate::new(&m);
-    run.add_to(&mut cert);
-    cert.summary.insert(
-        "complete_up_to_beta".into(),
-        serde_json::Value::String(run.completeness.beta_max.clone()),
-    );
+    hopfcert::workflow::certify::add_run(&mut cert, &run);
+    if let Some(s) = cert.summary.spectrum_mut() {
+        s.complete_up_to_beta = Some(run.completeness.beta_max.clone());
+    }
     cert
+}
+
+/// `cert` with its JSON edited by `edit` (the summary fields are typed; a tampered file is text).
+fn edited(cert: &Certificate, edit: impl FnOnce(&mut serde_json::Value)) -> Certificate {
+    let mut v = serde_json::to_value(cert).unwrap();
+    edit(&mut v);
+    serde_json::from_value(v).unwrap()
 }
 
 fn verifies(cert: &Certificate) -> bool {
@@ -127,11 +133,13 @@ fn altered_derivative_enclosure_fails() {
 
 #[test]
 fn summary_disagreeing_with_claims_fails() {
-    let mut c = certificate("V2", 2, None);
-    c.summary["critical_points"][0]["alpha"][0] = serde_json::json!("5");
+    let c = edited(&certificate("V2", 2, None), |v| {
+        v["critical_points"][0]["alpha"][0] = serde_json::json!("5")
+    });
     assert!(!verifies(&c));
-    let mut c = certificate("V2", 2, None);
-    c.summary["complete_up_to_beta"] = serde_json::json!("1000");
+    let c = edited(&certificate("V2", 2, None), |v| {
+        v["complete_up_to_beta"] = serde_json::json!("1000")
+    });
     assert!(!verifies(&c));
 }
 
@@ -164,10 +172,9 @@ fn cover_tampering_fails() {
         .position(|x| matches!(x, Claim::CriticalPoint(p) if p.n == 2))
         .unwrap();
     c.claims.remove(k);
-    c.summary["critical_points"]
-        .as_array_mut()
-        .unwrap()
-        .remove(1);
+    let c = edited(&c, |v| {
+        v["critical_points"].as_array_mut().unwrap().remove(1);
+    });
     assert!(!verifies(&c));
 }
 

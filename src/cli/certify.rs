@@ -5,12 +5,13 @@ use std::path::Path;
 use super::*;
 use hopfcert::certificate::Certificate;
 use hopfcert::model::{self, Model};
-use hopfcert::spectrum::report::{certify_component, ComponentRun, Options};
-use hopfcert::spectrum::stability::{certify_stability, Stability, StabilityError};
+use hopfcert::spectrum::report::{ComponentRun, Options};
+use hopfcert::spectrum::stability::Stability;
 use hopfcert::spectrum::Range;
-
-/// Default number of critical points per component when neither `--count` nor `--beta-max` is given.
-pub const DEFAULT_COUNT: usize = 12;
+use hopfcert::workflow::certify::{
+    certify_all, certify_critical, certify_stability, write_certificate, AllOptions, AllOutcome,
+    Degrees, DEFAULT_COUNT,
+};
 
 /// Runs a `certify` subcommand; returns the exit code.
 pub fn run(cmd: CertifyCommand) -> i32 {
@@ -119,14 +120,11 @@ pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
 /// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
 /// on failure.
 pub fn emit(cert: &Certificate, output: Option<&Path>, json: bool) -> Result<(), i32> {
-    let text = cert.to_json();
     if let Some(path) = output {
-        if let Err(e) = std::fs::write(path, format!("{text}\n")) {
-            return Err(bad_input(format!("cannot write {}: {e}", path.display())));
-        }
+        write_certificate(cert, path).map_err(workflow_error)?;
     }
     if json {
-        println!("{text}");
+        println!("{}", cert.to_json());
     }
     Ok(())
 }
@@ -144,110 +142,34 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
         Ok(r) => r,
         Err(e) => return bad_input(e),
     };
-    if let Some(d) = a.digits {
-        if d == 0 || d > 2000 {
-            return bad_input(format!("--digits must be between 1 and 2000, got {d}"));
-        }
-    }
     let opts = Options {
         digits: a.digits,
         crossing: with_crossing,
     };
-    let run = match certify_component(&m, &comp, range, &opts) {
-        Ok(r) => r,
-        Err(e @ hopfcert::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
-        Err(e) => {
-            eprintln!("hopfcert: component {}: {e}", comp.name);
-            return EXIT_NOT_CERTIFIED;
-        }
+    let out = match certify_critical(&m, &comp, range, &opts) {
+        Ok(o) => o,
+        Err(e) => return workflow_error(e),
     };
-    let mut cert = Certificate::new(&m);
-    run.add_to(&mut cert);
-    cert.summary.insert(
-        "complete_up_to_beta".into(),
-        serde_json::Value::String(run.completeness.beta_max.clone()),
-    );
-    if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
+    if let Err(code) = emit(&out.certificate, a.output.as_deref(), a.json) {
         return code;
     }
     if !a.json {
         println!("model {}", m.name);
-        print!("{}", component_table(&run, with_crossing));
+        print!("{}", component_table(&out.run, with_crossing));
     }
-    let short = matches!(range, Range::Count(n) if run.points.len() < n);
-    if short {
+    if out.short {
         eprintln!(
             "hopfcert: only {} critical point(s) of {} exist with β ≤ {} (searched range)",
-            run.points.len(),
+            out.run.points.len(),
             comp.name,
-            run.completeness.beta_max
+            out.run.completeness.beta_max
         );
     }
-    if run.problems.is_empty() && !short {
-        EXIT_OK
-    } else {
-        EXIT_NOT_CERTIFIED
-    }
+    exit_code(out.certified())
 }
 
 /// Default certificate path of `certify all`.
 pub const DEFAULT_CERTIFICATE: &str = "hopfcert-certificate.json";
-
-/// Adds every component's critical set, and the stability proof when there is one, to `cert`.
-fn add_runs(cert: &mut Certificate, runs: &[ComponentRun]) {
-    let mut by = serde_json::Map::new();
-    let mut min: Option<(f64, String)> = None;
-    for run in runs {
-        run.add_to(cert);
-        by.insert(
-            run.component.clone(),
-            serde_json::Value::String(run.completeness.beta_max.clone()),
-        );
-        if min
-            .as_ref()
-            .is_none_or(|(b, _)| run.set.complete_up_to < *b)
-        {
-            min = Some((run.set.complete_up_to, run.completeness.beta_max.clone()));
-        }
-    }
-    if let Some((_, b)) = min {
-        cert.summary
-            .insert("complete_up_to_beta".into(), serde_json::Value::String(b));
-    }
-    cert.summary.insert(
-        "complete_up_to_beta_by_component".into(),
-        serde_json::Value::Object(by),
-    );
-}
-
-fn add_stability(cert: &mut Certificate, st: &Stability) {
-    use hopfcert::certificate::Claim;
-    for r in &st.root_claims {
-        cert.claims.push(Claim::RootCount(r.clone()));
-    }
-    add_runs(cert, &st.runs);
-    cert.claims.push(Claim::Stability(st.claim.clone()));
-    let c = &st.claim;
-    cert.summary.insert(
-        "stable_for_alpha_below".into(),
-        serde_json::json!(c.alpha_hat),
-    );
-    cert.summary.insert(
-        "first_component".into(),
-        serde_json::json!(c.first_component),
-    );
-    cert.summary
-        .insert("certified".into(), serde_json::json!(true));
-    cert.summary
-        .insert("loss".into(), serde_json::json!(c.loss));
-    cert.summary.insert(
-        "alpha_zero_included".into(),
-        serde_json::json!(c.base_alpha.is_none()),
-    );
-    if let Some(n) = c.first_n {
-        cert.summary.insert("first_n".into(), serde_json::json!(n));
-    }
-}
 
 fn stability_text(st: &Stability) -> String {
     let c = &st.claim;
@@ -296,38 +218,24 @@ fn stability_text(st: &Stability) -> String {
     out
 }
 
-fn not_certified_doc(m: &Model, e: &StabilityError) -> Certificate {
-    let mut cert = Certificate::new(m);
-    cert.summary
-        .insert("certified".into(), serde_json::json!(false));
-    cert.summary
-        .insert("reason".into(), serde_json::json!(e.to_string()));
-    cert
-}
-
 fn stability(a: StabilityArgs) -> i32 {
     let m = match load(a.model.as_deref()) {
         Ok(m) => m,
         Err(code) => return code,
     };
-    match certify_stability(&m, DEFAULT_COUNT) {
+    let out = certify_stability(&m);
+    if let Err(code) = emit(&out.certificate, a.output.as_deref(), a.json) {
+        return code;
+    }
+    match &out.result {
         Ok(st) => {
-            let mut cert = Certificate::new(&m);
-            add_stability(&mut cert, &st);
-            if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
-                return code;
-            }
             if !a.json {
                 println!("model {}", m.name);
-                print!("{}", stability_text(&st));
+                print!("{}", stability_text(st));
             }
             EXIT_OK
         }
         Err(e) => {
-            let cert = not_certified_doc(&m, &e);
-            if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
-                return code;
-            }
             eprintln!("hopfcert: stability {e}");
             EXIT_NOT_CERTIFIED
         }
@@ -340,200 +248,111 @@ fn all(a: AllArgs) -> i32 {
         Ok(m) => m,
         Err(code) => return code,
     };
-    let mut cert = Certificate::new(&m);
-    let mut text = format!("model {}\n", m.name);
-    let mut code = EXIT_OK;
-    let mut first_hopf: Option<(String, usize)> = None;
-    let runs: Vec<ComponentRun> = match certify_stability(&m, DEFAULT_COUNT) {
-        Ok(st) => {
-            add_stability(&mut cert, &st);
-            text.push_str(&stability_text(&st));
-            first_hopf = st
-                .claim
-                .first_n
-                .map(|n| (st.claim.first_component.clone(), n));
-            st.runs
-        }
-        Err(e) => {
-            code = EXIT_NOT_CERTIFIED;
-            text.push_str(&format!("stability: {e}\n"));
-            cert.summary
-                .insert("certified".into(), serde_json::json!(false));
-            cert.summary
-                .insert("reason".into(), serde_json::json!(e.to_string()));
-            let opts = Options {
-                digits: None,
-                crossing: true,
-            };
-            let mut runs = Vec::new();
-            for comp in &m.components {
-                match certify_component(&m, comp, Range::Count(DEFAULT_COUNT), &opts) {
-                    Ok(r) => runs.push(r),
-                    Err(e) => text.push_str(&format!("component {}: {e}\n", comp.name)),
-                }
-            }
-            add_runs(&mut cert, &runs);
-            runs
-        }
-    };
-    text.push('\n');
-    for run in &runs {
-        text.push_str(&component_table(run, true));
-        if !run.problems.is_empty() {
-            code = EXIT_NOT_CERTIFIED;
-        }
-    }
-    if let Err(e) = add_degrees(&m, &runs, first_hopf.as_ref(), &mut cert, &mut text) {
-        text.push_str(&format!("degree: not certified: {e}\n"));
-        code = EXIT_NOT_CERTIFIED;
-    }
+    let out = certify_all(&m, &AllOptions::default());
     let path = a
         .output
         .clone()
         .unwrap_or_else(|| std::path::PathBuf::from(DEFAULT_CERTIFICATE));
-    if let Err(c) = emit(&cert, Some(&path), a.json) {
+    if let Err(c) = emit(&out.certificate, Some(&path), a.json) {
         return c;
     }
     if !a.json {
-        print!("{text}");
+        print!("{}", all_text(&m, &out));
         println!(
             "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
             path.display(),
-            cert.claims.len(),
+            out.certificate.claims.len(),
             path.display()
         );
         println!("time: {:.3} s", t0.elapsed().as_secs_f64());
     }
-    code
+    exit_code(out.certified())
 }
 
-/// The summary entry of a degree claim (`degree[...]` in the JSON): its own data, so `verify`
-/// can compare the two.
-pub fn degree_summary_entry(
-    c: &hopfcert::certificate::degree::DegreeClaim,
-    first_hopf: bool,
-) -> serde_json::Value {
-    hopfcert::certificate::degree::summary_entry(c, first_hopf)
+/// The human text of `certify all`.
+fn all_text(m: &Model, out: &AllOutcome) -> String {
+    let mut text = format!("model {}\n", m.name);
+    match &out.stability {
+        Ok(st) => text.push_str(&stability_text(st)),
+        Err(e) => text.push_str(&format!("stability: {e}\n")),
+    }
+    for (c, e) in &out.run_errors {
+        text.push_str(&format!("component {c}: {e}\n"));
+    }
+    text.push('\n');
+    for run in &out.runs {
+        text.push_str(&component_table(run, true));
+    }
+    text.push_str(&degrees_text(&out.degrees));
+    text
 }
 
-/// Adds the degree claims of the first critical point (by β) of each component and of the first
-/// Hopf point to `cert`, with the summary's `degree` list, and their text to `text`. Models
-/// without a network get a note and no claim. `Err` (not certified) on the first point whose
-/// crossings or resonances cannot be certified; the claims of the other points are kept.
-fn add_degrees(
-    m: &Model,
-    runs: &[ComponentRun],
-    first_hopf: Option<&(String, usize)>,
-    cert: &mut Certificate,
-    text: &mut String,
-) -> Result<(), String> {
-    use hopfcert::certificate::Claim;
-    use hopfcert::degree::classify::SymmetricSystem;
-    use hopfcert::workflow::at_point::degree_at_point;
-    let Some(net) = m.network.as_ref() else {
-        text.push_str("\ndegree: the model has no [network]; no symmetry classification\n");
-        return Ok(());
+/// The human text of the degree part of `certify all`.
+fn degrees_text(d: &Degrees) -> String {
+    let (group_order, with_first_hopf, points) = match d {
+        Degrees::NoNetwork => {
+            return "\ndegree: the model has no [network]; no symmetry classification\n".into()
+        }
+        Degrees::Failed(e) => return format!("degree: not certified: {e}\n"),
+        Degrees::Points {
+            group_order,
+            with_first_hopf,
+            points,
+        } => (group_order, with_first_hopf, points),
     };
-    let sys = SymmetricSystem::new(net.agents, &net.generators).map_err(|e| e.to_string())?;
-    let mut points: Vec<&hopfcert::certificate::critical::CriticalPointClaim> = Vec::new();
-    for run in runs {
-        if let Some(p) = run.points.first() {
-            points.push(p);
-        }
-    }
-    if let Some((c, n)) = first_hopf {
-        if let Some(p) = runs
-            .iter()
-            .filter(|r| r.component == *c)
-            .flat_map(|r| r.points.iter())
-            .find(|p| p.n == *n)
-        {
-            if !points
-                .iter()
-                .any(|q| q.component == p.component && q.n == p.n)
-            {
-                points.push(p);
-            }
-        }
-    }
-    text.push_str(&format!(
-        "\ndegree (Γ = Γ0 × Z2 of order {}; ω_G at the first critical point of each component{}):\n",
-        sys.degrees.group.order(),
-        if first_hopf.is_some() {
+    let mut text = format!(
+        "\ndegree (Γ = Γ0 × Z2 of order {group_order}; ω_G at the first critical point of each component{}):\n",
+        if *with_first_hopf {
             " and at the first Hopf point"
         } else {
             ""
         }
-    ));
-    let mut entries = Vec::new();
-    let mut failure: Option<String> = None;
+    );
     for p in points {
-        let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
-        // a resonance matched to a point outside this certificate's critical sets could not be
-        // re-checked by `verify`: report it as not certified here
-        let in_cert = |c: &str, n: usize| {
-            cert.claims
-                .iter()
-                .any(|x| matches!(x, Claim::CriticalPoint(q) if q.component == c && q.n == n))
-        };
-        let result = degree_at_point(m, &sys, p, runs, 1).and_then(|d| {
-            for mode in &d.resonances.modes {
-                if let hopfcert::spectrum::resonance::ModeStatus::Matched { n, .. } = mode.status {
-                    if !in_cert(&mode.component, n) {
-                        return Err(format!(
-                            "resonance {} k={} matches {} n = {n}, beyond the certified critical sets",
-                            mode.component, mode.k, mode.component
-                        ));
-                    }
-                }
-            }
-            Ok(d)
-        });
-        match result {
-            Ok(d) => {
-                let omega = crate::cli::degree::format_sum(
-                    d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())),
-                );
-                let res = d.resonances.crossings();
-                text.push_str(&format!(
-                    "  {} n = {}{}: crossings {:?}; ω_G = {}\n",
-                    p.component,
-                    p.n,
-                    if is_hopf { " (first Hopf point)" } else { "" },
-                    res,
-                    if d.claim.invariant_known {
-                        omega
-                    } else {
-                        "not determined (a zero-mode sign is unknown)".into()
-                    }
-                ));
-                if is_hopf {
-                    for o in d.classification.orbit_types.iter().filter(|o| o.maximal) {
-                        text.push_str(&format!(
-                            "      maximal ({}), coefficient {}\n",
-                            o.name, o.coeff
-                        ));
-                        if let Some(pat) = &o.pattern {
-                            text.push_str(&format!("        pattern: {}\n", pat.text));
-                        }
-                    }
-                }
-                entries.push(degree_summary_entry(&d.claim, is_hopf));
-                cert.claims.push(Claim::Degree(d.claim));
-            }
-            Err(e) => {
-                text.push_str(&format!(
-                    "  {} n = {}: not certified: {e}\n",
-                    p.component, p.n
-                ));
-                failure.get_or_insert(format!("{} n = {}: {e}", p.component, p.n));
+        match &p.result {
+            Ok(d) => text.push_str(&point_degree_text(p.first_hopf, &p.component, p.n, d)),
+            Err(e) => text.push_str(&format!(
+                "  {} n = {}: not certified: {e}\n",
+                p.component, p.n
+            )),
+        }
+    }
+    if let Some(e) = d.failure() {
+        text.push_str(&format!("degree: not certified: {e}\n"));
+    }
+    text
+}
+
+fn point_degree_text(
+    is_hopf: bool,
+    component: &str,
+    n: usize,
+    d: &hopfcert::workflow::at_point::PointDegree,
+) -> String {
+    let omega =
+        crate::cli::degree::format_sum(d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())));
+    let mut text = format!(
+        "  {} n = {}{}: crossings {:?}; ω_G = {}\n",
+        component,
+        n,
+        if is_hopf { " (first Hopf point)" } else { "" },
+        d.resonances.crossings(),
+        if d.claim.invariant_known {
+            omega
+        } else {
+            "not determined (a zero-mode sign is unknown)".into()
+        }
+    );
+    if is_hopf {
+        for o in d.classification.orbit_types.iter().filter(|o| o.maximal) {
+            text.push_str(&format!(
+                "      maximal ({}), coefficient {}\n",
+                o.name, o.coeff
+            ));
+            if let Some(pat) = &o.pattern {
+                text.push_str(&format!("        pattern: {}\n", pat.text));
             }
         }
     }
-    cert.summary
-        .insert("degree".into(), serde_json::Value::Array(entries));
-    match failure {
-        Some(e) => Err(e),
-        None => Ok(()),
-    }
+    text
 }

@@ -27,7 +27,7 @@ pub fn run(args: DegreeCommand) -> i32 {
 }
 
 /// Parses `NAME:K:T`.
-fn parse_crossing(s: &str) -> Result<(String, u32, i64), String> {
+fn parse_crossing(s: &str) -> Result<hopfcert::workflow::classify::GivenCrossing, String> {
     let parts: Vec<&str> = s.split(':').collect();
     if parts.len() != 3 {
         return Err(format!(
@@ -42,7 +42,11 @@ fn parse_crossing(s: &str) -> Result<(String, u32, i64), String> {
     let t: i64 = parts[2]
         .parse()
         .map_err(|_| format!("--crossing {s}: the crossing number T must be an integer"))?;
-    Ok((parts[0].to_string(), k, t))
+    Ok(hopfcert::workflow::classify::GivenCrossing {
+        component: parts[0].to_string(),
+        k,
+        t,
+    })
 }
 
 fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
@@ -60,23 +64,17 @@ fn parse_alpha(s: &str) -> Result<(rug::Rational, rug::Rational), String> {
 }
 
 fn classify(a: &ClassifyArgs) -> i32 {
-    use hopfcert::degree::classify::SymmetricSystem;
+    use hopfcert::workflow::classify::symmetric_system;
     let model = match hopfcert::model::load_or_default(a.model.as_deref()) {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };
-    let Some(net) = model.network.as_ref() else {
-        return bad_input(format!(
-            "model {}: the classification needs a [network] (the symmetry of the agents)",
-            model.name
-        ));
-    };
     if a.kappa == 0 {
         return bad_input("--kappa must be at least 1");
     }
-    let sys = match SymmetricSystem::new(net.agents, &net.generators) {
+    let sys = match symmetric_system(&model) {
         Ok(s) => s,
-        Err(e) => return internal(e),
+        Err(e) => return workflow_error(e),
     };
     match &a.component {
         Some(name) => classify_certified(a, &model, &sys, name, a.n.unwrap_or(0)),
@@ -92,80 +90,11 @@ fn classify_certified(
     name: &str,
     n: usize,
 ) -> i32 {
-    use hopfcert::spectrum::report::{certify_component, Options};
-    use hopfcert::spectrum::resonance::resonances;
-    let comp = match model.component(name) {
-        Ok(c) => c.clone(),
-        Err(e) => return bad_input(format!("--component: {e}")),
+    let pc = match hopfcert::workflow::classify::classify_at_point(model, sys, name, n, a.kappa) {
+        Ok(p) => p,
+        Err(e) => return workflow_error(e),
     };
-    if n == 0 {
-        return bad_input(
-            "--n must be at least 1 (critical points are numbered from 1 by increasing β)",
-        );
-    }
-    if n > 100_000 {
-        return bad_input(format!("--n {n} is too large (at most 100000)"));
-    }
-    let opts = Options {
-        digits: None,
-        crossing: true,
-    };
-    let run = match certify_component(model, &comp, hopfcert::spectrum::Range::Count(n), &opts) {
-        Ok(r) => r,
-        Err(e @ hopfcert::spectrum::CriticalError::BadRequest(_)) => return bad_input(e),
-        Err(e) => {
-            eprintln!("hopfcert: component {}: {e}", comp.name);
-            return EXIT_NOT_CERTIFIED;
-        }
-    };
-    let Some(point) = run.points.iter().find(|p| p.n == n).cloned() else {
-        eprintln!(
-            "hopfcert: not certified: component {} has only {} critical point(s) with β ≤ {}",
-            comp.name,
-            run.points.len(),
-            run.completeness.beta_max
-        );
-        return EXIT_NOT_CERTIFIED;
-    };
-    if point.crossing.is_none() {
-        let why: Vec<&str> = run
-            .problems
-            .iter()
-            .filter(|(k, _)| *k == n)
-            .map(|(_, w)| w.as_str())
-            .collect();
-        eprintln!(
-            "hopfcert: not certified: the crossing at {} n = {n} is not certified: {}",
-            comp.name,
-            why.join("; ")
-        );
-        return EXIT_NOT_CERTIFIED;
-    }
-    let res = match resonances(model, &point, std::slice::from_ref(&run)) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!(
-                "hopfcert: not certified: resonances at {} n = {n}: {e}",
-                comp.name
-            );
-            return EXIT_NOT_CERTIFIED;
-        }
-    };
-    if !res.certified() {
-        for p in res.problems() {
-            eprintln!("hopfcert: not certified: resonance {p}");
-        }
-        return EXIT_NOT_CERTIFIED;
-    }
-    let given = res.crossings();
-    let cp = match hopfcert::degree::claim::crossings_of(model, sys, &point.alpha, &given) {
-        Ok(c) => c,
-        Err(e) => return internal(e),
-    };
-    let cl = match sys.classify(&cp, a.kappa) {
-        Ok(c) => c,
-        Err(e) => return internal(e),
-    };
+    let (point, res, cp, cl) = (&pc.point, &pc.resonances, &pc.crossings, &pc.classification);
     let alpha_text = format!("[{}, {}]", point.alpha[0], point.alpha[1]);
     if a.json {
         let doc = json!({
@@ -183,7 +112,7 @@ fn classify_certified(
     }
     outln!(
         "critical point {} n = {n}: α₀ ∈ {alpha_text}, β₀ ∈ [{}, {}], crossing number {}",
-        comp.name,
+        point.component,
         point.beta[0],
         point.beta[1],
         point
@@ -192,6 +121,14 @@ fn classify_certified(
             .map(|x| x.crossing_number)
             .unwrap_or(0)
     );
+    outln!("{}", resonance_text(res).trim_end());
+    print_classification(model, sys, cp, cl, &alpha_text);
+    EXIT_OK
+}
+
+/// One line per component: the frequency bound, the modes checked, and the matched ones.
+fn resonance_text(res: &hopfcert::spectrum::resonance::Resonances) -> String {
+    let mut out = String::new();
     for (c, b, k) in &res.bounds {
         let hits: Vec<String> = res
             .modes
@@ -204,17 +141,16 @@ fn classify_certified(
                 _ => None,
             })
             .collect();
-        outln!(
-            "  resonances on {c}: |λ| < {b} for Re λ ≥ 0, modes k ≤ {k} checked; {}",
+        out.push_str(&format!(
+            "  resonances on {c}: |λ| < {b} for Re λ ≥ 0, modes k ≤ {k} checked; {}\n",
             if hits.is_empty() {
                 "all excluded".to_string()
             } else {
                 hits.join(", ")
             }
-        );
+        ));
     }
-    print_classification(model, sys, &cp, &cl, &alpha_text);
-    EXIT_OK
+    out
 }
 
 /// `--alpha A --crossing NAME:K:T …`: crossing numbers given by hand.
@@ -223,7 +159,6 @@ fn classify_by_hand(
     model: &hopfcert::model::Model,
     sys: &hopfcert::degree::classify::SymmetricSystem,
 ) -> i32 {
-    use hopfcert::degree::invariant::{zero_mode_sign, ComponentCrossings, CriticalPointCrossings};
     let Some(alpha) = a.alpha.as_deref() else {
         return bad_input("give --component NAME --n N, or --alpha A with --crossing NAME:K:T");
     };
@@ -238,37 +173,11 @@ fn classify_by_hand(
             Err(e) => return bad_input(e),
         }
     }
-    for (name, _, _) in &given {
-        if let Err(e) = model.component(name) {
-            return bad_input(format!("--crossing: {e}"));
-        }
-    }
-    let mut comps = Vec::new();
-    for c in &model.components {
-        let k: Option<usize> = c.name.strip_prefix('V').and_then(|s| s.parse().ok());
-        let Some(irrep) = k.and_then(|k| sys.antipodal_irrep.get(k).copied()) else {
-            return bad_input(format!(
-                "component {} is not named V<k> after an irreducible of Γ0",
-                c.name
-            ));
-        };
-        let f = model.charfn(c);
-        comps.push(ComponentCrossings {
-            component: c.name.clone(),
-            irrep,
-            multiplicity: c.multiplicity as u32,
-            zero_mode: zero_mode_sign(&f, &alo, &ahi),
-            crossings: given
-                .iter()
-                .filter(|(n, _, _)| *n == c.name)
-                .map(|(_, k, t)| (*k, *t))
-                .collect(),
-        });
-    }
-    let cp = CriticalPointCrossings { components: comps };
-    let cl = match sys.classify(&cp, a.kappa) {
-        Ok(c) => c,
-        Err(e) => return internal(e),
+    let (cp, cl) = match hopfcert::workflow::classify::classify_by_hand(
+        model, sys, &alo, &ahi, &given, a.kappa,
+    ) {
+        Ok(x) => x,
+        Err(e) => return workflow_error(e),
     };
     if a.json {
         let doc = json!({

@@ -351,6 +351,28 @@ pub fn run(command: Command) -> i32 {
     }
 }
 
+/// The one place where an outcome becomes an exit code: certified (or verified) → 0, not → 1.
+pub fn exit_code(certified: bool) -> i32 {
+    if certified {
+        EXIT_OK
+    } else {
+        EXIT_NOT_CERTIFIED
+    }
+}
+
+/// Prints a workflow's error on standard error and returns its exit code (2 bad input, 1 not
+/// certified).
+pub fn workflow_error(e: hopfcert::workflow::WorkflowError) -> i32 {
+    use hopfcert::workflow::WorkflowError;
+    match e {
+        WorkflowError::BadInput(m) => bad_input(m),
+        WorkflowError::NotCertified(m) => {
+            eprintln!("hopfcert: not certified: {m}");
+            EXIT_NOT_CERTIFIED
+        }
+    }
+}
+
 /// Prints `hopfcert: <msg>` on standard error and returns [`EXIT_BAD_INPUT`].
 pub fn bad_input(msg: impl std::fmt::Display) -> i32 {
     eprintln!("hopfcert: error: {msg}");

@@ -1,24 +1,11 @@
 //! `hopfcert certify roots` (rigorous root counts).
 
-use std::time::Instant;
-
-use serde_json::{json, Map, Value};
+use serde_json::{json, Value};
 
 use super::*;
-use hopfcert::certificate::{Certificate, Claim, ModelRecord, FORMAT, VERSION};
-use hopfcert::charfn::RatInterval;
-use hopfcert::model::{exact_string, number::parse_exact, Model};
-use hopfcert::spectrum::roots::{count_in_rect, CountError, CountOptions, Rect};
-
-/// The model as a certificate records it.
-fn model_record(model: &Model) -> ModelRecord {
-    ModelRecord {
-        name: model.name.clone(),
-        kind: model.kind.as_str().to_owned(),
-        source_toml: model.source_toml.clone(),
-        components: model.components_json(),
-    }
-}
+use hopfcert::model::{exact_string, number::parse_exact};
+use hopfcert::spectrum::roots::{CertifiedCount, CountError, Rect};
+use hopfcert::workflow::certify::{certify_roots, rect_strings, RootsOutcome};
 
 /// Runs `certify roots`; returns the exit code: 0 certified, 1 not certified (a root may lie on
 /// the contour), 2 bad input.
@@ -39,57 +26,13 @@ pub fn run(args: RootsArgs) -> i32 {
         Ok(r) => r,
         Err(e) => return bad_input(e),
     };
-    let f = model.charfn(comp);
-    let alpha_i = RatInterval::point(alpha.clone());
-    let t0 = Instant::now();
-    let result = count_in_rect(&f, &alpha_i, &rect, &CountOptions::default());
-    let seconds = t0.elapsed().as_secs_f64();
-    let rect_json = json!([
-        exact_string(&rect.re_min),
-        exact_string(&rect.re_max),
-        exact_string(&rect.im_min),
-        exact_string(&rect.im_max)
-    ]);
-    match result {
+    let out = certify_roots(&model, comp, &alpha, &rect);
+    match &out.result {
         Ok(c) => {
-            let mut summary = Map::new();
-            summary.insert("count".into(), json!(c.count));
-            summary.insert("certified".into(), json!(true));
-            summary.insert("component".into(), json!(comp.name));
-            summary.insert("alpha".into(), json!(exact_string(&alpha)));
-            summary.insert("rect".into(), rect_json);
-            summary.insert("pieces".into(), json!(c.pieces()));
-            summary.insert("seconds".into(), json!(seconds));
-            let cert = Certificate {
-                format: FORMAT.to_owned(),
-                version: VERSION,
-                model: model_record(&model),
-                claims: vec![Claim::RootCount(c.to_claim(&comp.name))],
-                summary,
-            };
             if args.json {
-                match serde_json::to_string_pretty(&cert) {
-                    Ok(s) => println!("{s}"),
-                    Err(e) => {
-                        eprintln!("hopfcert: error: cannot write JSON: {e}");
-                        return EXIT_NOT_CERTIFIED;
-                    }
-                }
+                println!("{}", c.certificate.to_json());
             } else {
-                println!(
-                    "{}: P(α = {}, ·) has {} root{} (with multiplicity) in [{}, {}] × [{}, {}] — \
-                     certified by the argument principle ({} pieces, {:.1} ms)",
-                    comp.name,
-                    exact_string(&alpha),
-                    c.count,
-                    if c.count == 1 { "" } else { "s" },
-                    exact_string(&rect.re_min),
-                    exact_string(&rect.re_max),
-                    exact_string(&rect.im_min),
-                    exact_string(&rect.im_max),
-                    c.pieces(),
-                    seconds * 1e3
-                );
+                println!("{}", certified_text(&out, &c.count));
             }
             EXIT_OK
         }
@@ -99,9 +42,9 @@ pub fn run(args: RootsArgs) -> i32 {
             if args.json {
                 let v: Value = json!({
                     "certified": false,
-                    "component": comp.name,
+                    "component": out.component,
                     "alpha": exact_string(&alpha),
-                    "rect": rect_json,
+                    "rect": rect_strings(&rect),
                     "reason": reason,
                     "location": {
                         "side": u.side.as_str(),
@@ -111,10 +54,24 @@ pub fn run(args: RootsArgs) -> i32 {
                 });
                 println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
             } else {
-                println!("{}: not certified: {reason}", comp.name);
+                println!("{}: not certified: {reason}", out.component);
             }
             eprintln!("hopfcert: not certified: {reason}");
             EXIT_NOT_CERTIFIED
         }
     }
+}
+
+fn certified_text(out: &RootsOutcome, c: &CertifiedCount) -> String {
+    let [re_min, re_max, im_min, im_max] = rect_strings(&out.rect);
+    format!(
+        "{}: P(α = {}, ·) has {} root{} (with multiplicity) in [{re_min}, {re_max}] × [{im_min}, {im_max}] — \
+         certified by the argument principle ({} pieces, {:.1} ms)",
+        out.component,
+        exact_string(&out.alpha),
+        c.count,
+        if c.count == 1 { "" } else { "s" },
+        c.pieces(),
+        out.seconds * 1e3
+    )
 }

@@ -141,23 +141,3 @@ pub struct StabilityClaim {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub base_alpha: Option<String>,
 }
-
-/// The contract's summary entry for a critical point (`critical_points[...]` in the JSON): the
-/// claim's own data, so `verify` can compare the two.
-pub fn summary_entry(c: &CriticalPointClaim) -> serde_json::Value {
-    let mut v = serde_json::json!({
-        "component": c.component,
-        "n": c.n,
-        "beta": c.beta,
-        "alpha": c.alpha,
-        "unique": true,
-    });
-    if let Some(x) = &c.crossing {
-        v["crossing"] = serde_json::json!({
-            "re_dlambda_dalpha": x.re_dlambda_dalpha,
-            "sign": x.sign,
-            "crossing_number": x.crossing_number,
-        });
-    }
-    v
-}

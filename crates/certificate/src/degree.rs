@@ -89,32 +89,6 @@ pub struct ResonanceRecord {
     pub components: Vec<ResonanceComponent>,
 }
 
-/// The contract-style summary entry of a degree claim (`degree[...]` at the top level of the
-/// certificate): the claim's own data, so `verify` can compare the two.
-pub fn summary_entry(c: &DegreeClaim, first_hopf: bool) -> serde_json::Value {
-    serde_json::json!({
-        "component": c.component,
-        "n": c.n,
-        "alpha": c.alpha,
-        "first_hopf": first_hopf,
-        "invariant_known": c.invariant_known,
-        "crossings": c
-            .components
-            .iter()
-            .flat_map(|r| r.crossings.iter().map(move |(k, t)| serde_json::json!({
-                "component": r.component, "k": k, "t": t
-            })))
-            .collect::<Vec<_>>(),
-        "orbit_types": c
-            .invariant
-            .iter()
-            .map(|t| serde_json::json!({
-                "fold": t.fold, "name": t.name, "coeff": t.coeff, "maximal": t.maximal
-            }))
-            .collect::<Vec<_>>(),
-    })
-}
-
 /// The sign of the zero-mode operator P_j(α₀, 0) on a component.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -9,7 +9,11 @@ use serde::{Deserialize, Serialize};
 
 pub mod critical;
 pub mod degree;
+pub mod global;
 pub mod roots;
+pub mod summary;
+
+pub use summary::Summary;
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "hopfcert-certificate";
@@ -42,19 +46,70 @@ pub enum Claim {
     RootCount(roots::RootCountClaim),
     /// A degree-theoretic claim (bifurcation invariant, orbit types).
     Degree(degree::DegreeClaim),
+    /// Stability windows: the unstable root count on every α-interval between critical values.
+    Windows(global::WindowsClaim),
 }
 
-/// A whole certificate document.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+/// A whole certificate document. In JSON the summary's fields stand at the top level after
+/// `claims` (contract §3); reading rejects fields that belong to no summary shape.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Certificate {
     pub format: String,
     pub version: u32,
     pub model: ModelRecord,
     pub claims: Vec<Claim>,
     /// The contract's summary fields (`critical_points`, `complete_up_to_beta`,
-    /// `stable_for_alpha_below`, `count`, `certified`, …), kept at the top level of the JSON.
+    /// `stable_for_alpha_below`, `count`, `certified`, …).
+    pub summary: Summary,
+}
+
+/// The JSON layout of a certificate, written.
+#[derive(Serialize)]
+struct CertificateOut<'a> {
+    format: &'a str,
+    version: u32,
+    model: &'a ModelRecord,
+    claims: &'a [Claim],
     #[serde(flatten)]
-    pub summary: serde_json::Map<String, serde_json::Value>,
+    summary: &'a Summary,
+}
+
+/// The JSON layout of a certificate, read (the summary as raw fields first).
+#[derive(Deserialize)]
+struct CertificateIn {
+    format: String,
+    version: u32,
+    model: ModelRecord,
+    claims: Vec<Claim>,
+    #[serde(flatten)]
+    summary: serde_json::Map<String, serde_json::Value>,
+}
+
+impl Serialize for Certificate {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        CertificateOut {
+            format: &self.format,
+            version: self.version,
+            model: &self.model,
+            claims: &self.claims,
+            summary: &self.summary,
+        }
+        .serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Certificate {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let raw = CertificateIn::deserialize(d)?;
+        let summary = Summary::from_fields(raw.summary).map_err(serde::de::Error::custom)?;
+        Ok(Certificate {
+            format: raw.format,
+            version: raw.version,
+            model: raw.model,
+            claims: raw.claims,
+            summary,
+        })
+    }
 }
 
 /// The decimal interval `["LO", "HI"]` of a real set: with `sig = None` each endpoint's exact
@@ -155,7 +210,7 @@ impl Certificate {
                 components: model.components_json(),
             },
             claims: Vec::new(),
-            summary: serde_json::Map::new(),
+            summary: Summary::default(),
         }
     }
 

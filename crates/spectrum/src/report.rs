@@ -248,28 +248,3 @@ pub fn certify_component(
         root_claims,
     })
 }
-
-impl ComponentRun {
-    /// Appends this component's claims to `cert` and its points to the summary's
-    /// `critical_points` list (created if absent).
-    pub fn add_to(&self, cert: &mut hopfcert_certificate::Certificate) {
-        use hopfcert_certificate::critical::summary_entry;
-        use hopfcert_certificate::Claim;
-        let entries: Vec<serde_json::Value> = self.points.iter().map(summary_entry).collect();
-        let list = cert
-            .summary
-            .entry("critical_points")
-            .or_insert_with(|| serde_json::Value::Array(Vec::new()));
-        if let Some(a) = list.as_array_mut() {
-            a.extend(entries);
-        }
-        for c in &self.points {
-            cert.claims.push(Claim::CriticalPoint(c.clone()));
-        }
-        cert.claims
-            .push(Claim::CriticalSetComplete(self.completeness.clone()));
-        for r in &self.root_claims {
-            cert.claims.push(Claim::RootCount(r.clone()));
-        }
-    }
-}

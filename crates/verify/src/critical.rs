@@ -684,106 +684,10 @@ pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Stri
     Ok(())
 }
 
-// ---------------------------------------------------------------- summary fields
-
-fn completeness_of<'a>(ctx: &'a Context, comp: &str) -> Option<&'a CompletenessClaim> {
+/// The completeness claim of `comp` in the certificate, if any.
+pub(crate) fn completeness_of<'a>(ctx: &'a Context, comp: &str) -> Option<&'a CompletenessClaim> {
     ctx.cert.claims.iter().find_map(|c| match c {
         Claim::CriticalSetComplete(p) if p.component == comp => Some(p),
         _ => None,
     })
-}
-
-/// Checks that the contract's summary fields say what the claims prove; one message per
-/// disagreement.
-pub fn check_summary(ctx: &Context) -> Vec<String> {
-    use hopfcert_certificate::critical::summary_entry;
-    let mut errs = Vec::new();
-    let s = &ctx.cert.summary;
-    let mut comps: Vec<String> = Vec::new();
-    if let Some(v) = s.get("critical_points") {
-        match v.as_array() {
-            None => errs.push("critical_points is not a list".into()),
-            Some(list) => {
-                for (i, e) in list.iter().enumerate() {
-                    let comp = e.get("component").and_then(|c| c.as_str()).unwrap_or("");
-                    let n = e.get("n").and_then(|n| n.as_u64()).unwrap_or(0) as usize;
-                    match critical_claim(ctx, comp, n) {
-                        None => errs.push(format!(
-                            "critical_points[{i}] ({comp} n={n}) has no critical-point claim"
-                        )),
-                        Some(c) => {
-                            if summary_entry(c) != *e {
-                                errs.push(format!(
-                                    "critical_points[{i}] ({comp} n={n}) differs from its claim"
-                                ));
-                            }
-                        }
-                    }
-                    if !comps.iter().any(|c| c == comp) {
-                        comps.push(comp.to_string());
-                    }
-                }
-            }
-        }
-    }
-    let le_cover = |b: &serde_json::Value, comp: &str| -> Result<(), String> {
-        let b = b
-            .as_str()
-            .ok_or_else(|| "a complete_up_to_beta value is not a string".to_string())?;
-        let bq = parse_dec_point(b)?;
-        let c = completeness_of(ctx, comp)
-            .ok_or_else(|| format!("complete_up_to_beta: no completeness claim for {comp}"))?;
-        if bq > parse_dec_point(&c.beta_max)? {
-            return Err(format!(
-                "complete_up_to_beta {b} exceeds the proven cover of {comp} ({})",
-                c.beta_max
-            ));
-        }
-        Ok(())
-    };
-    if let Some(b) = s.get("complete_up_to_beta") {
-        for comp in &comps {
-            if let Err(e) = le_cover(b, comp) {
-                errs.push(e);
-            }
-        }
-        if comps.is_empty() {
-            errs.push("complete_up_to_beta without critical_points".into());
-        }
-    }
-    if let Some(m) = s.get("complete_up_to_beta_by_component") {
-        match m.as_object() {
-            None => errs.push("complete_up_to_beta_by_component is not an object".into()),
-            Some(m) => {
-                for (comp, b) in m {
-                    if let Err(e) = le_cover(b, comp) {
-                        errs.push(e);
-                    }
-                }
-            }
-        }
-    }
-    if let Some(cert) = s.get("certified") {
-        let stab = ctx.cert.claims.iter().find_map(|c| match c {
-            Claim::Stability(p) => Some(p),
-            _ => None,
-        });
-        if cert.as_bool() == Some(true) && s.contains_key("stable_for_alpha_below") {
-            match stab {
-                None => errs.push("certified stability without a stability claim".into()),
-                Some(st) => {
-                    let want = serde_json::json!(st.alpha_hat);
-                    if s.get("stable_for_alpha_below") != Some(&want) {
-                        errs.push("stable_for_alpha_below differs from the stability claim".into());
-                    }
-                    if s.get("first_component").and_then(|v| v.as_str())
-                        != Some(st.first_component.as_str())
-                    {
-                        errs.push("first_component differs from the stability claim".into());
-                    }
-                }
-            }
-        }
-    }
-    errs
 }

@@ -13,7 +13,9 @@
 
 pub mod critical;
 pub mod degree;
+pub mod global;
 pub mod roots;
+pub mod summary;
 
 use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
 use hopfcert_model::Model;
@@ -90,6 +92,7 @@ fn describe(c: &Claim) -> String {
         Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
         Claim::RootCount(_) => "root_count".to_string(),
         Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
+        Claim::Windows(w) => format!("stability windows for α ≤ {}", w.alpha_max),
     }
 }
 
@@ -131,48 +134,6 @@ fn check_degree_against_points(
     Ok(())
 }
 
-/// The summary's `degree` list (when present) against the degree claims: each entry must be
-/// the summary entry of a degree claim of the certificate (same component and n), and
-/// `first_hopf` must hold exactly for the stability claim's first Hopf point.
-fn check_degree_summary(ctx: &Context) -> Vec<String> {
-    use hopfcert_certificate::degree::summary_entry;
-    let mut errs = Vec::new();
-    let Some(v) = ctx.cert.summary.get("degree") else {
-        return errs;
-    };
-    let Some(list) = v.as_array() else {
-        return vec!["degree is not a list".into()];
-    };
-    for (i, e) in list.iter().enumerate() {
-        let comp = e.get("component").and_then(|c| c.as_str()).unwrap_or("");
-        let n = e.get("n").and_then(|n| n.as_u64()).unwrap_or(0) as usize;
-        let hopf = e
-            .get("first_hopf")
-            .and_then(|h| h.as_bool())
-            .unwrap_or(false);
-        let is_first = ctx.cert.claims.iter().any(|x| {
-            matches!(x, Claim::Stability(s) if s.first_component == comp && s.first_n == Some(n))
-        });
-        if hopf != is_first {
-            errs.push(format!(
-                "degree[{i}] ({comp} n={n}): first_hopf = {hopf} disagrees with the stability claim"
-            ));
-        }
-        let claim = ctx.cert.claims.iter().find_map(|x| match x {
-            Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
-            _ => None,
-        });
-        match claim {
-            None => errs.push(format!("degree[{i}] ({comp} n={n}) has no degree claim")),
-            Some(d) if summary_entry(d, hopf) != *e => {
-                errs.push(format!("degree[{i}] ({comp} n={n}) differs from its claim"))
-            }
-            Some(_) => {}
-        }
-    }
-    errs
-}
-
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
@@ -197,6 +158,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
+            Claim::Windows(c) => global::check_windows(c, &ctx),
             Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
@@ -207,7 +169,6 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             result,
         });
     }
-    report.errors.extend(critical::check_summary(&ctx));
-    report.errors.extend(check_degree_summary(&ctx));
+    report.errors.extend(summary::check_summary(&ctx));
     report
 }
