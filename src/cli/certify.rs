@@ -21,6 +21,7 @@ pub fn run(cmd: CertifyCommand) -> i32 {
         CertifyCommand::Stability(a) => stability(a),
         CertifyCommand::Roots(a) => roots_cmd::run(a),
         CertifyCommand::All(a) => all(a),
+        CertifyCommand::Global(a) => global(a),
     }
 }
 
@@ -355,4 +356,84 @@ fn point_degree_text(
         }
     }
     text
+}
+
+fn global(a: GlobalArgs) -> i32 {
+    use hopfcert::workflow::global::{certify_global, GlobalOptions};
+    let m = match load(a.model.as_deref()) {
+        Ok(m) => m,
+        Err(code) => return code,
+    };
+    let alpha_max = match a.alpha_max.as_deref().map(model::number::parse_exact) {
+        None => None,
+        Some(Ok(x)) => Some(x),
+        Some(Err(e)) => return bad_input(format!("--alpha-max: {e}")),
+    };
+    let out = match certify_global(&m, &GlobalOptions { alpha_max }) {
+        Ok(o) => o,
+        Err(e) => return workflow_error(e),
+    };
+    if let Err(code) = emit(&out.certificate, a.output.as_deref(), a.json) {
+        return code;
+    }
+    match &out.result {
+        Ok(w) => {
+            if !a.json {
+                println!("model {}", m.name);
+                print!("{}", windows_text(&w.claim));
+            }
+            EXIT_OK
+        }
+        Err(e) => {
+            eprintln!("hopfcert: global: {e}");
+            EXIT_NOT_CERTIFIED
+        }
+    }
+}
+
+/// The human text of a windows claim: the critical α by increasing α, then the windows.
+fn windows_text(c: &hopfcert::certificate::global::WindowsClaim) -> String {
+    use hopfcert::spectrum::windows::label;
+    let mut out = format!(
+        "critical α up to α = {} (every component, ordered by α):\n  {:<18} {:<26} {:<26} {:>5} {:>7}\n",
+        c.alpha_max, "point", "alpha", "beta", "sign", "change"
+    );
+    for x in &c.critical_alphas {
+        let beta = x
+            .beta
+            .as_ref()
+            .map(certain_digits)
+            .unwrap_or_else(|| "0 (steady state)".into());
+        out.push_str(&format!(
+            "  {:<18} {:<26} {:<26} {:>+5} {:>+7}\n",
+            label(x),
+            certain_digits(&x.alpha),
+            beta,
+            x.sign,
+            x.change
+        ));
+    }
+    out.push_str("windows (roots with Re λ > 0, with multiplicity, on the open α-interval):\n");
+    for w in &c.windows {
+        let verdict = if w.unstable_roots == 0 {
+            "stable"
+        } else {
+            "unstable"
+        };
+        out.push_str(&format!(
+            "  α ∈ ({}, {}): {} ({verdict})\n",
+            w.alpha[0], w.alpha[1], w.unstable_roots
+        ));
+    }
+    let checked: Vec<String> = c
+        .checks
+        .iter()
+        .map(|k| format!("α = {} → {}", k.alpha, k.unstable_roots))
+        .collect();
+    out.push_str(&format!(
+        "anchored by root counts at α = {}; direct counts: {}\n",
+        c.base_alpha,
+        checked.join(", ")
+    ));
+    out
 }

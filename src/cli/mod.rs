@@ -124,6 +124,24 @@ pub enum CertifyCommand {
     Roots(RootsArgs),
     /// Every certification available on the model, in one certificate.
     All(AllArgs),
+    /// Every critical α up to --alpha-max ordered by α, and the certified number of unstable
+    /// roots on each α-window between them.
+    Global(GlobalArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct GlobalArgs {
+    pub model: Option<PathBuf>,
+    /// Upper end of the α range (exact decimal or rational); default: 1.25 × the largest α among
+    /// the first 4 critical points of every component.
+    #[arg(long)]
+    pub alpha_max: Option<String>,
+    /// Write the certificate to FILE.
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Print the certificate JSON on standard output instead of the text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

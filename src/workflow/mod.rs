@@ -6,7 +6,9 @@
 //! - [`at_point`] — the degree stage at a certified critical point (resonances, crossings, ω_G,
 //!   the degree claim, the classification);
 //! - [`classify`] — `degree classify`: at a certified point, or with crossing numbers given;
-//! - [`experiment`] — simulation experiments that ask the degree stage for patterns.
+//! - [`experiment`] — simulation experiments that ask the degree stage for patterns;
+//! - [`global`] — `certify global`: critical α of every component ordered by α, stability
+//!   windows with certified unstable root counts.
 //!
 //! ```no_run
 //! use hopfcert::workflow::certify::{certify_all, AllOptions};
@@ -21,6 +23,7 @@ pub mod at_point;
 pub mod certify;
 pub mod classify;
 pub mod experiment;
+pub mod global;
 
 /// Why a workflow stopped without a result: the request itself is wrong (exit code 2), or a
 /// claim it needs could not be certified (exit code 1).
