@@ -18,6 +18,32 @@ fn report_json(file: &str, r: &Report) -> serde_json::Value {
     })
 }
 
+/// The human verdict: claims verified, and separately whether the summary and the document as
+/// a whole were accepted.
+fn report_text(name: &str, r: &Report) -> String {
+    let nok = r.outcomes.iter().filter(|o| o.result.is_ok()).count();
+    let n = r.outcomes.len();
+    let mut out = if r.ok() {
+        format!("{name}: VERIFIED ({nok}/{n} claims verified)\n")
+    } else if r.errors.is_empty() {
+        format!("{name}: FAILED ({nok}/{n} claims verified)\n")
+    } else {
+        format!("{name}: FAILED ({nok}/{n} claims verified; summary or document rejected)\n")
+    };
+    for o in &r.outcomes {
+        if let Err(why) = &o.result {
+            out.push_str(&format!(
+                "  claim {} ({}): FAILED: {why}\n",
+                o.index, o.what
+            ));
+        }
+    }
+    for e in &r.errors {
+        out.push_str(&format!("  REJECTED: {e}\n"));
+    }
+    out
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(args: VerifyArgs) -> i32 {
     let mut unreadable = false;
@@ -45,20 +71,7 @@ pub fn run(args: VerifyArgs) -> i32 {
         if args.json {
             docs.push(report_json(&name, &r));
         } else {
-            let nok = r.outcomes.iter().filter(|o| o.result.is_ok()).count();
-            println!(
-                "{name}: {} ({nok}/{} claims verified)",
-                if r.ok() { "VERIFIED" } else { "FAILED" },
-                r.outcomes.len()
-            );
-            for o in &r.outcomes {
-                if let Err(why) = &o.result {
-                    println!("  claim {} ({}): FAILED: {why}", o.index, o.what);
-                }
-            }
-            for e in &r.errors {
-                println!("  FAILED: {e}");
-            }
+            print!("{}", report_text(&name, &r));
         }
         if !r.ok() {
             failed = true;

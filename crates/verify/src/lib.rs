@@ -134,6 +134,22 @@ fn check_degree_against_points(
     Ok(())
 }
 
+/// A certificate verifies only if it claims something: one without claims, or whose summary
+/// says "not certified", fails (a CI gate must not pass on it).
+fn check_not_vacuous(cert: &Certificate) -> Vec<String> {
+    let mut errs = Vec::new();
+    if cert.claims.is_empty() {
+        errs.push("the certificate holds no claim: nothing is verified".to_string());
+    }
+    if let hopfcert_certificate::Summary::NotCertified(s) = &cert.summary {
+        errs.push(format!(
+            "the certificate says its result is not certified: {}",
+            s.reason
+        ));
+    }
+    errs
+}
+
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
@@ -170,5 +186,6 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
         });
     }
     report.errors.extend(summary::check_summary(&ctx));
+    report.errors.extend(check_not_vacuous(cert));
     report
 }
