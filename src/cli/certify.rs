@@ -120,14 +120,21 @@ pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
 
 /// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
 /// on failure.
+/// `-o -` writes the certificate to standard output (and `--json` adds nothing).
 pub fn emit(cert: &Certificate, output: Option<&Path>, json: bool) -> Result<(), i32> {
-    if let Some(path) = output {
+    let stdout = output.is_some_and(is_stdout);
+    if let Some(path) = output.filter(|_| !stdout) {
         write_certificate(cert, path).map_err(workflow_error)?;
     }
-    if json {
+    if json || stdout {
         println!("{}", cert.to_json());
     }
     Ok(())
+}
+
+/// `-` as a file name: standard output (or input).
+pub fn is_stdout(p: &Path) -> bool {
+    p.as_os_str() == "-"
 }
 
 fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
@@ -154,7 +161,7 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
     if let Err(code) = emit(&out.certificate, a.output.as_deref(), a.json) {
         return code;
     }
-    if !a.json {
+    if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
         println!("model {}", m.name);
         print!("{}", component_table(&out.run, with_crossing));
     }
@@ -230,7 +237,7 @@ fn stability(a: StabilityArgs) -> i32 {
     }
     match &out.result {
         Ok(st) => {
-            if !a.json {
+            if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
                 println!("model {}", m.name);
                 print!("{}", stability_text(st));
             }
@@ -250,21 +257,26 @@ fn all(a: AllArgs) -> i32 {
         Err(code) => return code,
     };
     let out = certify_all(&m, &AllOptions::default());
-    let path = a
-        .output
-        .clone()
-        .unwrap_or_else(|| std::path::PathBuf::from(DEFAULT_CERTIFICATE));
-    if let Err(c) = emit(&out.certificate, Some(&path), a.json) {
+    // the default file only when the certificate goes nowhere else (`--json` prints it)
+    let path = match (&a.output, a.json) {
+        (Some(p), _) => Some(p.clone()),
+        (None, false) => Some(std::path::PathBuf::from(DEFAULT_CERTIFICATE)),
+        (None, true) => None,
+    };
+    let to_stdout = path.as_deref().is_some_and(is_stdout);
+    if let Err(c) = emit(&out.certificate, path.as_deref(), a.json) {
         return c;
     }
-    if !a.json {
+    if !a.json && !to_stdout {
         print!("{}", all_text(&m, &out));
-        println!(
-            "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
-            path.display(),
-            out.certificate.claims.len(),
-            path.display()
-        );
+        if let Some(path) = &path {
+            println!(
+                "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
+                path.display(),
+                out.certificate.claims.len(),
+                path.display()
+            );
+        }
         println!("time: {:.3} s", t0.elapsed().as_secs_f64());
     }
     exit_code(out.certified())
@@ -378,7 +390,7 @@ fn global(a: GlobalArgs) -> i32 {
     }
     match &out.result {
         Ok(w) => {
-            if !a.json {
+            if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
                 println!("model {}", m.name);
                 print!("{}", windows_text(&w.claim));
             }

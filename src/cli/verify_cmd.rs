@@ -51,7 +51,12 @@ pub fn run(args: VerifyArgs) -> i32 {
     let mut docs = Vec::new();
     for path in &args.files {
         let name = path.display().to_string();
-        let text = match std::fs::read_to_string(path) {
+        let read = if super::certify::is_stdout(path) {
+            std::io::read_to_string(std::io::stdin())
+        } else {
+            std::fs::read_to_string(path)
+        };
+        let text = match read {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("hopfcert: error: cannot read {name}: {e}");
