@@ -8,6 +8,7 @@ use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
 pub mod certify;
+pub mod compare_cmd;
 pub mod degree;
 pub mod group;
 pub mod model_cmd;
@@ -49,6 +50,8 @@ pub enum Command {
     /// Basic and twisted equivariant degrees.
     #[command(subcommand)]
     Degree(DegreeCommand),
+    /// Compare named constants (JSON or CSV) with a certificate's enclosures (regression CI).
+    Compare(CompareArgs),
     /// Integrate the model's delay system.
     Simulate(SimulateArgs),
     /// Numerical experiments built on `simulate` (floating point, not certified).
@@ -127,6 +130,22 @@ pub enum CertifyCommand {
     /// Every critical α up to --alpha-max ordered by α, and the certified number of unstable
     /// roots on each α-window between them.
     Global(GlobalArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// The certificate (`-` for standard input).
+    pub certificate: PathBuf,
+    /// Constants: JSON `{"constants": [{"component", "n", "quantity", "value"}]}` or CSV with the
+    /// header `component,n,quantity,value`; quantity is alpha, beta or re_dlambda_dalpha.
+    #[arg(long)]
+    pub constants: PathBuf,
+    /// Compare to D significant digits instead of the digits each constant carries.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
+    pub digits: Option<u32>,
+    /// Print the comparison as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]
@@ -364,6 +383,7 @@ pub fn run(command: Command) -> i32 {
         Command::Verify(a) => verify_cmd::run(a),
         Command::Group(g) => group::run(g),
         Command::Degree(d) => degree::run(d),
+        Command::Compare(a) => compare_cmd::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Experiment(ExperimentCommand::Branches(a)) => simulate::branches(a),
     }

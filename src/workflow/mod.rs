@@ -6,6 +6,7 @@
 //! - [`at_point`] — the degree stage at a certified critical point (resonances, crossings, ω_G,
 //!   the degree claim, the classification);
 //! - [`classify`] — `degree classify`: at a certified point, or with crossing numbers given;
+//! - [`compare`] — `compare`: named constants against a certificate's enclosures;
 //! - [`experiment`] — simulation experiments that ask the degree stage for patterns;
 //! - [`global`] — `certify global`: critical α of every component ordered by α, stability
 //!   windows with certified unstable root counts.
@@ -22,6 +23,7 @@
 pub mod at_point;
 pub mod certify;
 pub mod classify;
+pub mod compare;
 pub mod experiment;
 pub mod global;
 
