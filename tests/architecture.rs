@@ -7,8 +7,8 @@
 //! - "Architecture invariant: `A` depends only on `B`, `C`, …" — every workspace crate and every
 //!   external crate that A reaches through workspace crates is listed (or is A itself).
 //!
-//! Other invariant lines (about code, not the graph) must say so with "(code)" and are listed
-//! only.
+//! Only lines that start with "Architecture invariant:" count. Other invariant lines (about
+//! code, not the graph) must say so with "(code)" and are listed only.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -93,7 +93,7 @@ fn invariants() -> Vec<Rule> {
     let text = std::fs::read_to_string(&path).expect("ARCHITECTURE.md");
     let mut rules = Vec::new();
     for line in text.lines() {
-        let Some(rest) = line.split("Architecture invariant:").nth(1) else {
+        let Some(rest) = line.trim_start().strip_prefix("Architecture invariant:") else {
             continue;
         };
         if rest.contains("(code)") {

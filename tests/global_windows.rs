@@ -287,3 +287,68 @@ fn cli_certify_global_writes_a_verifiable_certificate() {
     let (code, _, err) = run(&words("certify global --alpha-max 0"));
     assert_eq!(code, 2, "{err}");
 }
+
+fn verdicts_of(cert: &mut Certificate) -> &mut hopfcert::certificate::global::VerdictsClaim {
+    cert.claims
+        .iter_mut()
+        .find_map(|c| match c {
+            Claim::Verdicts(v) => Some(v),
+            _ => None,
+        })
+        .unwrap()
+}
+
+/// The UAV's V2 degree (errata: four maximal types, all from the 2-dimensional component) gives
+/// coefficient t = −1 at every V2 Hopf point and 0 elsewhere; the window sums accumulate.
+#[test]
+fn uav_verdicts_per_orbit_type() {
+    let m = hopfcert::model::default_model();
+    let (mut cert, w) = global(&m, "60");
+    assert!(verifies(&cert));
+    let v = verdicts_of(&mut cert).clone();
+    let a4 = v
+        .orbit_types
+        .iter()
+        .find(|o| !o.reduced && o.name == "Z6^{Z1} ×^{V4} A4^p")
+        .expect("the travelling-wave type of V2");
+    assert_eq!(a4.components, vec!["V2".to_string()]);
+    let hopf: Vec<_> = w.critical_alphas.iter().filter(|c| c.n.is_some()).collect();
+    assert_eq!(a4.head.len(), hopf.len());
+    for h in &a4.head {
+        assert_eq!(h.coeff, if h.component == "V2" { -1 } else { 0 }, "{h:?}");
+    }
+    assert_eq!(a4.verdict, "windows-only");
+    // windows after V2 n=1 (window 1) sum −1, after V2 n=2 (window 4) −2
+    assert_eq!(a4.windows.first().map(|x| (x.window, x.sum)), Some((1, -1)));
+    assert_eq!(a4.windows.last().map(|x| x.sum), Some(-2));
+    // every orbit type of V0 occurs on V0 only
+    for o in v.orbit_types.iter().filter(|o| o.components == ["V0"]) {
+        assert!(o
+            .head
+            .iter()
+            .all(|h| (h.component == "V0") == (h.coeff != 0)));
+    }
+    // tampering
+    let mut c = cert.clone();
+    verdicts_of(&mut c).orbit_types[0].head[0].coeff += 1;
+    assert!(!verifies(&c), "a coefficient was accepted");
+    let mut c = cert.clone();
+    verdicts_of(&mut c).orbit_types[0].verdict = "every-branch-unbounded".into();
+    assert!(!verifies(&c), "an over-claiming verdict was accepted");
+    let mut c = cert.clone();
+    let k = c
+        .claims
+        .iter()
+        .position(|x| matches!(x, Claim::Degree(d) if d.component == "V2" && d.n == 2))
+        .unwrap();
+    c.claims.remove(k);
+    assert!(
+        !verifies(&c),
+        "a verdict without its degree claim was accepted"
+    );
+    let mut c = cert.clone();
+    if let Some(s) = c.summary.spectrum_mut() {
+        s.orbit_types.as_mut().unwrap()[0].verdict = "none".into();
+    }
+    assert!(!verifies(&c), "a summary verdict was accepted");
+}

@@ -393,8 +393,16 @@ fn global(a: GlobalArgs) -> i32 {
             if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
                 println!("model {}", m.name);
                 print!("{}", windows_text(&w.claim));
+                match &out.verdicts {
+                    Some(Ok(v)) => print!("{}", verdicts_text(v, &out.patterns)),
+                    Some(Err(e)) => println!("orbit-type verdicts: not certified: {e}"),
+                    None => println!("orbit-type verdicts: the model has no [network]"),
+                }
             }
-            EXIT_OK
+            if let Some(Err(e)) = &out.verdicts {
+                eprintln!("hopfcert: global: verdicts not certified: {e}");
+            }
+            exit_code(out.certified())
         }
         Err(e) => {
             eprintln!("hopfcert: global: {e}");
@@ -447,5 +455,59 @@ fn windows_text(c: &hopfcert::certificate::global::WindowsClaim) -> String {
         c.base_alpha,
         checked.join(", ")
     ));
+    out
+}
+
+/// The verdict table a paper can quote: orbit type, pattern, components, head coefficients,
+/// verdict, and the windows over which a branch must leave.
+fn verdicts_text(
+    v: &hopfcert::certificate::global::VerdictsClaim,
+    patterns: &[(String, String)],
+) -> String {
+    let mut out = format!(
+        "global verdicts per orbit type (Rabinowitz alternative over the critical points with α ≤ {}; \
+         crossing tails not yet used, so nothing over all α follows):\n",
+        v.alpha_max
+    );
+    for o in &v.orbit_types {
+        let coeffs: Vec<String> = o
+            .head
+            .iter()
+            .filter(|h| h.coeff != 0)
+            .map(|h| format!("{} n={}: {:+}", h.component, h.n, h.coeff))
+            .collect();
+        out.push_str(&format!(
+            "  ({}){}\n    pattern: {}\n    occurs on: {}; coefficients: {}\n    verdict: {}",
+            o.name,
+            if o.reduced {
+                " [fixed-point reduced]"
+            } else {
+                ""
+            },
+            patterns
+                .iter()
+                .find(|(k, _)| *k == o.name)
+                .map(|(_, t)| t.as_str())
+                .unwrap_or("—"),
+            if o.components.is_empty() {
+                "—".to_string()
+            } else {
+                o.components.join(", ")
+            },
+            if coeffs.is_empty() {
+                "all 0".to_string()
+            } else {
+                coeffs.join(", ")
+            },
+            o.verdict
+        ));
+        if let Some(first) = o.windows.first() {
+            out.push_str(&format!(
+                " — from window {} on (Σ = {:+} there), some branch of type ≥ ({}) from a point below α leaves (0, α) or is unbounded",
+                first.window, first.sum, o.name
+            ));
+        }
+        out.push('\n');
+    }
     out
 }

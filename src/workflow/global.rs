@@ -4,11 +4,13 @@
 
 use rug::Rational;
 
+use crate::certificate::global::VerdictsClaim;
 use crate::certificate::{Certificate, Claim};
 use crate::model::{exact_string, Model};
 use crate::spectrum::report::{certify_component, Options};
 use crate::spectrum::windows::{certify_windows, Windows, WindowsError};
 use crate::spectrum::Range;
+use crate::workflow::at_point::degree_at_point;
 use crate::workflow::certify::add_run;
 use crate::workflow::WorkflowError;
 
@@ -27,14 +29,60 @@ pub struct GlobalOptions {
 pub struct GlobalOutcome {
     pub alpha_max: Rational,
     pub result: Result<Windows, WindowsError>,
+    /// The verdicts per orbit type (network models with certified windows), or why not.
+    pub verdicts: Option<Result<VerdictsClaim, String>>,
+    /// The oscillation pattern in words of each orbit type, from the classifications at the
+    /// points (for the text; not a claim).
+    pub patterns: Vec<(String, String)>,
     pub certificate: Certificate,
 }
 
 impl GlobalOutcome {
-    /// `true` iff the windows were certified.
+    /// `true` iff the windows (and, for a network model, the verdicts) were certified.
     pub fn certified(&self) -> bool {
-        self.result.is_ok()
+        self.result.is_ok() && !matches!(self.verdicts, Some(Err(_)))
     }
+}
+
+/// The degree claim at every Hopf point of the windows (added to `cert`), then the verdicts
+/// per orbit type over them (ω_G and the fixed-point-reduced invariant).
+fn verdicts(
+    model: &Model,
+    w: &Windows,
+    cert: &mut Certificate,
+    patterns: &mut Vec<(String, String)>,
+) -> Result<VerdictsClaim, String> {
+    use crate::certificate::global::derive_verdicts;
+    let sys = crate::workflow::classify::symmetric_system(model).map_err(|e| e.to_string())?;
+    let mut claims = Vec::new();
+    for c in &w.claim.critical_alphas {
+        let Some(n) = c.n else { continue };
+        let point = w
+            .runs
+            .iter()
+            .filter(|r| r.component == c.component)
+            .flat_map(|r| r.points.iter())
+            .find(|p| p.n == n)
+            .ok_or(format!("{} n={n}: no critical point", c.component))?;
+        let d = degree_at_point(model, &sys, point, &w.runs, 1)
+            .map_err(|e| format!("{} n={n}: {e}", c.component))?;
+        for o in &d.classification.orbit_types {
+            if let Some(p) = &o.pattern {
+                if !patterns.iter().any(|(k, _)| *k == o.name) {
+                    patterns.push((o.name.clone(), p.text.clone()));
+                }
+            }
+        }
+        claims.push(d.claim);
+    }
+    let degree = |comp: &str, n: usize| claims.iter().find(|d| d.component == comp && d.n == n);
+    let mut orbit_types = derive_verdicts(&w.claim.critical_alphas, degree, false)?;
+    orbit_types.extend(derive_verdicts(&w.claim.critical_alphas, degree, true)?);
+    cert.claims.extend(claims.into_iter().map(Claim::Degree));
+    Ok(VerdictsClaim {
+        alpha_max: w.claim.alpha_max.clone(),
+        orbit_types,
+    })
 }
 
 /// 1.25 × the largest α among the first [`DEFAULT_POINTS`] critical points (by β) of every
@@ -76,6 +124,8 @@ pub fn certify_global(model: &Model, opts: &GlobalOptions) -> Result<GlobalOutco
         None => default_alpha_max(model)?,
     };
     let mut certificate = Certificate::new(model);
+    let mut verdicts_out = None;
+    let mut patterns = Vec::new();
     let result = certify_windows(model, &alpha_max);
     match &result {
         Ok(w) => {
@@ -86,9 +136,20 @@ pub fn certify_global(model: &Model, opts: &GlobalOptions) -> Result<GlobalOutco
                 certificate.claims.push(Claim::RootCount(r.clone()));
             }
             certificate.claims.push(Claim::Windows(w.claim.clone()));
+            if model.network.is_some() {
+                let v = verdicts(model, w, &mut certificate, &mut patterns);
+                if let Ok(v) = &v {
+                    certificate.claims.push(Claim::Verdicts(v.clone()));
+                }
+                verdicts_out = Some(v);
+            }
             if let Some(s) = certificate.summary.spectrum_mut() {
                 s.critical_alphas = Some(w.claim.critical_alphas.clone());
                 s.windows = Some(w.claim.windows.clone());
+                s.orbit_types = verdicts_out
+                    .as_ref()
+                    .and_then(|v| v.as_ref().ok())
+                    .map(|v| v.orbit_types.clone());
             }
         }
         Err(WindowsError::BadRequest(m)) => return Err(WorkflowError::BadInput(m.clone())),
@@ -108,6 +169,8 @@ pub fn certify_global(model: &Model, opts: &GlobalOptions) -> Result<GlobalOutco
     Ok(GlobalOutcome {
         alpha_max,
         result,
+        verdicts: verdicts_out,
+        patterns,
         certificate,
     })
 }

@@ -81,3 +81,139 @@ pub struct WindowCheck {
     pub alpha: String,
     pub unstable_roots: u64,
 }
+
+/// Claim: the global statements the degree gives per twisted orbit type (H) of fold 1, over
+/// every critical point with α ≤ `alpha_max` (the windows claim's `critical_alphas`), from the
+/// certificate's degree claims at those points (erratum 13: only what the Rabinowitz
+/// alternative gives, summed across components).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct VerdictsClaim {
+    pub alpha_max: String,
+    pub orbit_types: Vec<OrbitTypeVerdict>,
+}
+
+/// What the degree says about branches of orbit type ≥ (H).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct OrbitTypeVerdict {
+    /// The orbit type's canonical name (as in the degree claims' terms).
+    pub name: String,
+    /// `true`: the terms of the fixed-point-reduced invariant; `false`: those of ω_G.
+    pub reduced: bool,
+    /// The components at whose critical points (H) has a non-zero coefficient.
+    pub components: Vec<String>,
+    /// c_n = coeff^H at every Hopf point with α ≤ alpha_max, in increasing α.
+    pub head: Vec<PointCoefficient>,
+    /// `"windows-only"` (window statements below; nothing over all α follows without proven
+    /// tails) or `"none"` (no window sum is non-zero).
+    pub verdict: String,
+    /// The windows (0, x), x in window `window` of the windows claim, over which Σ c_n ≠ 0:
+    /// some branch of type ≥ (H) from a point in (0, x) reaches x or is unbounded (in amplitude
+    /// or period).
+    pub windows: Vec<WindowSum>,
+}
+
+/// The coefficient of one orbit type at one critical point.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PointCoefficient {
+    pub component: String,
+    pub n: usize,
+    pub coeff: i64,
+}
+
+/// Σ c_n over the critical points below window `window` (the window (0, x) for every x in it).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct WindowSum {
+    pub window: usize,
+    pub sum: i64,
+}
+
+/// The verdicts that follow from the critical α `crit` (in increasing α) and the degree claims
+/// at their Hopf points (`degree(component, n)`): for every fold-1 orbit type that is maximal
+/// at some point, its coefficients, the prefix windows with a non-zero sum, and the verdict.
+/// `Err` when a Hopf point has no degree claim, or (for ω_G) its invariant is not determined.
+/// This is the definition `verify` re-derives; it is pure bookkeeping over checked claims.
+pub fn derive_verdicts<'a>(
+    crit: &[CriticalAlpha],
+    degree: impl Fn(&str, usize) -> Option<&'a crate::degree::DegreeClaim>,
+    reduced: bool,
+) -> Result<Vec<OrbitTypeVerdict>, String> {
+    let mut terms = Vec::new();
+    for c in crit {
+        let Some(n) = c.n else { continue };
+        let d = degree(&c.component, n).ok_or(format!(
+            "{} n={n}: no degree claim at this critical point",
+            c.component
+        ))?;
+        if !reduced && !d.invariant_known {
+            return Err(format!("{} n={n}: ω_G is not determined", c.component));
+        }
+        terms.push((c, if reduced { &d.reduced } else { &d.invariant }));
+    }
+    let mut names: Vec<&str> = terms
+        .iter()
+        .flat_map(|(_, t)| t.iter())
+        .filter(|t| t.fold == 1 && t.maximal)
+        .map(|t| t.name.as_str())
+        .collect();
+    names.sort_unstable();
+    names.dedup();
+    Ok(names
+        .into_iter()
+        .map(|name| verdict_for(name, crit, &terms, reduced))
+        .collect())
+}
+
+type PointTerms<'a> = (&'a CriticalAlpha, &'a Vec<crate::degree::DegreeTermRecord>);
+
+fn verdict_for(
+    name: &str,
+    crit: &[CriticalAlpha],
+    terms: &[PointTerms],
+    reduced: bool,
+) -> OrbitTypeVerdict {
+    let coeff = |c: &CriticalAlpha| -> i64 {
+        terms
+            .iter()
+            .find(|(p, _)| std::ptr::eq(*p, c))
+            .and_then(|(_, t)| t.iter().find(|x| x.fold == 1 && x.name == name))
+            .map(|x| x.coeff)
+            .unwrap_or(0)
+    };
+    let head: Vec<PointCoefficient> = crit
+        .iter()
+        .filter_map(|c| {
+            c.n.map(|n| PointCoefficient {
+                component: c.component.clone(),
+                n,
+                coeff: coeff(c),
+            })
+        })
+        .collect();
+    let mut components: Vec<String> = Vec::new();
+    for h in head.iter().filter(|h| h.coeff != 0) {
+        if !components.contains(&h.component) {
+            components.push(h.component.clone());
+        }
+    }
+    let mut windows = Vec::new();
+    let mut sum = 0i64;
+    for (k, c) in crit.iter().enumerate() {
+        sum = sum.saturating_add(coeff(c));
+        if sum != 0 {
+            windows.push(WindowSum { window: k + 1, sum });
+        }
+    }
+    OrbitTypeVerdict {
+        name: name.to_string(),
+        reduced,
+        components,
+        head,
+        verdict: if windows.is_empty() {
+            "none"
+        } else {
+            "windows-only"
+        }
+        .into(),
+        windows,
+    }
+}

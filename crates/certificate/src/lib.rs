@@ -48,6 +48,8 @@ pub enum Claim {
     Degree(degree::DegreeClaim),
     /// Stability windows: the unstable root count on every α-interval between critical values.
     Windows(global::WindowsClaim),
+    /// Global statements per orbit type over the critical points of a windows claim.
+    Verdicts(global::VerdictsClaim),
 }
 
 /// A whole certificate document. In JSON the summary's fields stand at the top level after

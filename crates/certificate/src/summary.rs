@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{CriticalPointClaim, DecInterval};
 use crate::degree::DegreeClaim;
-use crate::global::{CriticalAlpha, Window};
+use crate::global::{CriticalAlpha, OrbitTypeVerdict, Window};
 
 /// The summary of a certificate: one shape per kind of command.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -57,6 +57,9 @@ pub struct SpectrumSummary {
     /// `certify global`: the unstable root count on each α-window.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub windows: Option<Vec<Window>>,
+    /// `certify global`: what the degree gives per orbit type (the verdicts claim's list).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orbit_types: Option<Vec<OrbitTypeVerdict>>,
 }
 
 /// The stability fields of contract §3 (`certify stability`, `certify all`).
@@ -288,7 +291,7 @@ impl Summary {
 /// which `deny_unknown_fields` cannot check through the flattened part, so it is done here).
 fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_json::Error> {
     use serde::de::Error;
-    const KNOWN: [&str; 12] = [
+    const KNOWN: [&str; 13] = [
         "critical_points",
         "complete_up_to_beta",
         "complete_up_to_beta_by_component",
@@ -301,6 +304,7 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         "degree",
         "critical_alphas",
         "windows",
+        "orbit_types",
     ];
     if let Some(map) = v.as_object() {
         if let Some(k) = map.keys().find(|k| !KNOWN.contains(&k.as_str())) {
@@ -330,6 +334,8 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         critical_alphas: Option<Vec<CriticalAlpha>>,
         #[serde(default)]
         windows: Option<Vec<Window>>,
+        #[serde(default)]
+        orbit_types: Option<Vec<OrbitTypeVerdict>>,
     }
     let r: Raw = serde_json::from_value(v)?;
     Ok(SpectrumSummary {
@@ -340,5 +346,6 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         degree: r.degree,
         critical_alphas: r.critical_alphas,
         windows: r.windows,
+        orbit_types: r.orbit_types,
     })
 }

@@ -332,3 +332,33 @@ fn check_direct_counts(ctx: &Context, claim: &WindowsClaim) -> Result<(), String
     }
     Ok(())
 }
+
+/// Re-derives a verdicts claim from the windows claim and the degree claims of the certificate
+/// (each re-checked on its own, and tied to its critical point).
+pub fn check_verdicts(
+    claim: &hopfcert_certificate::global::VerdictsClaim,
+    ctx: &Context,
+) -> Result<(), String> {
+    use hopfcert_certificate::global::derive_verdicts;
+    let windows = ctx
+        .cert
+        .claims
+        .iter()
+        .find_map(|c| match c {
+            Claim::Windows(w) if w.alpha_max == claim.alpha_max => Some(w),
+            _ => None,
+        })
+        .ok_or("no windows claim with the same alpha_max")?;
+    let degree = |comp: &str, n: usize| {
+        ctx.cert.claims.iter().find_map(|c| match c {
+            Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
+            _ => None,
+        })
+    };
+    let mut want = derive_verdicts(&windows.critical_alphas, degree, false)?;
+    want.extend(derive_verdicts(&windows.critical_alphas, degree, true)?);
+    if want != claim.orbit_types {
+        return Err("the orbit-type verdicts do not follow from the degree claims".into());
+    }
+    Ok(())
+}

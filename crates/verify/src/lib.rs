@@ -93,6 +93,7 @@ fn describe(c: &Claim) -> String {
         Claim::RootCount(_) => "root_count".to_string(),
         Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
         Claim::Windows(w) => format!("stability windows for α ≤ {}", w.alpha_max),
+        Claim::Verdicts(v) => format!("global verdicts for α ≤ {}", v.alpha_max),
     }
 }
 
@@ -175,6 +176,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Windows(c) => global::check_windows(c, &ctx),
+            Claim::Verdicts(c) => global::check_verdicts(c, &ctx),
             Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),

@@ -63,6 +63,13 @@ fn check_windows(
     if s.windows.as_ref() != Some(&w.windows) {
         errs.push("windows differs from the windows claim".into());
     }
+    let verdicts = ctx.cert.claims.iter().find_map(|c| match c {
+        Claim::Verdicts(v) => Some(&v.orbit_types),
+        _ => None,
+    });
+    if s.orbit_types.as_ref() != verdicts {
+        errs.push("orbit_types differs from the verdicts claim".into());
+    }
 }
 
 /// Each `critical_points` entry against its claim; returns the components named, in order.
