@@ -44,3 +44,28 @@ fn a_certificate_whose_claims_hold_but_whose_summary_is_false_says_so() {
     );
     assert!(text.contains("REJECTED: first_component"), "{text}");
 }
+
+/// Provenance: the model's SHA-256 is checked; the same command writes the same bytes.
+#[test]
+fn provenance_hash_is_checked_and_certificates_are_reproducible() {
+    let path = tmp("prov.json");
+    let p = path.display().to_string();
+    let (code, _, err) = run(&words(&format!("certify all -o {p}")));
+    assert_eq!(code, 0, "{err}");
+    let first = std::fs::read(&path).unwrap();
+    let (code, _, _) = run(&words(&format!("certify all -o {p}")));
+    assert_eq!(code, 0);
+    assert_eq!(
+        first,
+        std::fs::read(&path).unwrap(),
+        "two runs wrote different bytes"
+    );
+    let mut v: serde_json::Value = serde_json::from_slice(&first).unwrap();
+    assert_eq!(v["provenance"]["tool"], "hopfcert");
+    assert_eq!(v["provenance"]["command"][0], "certify");
+    v["provenance"]["model_sha256"] = serde_json::json!("00");
+    std::fs::write(&path, v.to_string()).unwrap();
+    let (code, text, _) = run(&["verify", &p]);
+    assert_eq!(code, 1, "{text}");
+    assert!(text.contains("model_sha256"), "{text}");
+}

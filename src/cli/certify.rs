@@ -121,7 +121,11 @@ pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
 /// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
 /// on failure.
 /// `-o -` writes the certificate to standard output (and `--json` adds nothing).
+/// The command line (without the program name) is recorded in the certificate's provenance.
 pub fn emit(cert: &Certificate, output: Option<&Path>, json: bool) -> Result<(), i32> {
+    let mut with_command = cert.clone();
+    with_command.provenance.command = std::env::args().skip(1).collect();
+    let cert = &with_command;
     let stdout = output.is_some_and(is_stdout);
     if let Some(path) = output.filter(|_| !stdout) {
         write_certificate(cert, path).map_err(workflow_error)?;

@@ -30,7 +30,9 @@ pub fn run(args: RootsArgs) -> i32 {
     match &out.result {
         Ok(c) => {
             if args.json {
-                println!("{}", c.certificate.to_json());
+                if let Err(code) = super::certify::emit(&c.certificate, None, true) {
+                    return code;
+                }
             } else {
                 println!("{}", certified_text(&out, &c.count));
             }

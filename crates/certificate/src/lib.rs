@@ -17,7 +17,7 @@ pub use summary::Summary;
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "hopfcert-certificate";
-/// The value of the `version` field.
+/// The value of the `version` field (contract §3).
 pub const VERSION: u32 = 1;
 
 /// The model a certificate speaks about, recorded verbatim.
@@ -52,6 +52,48 @@ pub enum Claim {
     Verdicts(global::VerdictsClaim),
 }
 
+/// Who wrote a certificate, from what: the tool and its version, the git revision it was built
+/// from (when known), the SHA-256 of the model text and the command line. `verify` checks the
+/// tool name and the hash against the recorded model text; the rest is provenance for the
+/// reader (it states no mathematical claim).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Provenance {
+    /// Always `"hopfcert"`.
+    pub tool: String,
+    pub tool_version: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub git_revision: Option<String>,
+    /// SHA-256 of `model.source_toml` (lower-case hex).
+    pub model_sha256: String,
+    /// The command line after the program name (empty when written through the library).
+    pub command: Vec<String>,
+}
+
+/// The SHA-256 of `text` in lower-case hex.
+pub fn sha256_hex(text: &str) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(text.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+impl Provenance {
+    /// The provenance of a certificate about the model text `source`, written by this build.
+    pub fn new(source: &str) -> Self {
+        Provenance {
+            tool: "hopfcert".into(),
+            tool_version: env!("CARGO_PKG_VERSION").into(),
+            git_revision: option_env!("HOPFCERT_GIT_REVISION")
+                .filter(|s| !s.is_empty())
+                .map(str::to_string),
+            model_sha256: sha256_hex(source),
+            command: Vec::new(),
+        }
+    }
+}
+
 /// A whole certificate document. In JSON the summary's fields stand at the top level after
 /// `claims` (contract §3); reading rejects fields that belong to no summary shape.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,6 +101,7 @@ pub struct Certificate {
     pub format: String,
     pub version: u32,
     pub model: ModelRecord,
+    pub provenance: Provenance,
     pub claims: Vec<Claim>,
     /// The contract's summary fields (`critical_points`, `complete_up_to_beta`,
     /// `stable_for_alpha_below`, `count`, `certified`, …).
@@ -71,6 +114,7 @@ struct CertificateOut<'a> {
     format: &'a str,
     version: u32,
     model: &'a ModelRecord,
+    provenance: &'a Provenance,
     claims: &'a [Claim],
     #[serde(flatten)]
     summary: &'a Summary,
@@ -82,6 +126,7 @@ struct CertificateIn {
     format: String,
     version: u32,
     model: ModelRecord,
+    provenance: Provenance,
     claims: Vec<Claim>,
     #[serde(flatten)]
     summary: serde_json::Map<String, serde_json::Value>,
@@ -93,6 +138,7 @@ impl Serialize for Certificate {
             format: &self.format,
             version: self.version,
             model: &self.model,
+            provenance: &self.provenance,
             claims: &self.claims,
             summary: &self.summary,
         }
@@ -108,6 +154,7 @@ impl<'de> Deserialize<'de> for Certificate {
             format: raw.format,
             version: raw.version,
             model: raw.model,
+            provenance: raw.provenance,
             claims: raw.claims,
             summary,
         })
@@ -211,6 +258,7 @@ impl Certificate {
                 source_toml: model.source_toml.clone(),
                 components: model.components_json(),
             },
+            provenance: Provenance::new(&model.source_toml),
             claims: Vec::new(),
             summary: Summary::default(),
         }

@@ -136,11 +136,19 @@ fn check_degree_against_points(
 }
 
 /// A certificate verifies only if it claims something: one without claims, or whose summary
-/// says "not certified", fails (a CI gate must not pass on it).
+/// says "not certified", fails (a CI gate must not pass on it); its provenance names hopfcert
+/// and the hash of the recorded model text.
 fn check_not_vacuous(cert: &Certificate) -> Vec<String> {
     let mut errs = Vec::new();
     if cert.claims.is_empty() {
         errs.push("the certificate holds no claim: nothing is verified".to_string());
+    }
+    let p = &cert.provenance;
+    if p.tool != "hopfcert" {
+        errs.push(format!("provenance.tool is {:?}, not \"hopfcert\"", p.tool));
+    }
+    if p.model_sha256 != hopfcert_certificate::sha256_hex(&cert.model.source_toml) {
+        errs.push("provenance.model_sha256 is not the SHA-256 of model.source_toml".into());
     }
     if let hopfcert_certificate::Summary::NotCertified(s) = &cert.summary {
         errs.push(format!(
