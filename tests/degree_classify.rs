@@ -276,14 +276,14 @@ fn containment_across_folds() {
     let e = tl.exponent;
     for s in 0..tl.len() {
         let c = &tl.classes[s];
-        let k = &g.engine.classes.reps[c.subgroup_class];
+        let k = &g.engine.lattice.classes[c.subgroup_class].elements;
         let sq: Vec<u32> = c
             .theta
             .iter()
             .map(|&v| if v == u32::MAX { v } else { (2 * v) % e })
             .collect();
         let t = tl
-            .class_of(&g.engine.table, &g.engine.classes, k, &sq)
+            .class_of(&g.engine.group, &g.engine.lattice, k, &sq)
             .unwrap();
         assert!(strictly_below(g, (1, s), (2, t)));
         assert!(!strictly_below(g, (2, t), (1, s)));

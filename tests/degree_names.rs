@@ -8,9 +8,9 @@ use hopfcert::degree::names::{detect_antipodal, Names};
 use std::collections::HashSet;
 
 fn names_of(r: &Ref) -> Names {
-    let t = &r.engine.table;
-    let gens = gens_of(t, &r.json["generators"]);
-    let anti = detect_antipodal(t, &gens);
+    let g = &r.engine.group;
+    let gens = gens_of(g, &r.json["generators"]);
+    let anti = detect_antipodal(g, &gens);
     Names::new(&r.engine, anti.as_ref().map(|(c, g0)| (*c, g0)))
 }
 

@@ -27,7 +27,10 @@ fn engines() -> &'static Vec<(String, DegreeEngine)> {
             .map(|s| {
                 let g = parse_group_spec(s).unwrap();
                 let lat = Lattice::new(&g);
-                (s.to_string(), DegreeEngine::from_lattice(&g, &lat).unwrap())
+                (
+                    s.to_string(),
+                    DegreeEngine::new(std::sync::Arc::new(g), lat).unwrap(),
+                )
             })
             .collect()
     })
@@ -152,8 +155,8 @@ fn folding_maps_fold_one_degrees_to_fold_k_degrees() {
                         .iter()
                         .map(|&v| if v == OFF { OFF } else { (v * k) % ex })
                         .collect();
-                    tl.class_of(&e.table, &e.classes, &e.classes.reps[c.subgroup_class], &th)
-                        .unwrap()
+                    let k = &e.lattice.classes[c.subgroup_class].elements;
+                    tl.class_of(&e.group, &e.lattice, k, &th).unwrap()
                 })
                 .collect();
             // union lattice: 0..n fold 1, n..2n fold k
@@ -170,7 +173,7 @@ fn folding_maps_fold_one_degrees_to_fold_k_degrees() {
                 let dims: Vec<i64> = (0..2 * n)
                     .map(|a| {
                         let fold = if a < n { 1 } else { k };
-                        twisted_fixed_dim(tl, &e.classes, a % n, fold, chi, k).unwrap() as i64
+                        twisted_fixed_dim(tl, &e.lattice, a % n, fold, chi, k).unwrap() as i64
                     })
                     .collect();
                 let mut c = vec![0i64; 2 * n];
@@ -273,14 +276,20 @@ fn s5_x_z2_degrees() {
 #[test]
 fn marks_product_equals_double_coset_product() {
     for (name, e) in engines() {
-        if e.table.order() > 48 {
+        if e.group.order() > 48 {
             continue;
         }
         let r = &e.ring;
         for h in 0..r.rank() {
             for k in h..r.rank() {
                 let by_marks = r.mul(&r.basis(h), &r.basis(k)).unwrap();
-                let by_def = e.classes.double_coset_product(&e.table, h, k).unwrap();
+                let by_def: Vec<i64> = e
+                    .lattice
+                    .orbit_decomposition(&e.group, h, k)
+                    .unwrap()
+                    .into_iter()
+                    .map(|c| c as i64)
+                    .collect();
                 assert_eq!(by_marks.coeffs, by_def, "{name}: ({h})·({k})");
             }
         }

@@ -187,7 +187,7 @@ fn engine_on_the_groups_stage_lattice_reproduces_reference() {
     for name in FILES {
         let r = build_with_lattice(name);
         assert_eq!(
-            r.engine.classes.len(),
+            r.engine.lattice.len(),
             r.json["subgroup_classes"].as_array().unwrap().len(),
             "{name}"
         );

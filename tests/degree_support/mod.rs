@@ -3,11 +3,11 @@
 //! from their generators and subgroup-class representatives.
 #![allow(dead_code)]
 
-use hopfcert::degree::cyclo::Cyclo;
 use hopfcert::degree::engine::DegreeEngine;
-use hopfcert::degree::table::{GroupTable, Subgroup};
 use hopfcert::degree::twisted::OFF;
+use hopfcert::groups::{Cyclotomic, PermGroup};
 use serde_json::Value;
+use std::sync::Arc;
 
 pub const FILES: &[&str] = &[
     "D4",
@@ -53,20 +53,22 @@ pub struct Ref {
     /// reference subgroup class (0-based) -> engine class
     pub class_map: Vec<usize>,
     /// reference character (0-based) -> values on elements
-    pub chars: Vec<Vec<Cyclo>>,
+    pub chars: Vec<Vec<Cyclotomic>>,
     pub indicators: Vec<i32>,
 }
 
-pub fn elem(t: &GroupTable, s: &str) -> u32 {
-    t.element(&parse_cycles(s, t.degree()))
+pub fn elem(g: &PermGroup, s: &str) -> usize {
+    hopfcert::groups::Perm::from_images(parse_cycles(s, g.degree()))
+        .ok()
+        .and_then(|p| g.index_of(&p))
         .unwrap_or_else(|| panic!("{s} not in group"))
 }
 
-pub fn gens_of(t: &GroupTable, v: &Value) -> Vec<u32> {
+pub fn gens_of(g: &PermGroup, v: &Value) -> Vec<usize> {
     v.as_array()
         .unwrap()
         .iter()
-        .map(|g| elem(t, g.as_str().unwrap()))
+        .map(|x| elem(g, x.as_str().unwrap()))
         .collect()
 }
 
@@ -75,6 +77,7 @@ pub fn build_with_lattice(name: &str) -> Ref {
     build_impl(name, true)
 }
 
+/// The engine built over the reference file's own subgroup-class representatives.
 pub fn build(name: &str) -> Ref {
     build_impl(name, false)
 }
@@ -82,71 +85,59 @@ pub fn build(name: &str) -> Ref {
 fn build_impl(name: &str, own_lattice: bool) -> Ref {
     let json = load(name);
     let degree = json["degree"].as_u64().unwrap() as usize;
-    let gens: Vec<Vec<usize>> = json["generators"]
+    let gens: Vec<hopfcert::groups::Perm> = json["generators"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|g| parse_cycles(g.as_str().unwrap(), degree))
+        .map(|g| {
+            hopfcert::groups::Perm::from_images(parse_cycles(g.as_str().unwrap(), degree)).unwrap()
+        })
         .collect();
-    let table = GroupTable::from_generators(degree, &gens).unwrap();
-    assert_eq!(table.order() as u64, json["order"].as_u64().unwrap());
-    let reps: Vec<Subgroup> = json["subgroup_classes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| table.closure(&gens_of(&table, &c["generators"])))
-        .collect();
+    let group = Arc::new(PermGroup::new(degree, gens).unwrap());
+    assert_eq!(group.order() as u64, json["order"].as_u64().unwrap());
+    let classes = json["subgroup_classes"].as_array().unwrap();
     let (engine, class_map) = if own_lattice {
-        let spec = format!(
-            "gens:{}",
-            json["generators"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|g| g.as_str().unwrap())
-                .collect::<Vec<_>>()
-                .join(";")
-        );
-        let g = hopfcert::groups::parse_group_spec(&spec).unwrap();
-        let lat = hopfcert::groups::Lattice::new(&g);
-        let engine = DegreeEngine::from_lattice(&g, &lat).unwrap();
+        let lat = hopfcert::groups::Lattice::new(&group);
+        let engine = DegreeEngine::new(Arc::clone(&group), lat).unwrap();
         // match the reference classes by conjugacy
-        let map = json["subgroup_classes"]
-            .as_array()
-            .unwrap()
+        let map = classes
             .iter()
             .map(|c| {
-                let h = engine
-                    .table
-                    .closure(&gens_of(&engine.table, &c["generators"]));
-                engine.classes.class_of(&h).unwrap()
+                let h = group.closure(&gens_of(&group, &c["generators"]));
+                engine.lattice.class_of(&h).unwrap()
             })
             .collect();
         (engine, map)
     } else {
-        let (engine, perm) = DegreeEngine::new(table, reps).unwrap();
+        let reps = classes
+            .iter()
+            .map(|c| {
+                let gens = gens_of(&group, &c["generators"]);
+                (group.closure(&gens), gens)
+            })
+            .collect();
+        let (engine, perm) = DegreeEngine::from_representatives(Arc::clone(&group), reps).unwrap();
         let mut class_map = vec![0; perm.len()];
         for (mine, &theirs) in perm.iter().enumerate() {
             class_map[theirs] = mine;
         }
         (engine, class_map)
     };
-    let e = engine.exponent();
     let ct = &json["character_table"];
-    let creps: Vec<u32> = ct["classes"]
+    let creps: Vec<usize> = ct["classes"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|c| elem(&engine.table, c["representative"].as_str().unwrap()))
+        .map(|c| elem(&group, c["representative"].as_str().unwrap()))
         .collect();
     let mut chars = Vec::new();
     let mut indicators = Vec::new();
     for c in ct["characters"].as_array().unwrap() {
-        let vals: Vec<Cyclo> = c["values"]
+        let vals: Vec<Cyclotomic> = c["values"]
             .as_array()
             .unwrap()
             .iter()
-            .map(|v| Cyclo::parse_gap(v.as_str().unwrap(), e).unwrap())
+            .map(|v| engine.field.parse_gap(v.as_str().unwrap()).unwrap())
             .collect();
         chars.push(engine.class_function(&creps, &vals).unwrap());
         indicators.push(c["indicator"].as_i64().unwrap() as i32);
@@ -163,9 +154,9 @@ fn build_impl(name: &str, own_lattice: bool) -> Ref {
 impl Ref {
     /// The engine's twisted class of a reference twisted class / term (generators, theta, image_order).
     pub fn twisted_class_of(&self, v: &Value) -> usize {
-        let t = &self.engine.table;
-        let gens = gens_of(t, &v["generators"]);
-        let k = t.closure(&gens);
+        let g = &self.engine.group;
+        let gens = gens_of(g, &v["generators"]);
+        let k = g.closure(&gens);
         let m = v["image_order"].as_u64().unwrap() as u32;
         let e = self.engine.exponent();
         let ks: Vec<u32> = v["theta"]
@@ -175,20 +166,20 @@ impl Ref {
             .map(|x| x.as_u64().unwrap() as u32)
             .collect();
         // propagate θ over K along the generators
-        let mut th = vec![OFF; t.order()];
+        let mut th = vec![OFF; g.order()];
         th[0] = 0;
-        let mut queue = vec![0u32];
+        let mut queue = vec![0usize];
         let mut i = 0;
         while i < queue.len() {
             let x = queue[i];
-            for (g, kk) in gens.iter().zip(&ks) {
-                let y = t.mul(x, *g);
-                let w = (th[x as usize] + kk * (e / m)) % e;
-                if th[y as usize] == OFF {
-                    th[y as usize] = w;
+            for (s, kk) in gens.iter().zip(&ks) {
+                let y = g.mul(x, *s);
+                let w = (th[x] + kk * (e / m)) % e;
+                if th[y] == OFF {
+                    th[y] = w;
                     queue.push(y);
                 } else {
-                    assert_eq!(th[y as usize], w, "reference theta is not a homomorphism");
+                    assert_eq!(th[y], w, "reference theta is not a homomorphism");
                 }
             }
             i += 1;
@@ -196,7 +187,7 @@ impl Ref {
         self.engine
             .module
             .lattice()
-            .class_of(t, &self.engine.classes, &k, &th)
+            .class_of(g, &self.engine.lattice, &k, &th)
             .unwrap_or_else(|| panic!("no twisted class for {v}"))
     }
 }

@@ -11,6 +11,7 @@
 #![allow(clippy::needless_range_loop)] // triangular solves read best with indices
 
 use super::DegreeError;
+use hopfcert_groups::Lattice;
 
 /// The lattice data that A(Γ) needs: class orders, Weyl orders and n(L,H).
 ///
@@ -26,6 +27,20 @@ pub struct LatticeData {
 }
 
 impl LatticeData {
+    /// The data of the groups stage's lattice, read as computed there (class orders, Weyl
+    /// orders, n(L,H)); [`BurnsideRing::new`] validates it.
+    pub fn of(lattice: &Lattice) -> Self {
+        LatticeData {
+            orders: lattice.classes.iter().map(|c| c.order as u64).collect(),
+            weyl_orders: lattice
+                .classes
+                .iter()
+                .map(|c| c.weyl_order as u64)
+                .collect(),
+            nlh: lattice.nlh.clone(),
+        }
+    }
+
     /// Checks the shape and the invariants A(Γ) relies on: square n(·,·) with unit diagonal,
     /// n(L,H) = 0 unless index(L) ≤ index(H), positive Weyl orders, and a unique top class (Γ)
     /// (last, Weyl order 1, containing every class).

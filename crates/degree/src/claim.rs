@@ -11,8 +11,7 @@ use super::invariant::{
     local_invariant, reduced_invariant, zero_mode_sign, ComponentCrossings, CriticalPointCrossings,
     Invariant, ZeroModeSign,
 };
-use super::table::Subgroup;
-use super::twisted::{twisted_fixed_dim, OFF};
+use super::twisted::{fixed_dim, propagate, twisted_fixed_dim, TwistedElement};
 use super::DegreeError;
 use hopfcert_certificate::degree::{ComponentRecord, DecInterval, DegreeClaim, DegreeTermRecord};
 use hopfcert_model::Model;
@@ -47,7 +46,7 @@ fn records(sys: &SymmetricSystem, inv: &Invariant) -> Vec<DegreeTermRecord> {
                 image_order: tl.classes[t].image_order,
                 theta: tl.classes[t].theta_on(
                     tl.exponent,
-                    &g.engine.classes.reps[tl.classes[t].subgroup_class].gens,
+                    &g.engine.lattice.classes[tl.classes[t].subgroup_class].generators,
                 ),
                 weyl_order_over_s1: tl.classes[t].weyl_over_s1,
                 maximal,
@@ -153,11 +152,65 @@ pub fn degree_claim(
     })
 }
 
+/// Why a recorded degree claim does not re-check (the first mismatch found).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ClaimError {
+    /// The degree data could not be rebuilt from the model.
+    #[error(transparent)]
+    Degree(#[from] DegreeError),
+    /// The recorded group is not the model's Γ0 × Z2.
+    #[error("group generators {recorded:?} differ from the model's {model:?}")]
+    Generators {
+        recorded: Vec<String>,
+        model: Vec<String>,
+    },
+    /// A component's irreducible, multiplicity or zero-mode sign does not re-derive.
+    #[error("component {0}: recorded irrep/multiplicity/zero-mode sign do not re-derive")]
+    Component(String),
+    /// The recorded component list is not the model's.
+    #[error("the recorded components are not the model's")]
+    Components,
+    /// `invariant_known` contradicts the re-derived zero-mode signs.
+    #[error("invariant_known does not match the zero-mode signs")]
+    InvariantKnown,
+    /// A term at a fold with no recorded crossing.
+    #[error("term {name} at fold {fold} is at no recorded mode")]
+    TermFold { name: String, fold: u32 },
+    /// A term's generator is not an element of Γ.
+    #[error("term {name}: generator {generator} is not in Γ")]
+    TermGenerator { name: String, generator: String },
+    /// A term's θ has the wrong length or image order.
+    #[error("term {name}: malformed θ")]
+    TermTheta { name: String },
+    /// A term's θ does not extend to a homomorphism.
+    #[error("term {name}: θ is not a homomorphism")]
+    TermNotHomomorphism { name: String },
+    /// A term's (K, θ) is no twisted subgroup class.
+    #[error("term {name}: not a twisted subgroup class")]
+    TermNotClass { name: String },
+    /// A term's recorded name is not its class's canonical name.
+    #[error("term {name}: the class is named {actual}")]
+    TermName { name: String, actual: String },
+    /// Two terms at one fold name the same class.
+    #[error("class listed twice at fold {0}")]
+    DuplicateClass(u32),
+    /// A twisted mark of the recorded element differs from the one the degree requires.
+    #[error(
+        "fold {fold}: the twisted mark at class {class} is {mark} but the degree requires {want}"
+    )]
+    Mark {
+        fold: u32,
+        class: String,
+        mark: i64,
+        want: i64,
+    },
+}
+
 /// Re-checks a degree claim against the model: the group, the zero-mode signs (re-derived from the
 /// characteristic functions), and every recorded coefficient through twisted marks (see the
-/// module documentation). `Err(reason)` on the first mismatch.
-pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), String> {
-    let sys = system_of(model).map_err(|e| e.to_string())?;
+/// module documentation). `Err` names the first mismatch.
+pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), ClaimError> {
+    let sys = system_of(model)?;
     let gens: Vec<String> = sys
         .degrees
         .group
@@ -166,10 +219,10 @@ pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), String> {
         .map(|p| p.to_string())
         .collect();
     if gens != claim.group_generators {
-        return Err(format!(
-            "group generators {:?} differ from the model's {:?}",
-            claim.group_generators, gens
-        ));
+        return Err(ClaimError::Generators {
+            recorded: claim.group_generators.clone(),
+            model: gens,
+        });
     }
     let given: Vec<(String, u32, i64)> = claim
         .components
@@ -180,28 +233,14 @@ pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), String> {
                 .map(move |(k, t)| (c.component.clone(), *k, *t))
         })
         .collect();
-    let cp = crossings_of(model, &sys, &claim.alpha, &given).map_err(|e| e.to_string())?;
-    for (c, r) in cp.components.iter().zip(&claim.components) {
-        if c.component != r.component
-            || c.irrep != r.irrep
-            || c.multiplicity != r.multiplicity
-            || c.zero_mode != r.zero_mode
-        {
-            return Err(format!(
-                "component {}: recorded irrep/multiplicity/zero-mode sign do not re-derive",
-                r.component
-            ));
-        }
-    }
-    if cp.components.len() != claim.components.len() {
-        return Err("the recorded components are not the model's".into());
-    }
+    let cp = crossings_of(model, &sys, &claim.alpha, &given)?;
+    check_components(&cp, claim)?;
     let known = cp
         .components
         .iter()
         .all(|c| c.zero_mode != ZeroModeSign::Unknown);
     if known != claim.invariant_known {
-        return Err("invariant_known does not match the zero-mode signs".into());
+        return Err(ClaimError::InvariantKnown);
     }
     let folds = |keep: &dyn Fn(u32) -> bool| -> Vec<u32> {
         let mut f: Vec<u32> = given.iter().map(|g| g.1).filter(|&k| keep(k)).collect();
@@ -222,130 +261,162 @@ pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), String> {
     )
 }
 
+/// The recorded components are exactly the re-derived ones (irreducible, multiplicity, sign).
+fn check_components(cp: &CriticalPointCrossings, claim: &DegreeClaim) -> Result<(), ClaimError> {
+    for (c, r) in cp.components.iter().zip(&claim.components) {
+        if c.component != r.component
+            || c.irrep != r.irrep
+            || c.multiplicity != r.multiplicity
+            || c.zero_mode != r.zero_mode
+        {
+            return Err(ClaimError::Component(r.component.clone()));
+        }
+    }
+    if cp.components.len() != claim.components.len() {
+        return Err(ClaimError::Components);
+    }
+    Ok(())
+}
+
+/// Every recorded term names a twisted class at a recorded fold, and at every fold the twisted
+/// marks of the recorded element are the ones the degree requires.
 fn check_terms(
     sys: &SymmetricSystem,
     cp: &CriticalPointCrossings,
     terms: &[DegreeTermRecord],
     folds: &[u32],
     zero_mode: bool,
-) -> Result<(), String> {
+) -> Result<(), ClaimError> {
     let g = &sys.degrees;
-    let eng = &g.engine;
-    let tl = eng.module.lattice();
-    let t = &eng.table;
-    let e = tl.exponent;
-    // locate each recorded term's class from its generators and θ
-    let mut coeffs: Vec<(u32, usize, i64)> = Vec::new();
-    for r in terms {
-        if !folds.contains(&r.fold) {
-            return Err(format!(
-                "term {} at fold {} is at no recorded mode",
-                r.name, r.fold
-            ));
-        }
-        let gens = r
-            .generators
-            .iter()
-            .map(|s| {
-                hopfcert_groups::Perm::parse_cycles(s, t.degree())
-                    .ok()
-                    .and_then(|p| t.element(p.images()))
-                    .ok_or_else(|| format!("term {}: generator {s} is not in Γ", r.name))
-            })
-            .collect::<Result<Vec<u32>, String>>()?;
-        let k: Subgroup = t.closure(&gens);
-        if r.theta.len() != gens.len() || r.image_order == 0 || e % r.image_order != 0 {
-            return Err(format!("term {}: malformed θ", r.name));
-        }
-        let mut th = vec![OFF; t.order()];
-        th[0] = 0;
-        let mut queue = vec![0u32];
-        let mut i = 0;
-        while i < queue.len() {
-            let x = queue[i];
-            for (gg, kk) in gens.iter().zip(&r.theta) {
-                let y = t.mul(x, *gg);
-                let w = (th[x as usize] + kk * (e / r.image_order)) % e;
-                if th[y as usize] == OFF {
-                    th[y as usize] = w;
-                    queue.push(y);
-                } else if th[y as usize] != w {
-                    return Err(format!("term {}: θ is not a homomorphism", r.name));
-                }
-            }
-            i += 1;
-        }
-        let cls = tl
-            .class_of(t, &eng.classes, &k, &th)
-            .ok_or_else(|| format!("term {}: not a twisted subgroup class", r.name))?;
-        if g.names.twisted(cls, r.fold) != r.name {
-            return Err(format!(
-                "term {}: the class is named {}",
-                r.name,
-                g.names.twisted(cls, r.fold)
-            ));
-        }
-        coeffs.push((r.fold, cls, r.coeff));
-    }
+    let tl = g.engine.module.lattice();
+    let coeffs = terms
+        .iter()
+        .map(|r| locate_term(sys, r, folds))
+        .collect::<Result<Vec<_>, _>>()?;
     for &fold in folds {
         let mut c = vec![0i64; tl.len()];
         for &(f, cls, co) in &coeffs {
             if f == fold {
                 if c[cls] != 0 {
-                    return Err(format!("class listed twice at fold {fold}"));
+                    return Err(ClaimError::DuplicateClass(fold));
                 }
                 c[cls] = co;
             }
         }
-        let marks = eng
-            .module
-            .marks(&super::twisted::TwistedElement { fold, coeffs: c })
-            .map_err(|x| x.to_string())?;
+        let marks = g.engine.module.marks(&TwistedElement { fold, coeffs: c })?;
         for (l, &mark) in marks.iter().enumerate() {
-            let mut want: i64 = 0;
-            for comp in &cp.components {
-                let tk: i64 = comp
-                    .crossings
-                    .iter()
-                    .filter(|(k, _)| *k == fold)
-                    .map(|(_, x)| *x)
-                    .sum();
-                if tk != 0 {
-                    for psi in super::invariant::constituents(g, comp.irrep) {
-                        let chi = eng
-                            .character(&g.characters, psi)
-                            .map_err(|x| x.to_string())?;
-                        let d = twisted_fixed_dim(tl, &eng.classes, l, fold, &chi, fold)
-                            .map_err(|x| x.to_string())?;
-                        want += tk * d as i64;
-                    }
-                }
-            }
-            if zero_mode {
-                let h = tl.classes[l].subgroup_class;
-                for comp in &cp.components {
-                    if comp.zero_mode == ZeroModeSign::Negative
-                        && g.characters.characters[comp.irrep].indicator == 1
-                    {
-                        let chi = eng
-                            .character(&g.characters, comp.irrep)
-                            .map_err(|x| x.to_string())?;
-                        let d = super::twisted::fixed_dim(&eng.classes, h, &chi)
-                            .map_err(|x| x.to_string())?;
-                        if (d * comp.multiplicity as u64) % 2 == 1 {
-                            want = -want;
-                        }
-                    }
-                }
-            }
+            let want = required_mark(sys, cp, l, fold, zero_mode)?;
             if mark != want {
-                return Err(format!(
-                    "fold {fold}: the twisted mark at class {} is {} but the degree requires {want}",
-                    g.names.twisted(l, fold),
-                    mark
-                ));
+                return Err(ClaimError::Mark {
+                    fold,
+                    class: g.names.twisted(l, fold),
+                    mark,
+                    want,
+                });
             }
         }
     }
     Ok(())
+}
+
+/// The (fold, twisted class, coefficient) of a recorded term, located from its generators and θ
+/// and checked against its recorded name.
+fn locate_term(
+    sys: &SymmetricSystem,
+    r: &DegreeTermRecord,
+    folds: &[u32],
+) -> Result<(u32, usize, i64), ClaimError> {
+    let g = &sys.degrees;
+    let eng = &g.engine;
+    let tl = eng.module.lattice();
+    let group = &eng.group;
+    let e = tl.exponent;
+    let name = || r.name.clone();
+    if !folds.contains(&r.fold) {
+        return Err(ClaimError::TermFold {
+            name: name(),
+            fold: r.fold,
+        });
+    }
+    let gens = r
+        .generators
+        .iter()
+        .map(|s| {
+            hopfcert_groups::Perm::parse_cycles(s, group.degree())
+                .ok()
+                .and_then(|p| group.index_of(&p))
+                .ok_or_else(|| ClaimError::TermGenerator {
+                    name: name(),
+                    generator: s.clone(),
+                })
+        })
+        .collect::<Result<Vec<usize>, _>>()?;
+    if r.theta.len() != gens.len() || r.image_order == 0 || e % r.image_order != 0 {
+        return Err(ClaimError::TermTheta { name: name() });
+    }
+    let vals: Vec<u32> = r
+        .theta
+        .iter()
+        .map(|&k| (k % r.image_order) * (e / r.image_order))
+        .collect();
+    let th = propagate(group, &gens, &vals, e)
+        .ok_or_else(|| ClaimError::TermNotHomomorphism { name: name() })?;
+    let k = group.closure(&gens);
+    let cls = tl
+        .class_of(group, &eng.lattice, &k, &th)
+        .ok_or_else(|| ClaimError::TermNotClass { name: name() })?;
+    let actual = g.names.twisted(cls, r.fold);
+    if actual != r.name {
+        return Err(ClaimError::TermName {
+            name: name(),
+            actual,
+        });
+    }
+    Ok((r.fold, cls, r.coeff))
+}
+
+/// The twisted mark at class `l` and `fold` that the degree requires: Σ t_k dim_C V_{k,ψ}^L over
+/// the components' constituents ψ, its sign flipped by every negative zero-mode factor whose
+/// fixed space at pr L is odd-dimensional (`zero_mode`).
+fn required_mark(
+    sys: &SymmetricSystem,
+    cp: &CriticalPointCrossings,
+    l: usize,
+    fold: u32,
+    zero_mode: bool,
+) -> Result<i64, DegreeError> {
+    let g = &sys.degrees;
+    let eng = &g.engine;
+    let tl = eng.module.lattice();
+    let mut want: i64 = 0;
+    for comp in &cp.components {
+        let tk: i64 = comp
+            .crossings
+            .iter()
+            .filter(|(k, _)| *k == fold)
+            .map(|(_, x)| *x)
+            .sum();
+        if tk != 0 {
+            for psi in super::invariant::constituents(g, comp.irrep) {
+                let chi = eng.character(&g.characters, psi)?;
+                let d = twisted_fixed_dim(tl, &eng.lattice, l, fold, &chi, fold)?;
+                want += tk * d as i64;
+            }
+        }
+    }
+    if zero_mode {
+        let h = tl.classes[l].subgroup_class;
+        for comp in &cp.components {
+            if comp.zero_mode == ZeroModeSign::Negative
+                && g.characters.characters[comp.irrep].indicator == 1
+            {
+                let chi = eng.character(&g.characters, comp.irrep)?;
+                let d = fixed_dim(&eng.field, &eng.lattice, h, &chi)?;
+                if (d * comp.multiplicity as u64) % 2 == 1 {
+                    want = -want;
+                }
+            }
+        }
+    }
+    Ok(want)
 }

@@ -13,12 +13,12 @@
 //! certified), with exact equality of amplitudes. Phases that are not such fractions are given
 //! as floating-point numbers and marked so.
 
-use super::cyclo::Cyclo;
 use super::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings, Invariant};
 use super::report::GroupDegrees;
 use super::twisted::twisted_fixed_dim;
 use super::DegreeError;
-use hopfcert_groups::{CharacterTable, Perm, PermGroup};
+use hopfcert_groups::arith::gcd;
+use hopfcert_groups::{CharacterTable, CycField, Cyclotomic, Perm, PermGroup};
 use serde::{Deserialize, Serialize};
 
 /// Γ = Γ0 × Z2 of a network with its degree data and the Γ0 ↔ Γ character correspondence.
@@ -89,12 +89,12 @@ impl SymmetricSystem {
         Ok(sys)
     }
 
-    fn split(&self, g: u32) -> (usize, i64) {
-        let p = self.degrees.engine.table.perm(g);
+    /// Element g of Γ = Γ0 × Z2 as (its Γ0 part, the sign ±1 of its Z2 part).
+    fn split(&self, g: usize) -> (usize, i64) {
+        let p = self.degrees.group.element(g).images();
         let n = self.agents;
-        let s = if p[n] as usize == n { 1 } else { -1 };
-        let img: Vec<usize> = p[..n].iter().map(|&x| x as usize).collect();
-        let g0 = Perm::from_images(img)
+        let s = if p[n] == n { 1 } else { -1 };
+        let g0 = Perm::from_images(p[..n].to_vec())
             .ok()
             .and_then(|q| self.gamma0.index_of(&q))
             .unwrap_or(0);
@@ -102,28 +102,24 @@ impl SymmetricSystem {
     }
 
     fn match_irrep(&self, k: usize) -> Result<usize, DegreeError> {
-        let e = self.degrees.engine.exponent();
+        let field = &self.degrees.engine.field;
         let ct0 = &self.gamma0_characters;
-        let vals0: Vec<Cyclo> = ct0.characters[k]
+        let vals0: Vec<Cyclotomic> = ct0.characters[k]
             .values
             .iter()
             .map(|v| {
-                let mut coeffs = v.coefficients();
-                coeffs.resize(ct0.field.n as usize, 0);
-                Cyclo { coeffs }.lift(e)
+                field.embed(v).ok_or_else(|| {
+                    DegreeError::Shape("Γ0's character field is not a subfield of Γ's".into())
+                })
             })
             .collect::<Result<_, _>>()?;
-        let order = self.degrees.engine.table.order() as u32;
+        let order = self.degrees.group.order();
         for i in 0..self.degrees.characters.characters.len() {
             let chi = self.degrees.engine.character(&self.degrees.characters, i)?;
             let ok = (0..order).all(|g| {
                 let (g0, s) = self.split(g);
                 let want = &vals0[ct0.classes.class_of[g0]];
-                let mut d = chi[g as usize].clone();
-                if want.add_scaled_rotated(&mut d, 0, -s).is_err() {
-                    return false;
-                }
-                d.is_zero()
+                chi[g] == field.scale(want, s)
             });
             if ok {
                 return Ok(i);
@@ -135,14 +131,16 @@ impl SymmetricSystem {
     }
 
     /// ρ(g)v for the state-space action ((g·v)_{g(i)} = s(g) v_i).
-    fn act(&self, g: u32, v: &[Cyclo], out: &mut [Cyclo]) -> Result<(), DegreeError> {
-        let p = self.degrees.engine.table.perm(g);
+    fn act(&self, g: usize, v: &[Cyclotomic]) -> Vec<Cyclotomic> {
+        let field = &self.degrees.engine.field;
+        let p = self.degrees.group.element(g).images();
         let n = self.agents;
-        let s = if p[n] as usize == n { 1 } else { -1 };
+        let s = if p[n] == n { 1 } else { -1 };
+        let mut out = vec![field.int(0); n];
         for i in 0..n {
-            v[i].add_scaled_rotated(&mut out[p[i] as usize], 0, s)?;
+            out[p[i]] = field.scale(&v[i], s);
         }
-        Ok(())
+        out
     }
 }
 
@@ -227,14 +225,6 @@ fn frac(j: u64, e: u64) -> (i64, u64) {
     (p, q)
 }
 
-fn gcd(a: u64, b: u64) -> u64 {
-    if b == 0 {
-        a
-    } else {
-        gcd(b, a % b)
-    }
-}
-
 fn describe_phase(p: Option<(i64, u64)>, fl: f64) -> String {
     match p {
         Some((0, _)) => "in phase".into(),
@@ -242,6 +232,124 @@ fn describe_phase(p: Option<(i64, u64)>, fl: f64) -> String {
         Some((p, q)) => format!("phase shift {p}/{q} period"),
         None => format!("phase shift ≈ {fl:.4} period (not a rational fraction)"),
     }
+}
+
+/// The motion of every agent relative to the reference agent `r` (exact phases and amplitude
+/// classes, informative floats), and the number of distinct amplitudes.
+fn agent_motions(field: &CycField, w: &[Cyclotomic], r: usize) -> (Vec<AgentMotion>, usize) {
+    let e = field.n;
+    let roots = field.all_roots();
+    let norm = |x: &Cyclotomic| field.mul(x, &field.conj(x));
+    let nr_f = norm(&w[r]).to_f64().0.max(1e-300);
+    let wr_conj = field.conj(&w[r]);
+    let mut amp_reps: Vec<Cyclotomic> = Vec::new();
+    let mut agents = Vec::new();
+    for (a, wa) in w.iter().enumerate() {
+        if wa.is_zero() {
+            agents.push(AgentMotion {
+                agent: a + 1,
+                at_rest: true,
+                phase: None,
+                phase_float: 0.0,
+                relative_amplitude: 0.0,
+                amplitude_class: usize::MAX,
+            });
+            continue;
+        }
+        let q = field.mul(wa, &wr_conj);
+        // the phase j/E: q·ζ^{−j} real and positive (certified)
+        let phase = (0..e)
+            .find(|&j| field.real_sign(&field.mul(&q, &roots[((e - j) % e) as usize])) == Some(1))
+            .map(|j| frac(j, e));
+        let (qr, qi) = q.to_f64();
+        let mut pf = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+        if pf <= -0.5 {
+            pf += 1.0;
+        }
+        let na = norm(wa);
+        let class = match amp_reps.iter().position(|x| *x == na) {
+            Some(i) => i,
+            None => {
+                amp_reps.push(na.clone());
+                amp_reps.len() - 1
+            }
+        };
+        agents.push(AgentMotion {
+            agent: a + 1,
+            at_rest: false,
+            phase,
+            phase_float: pf,
+            relative_amplitude: (na.to_f64().0 / nr_f).sqrt(),
+            amplitude_class: class,
+        });
+    }
+    (agents, amp_reps.len())
+}
+
+/// Clusters: the agents with the same phase and amplitude class; the agents at rest together.
+fn clusters_of(agents: &[AgentMotion]) -> Vec<Cluster> {
+    let mut clusters: Vec<Cluster> = Vec::new();
+    let mut keys: Vec<ClusterKey> = Vec::new();
+    for m in agents {
+        let key = (
+            m.at_rest,
+            m.phase,
+            m.amplitude_class,
+            if m.phase.is_none() && !m.at_rest {
+                (m.phase_float * 1e6).round() as i64
+            } else {
+                0
+            },
+        );
+        match keys.iter().position(|k| *k == key) {
+            Some(i) => clusters[i].agents.push(m.agent),
+            None => {
+                keys.push(key);
+                clusters.push(Cluster {
+                    agents: vec![m.agent],
+                    at_rest: m.at_rest,
+                    phase: m.phase,
+                    relative_amplitude: m.relative_amplitude,
+                    relation: if m.at_rest {
+                        "at rest".into()
+                    } else {
+                        describe_phase(m.phase, m.phase_float)
+                    },
+                });
+            }
+        }
+    }
+    clusters
+}
+
+/// One line of text: clusters with their phase relations, relative to agent `r` (0-based).
+fn pattern_text(clusters: &[Cluster], r: usize, amp_classes: usize) -> String {
+    let text = clusters
+        .iter()
+        .map(|c| {
+            let names: Vec<String> = c.agents.iter().map(|a| a.to_string()).collect();
+            if amp_classes > 1 && !c.at_rest {
+                format!(
+                    "{{{}}}: {}, amplitude ×{:.4}",
+                    names.join(","),
+                    c.relation,
+                    c.relative_amplitude
+                )
+            } else {
+                format!("{{{}}}: {}", names.join(","), c.relation)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    format!(
+        "{text} (relative to agent {}{})",
+        r + 1,
+        if amp_classes > 1 {
+            ", amplitudes relative to it"
+        } else {
+            ""
+        }
+    )
 }
 
 impl SymmetricSystem {
@@ -256,182 +364,92 @@ impl SymmetricSystem {
     ) -> Result<Option<Pattern>, DegreeError> {
         let eng = &self.degrees.engine;
         let tl = eng.module.lattice();
-        let e = eng.exponent();
-        let n = self.agents;
         let chi = eng.character(&self.degrees.characters, irrep)?;
-        let dim = twisted_fixed_dim(tl, &eng.classes, t, fold, &chi, fold)?;
+        let dim = twisted_fixed_dim(tl, &eng.lattice, t, fold, &chi, fold)?;
         if dim == 0 {
             return Ok(None);
         }
-        let c = &tl.classes[t];
-        let k = &eng.classes.reps[c.subgroup_class];
-        let project = |v: &[Cyclo]| -> Result<Vec<Cyclo>, DegreeError> {
-            // P_χ v
-            let mut a = vec![Cyclo::zero(e); n];
-            for g in 0..eng.table.order() as u32 {
-                let mut tmp = vec![Cyclo::zero(e); n];
-                self.act(g, v, &mut tmp)?;
-                let w = chi[g as usize].conj();
-                for i in 0..n {
-                    let prod = w.mul(&tmp[i])?;
-                    prod.add_scaled_rotated(&mut a[i], 0, 1)?;
-                }
-            }
-            // P_θ a
-            let mut b = vec![Cyclo::zero(e); n];
-            for &x in &k.elems {
-                let mut tmp = vec![Cyclo::zero(e); n];
-                self.act(x, &a, &mut tmp)?;
-                for i in 0..n {
-                    tmp[i].add_scaled_rotated(&mut b[i], c.theta[x as usize], 1)?;
-                }
-            }
-            Ok(b)
-        };
-        let mut candidates: Vec<Vec<Cyclo>> = vec![(0..n)
-            .map(|i| Cyclo::integer(e, 1 + (i * i + 3 * i) as i64 % 17))
-            .collect()];
-        for i in 0..n {
-            candidates.push((0..n).map(|a| Cyclo::integer(e, (a == i) as i64)).collect());
-        }
-        let mut w = None;
-        for v in candidates {
-            let b = project(&v)?;
-            if b.iter().any(|x| !x.is_zero()) {
-                w = Some(b);
-                break;
-            }
-        }
-        let Some(w) = w else {
-            return Err(DegreeError::Lattice(format!(
+        let w = self.fixed_vector(&chi, t)?.ok_or_else(|| {
+            DegreeError::Lattice(format!(
                 "fixed space of dimension {dim} but every projected vector vanishes"
-            )));
-        };
+            ))
+        })?;
         Ok(Some(self.read_pattern(component, fold, dim, &w)?))
     }
 
+    /// A non-zero vector w = P_θ P_χ v of the fixed space of twisted class `t` in U ⊗ V_χ, from
+    /// the first candidate v (a fixed integer vector, then the unit vectors) that does not
+    /// project to zero; None if all do.
+    fn fixed_vector(
+        &self,
+        chi: &[Cyclotomic],
+        t: usize,
+    ) -> Result<Option<Vec<Cyclotomic>>, DegreeError> {
+        let field = &self.degrees.engine.field;
+        let n = self.agents;
+        let mut candidates: Vec<Vec<Cyclotomic>> = vec![(0..n)
+            .map(|i| field.int(1 + (i * i + 3 * i) as i64 % 17))
+            .collect()];
+        for i in 0..n {
+            candidates.push((0..n).map(|a| field.int((a == i) as i64)).collect());
+        }
+        for v in candidates {
+            let b = self.project(chi, t, &v)?;
+            if b.iter().any(|x| !x.is_zero()) {
+                return Ok(Some(b));
+            }
+        }
+        Ok(None)
+    }
+
+    /// P_θ P_χ v with P_χ = Σ_g conj χ(g) ρ(g) and P_θ = Σ_{γ∈K} θ(γ) ρ(γ) (twisted class `t`).
+    fn project(
+        &self,
+        chi: &[Cyclotomic],
+        t: usize,
+        v: &[Cyclotomic],
+    ) -> Result<Vec<Cyclotomic>, DegreeError> {
+        let eng = &self.degrees.engine;
+        let field = &eng.field;
+        let n = self.agents;
+        let c = &eng.module.lattice().classes[t];
+        let k = &eng.lattice.classes[c.subgroup_class].elements;
+        let images: Vec<(Cyclotomic, Vec<Cyclotomic>)> = (0..eng.group.order())
+            .map(|g| (field.conj(&chi[g]), self.act(g, v)))
+            .collect();
+        let a: Vec<Cyclotomic> = (0..n)
+            .map(|i| {
+                images.iter().fold(field.int(0), |acc, (w, img)| {
+                    field.add(&acc, &field.mul(w, &img[i]))
+                })
+            })
+            .collect();
+        let rotated: Vec<(u64, Vec<Cyclotomic>)> = k
+            .iter()
+            .map(|x| (c.theta[x] as u64, self.act(x, &a)))
+            .collect();
+        (0..n)
+            .map(|i| {
+                field
+                    .sum_rotated(rotated.iter().map(|(r, img)| (&img[i], *r, 1)))
+                    .ok_or(DegreeError::Overflow)
+            })
+            .collect()
+    }
+
+    /// Reads each agent's motion off the fixed vector `w` and groups the agents into clusters.
     fn read_pattern(
         &self,
         component: &str,
         fold: u32,
         dim: u64,
-        w: &[Cyclo],
+        w: &[Cyclotomic],
     ) -> Result<Pattern, DegreeError> {
-        let e = w[0].modulus();
-        let n = w.len();
+        let field = &self.degrees.engine.field;
         let r = w.iter().position(|x| !x.is_zero()).unwrap_or(0);
-        let norm = |x: &Cyclo| x.mul(&x.conj());
-        let nr = norm(&w[r])?;
-        let nr_f = nr.to_f64().0.max(1e-300);
-        let mut amp_reps: Vec<Cyclo> = Vec::new();
-        let mut agents = Vec::new();
-        for (a, wa) in w.iter().enumerate() {
-            if wa.is_zero() {
-                agents.push(AgentMotion {
-                    agent: a + 1,
-                    at_rest: true,
-                    phase: None,
-                    phase_float: 0.0,
-                    relative_amplitude: 0.0,
-                    amplitude_class: usize::MAX,
-                });
-                continue;
-            }
-            let q = wa.mul(&w[r].conj())?;
-            let mut phase = None;
-            for j in 0..e {
-                let mut rot = Cyclo::zero(e);
-                q.add_scaled_rotated(&mut rot, (e - j) % e, 1)?;
-                if rot.real_sign() == Some(1) {
-                    phase = Some(frac(j as u64, e as u64));
-                    break;
-                }
-            }
-            let (qr, qi) = q.to_f64();
-            let mut pf = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
-            if pf <= -0.5 {
-                pf += 1.0;
-            }
-            let na = norm(wa)?;
-            let class = match amp_reps.iter().position(|x| {
-                let mut d = x.clone();
-                na.add_scaled_rotated(&mut d, 0, -1).is_ok() && d.is_zero()
-            }) {
-                Some(i) => i,
-                None => {
-                    amp_reps.push(na.clone());
-                    amp_reps.len() - 1
-                }
-            };
-            agents.push(AgentMotion {
-                agent: a + 1,
-                at_rest: false,
-                phase,
-                phase_float: pf,
-                relative_amplitude: (na.to_f64().0 / nr_f).sqrt(),
-                amplitude_class: class,
-            });
-        }
-        // clusters: same phase and same amplitude class; the agents at rest together
-        let mut clusters: Vec<Cluster> = Vec::new();
-        let mut keys: Vec<ClusterKey> = Vec::new();
-        for m in &agents {
-            let key = (
-                m.at_rest,
-                m.phase,
-                m.amplitude_class,
-                if m.phase.is_none() && !m.at_rest {
-                    (m.phase_float * 1e6).round() as i64
-                } else {
-                    0
-                },
-            );
-            match keys.iter().position(|k| *k == key) {
-                Some(i) => clusters[i].agents.push(m.agent),
-                None => {
-                    keys.push(key);
-                    clusters.push(Cluster {
-                        agents: vec![m.agent],
-                        at_rest: m.at_rest,
-                        phase: m.phase,
-                        relative_amplitude: m.relative_amplitude,
-                        relation: if m.at_rest {
-                            "at rest".into()
-                        } else {
-                            describe_phase(m.phase, m.phase_float)
-                        },
-                    });
-                }
-            }
-        }
-        let amp_classes = amp_reps.len();
-        let text = clusters
-            .iter()
-            .map(|c| {
-                let names: Vec<String> = c.agents.iter().map(|a| a.to_string()).collect();
-                if amp_classes > 1 && !c.at_rest {
-                    format!(
-                        "{{{}}}: {}, amplitude ×{:.4}",
-                        names.join(","),
-                        c.relation,
-                        c.relative_amplitude
-                    )
-                } else {
-                    format!("{{{}}}: {}", names.join(","), c.relation)
-                }
-            })
-            .collect::<Vec<_>>()
-            .join("; ");
-        let text = format!(
-            "{text} (relative to agent {}{})",
-            r + 1,
-            if amp_classes > 1 {
-                ", amplitudes relative to it"
-            } else {
-                ""
-            }
-        );
-        let _ = n;
+        let (agents, amp_classes) = agent_motions(field, w, r);
+        let clusters = clusters_of(&agents);
+        let text = pattern_text(&clusters, r, amp_classes);
         Ok(Pattern {
             component: component.to_string(),
             fold,
@@ -476,7 +494,7 @@ impl SymmetricSystem {
                 let mut d_all = 0;
                 for psi in super::invariant::constituents(g, c.irrep) {
                     let chi = g.engine.character(&g.characters, psi)?;
-                    d_all += twisted_fixed_dim(tl, &g.engine.classes, t, fold, &chi, fold)?;
+                    d_all += twisted_fixed_dim(tl, &g.engine.lattice, t, fold, &chi, fold)?;
                 }
                 fixed_dims.push((c.component.clone(), d_all * c.multiplicity as u64));
                 if maximal && pattern.is_none() && d_all > 0 {

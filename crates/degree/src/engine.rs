@@ -1,85 +1,92 @@
-//! All degree data of one group in one place: table, subgroup classes, A(Γ), A₁ᵗ(Γ × S¹).
+//! All degree data of one group in one place: the group (the groups stage's `PermGroup`, with its
+//! multiplication table), its subgroup lattice (`groups::Lattice`), A(Γ) and A₁ᵗ(Γ × S¹).
 
 use super::basic::basic_degree_of_character;
-use super::burnside::{BurnsideElement, BurnsideRing};
-use super::cyclo::Cyclo;
-use super::lattice::SubgroupClasses;
-use super::table::{GroupTable, Subgroup};
+use super::burnside::{BurnsideElement, BurnsideRing, LatticeData};
 use super::twisted::{fixed_dim, twisted_fixed_dim, TwistedElement, TwistedLattice, TwistedModule};
 use super::DegreeError;
-use hopfcert_groups::{CharacterTable, Lattice, PermGroup};
+use hopfcert_groups::PermGroup;
+use hopfcert_groups::{Bits, CharacterTable, ConjugacyClasses, CycField, Cyclotomic, Lattice};
+use std::sync::Arc;
 
 /// The degree engine of one finite group Γ.
 #[derive(Clone, Debug)]
 pub struct DegreeEngine {
-    pub table: GroupTable,
-    pub classes: SubgroupClasses,
+    /// Γ (shared with the caller: the table is |Γ|² entries and is never copied).
+    pub group: Arc<PermGroup>,
+    /// The conjugacy classes of subgroups of Γ, by non-decreasing order, Γ last.
+    pub lattice: Lattice,
+    /// Q(ζ_E), E = exponent of Γ: every character value is taken in this field.
+    pub field: CycField,
     pub ring: BurnsideRing,
     pub module: TwistedModule,
-    /// Conjugacy class (numbered by first occurrence) of every element.
-    pub element_class: Vec<u32>,
 }
 
 impl DegreeEngine {
-    /// Builds everything from the group and one representative per conjugacy class of subgroups
-    /// (any order; they are sorted by order, ties kept in the given order). The second value maps
-    /// the engine's class index to the caller's index.
-    pub fn new(table: GroupTable, reps: Vec<Subgroup>) -> Result<(Self, Vec<usize>), DegreeError> {
-        let mut perm: Vec<usize> = (0..reps.len()).collect();
-        perm.sort_by_key(|&i| reps[i].order());
-        let mut slots: Vec<Option<Subgroup>> = reps.into_iter().map(Some).collect();
-        let sorted: Vec<Subgroup> = perm
-            .iter()
-            .map(|&i| slots[i].take().unwrap_or_else(|| unreachable!()))
-            .collect();
-        let classes = SubgroupClasses::new(&table, sorted)?;
-        let ring = BurnsideRing::new(classes.lattice_data())?;
-        let tl = TwistedLattice::new(&table, &classes)?;
+    /// The engine of Γ over its subgroup lattice (the groups stage's `Lattice::new`, or
+    /// `Lattice::from_representatives`); errors if the lattice data violate what A(Γ) needs
+    /// (classes not by non-decreasing order, Γ not last) or an exact integer overflows.
+    pub fn new(group: Arc<PermGroup>, lattice: Lattice) -> Result<Self, DegreeError> {
+        let ring = BurnsideRing::new(LatticeData::of(&lattice))?;
+        let tl = TwistedLattice::new(&group, &lattice)?;
         let module = TwistedModule::new(tl)?;
-        let element_class = table.element_classes();
-        Ok((
-            DegreeEngine {
-                table,
-                classes,
-                ring,
-                module,
-                element_class,
-            },
-            perm,
-        ))
+        let field = CycField::new(group.exponent());
+        Ok(DegreeEngine {
+            group,
+            lattice,
+            field,
+            ring,
+            module,
+        })
     }
 
-    /// The exponent E of Γ; character values are taken in `Z[ζ_E]`.
+    /// The engine over the given class representatives `(elements, generators)` (any order;
+    /// sorted stably by order, see `Lattice::from_representatives`). The second value maps the
+    /// engine's class index to the caller's index.
+    pub fn from_representatives(
+        group: Arc<PermGroup>,
+        reps: Vec<(Bits, Vec<usize>)>,
+    ) -> Result<(Self, Vec<usize>), DegreeError> {
+        let (lattice, perm) = Lattice::from_representatives(&group, reps)
+            .map_err(|e| DegreeError::Lattice(e.to_string()))?;
+        Ok((Self::new(group, lattice)?, perm))
+    }
+
+    /// The exponent E of Γ; character values are taken in `Q(ζ_E)`.
     pub fn exponent(&self) -> u32 {
-        self.table.exponent()
+        // E ≤ |Γ| ≤ groups::MAX_ORDER fits in u32
+        self.field.n as u32
     }
 
     /// A class function on elements from its values on conjugacy classes given by representatives
-    /// (element indices); errors if some element's class has no listed representative.
+    /// (element indices; values in any `Q(ζ_m)` with m | E); errors if some element's class has no
+    /// listed representative or a value lies in no subfield of `Q(ζ_E)`.
     pub fn class_function(
         &self,
-        reps: &[u32],
-        values: &[Cyclo],
-    ) -> Result<Vec<Cyclo>, DegreeError> {
+        reps: &[usize],
+        values: &[Cyclotomic],
+    ) -> Result<Vec<Cyclotomic>, DegreeError> {
         if reps.len() != values.len() {
             return Err(DegreeError::Shape(
                 "class representatives and values differ in length".into(),
             ));
         }
-        let e = self.exponent();
-        let mut by_class: Vec<Option<Cyclo>> = vec![None; self.table.order()];
+        let classes = ConjugacyClasses::new(&self.group);
+        let mut by_class: Vec<Option<Cyclotomic>> = vec![None; classes.reps.len()];
         for (&r, v) in reps.iter().zip(values) {
-            let v = if v.modulus() == e {
-                v.clone()
-            } else {
-                v.lift(e)?
-            };
-            by_class[self.element_class[r as usize] as usize] = Some(v);
+            let v = self.field.embed(v).ok_or_else(|| {
+                DegreeError::Shape(format!(
+                    "a value in Q(ζ_{}) is not in Q(ζ_{})",
+                    v.n, self.field.n
+                ))
+            })?;
+            by_class[classes.class_of[r]] = Some(v);
         }
-        self.element_class
+        classes
+            .class_of
             .iter()
             .map(|&c| {
-                by_class[c as usize].clone().ok_or_else(|| {
+                by_class[c].clone().ok_or_else(|| {
                     DegreeError::Input("a conjugacy class has no character value".into())
                 })
             })
@@ -87,9 +94,9 @@ impl DegreeEngine {
     }
 
     /// dim_C V_χ^H for every subgroup class.
-    pub fn fixed_dims(&self, chi: &[Cyclo]) -> Result<Vec<u64>, DegreeError> {
-        (0..self.classes.len())
-            .map(|h| fixed_dim(&self.classes, h, chi))
+    pub fn fixed_dims(&self, chi: &[Cyclotomic]) -> Result<Vec<u64>, DegreeError> {
+        (0..self.lattice.len())
+            .map(|h| fixed_dim(&self.field, &self.lattice, h, chi))
             .collect()
     }
 
@@ -97,7 +104,7 @@ impl DegreeEngine {
     /// Frobenius–Schur indicator: exact, the unit for indicator 0 or −1.
     pub fn basic_degree(
         &self,
-        chi: &[Cyclo],
+        chi: &[Cyclotomic],
         indicator: i32,
     ) -> Result<BurnsideElement, DegreeError> {
         let dims = self.fixed_dims(chi)?;
@@ -105,49 +112,34 @@ impl DegreeEngine {
     }
 
     /// dim_C of the fixed space of every twisted class at fold l in V_{l,χ} = U_l ⊗ V_χ.
-    pub fn twisted_fixed_dims(&self, chi: &[Cyclo], fold: u32) -> Result<Vec<u64>, DegreeError> {
+    pub fn twisted_fixed_dims(
+        &self,
+        chi: &[Cyclotomic],
+        fold: u32,
+    ) -> Result<Vec<u64>, DegreeError> {
         let tl = self.module.lattice();
         (0..tl.len())
-            .map(|t| twisted_fixed_dim(tl, &self.classes, t, fold, chi, fold))
+            .map(|t| twisted_fixed_dim(tl, &self.lattice, t, fold, chi, fold))
             .collect()
     }
 
     /// The twisted basic degree deg_{V_{l,χ}} ∈ A₁ᵗ(Γ × S¹) at fold l (exact; error if not integral).
-    pub fn twisted_degree(&self, chi: &[Cyclo], fold: u32) -> Result<TwistedElement, DegreeError> {
+    pub fn twisted_degree(
+        &self,
+        chi: &[Cyclotomic],
+        fold: u32,
+    ) -> Result<TwistedElement, DegreeError> {
         let dims = self.twisted_fixed_dims(chi, fold)?;
         self.module.twisted_degree(fold, &dims)
     }
-}
 
-impl DegreeEngine {
-    /// The engine of a group of the groups stage with its subgroup lattice (classes in the
-    /// lattice's order, which is by order; engine class i = lattice class i).
-    pub fn from_lattice(g: &PermGroup, lattice: &Lattice) -> Result<Self, DegreeError> {
-        let table = GroupTable::from_perm_group(g)?;
-        let reps: Vec<Subgroup> = lattice
-            .classes
-            .iter()
-            .map(|c| {
-                table.subgroup_from(
-                    c.elements.iter(),
-                    c.generators.iter().map(|&x| x as u32).collect(),
-                )
-            })
-            .collect();
-        let (engine, perm) = DegreeEngine::new(table, reps)?;
-        if perm.iter().enumerate().any(|(i, &p)| i != p) {
-            return Err(DegreeError::Lattice(
-                "lattice classes are not sorted by order".into(),
-            ));
-        }
-        Ok(engine)
-    }
-}
-
-impl DegreeEngine {
-    /// χ on every element (in `Z[ζ_E]`) for the irreducible `irrep` of the groups stage's character
-    /// table of the same group (same element numbering).
-    pub fn character(&self, ct: &CharacterTable, irrep: usize) -> Result<Vec<Cyclo>, DegreeError> {
+    /// χ on every element (in `Q(ζ_E)`) for the irreducible `irrep` of the groups stage's
+    /// character table of the same group (same element numbering).
+    pub fn character(
+        &self,
+        ct: &CharacterTable,
+        irrep: usize,
+    ) -> Result<Vec<Cyclotomic>, DegreeError> {
         let c = ct.characters.get(irrep).ok_or_else(|| {
             DegreeError::Input(format!(
                 "irreducible {irrep} does not exist: the group has {} irreducible characters (0..{})",
@@ -155,26 +147,16 @@ impl DegreeEngine {
                 ct.characters.len().saturating_sub(1)
             ))
         })?;
-        let e = self.exponent();
-        if ct.field.n != e as u64 || ct.classes.class_of.len() != self.table.order() {
+        if ct.field.n != self.field.n || ct.classes.class_of.len() != self.group.order() {
             return Err(DegreeError::Shape(
                 "character table of another group".into(),
             ));
         }
-        let vals: Vec<Cyclo> = c
-            .values
-            .iter()
-            .map(|v| {
-                let mut coeffs = v.coefficients();
-                coeffs.resize(e as usize, 0);
-                Cyclo { coeffs }
-            })
-            .collect();
         Ok(ct
             .classes
             .class_of
             .iter()
-            .map(|&k| vals[k].clone())
+            .map(|&k| c.values[k].clone())
             .collect())
     }
 }

@@ -276,8 +276,8 @@ pub fn strictly_below(g: &GroupDegrees, (a, s): (u32, usize), (b, t): (u32, usiz
                 }
             })
             .collect();
-        let k = &g.engine.classes.reps[c.subgroup_class];
-        tl.class_of(&g.engine.table, &g.engine.classes, k, &th)
+        let k = &g.engine.lattice.classes[c.subgroup_class].elements;
+        tl.class_of(&g.engine.group, &g.engine.lattice, k, &th)
     };
     s2.is_some_and(|s2| tl.nlh[s2][t] != 0 && !(s2 == t && a == b))
 }

@@ -7,18 +7,19 @@
 //! [`DegreeError::NotIntegral`], never rounded.
 //!
 //! # Map (flat modules)
-//! - [`burnside`]: `LatticeData` (orders, Weyl orders, n(L,H)) → `BurnsideRing` (`marks`,
+//! - [`burnside`]: `LatticeData` (orders, Weyl orders, n(L,H), read from a `groups::Lattice`) →
+//!   `BurnsideRing` (`marks`,
 //!   `from_marks`, `mul`, `add`, `scale`, `pow`, `unit`, `basis`), elements `BurnsideElement`.
 //! - [`basic`]: `basic_degree(ring, dim_R V^H)`, `basic_degree_of_character(ring, indicator, dims)`.
-//! - [`table`]: `GroupTable` (from `groups::PermGroup`, same element numbering), `Subgroup`.
-//! - [`lattice`]: `SubgroupClasses` (representatives, normalizers, conjugates, `n_lh`,
-//!   `lattice_data`, `class_of`).
-//! - [`cyclo`]: `Cyclo`, exact `Z[ζ_n]` with integrality and sign decisions.
+//! - The group, its subgroup lattice and the cyclotomic values are the groups stage's own types,
+//!   read directly (one copy of group theory): `groups::PermGroup` (elements, multiplication
+//!   table), `groups::Lattice` (classes, normalizers, conjugates with a transversal, n(L,H)),
+//!   `groups::Cyclotomic` / `groups::CycField` (character values, exact sums and signs).
 //! - [`twisted`]: twisted classes (K, θ) of Γ × S¹ (`TwistedLattice`: classes, n(·,·),
 //!   |W/S¹|, `class_of`), the module `TwistedModule` (`marks`, `from_marks`, `twisted_degree`,
 //!   `act` = A(Γ)-action, `psi` = Ψ_k), `twisted_fixed_dim`, `fixed_dim`.
-//! - [`engine`]: `DegreeEngine` (all of the above for one group; `from_lattice`, `character`,
-//!   `basic_degree`, `twisted_degree`).
+//! - [`engine`]: `DegreeEngine` (all of the above for one group; `new(group, lattice)`,
+//!   `from_representatives`, `character`, `basic_degree`, `twisted_degree`).
 //! - [`names`]: `Names` (canonical unique names; amalgamated notation for Γ0 × Z2),
 //!   `detect_antipodal`.
 //! - [`report`]: `GroupDegrees` (spec → group, lattice, characters, engine, names; JSON terms).
@@ -27,22 +28,19 @@
 //!   function at λ = 0).
 //! - [`classify`]: `SymmetricSystem` (Γ0 × Z2 of a network), `classify` (orbit types, maximal
 //!   ones, fixed dimensions, oscillation patterns).
-//! - [`at_point`]: `degree_at_point` — certified resonances and crossings at a critical point
-//!   (from `spectrum::resonance`), the claim and the classification, end to end.
+//! - (`degree_at_point`, which joins the spectral stage's resonances to this engine, lives in the
+//!   orchestration layer, `hopfcert::workflow`.)
 //! - [`claim`]: the certificate's `DegreeClaim`: `degree_claim` builds it, `check_claim`
-//!   re-checks it through twisted marks.
+//!   re-checks it through twisted marks (`ClaimError` names the first mismatch).
 
 pub mod basic;
 pub mod burnside;
 pub mod claim;
 pub mod classify;
-pub mod cyclo;
 pub mod engine;
 pub mod invariant;
-pub mod lattice;
 pub mod names;
 pub mod report;
-pub mod table;
 pub mod twisted;
 
 use thiserror::Error;

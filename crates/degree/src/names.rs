@@ -13,8 +13,8 @@
 //! twisted classes a suffix ` #1`, ` #2`, …, so no two classes of one group share a name.
 
 use super::engine::DegreeEngine;
-use super::table::{GroupTable, Subgroup};
 use super::twisted::OFF;
+use hopfcert_groups::{Bits, PermGroup};
 use std::collections::HashMap;
 
 /// Names of every subgroup class and every twisted class of one engine.
@@ -30,27 +30,27 @@ pub struct Names {
 impl Names {
     /// Names for the engine's classes. `antipodal` = Some(c) when Γ = Γ0 × ⟨c⟩ with c a central
     /// involution and Γ0 = `gamma0` (then the p/z/d/- notation is used).
-    pub fn new(engine: &DegreeEngine, antipodal: Option<(u32, &Subgroup)>) -> Names {
-        let t = &engine.table;
-        let cls = &engine.classes;
-        let base: Vec<String> = cls
-            .reps
+    pub fn new(engine: &DegreeEngine, antipodal: Option<(usize, &Bits)>) -> Names {
+        let g = &engine.group;
+        let lat = &engine.lattice;
+        let whole = whole_group(g);
+        let base: Vec<String> = lat
+            .classes
             .iter()
-            .map(|h| match antipodal {
-                Some((c, g0)) => product_name(t, h, c, g0),
-                None => structure_name(t, h, &t_whole(t)),
+            .map(|c| match antipodal {
+                Some((z, g0)) => product_name(g, &c.elements, z, g0),
+                None => structure_name(g, &c.elements, &whole),
             })
             .collect();
         let classes = disambiguate(&base);
         let tl = engine.module.lattice();
         let mut parts = Vec::new();
         for c in &tl.classes {
-            let k = &cls.reps[c.subgroup_class];
-            let ker = c.kernel(t, k);
-            let kname = cls
+            let ker = c.kernel();
+            let kname = lat
                 .class_of(&ker)
                 .map(|i| classes[i].clone())
-                .unwrap_or_else(|| format!("?{}", ker.order()));
+                .unwrap_or_else(|| format!("?{}", ker.count()));
             parts.push((
                 c.image_order,
                 kname,
@@ -96,8 +96,21 @@ impl Names {
     }
 }
 
-fn t_whole(t: &GroupTable) -> Subgroup {
-    t.subgroup_from(0..t.order(), vec![])
+fn whole_group(g: &PermGroup) -> Bits {
+    let mut b = g.empty_set();
+    for x in 0..g.order() {
+        b.insert(x);
+    }
+    b
+}
+
+/// The set with the given elements.
+fn set_of(g: &PermGroup, elems: impl IntoIterator<Item = usize>) -> Bits {
+    let mut b = g.empty_set();
+    for x in elems {
+        b.insert(x);
+    }
+    b
 }
 
 /// Appends `[k]` to names shared by several entries (k = 1, 2, … in order).
@@ -123,48 +136,39 @@ fn disambiguate(names: &[String]) -> Vec<String> {
 
 /// Detects Γ = Γ0 × ⟨c⟩ with c the last generator a central involution outside ⟨other generators⟩;
 /// returns (c, Γ0).
-pub fn detect_antipodal(t: &GroupTable, gens: &[u32]) -> Option<(u32, Subgroup)> {
+pub fn detect_antipodal(g: &PermGroup, gens: &[usize]) -> Option<(usize, Bits)> {
     let (&c, rest) = gens.split_last()?;
-    if t.element_order(c) != 2 || (0..t.order() as u32).any(|g| t.mul(g, c) != t.mul(c, g)) {
+    if g.element_order(c) != 2 || (0..g.order()).any(|x| g.mul(x, c) != g.mul(c, x)) {
         return None;
     }
-    let g0 = t.closure(rest);
-    if g0.contains(c) || 2 * g0.order() != t.order() {
+    let g0 = g.closure(rest);
+    if g0.contains(c) || 2 * g0.count() != g.order() {
         return None;
     }
     Some((c, g0))
 }
 
-fn product_name(t: &GroupTable, h: &Subgroup, c: u32, g0: &Subgroup) -> String {
+fn product_name(g: &PermGroup, h: &Bits, c: usize, g0: &Bits) -> String {
     // projection to Γ0 and intersection with Γ0
-    let mut proj = vec![false; t.order()];
-    for &x in &h.elems {
-        let y = if g0.contains(x) { x } else { t.mul(x, c) };
-        proj[y as usize] = true;
-    }
-    let h0 = t.subgroup_from((0..t.order()).filter(|&i| proj[i]), vec![]);
-    let h1 = t.subgroup_from(
-        h.elems
-            .iter()
-            .map(|&x| x as usize)
-            .filter(|&x| g0.contains(x as u32)),
-        vec![],
+    let h0 = set_of(
+        g,
+        h.iter()
+            .map(|x| if g0.contains(x) { x } else { g.mul(x, c) }),
     );
-    let n0 = structure_name(t, &h0, g0);
+    let h1 = h.and(g0);
+    let n0 = structure_name(g, &h0, g0);
     // a compound name takes its decoration outside parentheses: (S4×Z2)^p
     let n0 = if n0.contains('×') {
         format!("({n0})")
     } else {
         n0
     };
-    if h1.order() == h0.order() {
+    if h1.count() == h0.count() {
         return if h.contains(c) { format!("{n0}^p") } else { n0 };
     }
     // index 2: decorate by the kernel H'
-    let n1 = structure_name(t, &h1, g0);
-    let dihedral = |s: &str| s.starts_with('D') && s[1..].parse::<u32>().is_ok();
-    if dihedral(&n0) {
-        let n: u32 = n0[1..].parse().unwrap_or(0);
+    let n1 = structure_name(g, &h1, g0);
+    if let Some(n) = n0.strip_prefix('D').and_then(|d| d.parse::<u32>().ok()) {
         if n1.starts_with('Z') {
             return format!("{n0}^z");
         }
@@ -174,18 +178,15 @@ fn product_name(t: &GroupTable, h: &Subgroup, c: u32, g0: &Subgroup) -> String {
         return format!("{n0}^d̂");
     }
     // is the index-2 subgroup unique up to conjugacy in N_{Γ0}(H0)?
-    let index2 = index_two_subgroups(t, &h0);
-    let n_h0: Vec<u32> = g0
-        .elems
+    let n_h0: Vec<usize> = g0
         .iter()
-        .copied()
-        .filter(|&g| h0.elems.iter().all(|&x| h0.contains(t.conj(x, g))))
+        .filter(|&x| h0.iter().all(|y| h0.contains(g.conj(y, x))))
         .collect();
-    let conj_to_h1 = |s: &Subgroup| {
+    let conj_to_h1 = |s: &Bits| {
         n_h0.iter()
-            .any(|&g| s.elems.iter().all(|&x| h1.contains(t.conj(x, g))))
+            .any(|&x| s.iter().all(|y| h1.contains(g.conj(y, x))))
     };
-    if index2.iter().all(conj_to_h1) {
+    if index_two_subgroups(g, &h0).iter().all(conj_to_h1) {
         format!("{n0}^-")
     } else {
         format!("{n0}^{{{n1}}}")
@@ -193,20 +194,18 @@ fn product_name(t: &GroupTable, h: &Subgroup, c: u32, g0: &Subgroup) -> String {
 }
 
 /// The subgroups of index 2 of H (kernels of the non-trivial homomorphisms H → Z2).
-fn index_two_subgroups(t: &GroupTable, h: &Subgroup) -> Vec<Subgroup> {
-    let mut out: Vec<Subgroup> = Vec::new();
-    let mut sorted = h.clone();
-    sorted.gens = super::twisted::small_generating_set(t, &h.elems);
-    for th in super::twisted::homomorphisms(t, &sorted) {
-        let e = t.exponent();
+fn index_two_subgroups(g: &PermGroup, h: &Bits) -> Vec<Bits> {
+    let e = g.exponent() as u32;
+    let mut out: Vec<Bits> = Vec::new();
+    for th in super::twisted::homomorphisms(g, &g.greedy_generating_set(h)) {
         // values of order ≤ 2: θ(x) ∈ {0, E/2}
         if th.iter().any(|&v| v != OFF && v != 0 && 2 * v != e)
             || th.iter().all(|&v| v == OFF || v == 0)
         {
             continue;
         }
-        let k = t.subgroup_from((0..th.len()).filter(|&x| th[x] == 0), vec![]);
-        if !out.iter().any(|o| o.elems == k.elems) {
+        let k = set_of(g, (0..th.len()).filter(|&x| th[x] == 0));
+        if !out.contains(&k) {
             out.push(k);
         }
     }
@@ -214,174 +213,131 @@ fn index_two_subgroups(t: &GroupTable, h: &Subgroup) -> Vec<Subgroup> {
 }
 
 /// A structure name of H as a subgroup of `ambient` (see the module documentation).
-pub fn structure_name(t: &GroupTable, h: &Subgroup, ambient: &Subgroup) -> String {
-    let n = h.order();
-    let el = &h.elems;
-    let ord = |x: u32| t.element_order(x) as usize;
-    let maxord = el.iter().map(|&x| ord(x)).max().unwrap_or(1);
+pub fn structure_name(g: &PermGroup, h: &Bits, ambient: &Bits) -> String {
+    let el: Vec<usize> = h.iter().collect();
+    let n = el.len();
+    let maxord = el
+        .iter()
+        .map(|&x| g.element_order(x) as usize)
+        .max()
+        .unwrap_or(1);
     if maxord == n {
-        if n == 2 {
-            let s = el[1];
-            let central = ambient.elems.iter().all(|&g| t.mul(g, s) == t.mul(s, g));
-            // a rotation by π: central, or the square of an element of order 4
-            let square = ambient.elems.iter().any(|&g| t.mul(g, g) == s);
-            return if central || square {
-                "Z2".into()
-            } else {
-                "D1".into()
-            };
-        }
-        return format!("Z{n}");
+        return cyclic_name(g, &el, ambient);
     }
     let abelian = el
         .iter()
-        .all(|&a| el.iter().all(|&b| t.mul(a, b) == t.mul(b, a)));
+        .all(|&a| el.iter().all(|&b| g.mul(a, b) == g.mul(b, a)));
     if n == 4 && abelian {
         let normal = ambient
-            .elems
             .iter()
-            .all(|&g| el.iter().all(|&x| h.contains(t.conj(x, g))));
+            .all(|x| el.iter().all(|&y| h.contains(g.conj(y, x))));
         return if normal { "V4".into() } else { "D2".into() };
     }
-    if !abelian && n % 2 == 0 && maxord == n / 2 {
+    if abelian {
+        return abelian_name(g, &el);
+    }
+    if let Some(name) = small_nonabelian_name(g, &el, maxord) {
+        return name;
+    }
+    // a direct product with a central Z2 factor: "K×Z2"
+    for &z in el.iter().filter(|&&x| g.element_order(x) == 2) {
+        if el.iter().all(|&x| g.mul(x, z) == g.mul(z, x)) {
+            // a complement: a subgroup of index 2 not containing z
+            if let Some(k) = index_two_subgroups(g, h)
+                .into_iter()
+                .find(|k| !k.contains(z))
+            {
+                return format!("{}×Z2", structure_name(g, &k, ambient));
+            }
+        }
+    }
+    symmetric_name(g, &el).unwrap_or_else(|| format!("G{n}"))
+}
+
+/// The name of a cyclic H (elements `el`): Z_n, or for order 2 Z2 (a rotation by π: central in
+/// `ambient`, or a square there) or D1 (a reflection).
+fn cyclic_name(g: &PermGroup, el: &[usize], ambient: &Bits) -> String {
+    let n = el.len();
+    if n == 2 {
+        let s = el[1];
+        let central = ambient.iter().all(|x| g.mul(x, s) == g.mul(s, x));
+        let square = ambient.iter().any(|x| g.mul(x, x) == s);
+        return if central || square {
+            "Z2".into()
+        } else {
+            "D1".into()
+        };
+    }
+    format!("Z{n}")
+}
+
+/// D_n, Q8, A4, S4, A5, S5 recognised from element orders (H non-abelian, elements `el`).
+fn small_nonabelian_name(g: &PermGroup, el: &[usize], maxord: usize) -> Option<String> {
+    let n = el.len();
+    let ord = |x: usize| g.element_order(x) as usize;
+    if n % 2 == 0 && maxord == n / 2 {
         // dihedral iff every element outside a cyclic subgroup of index 2 is an involution
         if let Some(&r) = el.iter().find(|&&x| ord(x) == n / 2) {
-            let cyc = t.closure(&[r]);
+            let cyc = g.closure(&[r]);
             if el.iter().all(|&x| cyc.contains(x) || ord(x) == 2) {
-                return format!("D{}", n / 2);
+                return Some(format!("D{}", n / 2));
             }
         }
         if n == 8 && el.iter().filter(|&&x| ord(x) == 2).count() == 1 {
-            return "Q8".into();
+            return Some("Q8".into());
         }
-    }
-    if abelian {
-        return abelian_name(t, h);
     }
     let invol = el.iter().filter(|&&x| ord(x) == 2).count();
-    let orders: Vec<usize> = el.iter().map(|&x| ord(x)).collect();
-    let has = |k: usize| orders.contains(&k);
-    match n {
-        12 if maxord == 3 && invol == 3 => return "A4".into(),
-        24 if maxord == 4 && !has(6) && invol == 9 => return "S4".into(),
-        60 if maxord == 5 && invol == 15 => return "A5".into(),
-        120 if maxord == 6 && invol == 25 && has(4) && has(5) => return "S5".into(),
-        _ => {}
-    }
-    // a direct product with a central Z2 factor: "K×Z2"
-    for &z in el.iter().filter(|&&x| ord(x) == 2) {
-        if el.iter().all(|&g| t.mul(g, z) == t.mul(z, g)) {
-            // a complement: a subgroup of index 2 not containing z
-            for k in index_two_subgroups(t, h) {
-                if !k.contains(z) {
-                    return format!("{}×Z2", structure_name(t, &k, ambient));
-                }
-            }
-        }
-    }
-    // the full symmetric or alternating group on the points it moves
-    let deg = t.degree();
-    let moved = (0..deg)
-        .filter(|&p| el.iter().any(|&x| t.perm(x)[p] as usize != p))
+    let has = |k: usize| el.iter().any(|&x| ord(x) == k);
+    let name = match n {
+        12 if maxord == 3 && invol == 3 => "A4",
+        24 if maxord == 4 && !has(6) && invol == 9 => "S4",
+        60 if maxord == 5 && invol == 15 => "A5",
+        120 if maxord == 6 && invol == 25 && has(4) && has(5) => "S5",
+        _ => return None,
+    };
+    Some(name.into())
+}
+
+/// S_m or A_m when H (elements `el`) is the full symmetric or alternating group on the m
+/// points it moves.
+fn symmetric_name(g: &PermGroup, el: &[usize]) -> Option<String> {
+    let n = el.len();
+    let moved = (0..g.degree())
+        .filter(|&p| el.iter().any(|&x| g.element(x).apply(p) != p))
         .count();
     let fact: usize = (1..=moved).product();
     if moved >= 2 && n == fact {
-        return format!("S{moved}");
+        return Some(format!("S{moved}"));
     }
-    let even = |x: u32| {
-        let p = t.perm(x);
-        let mut seen = vec![false; p.len()];
-        let mut transpositions = 0;
-        for s in 0..p.len() {
-            let mut len = 0;
-            let mut y = s;
-            while !seen[y] {
-                seen[y] = true;
-                y = p[y] as usize;
-                len += 1;
-            }
-            if len > 0 {
-                transpositions += len - 1;
-            }
-        }
-        transpositions % 2 == 0
+    // even permutations: Σ (cycle length − 1) is even
+    let even = |x: usize| {
+        let p = g.element(x);
+        let moved_by_cycles: usize = p.cycles().iter().map(|c| c.len() - 1).sum();
+        moved_by_cycles % 2 == 0
     };
     if moved >= 3 && 2 * n == fact && el.iter().all(|&x| even(x)) {
-        return format!("A{moved}");
+        return Some(format!("A{moved}"));
     }
-    format!("G{n}")
+    None
 }
 
-/// The invariant-factor name Z_{d1}×Z_{d2}×… (d_i | d_{i+1} from the right) of an abelian group.
-fn abelian_name(t: &GroupTable, h: &Subgroup) -> String {
-    let n = h.order();
-    let mut factors: Vec<usize> = Vec::new(); // prime-power cyclic factors
-    let mut m = n;
-    let mut p = 2;
-    while m > 1 {
-        if m % p == 0 {
-            while m % p == 0 {
-                m /= p;
-            }
-            // c_k = log_p #{x : x^{p^k} = 1}
-            let mut prev = 0u32;
-            let mut k = 1;
-            let mut counts: Vec<u32> = Vec::new();
-            loop {
-                let pk = p.pow(k);
-                let cnt = h
-                    .elems
-                    .iter()
-                    .filter(|&&x| pk % (t.element_order(x) as usize) == 0)
-                    .count();
-                let mut c = 0u32;
-                let mut q = 1usize;
-                while q < cnt {
-                    q *= p;
-                    c += 1;
-                }
-                counts.push(c - prev);
-                if c == prev {
-                    break;
-                }
-                prev = c;
-                k += 1;
-            }
-            // counts[k-1] = number of cyclic p-factors of order ≥ p^k
-            for k in 0..counts.len() {
-                let ge = counts[k];
-                let ge_next = counts.get(k + 1).copied().unwrap_or(0);
-                for _ in 0..ge.saturating_sub(ge_next) {
-                    factors.push(p.pow(k as u32 + 1));
-                }
-            }
-        }
-        p += 1;
-    }
-    // combine into invariant factors
-    let mut by_prime: Vec<Vec<usize>> = Vec::new();
-    factors.sort_unstable_by(|a, b| b.cmp(a));
+/// The invariant-factor name Z_{d1}×Z_{d2}×… (d1 the largest, each a multiple of the next)
+/// of an abelian group with elements `el`.
+fn abelian_name(g: &PermGroup, el: &[usize]) -> String {
+    // per prime, the orders of the cyclic factors of the Sylow subgroup
+    let mut per_prime: Vec<Vec<usize>> = hopfcert_groups::arith::factor(el.len() as u64)
+        .iter()
+        .map(|&(p, _)| sylow_factors(g, el, p as usize))
+        .collect();
+    // greedy: largest invariant factor = product of the largest power per prime, etc.
     let mut inv: Vec<usize> = Vec::new();
-    for f in factors {
-        by_prime.push(vec![f]);
-    }
-    let _ = &by_prime;
-    // greedy: largest invariant factor = product of largest power per prime, etc.
-    let mut per_prime: HashMap<usize, Vec<usize>> = HashMap::new();
-    for v in by_prime.into_iter().flatten() {
-        let mut q = 2;
-        while v % q != 0 {
-            q += 1;
-        }
-        per_prime.entry(q).or_default().push(v);
-    }
     loop {
         let mut d = 1;
         let mut any = false;
-        for list in per_prime.values_mut() {
-            if !list.is_empty() {
-                list.sort_unstable();
-                d *= list.pop().unwrap_or(1);
+        for list in per_prime.iter_mut() {
+            if let Some(q) = list.pop() {
+                d *= q;
                 any = true;
             }
         }
@@ -394,4 +350,39 @@ fn abelian_name(t: &GroupTable, h: &Subgroup) -> String {
         .map(|d| format!("Z{d}"))
         .collect::<Vec<_>>()
         .join("×")
+}
+
+/// The orders p^k of the cyclic factors of the Sylow p-subgroup of an abelian group (elements
+/// `el`), increasing: with c_k = log_p #{x : x^{p^k} = 1}, c_k − c_{k−1} factors have order ≥ p^k.
+fn sylow_factors(g: &PermGroup, el: &[usize], p: usize) -> Vec<usize> {
+    let mut at_least: Vec<u32> = Vec::new(); // at_least[k−1] = #factors of order ≥ p^k
+    let mut prev = 0u32;
+    let mut k = 1;
+    loop {
+        let pk = p.pow(k);
+        let cnt = el
+            .iter()
+            .filter(|&&x| pk % (g.element_order(x) as usize) == 0)
+            .count();
+        let mut c = 0u32;
+        let mut q = 1usize;
+        while q < cnt {
+            q *= p;
+            c += 1;
+        }
+        if c == prev {
+            break;
+        }
+        at_least.push(c - prev);
+        prev = c;
+        k += 1;
+    }
+    let mut factors = Vec::new();
+    for k in 0..at_least.len() {
+        let exactly = at_least[k].saturating_sub(at_least.get(k + 1).copied().unwrap_or(0));
+        for _ in 0..exactly {
+            factors.push(p.pow(k as u32 + 1));
+        }
+    }
+    factors
 }

@@ -8,11 +8,13 @@ use super::twisted::TwistedElement;
 use super::DegreeError;
 use hopfcert_groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
 use serde_json::{json, Value};
+use std::sync::Arc;
 
 /// A group with everything the degree commands need.
 pub struct GroupDegrees {
     pub spec: String,
-    pub group: PermGroup,
+    /// Γ (the same group the engine computes with).
+    pub group: Arc<PermGroup>,
     pub characters: CharacterTable,
     pub engine: DegreeEngine,
     pub names: Names,
@@ -33,13 +35,9 @@ impl GroupDegrees {
         let lattice = Lattice::new(&group);
         let characters =
             CharacterTable::new(&group).map_err(|e| DegreeError::Input(e.to_string()))?;
-        let engine = DegreeEngine::from_lattice(&group, &lattice)?;
-        let gens: Vec<u32> = group
-            .generator_indices()
-            .iter()
-            .map(|&x| x as u32)
-            .collect();
-        let anti = detect_antipodal(&engine.table, &gens);
+        let group = Arc::new(group);
+        let engine = DegreeEngine::new(Arc::clone(&group), lattice)?;
+        let anti = detect_antipodal(&group, group.generator_indices());
         let names = Names::new(&engine, anti.as_ref().map(|(c, g0)| (*c, g0)));
         Ok(GroupDegrees {
             spec: spec.to_string(),
@@ -60,9 +58,9 @@ impl GroupDegrees {
         })
     }
 
-    fn gens_strings(&self, gens: &[u32]) -> Vec<String> {
+    fn gens_strings(&self, gens: &[usize]) -> Vec<String> {
         gens.iter()
-            .map(|&x| self.engine.table.cycle_string(x))
+            .map(|&x| self.group.element(x).to_string())
             .collect()
     }
 
@@ -87,13 +85,13 @@ impl GroupDegrees {
         d.terms()
             .into_iter()
             .map(|(h, c)| {
-                let k = &self.engine.classes.reps[h];
+                let k = &self.engine.lattice.classes[h];
                 json!({
                     "coeff": c,
                     "name": self.names.classes[h],
-                    "order": k.order(),
-                    "generators": self.gens_strings(&k.gens),
-                    "weyl_order": self.engine.classes.weyl_order(h),
+                    "order": k.order,
+                    "generators": self.gens_strings(&k.generators),
+                    "weyl_order": k.weyl_order,
                     "class": h,
                 })
             })
@@ -104,16 +102,16 @@ impl GroupDegrees {
     pub fn twisted_term_json(&self, t: usize, fold: u32, coeff: i64) -> Value {
         let tl = self.engine.module.lattice();
         let c = &tl.classes[t];
-        let k = &self.engine.classes.reps[c.subgroup_class];
-        let ker = c.kernel(&self.engine.table, k);
+        let k = &self.engine.lattice.classes[c.subgroup_class];
+        let ker = self.group.greedy_generating_set(&c.kernel());
         json!({
             "coeff": coeff,
             "name": self.names.twisted(t, fold),
-            "order": k.order(),
-            "generators": self.gens_strings(&k.gens),
-            "kernel_generators": self.gens_strings(&ker.gens),
+            "order": k.order,
+            "generators": self.gens_strings(&k.generators),
+            "kernel_generators": self.gens_strings(&ker),
             "image_order": c.image_order,
-            "theta": c.theta_on(tl.exponent, &k.gens),
+            "theta": c.theta_on(tl.exponent, &k.generators),
             "weyl_order_over_s1": c.weyl_over_s1,
             "fold": fold,
             "twisted_class": t,

@@ -12,10 +12,9 @@
 use super::burnside::{
     exact_div, solve_upper_marks, to_i64, upper_marks, BurnsideElement, BurnsideRing,
 };
-use super::cyclo::Cyclo;
-use super::lattice::SubgroupClasses;
-use super::table::{gcd, GroupTable, Subgroup};
 use super::DegreeError;
+use hopfcert_groups::arith::gcd;
+use hopfcert_groups::{Bits, CycField, Cyclotomic, Lattice, PermGroup};
 use std::collections::{HashMap, HashSet};
 
 /// Marker for "not in the subgroup" in a homomorphism's value vector.
@@ -24,7 +23,7 @@ pub const OFF: u32 = u32::MAX;
 /// One conjugacy class of twisted subgroups (K, θ) (at any fold).
 #[derive(Clone, Debug)]
 pub struct TwistedClass {
-    /// Index of the class of K in [`SubgroupClasses`].
+    /// Index of the class of K in the subgroup [`Lattice`].
     pub subgroup_class: usize,
     /// θ on the representative K: θ(k) = exp(2πi·theta_k/E); `OFF` outside K.
     pub theta: Vec<u32>,
@@ -39,101 +38,76 @@ pub struct TwistedClass {
 }
 
 impl TwistedClass {
-    /// The kernel of θ as a subgroup of the representative K.
-    pub fn kernel(&self, table: &GroupTable, k: &Subgroup) -> Subgroup {
-        let elems: Vec<u32> = k
-            .elems
-            .iter()
-            .copied()
-            .filter(|&x| self.theta[x as usize] == 0)
-            .collect();
-        // generate from all kernel elements, then keep a small generating set
-        let gens = small_generating_set(table, &elems);
-        table.closure(&gens)
+    /// The kernel of θ (a subgroup of the representative K), as a set of elements.
+    pub fn kernel(&self) -> Bits {
+        let mut ker = Bits::new(self.theta.len());
+        for (x, &v) in self.theta.iter().enumerate() {
+            if v == 0 {
+                ker.insert(x);
+            }
+        }
+        ker
     }
     /// θ on the given elements, as integers k with θ(g) = exp(2πik/m), m = image order.
-    pub fn theta_on(&self, exponent: u32, elems: &[u32]) -> Vec<u32> {
+    pub fn theta_on(&self, exponent: u32, elems: &[usize]) -> Vec<u32> {
         let f = exponent / self.image_order;
-        elems.iter().map(|&g| self.theta[g as usize] / f).collect()
+        elems.iter().map(|&g| self.theta[g] / f).collect()
     }
 }
 
-/// A small generating set of the subgroup with these elements (greedy; exact).
-pub fn small_generating_set(table: &GroupTable, elems: &[u32]) -> Vec<u32> {
-    let mut sorted = elems.to_vec();
-    // prefer elements of large order
-    sorted.sort_by_key(|&x| (std::cmp::Reverse(table.element_order(x)), x));
-    let mut gens = Vec::new();
-    let mut cur = table.closure(&[]);
-    for &x in &sorted {
-        if cur.order() == elems.len() {
-            break;
-        }
-        if !cur.contains(x) {
-            gens.push(x);
-            cur = table.closure(&gens);
-        }
-    }
-    gens
-}
-
-/// Every homomorphism K → Z_E (E = exponent of Γ) as a value vector over Γ (`OFF` off K).
-/// Exact: generator images are enumerated and checked on every edge of K's Cayley graph.
-pub fn homomorphisms(table: &GroupTable, k: &Subgroup) -> Vec<Vec<u32>> {
-    let e = table.exponent();
-    let gens: Vec<u32> = if k.order() > 1 && k.gens.is_empty() {
-        small_generating_set(table, &k.elems)
-    } else {
-        k.gens.clone()
-    };
+/// Every homomorphism K → Z_E (E = exponent of Γ) of the subgroup K = ⟨gens⟩ as a value vector
+/// over Γ (`OFF` off K). Exact: generator images are enumerated and checked on every edge of
+/// K's Cayley graph.
+pub fn homomorphisms(g: &PermGroup, gens: &[usize]) -> Vec<Vec<u32>> {
+    let e = exponent(g);
     let mut out = Vec::new();
     let mut assigned = Vec::new();
-    extend(table, &gens, e, &mut assigned, &mut out);
+    extend(g, gens, e, &mut assigned, &mut out);
     out
 }
 
-fn extend(
-    table: &GroupTable,
-    gens: &[u32],
-    e: u32,
-    assigned: &mut Vec<u32>,
-    out: &mut Vec<Vec<u32>>,
-) {
+/// The exponent of Γ as the modulus of homomorphism values (E ≤ |Γ| ≤ `MAX_ORDER`).
+fn exponent(g: &PermGroup) -> u32 {
+    g.exponent() as u32
+}
+
+fn extend(g: &PermGroup, gens: &[usize], e: u32, assigned: &mut Vec<u32>, out: &mut Vec<Vec<u32>>) {
     let i = assigned.len();
     if i == gens.len() {
-        if let Some(v) = propagate(table, &gens[..i], assigned, e) {
+        if let Some(v) = propagate(g, &gens[..i], assigned, e) {
             out.push(v);
         }
         return;
     }
-    let step = e / table.element_order(gens[i]);
+    let step = e / g.element_order(gens[i]) as u32;
     let mut a = 0;
     while a < e {
         assigned.push(a);
-        let ok = i + 1 == gens.len() || propagate(table, &gens[..=i], assigned, e).is_some();
+        let ok = i + 1 == gens.len() || propagate(g, &gens[..=i], assigned, e).is_some();
         if ok {
-            extend(table, gens, e, assigned, out);
+            extend(g, gens, e, assigned, out);
         }
         assigned.pop();
         a += step;
     }
 }
 
-/// The values of the homomorphism ⟨gens⟩ → Z_E with gens[j] ↦ vals[j], if it is well defined.
-fn propagate(table: &GroupTable, gens: &[u32], vals: &[u32], e: u32) -> Option<Vec<u32>> {
-    let mut v = vec![OFF; table.order()];
+/// The values of the homomorphism ⟨gens⟩ → Z_E with `gens[j] ↦ vals[j]`, if it is well defined
+/// (checked on every edge of the Cayley graph of ⟨gens⟩).
+pub fn propagate(g: &PermGroup, gens: &[usize], vals: &[u32], e: u32) -> Option<Vec<u32>> {
+    let mut v = vec![OFF; g.order()];
     v[0] = 0;
-    let mut queue = vec![0u32];
+    let mut queue = vec![0usize];
     let mut i = 0;
     while i < queue.len() {
         let x = queue[i];
-        for (g, &a) in gens.iter().zip(vals) {
-            let y = table.mul(x, *g);
-            let w = (v[x as usize] + a) % e;
-            if v[y as usize] == OFF {
-                v[y as usize] = w;
+        for (&s, &a) in gens.iter().zip(vals) {
+            let y = g.mul(x, s);
+            let w = (v[x] + a) % e;
+            if v[y] == OFF {
+                v[y] = w;
                 queue.push(y);
-            } else if v[y as usize] != w {
+            } else if v[y] != w {
                 return None;
             }
         }
@@ -143,24 +117,23 @@ fn propagate(table: &GroupTable, gens: &[u32], vals: &[u32], e: u32) -> Option<V
 }
 
 /// θ^g on K^g: y ↦ θ(g y g⁻¹).
-fn conj_hom(table: &GroupTable, theta: &[u32], g: u32) -> Vec<u32> {
-    let gi = table.inv(g);
+fn conj_hom(g: &PermGroup, theta: &[u32], t: usize) -> Vec<u32> {
     let mut out = vec![OFF; theta.len()];
     for (x, &v) in theta.iter().enumerate() {
         if v != OFF {
-            out[table.conj(x as u32, g) as usize] = v;
+            out[g.conj(x, t)] = v;
         }
     }
-    let _ = gi;
     out
 }
 
 fn image_order(theta: &[u32], e: u32) -> u32 {
-    let g = theta
+    let d = theta
         .iter()
         .filter(|&&v| v != OFF)
-        .fold(e, |acc, &v| gcd(acc, v));
-    e / g
+        .fold(e as u64, |acc, &v| gcd(acc, v as u64));
+    // d divides e
+    e / d as u32
 }
 
 /// All conjugacy classes of twisted subgroups (K, θ) with n(·,·) among them.
@@ -168,6 +141,8 @@ fn image_order(theta: &[u32], e: u32) -> u32 {
 pub struct TwistedLattice {
     /// E: homomorphisms take values in Z_E.
     pub exponent: u32,
+    /// Q(ζ_E), where the fixed-point sums are evaluated.
+    pub field: CycField,
     /// Classes ordered by subgroup class, then image order, then θ (compatible with the order).
     pub classes: Vec<TwistedClass>,
     /// n(S,T) = number of subgroups in the class T containing the representative of S (dense).
@@ -176,61 +151,18 @@ pub struct TwistedLattice {
 
 impl TwistedLattice {
     /// Enumerates every class (K, θ) over the given subgroup classes and computes n(·,·) exactly.
-    pub fn new(table: &GroupTable, classes: &SubgroupClasses) -> Result<Self, DegreeError> {
-        let e = table.exponent();
+    pub fn new(g: &PermGroup, lattice: &Lattice) -> Result<Self, DegreeError> {
+        let e = exponent(g);
         let mut out: Vec<TwistedClass> = Vec::new();
-        for (ci, k) in classes.reps.iter().enumerate() {
-            let nk = &classes.normalizers[ci];
-            let homs = homomorphisms(table, k);
-            let mut done: HashSet<Vec<u32>> = HashSet::new();
-            let mut here = Vec::new();
-            for th in homs {
-                if done.contains(&th) {
-                    continue;
-                }
-                let mut orbit_set: HashSet<Vec<u32>> = HashSet::new();
-                let mut orbit = Vec::new();
-                for &g in &nk.elems {
-                    let c = conj_hom(table, &th, g);
-                    if orbit_set.insert(c.clone()) {
-                        orbit.push(c);
-                    }
-                }
-                for o in &orbit {
-                    done.insert(o.clone());
-                }
-                // canonical representative: the least value vector of the orbit
-                let rep_pos = (0..orbit.len())
-                    .min_by(|&a, &b| orbit[a].cmp(&orbit[b]))
-                    .unwrap_or(0);
-                orbit.swap(0, rep_pos);
-                if nk.order() % orbit.len() != 0 {
-                    return Err(DegreeError::Lattice(
-                        "orbit size does not divide |N(K)|".into(),
-                    ));
-                }
-                let stab = nk.order() / orbit.len();
-                if stab % k.order() != 0 {
-                    return Err(DegreeError::Lattice(
-                        "K does not fix its own homomorphism".into(),
-                    ));
-                }
-                let theta = orbit[0].clone();
-                here.push(TwistedClass {
-                    subgroup_class: ci,
-                    image_order: image_order(&theta, e),
-                    theta,
-                    stabilizer_order: stab,
-                    weyl_over_s1: (stab / k.order()) as u64,
-                    orbit,
-                });
-            }
+        for ci in 0..lattice.len() {
+            let mut here = classes_over(g, lattice, ci, e)?;
             here.sort_by(|a, b| (a.image_order, &a.theta).cmp(&(b.image_order, &b.theta)));
             out.extend(here);
         }
-        let nlh = twisted_nlh(table, classes, &out)?;
+        let nlh = twisted_nlh(g, lattice, &out)?;
         Ok(TwistedLattice {
             exponent: e,
+            field: CycField::new(e as u64),
             classes: out,
             nlh,
         })
@@ -250,63 +182,116 @@ impl TwistedLattice {
     /// a homomorphism of a listed class.
     pub fn class_of(
         &self,
-        table: &GroupTable,
-        classes: &SubgroupClasses,
-        k: &Subgroup,
+        g: &PermGroup,
+        lattice: &Lattice,
+        k: &Bits,
         theta: &[u32],
     ) -> Option<usize> {
-        let ci = classes.class_of(k)?;
-        let (t, _) = classes.conjugates[ci]
-            .iter()
-            .find(|(_, c)| c.elems == k.elems)?;
+        let ci = lattice.class_of(k)?;
+        let class = &lattice.classes[ci];
+        let pos = class.conjugates.iter().position(|c| c == k)?;
         // bring (K, θ) back to the representative: K = rep^t, so rep = K^{t⁻¹}
-        let back = conj_hom(table, theta, table.inv(*t));
+        let back = conj_hom(g, theta, g.inv(class.transversal[pos]));
         self.classes
             .iter()
             .position(|c| c.subgroup_class == ci && c.orbit.contains(&back))
     }
 }
 
+/// The twisted classes (K, θ) over the subgroup class `ci`: one per N(K)-orbit of
+/// homomorphisms θ, represented by the least value vector of its orbit.
+fn classes_over(
+    g: &PermGroup,
+    lattice: &Lattice,
+    ci: usize,
+    e: u32,
+) -> Result<Vec<TwistedClass>, DegreeError> {
+    let class = &lattice.classes[ci];
+    let norm: Vec<usize> = class.normalizer.iter().collect();
+    let mut done: HashSet<Vec<u32>> = HashSet::new();
+    let mut here = Vec::new();
+    for th in homomorphisms(g, &class.generators) {
+        if done.contains(&th) {
+            continue;
+        }
+        let mut orbit_set: HashSet<Vec<u32>> = HashSet::new();
+        let mut orbit = Vec::new();
+        for &m in &norm {
+            let c = conj_hom(g, &th, m);
+            if orbit_set.insert(c.clone()) {
+                orbit.push(c);
+            }
+        }
+        for o in &orbit {
+            done.insert(o.clone());
+        }
+        // canonical representative: the least value vector of the orbit
+        let rep_pos = (0..orbit.len())
+            .min_by(|&a, &b| orbit[a].cmp(&orbit[b]))
+            .unwrap_or(0);
+        orbit.swap(0, rep_pos);
+        if class.normalizer_order % orbit.len() != 0 {
+            return Err(DegreeError::Lattice(
+                "orbit size does not divide |N(K)|".into(),
+            ));
+        }
+        let stab = class.normalizer_order / orbit.len();
+        if stab % class.order != 0 {
+            return Err(DegreeError::Lattice(
+                "K does not fix its own homomorphism".into(),
+            ));
+        }
+        let theta = orbit[0].clone();
+        here.push(TwistedClass {
+            subgroup_class: ci,
+            image_order: image_order(&theta, e),
+            theta,
+            stabilizer_order: stab,
+            weyl_over_s1: (stab / class.order) as u64,
+            orbit,
+        });
+    }
+    Ok(here)
+}
+
 fn twisted_nlh(
-    table: &GroupTable,
-    classes: &SubgroupClasses,
+    g: &PermGroup,
+    lattice: &Lattice,
     tw: &[TwistedClass],
 ) -> Result<Vec<Vec<u64>>, DegreeError> {
     let n = tw.len();
-    let nc = classes.len();
+    let nc = lattice.len();
+    let cls = &lattice.classes;
     // containing conjugates: for each (l, h), the conjugating t with L ⊆ H^t
-    let mut cont: HashMap<(usize, usize), Vec<u32>> = HashMap::new();
+    let mut cont: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
     for l in 0..nc {
         for h in l..nc {
-            if classes.reps[h].order() % classes.reps[l].order() != 0 {
+            if lattice.n(l, h) == 0 {
                 continue;
             }
-            let ts: Vec<u32> = classes.conjugates[h]
+            let ts: Vec<usize> = cls[h]
+                .conjugates
                 .iter()
-                .filter(|(_, c)| classes.reps[l].is_subset(c))
-                .map(|(t, _)| *t)
+                .zip(&cls[h].transversal)
+                .filter(|(c, _)| cls[l].elements.is_subset(c))
+                .map(|(_, &t)| t)
                 .collect();
-            if !ts.is_empty() {
-                cont.insert((l, h), ts);
-            }
+            cont.insert((l, h), ts);
         }
     }
+    let elements: Vec<Vec<usize>> = cls.iter().map(|c| c.elements.iter().collect()).collect();
     let mut nlh = vec![vec![0u64; n]; n];
     for (si, s) in tw.iter().enumerate() {
-        let l = s.subgroup_class;
-        let lel = &classes.reps[l].elems;
+        let lel = &elements[s.subgroup_class];
         for (ti, t) in tw.iter().enumerate().skip(si) {
-            let Some(ts) = cont.get(&(l, t.subgroup_class)) else {
+            let Some(ts) = cont.get(&(s.subgroup_class, t.subgroup_class)) else {
                 continue;
             };
             let mut count = 0u64;
             for &c in ts {
-                let ci = table.inv(c);
+                let ci = g.inv(c);
                 for psi in &t.orbit {
-                    if lel
-                        .iter()
-                        .all(|&x| s.theta[x as usize] == psi[table.conj(x, ci) as usize])
-                    {
+                    if lel.iter().all(|&x| s.theta[x] == psi[g.conj(x, ci)]) {
                         count += 1;
                     }
                 }
@@ -480,14 +465,14 @@ impl TwistedModule {
 
 /// dim_C of the fixed space of K^{θ,l} (class `t` at fold `l`) in U_{l'} ⊗ V_χ, where (γ, z) acts by
 /// z^{l'} ρ_χ(γ): zero unless l | l', else ⟨χ|_K, conj(θ^{l'/l})⟩_K = (1/|K|) Σ_k χ(k) θ(k)^{l'/l}.
-/// `chi` at g is χ at element g in `Z[ζ_E]`. Exact; errors if the sum is not a non-negative integer
+/// `chi` at g is χ at element g in `Q(ζ_E)`. Exact; errors if the sum is not a non-negative integer
 /// multiple of |K| (then `chi` is not a character).
 pub fn twisted_fixed_dim(
     lattice: &TwistedLattice,
-    classes: &SubgroupClasses,
+    classes: &Lattice,
     t: usize,
     fold: u32,
-    chi: &[Cyclo],
+    chi: &[Cyclotomic],
     rep_fold: u32,
 ) -> Result<u64, DegreeError> {
     if fold == 0 || rep_fold == 0 {
@@ -497,25 +482,27 @@ pub fn twisted_fixed_dim(
         return Ok(0);
     }
     let q = (rep_fold / fold) as u64;
-    let e = lattice.exponent;
+    let e = lattice.exponent as u64;
     let c = &lattice.classes[t];
-    let k = &classes.reps[c.subgroup_class];
-    let mut acc = Cyclo::zero(e);
-    for &x in &k.elems {
-        let v = &chi[x as usize];
-        if v.modulus() != e {
-            return Err(DegreeError::Shape(format!(
-                "character value in Z[ζ_{}], expected Z[ζ_{e}]",
-                v.modulus()
-            )));
-        }
-        let rot = ((c.theta[x as usize] as u64 * q) % e as u64) as u32;
-        v.add_scaled_rotated(&mut acc, rot, 1)?;
+    let k = &classes.classes[c.subgroup_class];
+    if let Some(v) = chi.iter().find(|v| v.n != e) {
+        return Err(DegreeError::Shape(format!(
+            "character value in Q(ζ_{}), expected Q(ζ_{e})",
+            v.n
+        )));
     }
-    let s = acc.as_integer().ok_or_else(|| {
+    let sum = lattice
+        .field
+        .sum_rotated(
+            k.elements
+                .iter()
+                .map(|x| (&chi[x], (c.theta[x] as u64 * q) % e, 1)),
+        )
+        .ok_or(DegreeError::Overflow)?;
+    let s = sum.as_integer().ok_or_else(|| {
         DegreeError::NotIntegral(format!("Σ χθ over twisted class {t} is not rational"))
     })?;
-    let d = exact_div(s, k.order() as i64, || {
+    let d = exact_div(s, k.order as i64, || {
         format!("fixed dimension of twisted class {t}")
     })?;
     u64::try_from(d).map_err(|_| {
@@ -523,18 +510,28 @@ pub fn twisted_fixed_dim(
     })
 }
 
-/// dim_C V_χ^H = ⟨χ|_H, 1⟩ for a subgroup class h (exact; errors if not a non-negative integer).
-pub fn fixed_dim(classes: &SubgroupClasses, h: usize, chi: &[Cyclo]) -> Result<u64, DegreeError> {
-    let k = &classes.reps[h];
-    let e = chi.first().map(|c| c.modulus()).unwrap_or(1);
-    let mut acc = Cyclo::zero(e);
-    for &x in &k.elems {
-        chi[x as usize].add_scaled_rotated(&mut acc, 0, 1)?;
+/// dim_C V_χ^H = ⟨χ|_H, 1⟩ for a subgroup class h, χ with values in `field` (exact; errors if
+/// not a non-negative integer).
+pub fn fixed_dim(
+    field: &CycField,
+    classes: &Lattice,
+    h: usize,
+    chi: &[Cyclotomic],
+) -> Result<u64, DegreeError> {
+    let k = &classes.classes[h];
+    if let Some(v) = chi.iter().find(|v| v.n != field.n) {
+        return Err(DegreeError::Shape(format!(
+            "character value in Q(ζ_{}), expected Q(ζ_{})",
+            v.n, field.n
+        )));
     }
-    let s = acc
+    let sum = field
+        .sum_rotated(k.elements.iter().map(|x| (&chi[x], 0, 1)))
+        .ok_or(DegreeError::Overflow)?;
+    let s = sum
         .as_integer()
         .ok_or_else(|| DegreeError::NotIntegral(format!("Σ χ over class {h} is not rational")))?;
-    let d = exact_div(s, k.order() as i64, || {
+    let d = exact_div(s, k.order as i64, || {
         format!("fixed dimension of class {h}")
     })?;
     u64::try_from(d)

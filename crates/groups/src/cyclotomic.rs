@@ -11,36 +11,11 @@
 // Index loops mirror the matrix formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::GroupError;
 use std::cmp::Ordering;
 use std::sync::Arc;
 
-/// Euler's φ.
-pub fn euler_phi(n: u64) -> u64 {
-    factor(n)
-        .iter()
-        .fold(1, |acc, &(p, a)| acc * (p - 1) * p.pow(a - 1))
-}
-
-/// Prime factorisation `[(p, a)]`, increasing p.
-pub fn factor(mut n: u64) -> Vec<(u64, u32)> {
-    let mut out = Vec::new();
-    let mut p = 2;
-    while p * p <= n {
-        if n % p == 0 {
-            let mut a = 0;
-            while n % p == 0 {
-                n /= p;
-                a += 1;
-            }
-            out.push((p, a));
-        }
-        p += 1;
-    }
-    if n > 1 {
-        out.push((n, 1));
-    }
-    out
-}
+pub use super::arith::{euler_phi, factor};
 
 /// The cyclotomic polynomial Φ_n, coefficients from degree 0 (monic, integer), by
 /// `Φ_n = Π_{d | n} (x^d − 1)^{μ(n/d)}` (exact integer arithmetic).
@@ -311,6 +286,137 @@ impl CycField {
     /// The complex conjugate.
     pub fn conj(&self, a: &Cyclotomic) -> Cyclotomic {
         self.galois(a, self.n - 1)
+    }
+
+    /// `a` (an element of `Q(ζ_m)`, m | n) as an element of this field, through
+    /// `ζ_m = ζ_n^{n/m}`; `None` if m does not divide n.
+    pub fn embed(&self, a: &Cyclotomic) -> Option<Cyclotomic> {
+        if a.n == 0 || self.n % a.n != 0 {
+            return None;
+        }
+        let f = self.n / a.n;
+        Some(self.from_terms(a.terms.iter().map(|&(k, c)| (k as u64 * f, c))))
+    }
+
+    /// `Σ c · ζ^r · a` over the given `(a, r, c)` (every `a` in this field), exactly, with one
+    /// reduction modulo Φ_n at the end; `None` if an intermediate integer leaves the `i64` range.
+    pub fn sum_rotated<'a>(
+        &self,
+        terms: impl IntoIterator<Item = (&'a Cyclotomic, u64, i64)>,
+    ) -> Option<Cyclotomic> {
+        let n = self.n as usize;
+        let mut dense = vec![0i64; n];
+        let mut top = 0usize;
+        for (a, r, c) in terms {
+            debug_assert_eq!(a.n, self.n);
+            if c == 0 {
+                continue;
+            }
+            for &(k, x) in a.terms.iter() {
+                let j = (k as usize + (r % self.n) as usize) % n;
+                dense[j] = dense[j].checked_add(x.checked_mul(c)?)?;
+                top = top.max(j);
+            }
+        }
+        Some(self.reduce_dense(dense, top))
+    }
+
+    /// Whether `a` is real (exact: equal to its complex conjugate).
+    pub fn is_real(&self, a: &Cyclotomic) -> bool {
+        self.conj(a) == *a
+    }
+
+    /// The sign of a real `a`: `Some(1)`, `Some(−1)` or `Some(0)`, certified (exact zero and
+    /// reality tests, then a floating-point value with a rigorous bound on its rounding error);
+    /// `None` if `a` is not real or the float cannot decide.
+    pub fn real_sign(&self, a: &Cyclotomic) -> Option<i32> {
+        if !self.is_real(a) {
+            return None;
+        }
+        if a.is_zero() {
+            return Some(0);
+        }
+        let mut re = 0.0;
+        let mut bound = 1e-300;
+        for &(k, c) in a.terms.iter() {
+            re += c as f64 * (2.0 * std::f64::consts::PI * k as f64 / self.n as f64).cos();
+            // each term c·cos(2πk/n) carries an error below |c|·1e-14 (cos, product, sum)
+            bound += (c as f64).abs() * 1e-14;
+        }
+        if re > bound {
+            Some(1)
+        } else if re < -bound {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+
+    /// Parses GAP cyclotomic notation (sums of terms `c`, `c*E(m)^k`, `E(m)`, `-E(m)^k`, …)
+    /// into this field; `Err` on bad syntax or an `E(m)` with m not dividing n.
+    pub fn parse_gap(&self, s: &str) -> Result<Cyclotomic, GroupError> {
+        let bad = |msg: &str| GroupError::Spec(format!("cyclotomic `{s}`: {msg}"));
+        let t: String = s.chars().filter(|c| !c.is_whitespace()).collect();
+        if t.is_empty() {
+            return Err(bad("empty"));
+        }
+        let mut terms = Vec::new();
+        let bytes = t.as_bytes();
+        let mut i = 0;
+        while i < bytes.len() {
+            let mut sign = 1i64;
+            if bytes[i] == b'+' || bytes[i] == b'-' {
+                if bytes[i] == b'-' {
+                    sign = -1;
+                }
+                i += 1;
+            }
+            let start = i;
+            // a '-' inside E(...)^k never occurs (exponents are positive)
+            while i < bytes.len() && bytes[i] != b'+' && bytes[i] != b'-' {
+                i += 1;
+            }
+            let (coef, exp) = self.parse_gap_term(&t[start..i], &bad)?;
+            terms.push((exp, sign * coef));
+        }
+        Ok(self.from_terms(terms))
+    }
+
+    /// One term `c`, `c*E(m)^k`, `E(m)^k` or `E(m)`: (coefficient, exponent of ζ_n).
+    fn parse_gap_term(
+        &self,
+        term: &str,
+        bad: &dyn Fn(&str) -> GroupError,
+    ) -> Result<(i64, u64), GroupError> {
+        if term.is_empty() {
+            return Err(bad("empty term"));
+        }
+        let (coef, root) = match term.split_once('*') {
+            Some((c, r)) => (
+                c.parse::<i64>().map_err(|_| bad("bad coefficient"))?,
+                Some(r),
+            ),
+            None if term.starts_with("E(") => (1, Some(term)),
+            None => (term.parse::<i64>().map_err(|_| bad("bad integer"))?, None),
+        };
+        let Some(r) = root else {
+            return Ok((coef, 0));
+        };
+        let r = r.strip_prefix("E(").ok_or_else(|| bad("expected E(m)"))?;
+        let (mstr, rest) = r.split_once(')').ok_or_else(|| bad("missing ')'"))?;
+        let m: u64 = mstr.parse().map_err(|_| bad("bad E(m)"))?;
+        let k: u64 = if rest.is_empty() {
+            1
+        } else {
+            rest.strip_prefix('^')
+                .ok_or_else(|| bad("expected ^k"))?
+                .parse()
+                .map_err(|_| bad("bad exponent"))?
+        };
+        if m == 0 || self.n % m != 0 {
+            return Err(bad(&format!("E({m}) is not in Q(ζ_{})", self.n)));
+        }
+        Ok((coef, (k % m) * (self.n / m)))
     }
 }
 
@@ -688,5 +794,70 @@ mod poly_tests {
                 roots[(n as usize - 1) % n as usize]
             );
         }
+    }
+
+    /// Φ_n for small n (moved from the degree stage's former `Cyclo` type).
+    #[test]
+    fn cyclotomic_polynomials() {
+        assert_eq!(cyclotomic_polynomial(1), vec![-1, 1]);
+        assert_eq!(cyclotomic_polynomial(2), vec![1, 1]);
+        assert_eq!(cyclotomic_polynomial(4), vec![1, 0, 1]);
+        assert_eq!(cyclotomic_polynomial(6), vec![1, -1, 1]);
+        assert_eq!(cyclotomic_polynomial(12), vec![1, 0, -1, 0, 1]);
+    }
+
+    /// GAP notation parses exactly; integrality is decided exactly (1 + ζ3 + ζ3² = 0,
+    /// ζ3 + ζ3² = −1, ζ4 is not an integer); E(5) is not in Q(ζ_12).
+    #[test]
+    fn parse_gap_and_integrality() {
+        let f12 = CycField::new(12);
+        let f3 = CycField::new(3);
+        let f4 = CycField::new(4);
+        assert_eq!(f12.parse_gap("E(3)+E(3)^2").unwrap().as_integer(), Some(-1));
+        assert_eq!(f3.parse_gap("1+E(3)+E(3)^2").unwrap().as_integer(), Some(0));
+        assert_eq!(f4.parse_gap("E(4)").unwrap().as_integer(), None);
+        assert_eq!(f4.parse_gap("-2*E(4)^2").unwrap().as_integer(), Some(2));
+        assert_eq!(
+            CycField::new(1).parse_gap("-3").unwrap().as_integer(),
+            Some(-3)
+        );
+        assert!(f12.parse_gap("E(5)").is_err());
+        assert!(f12.parse_gap("").is_err());
+        assert!(f12.parse_gap("2*X").is_err());
+        for s in ["E(5)^2+E(5)^3", "-E(3)^2", "1+E(4)"] {
+            let n = if s.contains("E(5)") {
+                5
+            } else if s.contains("E(3)") {
+                3
+            } else {
+                4
+            };
+            assert_eq!(CycField::new(n).parse_gap(s).unwrap().to_gap_string(), s);
+        }
+    }
+
+    /// Embedding, rotated sums and certified signs.
+    #[test]
+    fn embed_sum_rotated_and_signs() {
+        let f12 = CycField::new(12);
+        let f3 = CycField::new(3);
+        // ζ3 ↦ ζ12^4
+        assert_eq!(f12.embed(&f3.root(1)).unwrap(), f12.root(4));
+        assert!(f3.embed(&f12.root(1)).is_none());
+        // Σ_{j<12} ζ^j = 0, and 1·ζ^3 + 1·ζ^9 = 0
+        let one = f12.int(1);
+        let s = f12.sum_rotated((0..12).map(|j| (&one, j, 1))).unwrap();
+        assert!(s.is_zero());
+        assert!(f12
+            .sum_rotated([(&one, 3, 1), (&one, 9, 1)])
+            .unwrap()
+            .is_zero());
+        // ζ + ζ⁻¹ = 2 cos(π/6) > 0, ζ^5 + ζ^7 < 0, ζ real? no
+        let c = f12.add(&f12.root(1), &f12.root(11));
+        assert_eq!(f12.real_sign(&c), Some(1));
+        let d = f12.add(&f12.root(5), &f12.root(7));
+        assert_eq!(f12.real_sign(&d), Some(-1));
+        assert_eq!(f12.real_sign(&f12.root(1)), None);
+        assert_eq!(f12.real_sign(&f12.int(0)), Some(0));
     }
 }

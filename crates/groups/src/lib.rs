@@ -17,7 +17,7 @@
 //!   class order under GAP's order of cyclotomics; `--irrep K` is an index into this order.
 //!   Values print in GAP notation (`E(5)^2+E(5)^3`, `-E(3)^2`).
 //!
-//! # API (used by `degree` and `model`)
+//! # API (used by `degree` and `model`; the degree engine computes with these types directly)
 //! - [`Perm`]: `parse_cycles(text, n)`, `from_images(vec)` (0-based), `then`, `inverse`,
 //!   `order`, `apply`, `cycles`, `fixed_points`; `Display` = GAP cycle notation.
 //! - [`PermGroup::new`]`(degree, gens) -> Result<PermGroup, GroupError>` (order ≤ [`MAX_ORDER`]);
@@ -25,6 +25,7 @@
 //!   `mul(a, b)`, `inv(a)`, `conj(x, g)`, `pow(a, k)`, `element_order(a)`, `exponent()`,
 //!   `closure(&gens) -> Bits`, `join_element(&h, x)`, `normalizer(&h, &gens)`,
 //!   `centralizer(x)`, `conjugate_set(&h, g)`, `is_subgroup(&set)`, `small_generating_set(&h)`,
+//!   `greedy_generating_set(&h)`,
 //!   `subgroup(&gens) -> PermGroup`, `subgroup_with_map(&h) -> (PermGroup, Vec<usize>)`
 //!   (the subgroup as a group of its own; `map[k]` = parent index of its element k).
 //! - [`StabChain::new`]`(degree, &gens)`: Schreier–Sims, exact `order()` (rug::Integer) and
@@ -35,11 +36,14 @@
 //!   `size(k)`, `power_map(&g, k, e)`, `inverse_class(&g, k)`.
 //! - [`Lattice::new`]`(&g)`: `classes: Vec<`[`SubgroupClass`]`>` (`order`, `generators`
 //!   (element indices), `elements`, `normalizer`, `normalizer_order`, `weyl_order`,
-//!   `class_size`, `conjugates` — every subgroup of the class, representative first);
+//!   `class_size`, `conjugates` — every subgroup of the class, representative first —,
+//!   `transversal` — `conjugates[i] = H^{transversal[i]}`); `Lattice::from_representatives(&g,
+//!   reps)` (the same data over given representatives, e.g. reference files);
 //!   `n(l, h)` = n(L,H) = #{H' ∈ (H) : L ≤ H'}; `is_subconjugate(l, h)`; `mark(l, h)` =
 //!   |(Γ/H)^L| = n(L,H)|W(H)|; `table_of_marks()`; `class_of(&bits) -> Option<usize>` (the
 //!   class of ANY subgroup, by exact lookup); `strictly_above(l)`; `maximal_below(h)`, `hasse()`;
-//!   `subgroup_count()`.
+//!   `subgroup_count()`; `orbit_decomposition(&g, h, k)` ((H)·(K) of the Burnside ring from
+//!   double cosets).
 //! - [`CharacterTable::new`]`(&g) -> Result<CharacterTable, GroupError>`: `classes`,
 //!   `characters: Vec<`[`Character`]`>` (`degree`, `values: Vec<`[`Cyclotomic`]`>`,
 //!   `indicator`, `conjugate`, `char_type()`), `field` ([`CycField`], Q(ζ_exponent)),
@@ -51,7 +55,11 @@
 //! - [`Cyclotomic`]: `to_gap_string()`, `to_f64()`, `as_integer()`, `is_zero()`, `gap_cmp`,
 //!   `terms()` (the non-zero power-basis coefficients `(k, c_k)` of Q(ζ_n), stored sparsely),
 //!   `coefficients()` (all φ(n) of them, dense); arithmetic via its [`CycField`] (`add`, `sub`,
-//!   `mul`, `scale`, `conj`, `galois`, `root`, `int`, `from_dense`, `from_terms`).
+//!   `mul`, `scale`, `conj`, `galois`, `root`, `int`, `from_dense`, `from_terms`, `embed` (from a
+//!   subfield), `sum_rotated` (Σ c ζ^r a, one reduction), `is_real`, `real_sign` (certified),
+//!   `parse_gap`).
+//! - [`arith`]: `gcd`, `lcm`, `factor`, `euler_phi`, `is_prime_power` (the one copy of each, also
+//!   used by `degree`).
 //! - [`decompose_network`]`(agents, generators, coupling) -> Result<Vec<`[`DecomposedComponent`]`>,
 //!   GroupError>`: `name` (`V<irrep>`), `irrep`, `dim`, `multiplicity`, `mu` (RatInterval:
 //!   a point when rational), `mu_exact`, `kind`.
@@ -68,6 +76,7 @@
 //! identities on χ(g^t); powers of g inherit them) and verified (`characters.rs`).
 
 pub mod abelian;
+pub mod arith;
 pub mod bits;
 pub mod catalogue;
 pub mod characters;

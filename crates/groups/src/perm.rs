@@ -247,20 +247,4 @@ pub fn parse_cycle_lists(text: &str) -> Result<Vec<Vec<usize>>, GroupError> {
     Ok(cycles)
 }
 
-/// Greatest common divisor.
-pub fn gcd(mut a: u64, mut b: u64) -> u64 {
-    while b != 0 {
-        let t = a % b;
-        a = b;
-        b = t;
-    }
-    a
-}
-
-/// Least common multiple (panics on u64 overflow: impossible for the orders handled here).
-pub fn lcm(a: u64, b: u64) -> u64 {
-    if a == 0 || b == 0 {
-        return 0;
-    }
-    (a / gcd(a, b)).checked_mul(b).expect("lcm overflows u64")
-}
+pub use super::arith::{gcd, lcm};

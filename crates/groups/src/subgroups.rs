@@ -13,6 +13,7 @@
 // Index loops mirror the matrix formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::arith::is_prime_power;
 use super::bits::Bits;
 use super::{GroupError, PermGroup};
 use std::collections::HashMap;
@@ -36,6 +37,9 @@ pub struct SubgroupClass {
     pub class_size: usize,
     /// Every subgroup of the class (the representative first).
     pub conjugates: Vec<Bits>,
+    /// One conjugating element per conjugate: `conjugates[i] = H^{transversal[i]}` =
+    /// `t⁻¹ H t` (so `transversal[0] = 0`, the identity).
+    pub transversal: Vec<usize>,
 }
 
 /// The conjugacy classes of subgroups of a group, with the subconjugacy order, `n(L, H)` and
@@ -52,101 +56,81 @@ pub struct Lattice {
     group_order: usize,
 }
 
+/// A class while the lattice is enumerated: a subgroup, its generators, and its conjugates
+/// with one conjugating element each (the subgroup itself first, conjugated by the identity).
+struct FoundClass {
+    generators: Vec<usize>,
+    conjugates: Vec<Bits>,
+    transversal: Vec<usize>,
+}
+
 impl Lattice {
     /// All conjugacy classes of subgroups of `g`, exactly (see the module documentation).
     pub fn new(g: &PermGroup) -> Self {
-        Self::with_limit(g, usize::MAX).expect("no limit")
+        let found = enumerate_classes(g, usize::MAX);
+        // without a limit the enumeration cannot stop early
+        let found = found.unwrap_or_else(|_| unreachable!("no subgroup limit"));
+        Self::assemble(g, found, true)
     }
 
     /// As [`new`](Self::new), but `Err(TooManySubgroups)` as soon as more than `max_subgroups`
     /// subgroups have been found (for user input: the number of subgroups can explode, e.g.
     /// 2^k-groups).
     pub fn with_limit(g: &PermGroup, max_subgroups: usize) -> Result<Self, GroupError> {
-        let n = g.order();
-        // cyclic subgroups of prime-power order
-        // cyc_id[x] = the index in `cyclic` of ⟨x⟩ (for x of prime-power order)
-        let mut cyclic: Vec<usize> = Vec::new();
-        let mut cyc_id = vec![usize::MAX; n];
-        {
-            let mut seen: HashMap<Bits, usize> = HashMap::new();
-            for x in 1..n {
-                if !is_prime_power(g.element_order(x)) {
-                    continue;
-                }
-                let c = g.closure(&[x]);
-                let id = *seen.entry(c).or_insert_with(|| {
-                    cyclic.push(x);
-                    cyclic.len() - 1
-                });
-                cyc_id[x] = id;
-            }
-        }
+        let found = enumerate_classes(g, max_subgroups)?;
+        Ok(Self::assemble(g, found, true))
+    }
+
+    /// The lattice of the given class representatives `(elements, generators)` (e.g. from
+    /// reference data), kept as representatives and sorted stably by order; the second value maps
+    /// each class to the index of its representative in `reps`. `Err` if a set is not the
+    /// subgroup its generators generate, two representatives are conjugate, or the whole group is
+    /// missing. Completeness (every subgroup in some class) is the caller's claim, not checked.
+    pub fn from_representatives(
+        g: &PermGroup,
+        reps: Vec<(Bits, Vec<usize>)>,
+    ) -> Result<(Self, Vec<usize>), GroupError> {
+        let mut perm: Vec<usize> = (0..reps.len()).collect();
+        perm.sort_by_key(|&i| reps[i].0.count());
         let mut lookup: HashMap<Bits, usize> = HashMap::new();
-        let mut found: Vec<(Bits, Vec<usize>, Vec<Bits>)> = Vec::new(); // (H, gens, conjugates)
-        let trivial = g.closure(&[]);
-        add_class(g, &mut lookup, &mut found, trivial, vec![]);
-        let mut next = 0;
-        while next < found.len() {
-            let (h, hgens) = (found[next].0.clone(), found[next].1.clone());
-            next += 1;
-            // ⟨H, x^m⟩ = ⟨H, x⟩^m for m ∈ N(H): one cyclic subgroup per N(H)-orbit suffices
-            let norm: Vec<usize> = g.normalizer(&h, &hgens).iter().collect();
-            let mut done = vec![false; cyclic.len()];
-            for (c, &x) in cyclic.iter().enumerate() {
-                if done[c] || h.contains(x) {
-                    continue;
-                }
-                for &m in &norm {
-                    done[cyc_id[g.conj(x, m)]] = true;
-                }
-                let j = g.join_element(&h, x);
-                if lookup.contains_key(&j) {
-                    continue;
-                }
-                let mut jg = hgens.clone();
-                jg.push(x);
-                add_class(g, &mut lookup, &mut found, j, jg);
-                if lookup.len() > max_subgroups {
-                    return Err(GroupError::TooManySubgroups {
-                        limit: max_subgroups,
-                    });
-                }
+        let mut found = Vec::with_capacity(reps.len());
+        for (k, &i) in perm.iter().enumerate() {
+            let (h, gens) = &reps[i];
+            if g.closure(gens) != *h {
+                return Err(GroupError::Internal(format!(
+                    "subgroup class {i}: the elements are not the subgroup generated by its generators"
+                )));
             }
+            if lookup.contains_key(h) {
+                return Err(GroupError::Internal(format!(
+                    "subgroup class {i} is conjugate to an earlier class"
+                )));
+            }
+            found.push(conjugacy_orbit(g, &mut lookup, k, h.clone(), gens.clone()));
         }
-        // representatives: least sorted element list; sort classes
+        if found.last().map(|c| c.conjugates[0].count()) != Some(g.order()) {
+            return Err(GroupError::Internal(
+                "the largest subgroup class must be the whole group".into(),
+            ));
+        }
+        Ok((Self::assemble(g, found, false), perm))
+    }
+
+    /// The classes in their final order with normalizers, the subgroup lookup and n(L, H).
+    /// `canonical`: choose the least conjugate as representative and sort by (order, elements)
+    /// (the module's convention); otherwise keep the given representatives and order.
+    fn assemble(g: &PermGroup, found: Vec<FoundClass>, canonical: bool) -> Self {
         let mut classes: Vec<SubgroupClass> = found
             .into_iter()
-            .map(|(_h, _gens, conjugates)| {
-                let mut rep = 0;
-                for k in 1..conjugates.len() {
-                    if conjugates[k].cmp_sorted_list(&conjugates[rep]) == std::cmp::Ordering::Less {
-                        rep = k;
-                    }
-                }
-                let mut conjugates = conjugates;
-                conjugates.swap(0, rep);
-                let h = conjugates[0].clone();
-                let generators = g.small_generating_set(&h);
-                let normalizer = g.normalizer(&h, &generators);
-                let order = h.count();
-                let normalizer_order = normalizer.count();
-                SubgroupClass {
-                    order,
-                    generators,
-                    elements: h,
-                    normalizer_order,
-                    weyl_order: normalizer_order / order,
-                    class_size: n / normalizer_order,
-                    normalizer,
-                    conjugates,
-                }
-            })
+            .map(|f| class_record(g, f, canonical))
             .collect();
-        classes.sort_by(|a, b| {
-            a.order
-                .cmp(&b.order)
-                .then_with(|| a.elements.cmp_sorted_list(&b.elements))
-        });
+        if canonical {
+            classes.sort_by(|a, b| {
+                a.order
+                    .cmp(&b.order)
+                    .then_with(|| a.elements.cmp_sorted_list(&b.elements))
+            });
+        }
         let mut lookup = HashMap::new();
         for (k, c) in classes.iter().enumerate() {
             debug_assert_eq!(c.class_size, c.conjugates.len());
@@ -154,26 +138,13 @@ impl Lattice {
                 lookup.insert(s.clone(), k);
             }
         }
-        let r = classes.len();
-        let mut nlh = vec![vec![0u64; r]; r];
-        for (hi, hc) in classes.iter().enumerate() {
-            for (li, lc) in classes.iter().enumerate() {
-                if lc.order > hc.order || hc.order % lc.order != 0 {
-                    continue;
-                }
-                nlh[li][hi] = hc
-                    .conjugates
-                    .iter()
-                    .filter(|hp| lc.elements.is_subset(hp))
-                    .count() as u64;
-            }
-        }
-        Ok(Lattice {
+        let nlh = containment_counts(&classes);
+        Lattice {
             classes,
             nlh,
             lookup,
-            group_order: n,
-        })
+            group_order: g.order(),
+        }
     }
 
     /// The number of conjugacy classes of subgroups.
@@ -215,6 +186,41 @@ impl Lattice {
             .map(|l| (0..self.len()).map(|h| self.mark(l, h)).collect())
             .collect()
     }
+    /// The orbits of Γ on Γ/H × Γ/K (class indices h, k) by isotropy class: entry L counts the
+    /// double cosets H g K whose isotropy H ∩ gKg⁻¹ lies in class L (the product (H)·(K) of the
+    /// Burnside ring from its definition; exact). `None` if an isotropy group is in no class
+    /// (an incomplete lattice). Cost O(|Γ|·|H|·|K|).
+    pub fn orbit_decomposition(&self, g: &PermGroup, h: usize, k: usize) -> Option<Vec<u64>> {
+        let n = g.order();
+        let hh = &self.classes[h].elements;
+        let kk: Vec<usize> = self.classes[k].elements.iter().collect();
+        let mut seen = vec![false; n];
+        let mut out = vec![0u64; self.len()];
+        for x in 0..n {
+            if seen[x] {
+                continue;
+            }
+            // mark the double coset H x K
+            for a in hh.iter() {
+                let ax = g.mul(a, x);
+                for &y in &kk {
+                    seen[g.mul(ax, y)] = true;
+                }
+            }
+            // isotropy H ∩ x K x⁻¹
+            let xi = g.inv(x);
+            let mut iso = g.empty_set();
+            for &y in &kk {
+                let c = g.mul(g.mul(x, y), xi);
+                if hh.contains(c) {
+                    iso.insert(c);
+                }
+            }
+            out[self.class_of(&iso)?] += 1;
+        }
+        Some(out)
+    }
+
     /// The classes `(H) > (L)` strictly above `(L)` in the subconjugacy order.
     pub fn strictly_above(&self, l: usize) -> Vec<usize> {
         (0..self.len())
@@ -259,16 +265,80 @@ impl Lattice {
     }
 }
 
-fn add_class(
+/// Every class reachable by cyclic extension (see the module documentation), unsorted;
+/// `Err(TooManySubgroups)` once more than `max_subgroups` subgroups are found.
+fn enumerate_classes(g: &PermGroup, max_subgroups: usize) -> Result<Vec<FoundClass>, GroupError> {
+    let (cyclic, cyc_id) = prime_power_cyclics(g);
+    let mut lookup: HashMap<Bits, usize> = HashMap::new();
+    let mut found: Vec<FoundClass> = Vec::new();
+    let trivial = g.closure(&[]);
+    found.push(conjugacy_orbit(g, &mut lookup, 0, trivial, vec![]));
+    let mut next = 0;
+    while next < found.len() {
+        let h = found[next].conjugates[0].clone();
+        let hgens = found[next].generators.clone();
+        next += 1;
+        // ⟨H, x^m⟩ = ⟨H, x⟩^m for m ∈ N(H): one cyclic subgroup per N(H)-orbit suffices
+        let norm: Vec<usize> = g.normalizer(&h, &hgens).iter().collect();
+        let mut done = vec![false; cyclic.len()];
+        for (c, &x) in cyclic.iter().enumerate() {
+            if done[c] || h.contains(x) {
+                continue;
+            }
+            for &m in &norm {
+                done[cyc_id[g.conj(x, m)]] = true;
+            }
+            let j = g.join_element(&h, x);
+            if lookup.contains_key(&j) {
+                continue;
+            }
+            let mut jg = hgens.clone();
+            jg.push(x);
+            let id = found.len();
+            found.push(conjugacy_orbit(g, &mut lookup, id, j, jg));
+            if lookup.len() > max_subgroups {
+                return Err(GroupError::TooManySubgroups {
+                    limit: max_subgroups,
+                });
+            }
+        }
+    }
+    Ok(found)
+}
+
+/// One generator `x` per cyclic subgroup of prime-power order, and for every element `x` of
+/// prime-power order the index of `⟨x⟩` in that list (`usize::MAX` for the other elements).
+fn prime_power_cyclics(g: &PermGroup) -> (Vec<usize>, Vec<usize>) {
+    let n = g.order();
+    let mut cyclic: Vec<usize> = Vec::new();
+    let mut cyc_id = vec![usize::MAX; n];
+    let mut seen: HashMap<Bits, usize> = HashMap::new();
+    for x in 1..n {
+        if !is_prime_power(g.element_order(x)) {
+            continue;
+        }
+        let c = g.closure(&[x]);
+        let id = *seen.entry(c).or_insert_with(|| {
+            cyclic.push(x);
+            cyclic.len() - 1
+        });
+        cyc_id[x] = id;
+    }
+    (cyclic, cyc_id)
+}
+
+/// The conjugates of `h` (generated by `gens`) with a conjugating element each, registered in
+/// `lookup` as class `id` (closure under conjugation by the group's generators).
+fn conjugacy_orbit(
     g: &PermGroup,
     lookup: &mut HashMap<Bits, usize>,
-    found: &mut Vec<(Bits, Vec<usize>, Vec<Bits>)>,
+    id: usize,
     h: Bits,
     gens: Vec<usize>,
-) {
-    let id = found.len();
+) -> FoundClass {
     let mut orbit = vec![h.clone()];
-    lookup.insert(h.clone(), id);
+    let mut transversal = vec![0usize];
+    lookup.insert(h, id);
     let mut i = 0;
     while i < orbit.len() {
         for &s in g.generator_indices() {
@@ -276,26 +346,79 @@ fn add_class(
             if !lookup.contains_key(&c) {
                 lookup.insert(c.clone(), id);
                 orbit.push(c);
+                // (H^t)^s = H^{ts}
+                transversal.push(g.mul(transversal[i], s));
             }
         }
         i += 1;
     }
-    found.push((h, gens, orbit));
+    FoundClass {
+        generators: gens,
+        conjugates: orbit,
+        transversal,
+    }
 }
 
-fn is_prime_power(mut n: u64) -> bool {
-    if n < 2 {
-        return false;
-    }
-    let mut p = 2;
-    while p * p <= n {
-        if n % p == 0 {
-            while n % p == 0 {
-                n /= p;
+/// The record of one class: representative (the least conjugate when `canonical`, else the
+/// first), its short generating set (`canonical`) or given generators, normalizer and sizes.
+fn class_record(g: &PermGroup, f: FoundClass, canonical: bool) -> SubgroupClass {
+    let FoundClass {
+        generators,
+        mut conjugates,
+        mut transversal,
+    } = f;
+    let mut rep = 0;
+    if canonical {
+        for k in 1..conjugates.len() {
+            if conjugates[k].cmp_sorted_list(&conjugates[rep]) == std::cmp::Ordering::Less {
+                rep = k;
             }
-            return n == 1;
         }
-        p += 1;
     }
-    true
+    conjugates.swap(0, rep);
+    transversal.swap(0, rep);
+    // rebase on the new representative R = H^r: H^t = R^{r⁻¹ t}
+    let r_inv = g.inv(transversal[0]);
+    for t in transversal.iter_mut() {
+        *t = g.mul(r_inv, *t);
+    }
+    let h = conjugates[0].clone();
+    let generators = if canonical {
+        g.small_generating_set(&h)
+    } else {
+        generators
+    };
+    let normalizer = g.normalizer(&h, &generators);
+    let order = h.count();
+    let normalizer_order = normalizer.count();
+    SubgroupClass {
+        order,
+        generators,
+        elements: h,
+        normalizer_order,
+        weyl_order: normalizer_order / order,
+        class_size: g.order() / normalizer_order,
+        normalizer,
+        conjugates,
+        transversal,
+    }
+}
+
+/// `n(L, H)` for every pair of classes: the conjugates of H containing the representative L.
+fn containment_counts(classes: &[SubgroupClass]) -> Vec<Vec<u64>> {
+    let r = classes.len();
+    let mut nlh = vec![vec![0u64; r]; r];
+    for (hi, hc) in classes.iter().enumerate() {
+        for (li, lc) in classes.iter().enumerate() {
+            if lc.order > hc.order || hc.order % lc.order != 0 {
+                continue;
+            }
+            nlh[li][hi] = hc
+                .conjugates
+                .iter()
+                .filter(|hp| lc.elements.is_subset(hp))
+                .count() as u64;
+        }
+    }
+    nlh
 }

@@ -198,6 +198,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
+                .map_err(|e| e.to_string())
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
         };
