@@ -73,7 +73,8 @@
 //! Clifford theory (`index2.rs`); of other groups by Dixon's method modulo a prime, split first
 //! by the linear characters of the center, then by class matrices (eigenvectors of simple
 //! eigenvalues from Krylov vectors), values lifted from the eigenvalues of ρ(g) (Newton's
-//! identities on χ(g^t); powers of g inherit them) and verified (`characters.rs`).
+//! identities on χ(g^t); powers of g inherit them) and verified (`characters.rs`; the stages of
+//! Dixon's method in `dixon.rs`).
 
 pub mod abelian;
 pub mod arith;
@@ -83,6 +84,7 @@ pub mod characters;
 pub mod classes;
 pub mod cyclotomic;
 pub mod decompose;
+mod dixon;
 pub mod group;
 pub mod index2;
 pub mod modp;
