@@ -16,7 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::characters::{CharType, CharacterTable, RealIrrep};
-use super::cyclotomic::Cyclotomic;
+use super::cyclotomic::{CycField, Cyclotomic};
 use super::{GroupError, Perm, PermGroup};
 use hopfcert_interval::RatInterval;
 use inari::Interval;
@@ -52,6 +52,44 @@ pub fn decompose_network(
     coupling: &[Vec<Rational>],
 ) -> Result<Vec<DecomposedComponent>, GroupError> {
     let n = agents;
+    let perms = checked_generators(n, generators, coupling)?;
+    check_commutes(&perms, coupling)?;
+    let g = PermGroup::new(n, perms)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    let t = CharacterTable::new(&g)
+        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    let coupling = IntegerCoupling::new(coupling, g.order())?;
+    // the permutation character and its multiplicities
+    let pi: Vec<i64> = (0..t.classes.len())
+        .map(|j| g.element(t.classes.reps[j]).fixed_points() as i64)
+        .collect();
+    let mult = t.decompose_integer_class_function(&pi)?;
+    let mut out = Vec::new();
+    let mut total_dim = 0usize;
+    for w in t.real_irreps() {
+        if mult[w.irrep] == 0 {
+            continue;
+        }
+        let m_c = mult[w.irrep];
+        let c = component(&g, &t, &coupling, w, m_c)?;
+        total_dim += c.dim * c.multiplicity;
+        out.push(c);
+    }
+    if total_dim != n {
+        return Err(GroupError::Internal(format!(
+            "components add up to dimension {total_dim}, not {n}"
+        )));
+    }
+    Ok(out)
+}
+
+/// The generators as permutations, after checking the shapes: at least one agent, an n × n
+/// coupling matrix, n images per generator, each a bijection.
+fn checked_generators(
+    n: usize,
+    generators: &[Vec<usize>],
+    coupling: &[Vec<Rational>],
+) -> Result<Vec<Perm>, GroupError> {
     if n == 0 {
         return Err(GroupError::Network(
             "a network needs at least one agent".into(),
@@ -85,7 +123,13 @@ pub fn decompose_network(
             .map_err(|e| GroupError::Network(format!("symmetry generator {}: {e}", k + 1)))?;
         perms.push(p);
     }
-    // C commutes with every generator
+    Ok(perms)
+}
+
+/// C commutes with every generator: `C[g(i)][g(j)] = C[i][j]` (exact), else the first entry
+/// that differs.
+fn check_commutes(perms: &[Perm], coupling: &[Vec<Rational>]) -> Result<(), GroupError> {
+    let n = coupling.len();
     for (k, p) in perms.iter().enumerate() {
         for i in 0..n {
             for j in 0..n {
@@ -105,185 +149,211 @@ pub fn decompose_network(
             }
         }
     }
-    let g = PermGroup::new(n, perms)
-        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
-    let t = CharacterTable::new(&g)
-        .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    Ok(())
+}
+
+/// The coupling with denominators cleared, C' = D C, D = lcm of the denominators; its entries
+/// are bounded so that every exact sum of the (C4) check stays far inside `i64`.
+struct IntegerCoupling {
+    entries: Vec<Vec<i64>>,
+    den: Integer,
+}
+
+impl IntegerCoupling {
+    fn new(coupling: &[Vec<Rational>], group_order: usize) -> Result<Self, GroupError> {
+        let n = coupling.len();
+        let mut den = Integer::from(1);
+        for row in coupling {
+            for x in row {
+                den = den.lcm(x.denom());
+            }
+        }
+        let entries: Vec<Vec<i64>> = coupling
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|x| {
+                        let v = x.numer() * Integer::from(&den / x.denom());
+                        v.to_i64()
+                    })
+                    .collect::<Option<Vec<i64>>>()
+            })
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| {
+                GroupError::Network("coupling entries are too large for the exact check".into())
+            })?;
+        let cmax = entries
+            .iter()
+            .flatten()
+            .map(|x| x.unsigned_abs())
+            .max()
+            .unwrap_or(0) as u128;
+        let bound = cmax.max(1) * (n as u128) * (group_order as u128).pow(2) * (n as u128) * 4;
+        if bound > (1u128 << 60) {
+            return Err(GroupError::Network(
+                "coupling entries (after clearing denominators) are too large for the exact (C4) check"
+                    .into(),
+            ));
+        }
+        Ok(IntegerCoupling { entries, den })
+    }
+}
+
+/// The isotypic component of the real irreducible `w` (complex multiplicity `m_c` > 0 in the
+/// permutation representation): its projector P' = Σ_g ψ_W(g) ρ(g), the exact (C4) check
+/// C'P' tr(P') = tr(C'P') P', and μ = tr(C'P') / (tr(P') D).
+fn component(
+    g: &PermGroup,
+    t: &CharacterTable,
+    coupling: &IntegerCoupling,
+    w: RealIrrep,
+    m_c: i64,
+) -> Result<DecomposedComponent, GroupError> {
+    let RealIrrep {
+        irrep, kind, dim, ..
+    } = w;
     let fld = &t.field;
-    // integer coupling C' = D C
-    let mut den = Integer::from(1);
-    for row in coupling {
-        for x in row {
-            den = den.lcm(x.denom());
+    let chi = &t.characters[irrep];
+    let m = match kind {
+        CharType::Quaternionic => {
+            if m_c % 2 != 0 {
+                return Err(GroupError::Internal(
+                    "odd multiplicity of a quaternionic irreducible in a real representation"
+                        .into(),
+                ));
+            }
+            m_c / 2
+        }
+        _ => m_c,
+    } as usize;
+    // ψ_W: χ + χ̄ for complex type, else χ
+    let psi: Vec<Cyclotomic> = match kind {
+        CharType::Complex => chi
+            .values
+            .iter()
+            .zip(&t.characters[chi.conjugate].values)
+            .map(|(a, b)| fld.add(a, b))
+            .collect(),
+        _ => chi.values.clone(),
+    };
+    let p = projector(g, t, &psi);
+    let n = p.len();
+    let zero = fld.int(0);
+    let tr_p: i64 = (0..n)
+        .fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]))
+        .as_integer()
+        .ok_or_else(|| GroupError::Internal("trace of a projector is not an integer".into()))?;
+    let cp = times_coupling(fld, &coupling.entries, &p);
+    let tr_cp = (0..n).fold(zero, |acc, i| fld.add(&acc, &cp[i][i]));
+    let name = format!("V{irrep}");
+    for i in 0..n {
+        for j in 0..n {
+            if fld.scale(&cp[i][j], tr_p) != fld.mul(&tr_cp, &p[i][j]) {
+                return Err(GroupError::Network(format!(
+                    "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
+                     isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \
+                     multiplicity {m}); column {} of its projector is not an eigenvector",
+                    chi.degree,
+                    j + 1,
+                    kind_name = kind.name()
+                )));
+            }
         }
     }
-    let cint: Vec<Vec<i64>> = coupling
-        .iter()
-        .map(|row| {
-            row.iter()
-                .map(|x| {
-                    let v = x.numer() * Integer::from(&den / x.denom());
-                    v.to_i64()
-                })
-                .collect::<Option<Vec<i64>>>()
-        })
-        .collect::<Option<Vec<_>>>()
-        .ok_or_else(|| {
-            GroupError::Network("coupling entries are too large for the exact check".into())
-        })?;
-    let cmax = cint
-        .iter()
-        .flatten()
-        .map(|x| x.unsigned_abs())
-        .max()
-        .unwrap_or(0) as u128;
-    let bound = cmax.max(1) * (n as u128) * (g.order() as u128).pow(2) * (n as u128) * 4;
-    if bound > (1u128 << 60) {
-        return Err(GroupError::Network(
-            "coupling entries (after clearing denominators) are too large for the exact (C4) check"
-                .into(),
-        ));
-    }
-    // permutation character
-    let pi: Vec<i64> = (0..t.classes.len())
-        .map(|j| g.element(t.classes.reps[j]).fixed_points() as i64)
-        .collect();
-    let mult = t.decompose_integer_class_function(&pi)?;
-    let mut out = Vec::new();
-    let mut total_dim = 0usize;
-    for w in t.real_irreps() {
-        let RealIrrep {
-            irrep, kind, dim, ..
-        } = w;
-        let chi = &t.characters[irrep];
-        let m_c = mult[irrep];
-        if m_c == 0 {
-            continue;
-        }
-        let m = match kind {
-            CharType::Quaternionic => {
-                if m_c % 2 != 0 {
-                    return Err(GroupError::Internal(
-                        "odd multiplicity of a quaternionic irreducible in a real representation"
-                            .into(),
-                    ));
-                }
-                m_c / 2
-            }
-            _ => m_c,
-        } as usize;
-        // ψ_W and P' = Σ_g ψ_W(g) ρ(g)
-        let psi: Vec<Cyclotomic> = match kind {
-            CharType::Complex => chi
-                .values
-                .iter()
-                .zip(&t.characters[chi.conjugate].values)
-                .map(|(a, b)| fld.add(a, b))
-                .collect(),
-            _ => chi.values.clone(),
-        };
-        let zero = fld.int(0);
-        let mut p = vec![vec![zero.clone(); n]; n];
-        for x in 0..g.order() {
-            let v = &psi[t.classes.class_of[x]];
-            let e = g.element(x);
-            for b in 0..n {
-                let a = e.apply(b);
-                p[a][b] = fld.add(&p[a][b], v);
-            }
-        }
-        let tr_p: i64 = {
-            let s = (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]));
-            s.as_integer().ok_or_else(|| {
-                GroupError::Internal("trace of a projector is not an integer".into())
-            })?
-        };
-        // C'P'
-        let mut cp = vec![vec![zero.clone(); n]; n];
-        for i in 0..n {
-            for j in 0..n {
-                let mut acc = zero.clone();
-                for k in 0..n {
-                    if cint[i][k] != 0 {
-                        acc = fld.add(&acc, &fld.scale(&p[k][j], cint[i][k]));
-                    }
-                }
-                cp[i][j] = acc;
-            }
-        }
-        let tr_cp = (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &cp[i][i]));
-        let name = format!("V{irrep}");
-        for i in 0..n {
-            for j in 0..n {
-                let lhs = fld.scale(&cp[i][j], tr_p);
-                let rhs = fld.mul(&tr_cp, &p[i][j]);
-                if lhs != rhs {
-                    return Err(GroupError::Network(format!(
-                        "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
-                         isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \
-                         multiplicity {m}); column {} of its projector is not an eigenvector",
-                        chi.degree,
-                        j + 1,
-                        kind_name = kind.name()
-                    )));
-                }
-            }
-        }
-        // μ = tr(C'P') / (tr(P') D)
-        let denom = Integer::from(tr_p) * &den;
-        let (mu, mu_exact) = match tr_cp.as_integer() {
-            Some(q) => {
-                let r = Rational::from((Integer::from(q), denom));
-                let s = r.to_string();
-                (RatInterval::point(r), s)
-            }
-            None => {
-                let iv = enclose_real(&tr_cp)?;
-                let d = denom.to_f64();
-                let dv = Interval::try_from((d, d)).expect("finite");
-                let q = iv / dv;
-                let lo = Rational::from_f64(q.inf()).expect("finite");
-                let hi = Rational::from_f64(q.sup()).expect("finite");
-                let s = format!("({})/{}", tr_cp.to_gap_string(), denom);
-                (RatInterval::new(lo, hi), s)
-            }
-        };
-        let dimv = (dim as usize) * m;
-        if Integer::from(dimv) * Integer::from(g.order()) != Integer::from(tr_p) * chi.degree {
-            return Err(GroupError::Internal(format!(
-                "dimension of {name} is inconsistent"
-            )));
-        }
-        total_dim += dimv;
-        out.push(DecomposedComponent {
-            name,
-            irrep,
-            dim: dim as usize,
-            multiplicity: m,
-            mu,
-            mu_exact,
-            kind: kind.name().to_string(),
-        });
-    }
-    if total_dim != n {
+    let denom = Integer::from(tr_p) * &coupling.den;
+    let (mu, mu_exact) = eigenvalue(&tr_cp, denom)?;
+    let dimv = (dim as usize) * m;
+    if Integer::from(dimv) * Integer::from(g.order()) != Integer::from(tr_p) * chi.degree {
         return Err(GroupError::Internal(format!(
-            "components add up to dimension {total_dim}, not {n}"
+            "dimension of {name} is inconsistent"
         )));
     }
-    Ok(out)
+    Ok(DecomposedComponent {
+        name,
+        irrep,
+        dim: dim as usize,
+        multiplicity: m,
+        mu,
+        mu_exact,
+        kind: kind.name().to_string(),
+    })
+}
+
+/// P' = Σ_g ψ(g) ρ(g) (exact; ρ(g) e_b = e_{g(b)}), ψ a class function on `t`'s classes.
+fn projector(g: &PermGroup, t: &CharacterTable, psi: &[Cyclotomic]) -> Vec<Vec<Cyclotomic>> {
+    let fld = &t.field;
+    let n = g.degree();
+    let mut p = vec![vec![fld.int(0); n]; n];
+    for x in 0..g.order() {
+        let v = &psi[t.classes.class_of[x]];
+        let e = g.element(x);
+        for b in 0..n {
+            let a = e.apply(b);
+            p[a][b] = fld.add(&p[a][b], v);
+        }
+    }
+    p
+}
+
+/// C' P' for an integer matrix C' (exact).
+fn times_coupling(fld: &CycField, c: &[Vec<i64>], p: &[Vec<Cyclotomic>]) -> Vec<Vec<Cyclotomic>> {
+    let n = p.len();
+    (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    (0..n).filter(|&k| c[i][k] != 0).fold(fld.int(0), |acc, k| {
+                        fld.add(&acc, &fld.scale(&p[k][j], c[i][k]))
+                    })
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// μ = tr / denom: a rational point when `tr` is an integer, else a rational interval enclosing
+/// it (outward-rounded interval arithmetic), with the exact value in GAP notation.
+fn eigenvalue(tr: &Cyclotomic, denom: Integer) -> Result<(RatInterval, String), GroupError> {
+    if let Some(q) = tr.as_integer() {
+        let r = Rational::from((Integer::from(q), denom));
+        let s = r.to_string();
+        return Ok((RatInterval::point(r), s));
+    }
+    let q = enclose_real(tr)? / point(denom.to_f64())?;
+    let finite = |x: f64| {
+        Rational::from_f64(x).ok_or_else(|| {
+            GroupError::Internal("coupling eigenvalue enclosure is not finite".into())
+        })
+    };
+    let s = format!("({})/{}", tr.to_gap_string(), denom);
+    Ok((RatInterval::new(finite(q.inf())?, finite(q.sup())?), s))
+}
+
+/// The point interval [x, x]; `Err` unless x is a finite double.
+fn point(x: f64) -> Result<Interval, GroupError> {
+    Interval::try_from((x, x))
+        .map_err(|_| GroupError::Internal(format!("{x} is not a finite number")))
+}
+
+/// The point interval of an integer, exact (`Err` beyond 2^53, where doubles lose integers).
+fn exact_point(k: i64) -> Result<Interval, GroupError> {
+    if k.unsigned_abs() > 1 << 53 {
+        return Err(GroupError::Internal(format!(
+            "{k} is too large for an exact enclosure"
+        )));
+    }
+    point(k as f64)
 }
 
 /// An interval containing the real number `z` (a cyclotomic number; `Err` unless z is real).
 fn enclose_real(z: &Cyclotomic) -> Result<Interval, GroupError> {
-    let two_pi = Interval::PI * Interval::try_from((2.0, 2.0)).expect("finite");
-    let nn = z.n as f64;
-    let nv = Interval::try_from((nn, nn)).expect("finite");
-    let mut re = Interval::try_from((0.0, 0.0)).expect("finite");
+    let two_pi = Interval::PI * exact_point(2)?;
+    let nv = exact_point(z.n as i64)?;
+    let mut re = exact_point(0)?;
     let mut im = re;
     for &(k, c) in z.terms() {
-        let kv = Interval::try_from((k as f64, k as f64)).expect("finite");
-        let cv = Interval::try_from((c as f64, c as f64)).expect("finite");
-        let ang = two_pi * kv / nv;
+        let ang = two_pi * exact_point(k as i64)? / nv;
+        let cv = exact_point(c)?;
         re += cv * ang.cos();
         im += cv * ang.sin();
     }
