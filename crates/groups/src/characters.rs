@@ -354,20 +354,50 @@ impl CharacterTable {
         group: Option<&PermGroup>,
         galois: Option<&GaloisMap<'_>>,
     ) -> Result<(), GroupError> {
-        let r = self.classes.len();
-        let fld = &self.field;
-        let n = self.group_order;
-        let e = fld.n;
-        if self.characters.len() != r {
+        self.check_degrees()?;
+        self.check_galois_closure(galois)?;
+        let n = self.group_order as u128;
+        let lmax = self.value_bound(root_sums);
+        // |σ(S_ab)| ≤ Σ_j |C_j| |σ χ_a(g_j)| |σ χ_b(g_j)| + |Γ| ≤ |Γ| lmax² + |Γ|
+        let bound = n * lmax * lmax + n;
+        if bound >= (1u128 << 31) {
+            return self.verify_exact();
+        }
+        let images = ModpImages::new(self, bound as u64);
+        let key = match group {
+            Some(g) => images.central_keys(self, g)?,
+            None => vec![Vec::new(); self.classes.len()],
+        };
+        images.check_orthogonality(self, &key)?;
+        for (a, c) in self.characters.iter().enumerate() {
+            if (c.conjugate == a) != (c.indicator != 0) {
+                return Err(GroupError::Internal(format!(
+                    "indicator of character {a} contradicts its values"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// r characters for r classes, and `Σ χ(1)² = |Γ|`.
+    fn check_degrees(&self) -> Result<(), GroupError> {
+        if self.characters.len() != self.classes.len() {
             return Err(GroupError::Internal(
                 "number of characters ≠ number of classes".into(),
             ));
         }
         let s: u64 = self.characters.iter().map(|c| c.degree * c.degree).sum();
-        if s != n {
+        if s != self.group_order {
             return Err(GroupError::Internal(format!("Σ χ(1)² = {s} ≠ |Γ|")));
         }
-        // Galois closure under generators of (Z/e)^×
+        Ok(())
+    }
+
+    /// The set of rows is closed under ζ ↦ ζ^t for generators t of (Z/e)^× (exactly; images
+    /// through `galois` if given, else [`CycField::galois`]).
+    fn check_galois_closure(&self, galois: Option<&GaloisMap<'_>>) -> Result<(), GroupError> {
+        let fld = &self.field;
+        let e = fld.n;
         let rows: std::collections::HashMap<&Vec<Cyclotomic>, usize, FastHash> = self
             .characters
             .iter()
@@ -376,7 +406,7 @@ impl CharacterTable {
             .collect();
         let mut units: Vec<u64> = vec![1];
         for t in 2..e.max(2) {
-            if super::perm::gcd(t, e) != 1 || units.contains(&t) {
+            if super::arith::gcd(t, e) != 1 || units.contains(&t) {
                 continue;
             }
             let mut memo: std::collections::HashMap<&Cyclotomic, Cyclotomic, FastHash> =
@@ -412,116 +442,20 @@ impl CharacterTable {
             }
             units = grp;
         }
-        // bound on |σ(χ(g))| for every embedding σ: χ(1) for sums of χ(1) roots of unity, else
-        // the L1 norm of the power-basis coefficients
-        let lmax: u128 = match root_sums {
-            Some(()) => self
-                .characters
-                .iter()
-                .map(|c| c.degree as u128)
-                .max()
-                .unwrap_or(1),
-            None => self
-                .characters
-                .iter()
+        Ok(())
+    }
+
+    /// A bound on |σ(χ(g))| for every embedding σ: χ(1) for sums of χ(1) roots of unity
+    /// (`root_sums`), else the L1 norm of the power-basis coefficients.
+    fn value_bound(&self, root_sums: Option<()>) -> u128 {
+        let chars = self.characters.iter();
+        match root_sums {
+            Some(()) => chars.map(|c| c.degree as u128).max().unwrap_or(1),
+            None => chars
                 .flat_map(|c| c.values.iter().map(|v| v.l1_norm()))
                 .max()
                 .unwrap_or(1),
-        };
-        // |σ(S_ab)| ≤ Σ_j |C_j| |σ χ_a(g_j)| |σ χ_b(g_j)| + |Γ| ≤ |Γ| lmax² + |Γ|
-        let bound = (n as u128) * lmax * lmax + (n as u128);
-        if bound >= (1u128 << 31) {
-            return self.verify_exact();
         }
-        let mut p = (bound as u64 / e + 1) * e + 1;
-        while !is_prime(p) {
-            p += e;
-        }
-        let f = Fp::new(p);
-        let z = f.pow(primitive_root(p), (p - 1) / e);
-        let zp: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(z, k)).collect();
-        let zinv = f.pow(z, e - 1);
-        let zpi: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(zinv, k)).collect();
-        let embed = |v: &Cyclotomic, pw: &[u64]| -> u64 {
-            v.terms().iter().fold(0u64, |acc, &(k, c)| {
-                f.add(acc, f.mul(f.from_i64(c), pw[k as usize]))
-            })
-        };
-        let x: Vec<Vec<u64>> = self
-            .characters
-            .iter()
-            .map(|c| c.values.iter().map(|v| embed(v, &zp)).collect())
-            .collect();
-        let xc: Vec<Vec<u64>> = self
-            .characters
-            .iter()
-            .map(|c| c.values.iter().map(|v| embed(v, &zpi)).collect())
-            .collect();
-        let sizes: Vec<u64> = (0..r).map(|k| self.classes.size(k) as u64 % p).collect();
-        // products < p² < 2⁵², at most 5040 < 2¹² of them: u64 sums cannot overflow
-        let small = p < (1 << 26) && r < (1 << 12);
-        // images of the central characters λ_a on the generators of the center
-        let mut key: Vec<Vec<u64>> = vec![Vec::new(); r];
-        if let Some(g) = group {
-            let cls = &self.classes;
-            let mut zbits = g.empty_set();
-            for k in (0..r).filter(|&k| cls.size(k) == 1) {
-                zbits.insert(cls.reps[k]);
-            }
-            if zbits.count() > 1 {
-                let (zg, map) = g.subgroup_with_map(&zbits)?;
-                for &gi in zg.generator_indices() {
-                    let c = map[gi];
-                    let cz = cls.class_of[c];
-                    if cls.size(cz) != 1 {
-                        return Err(GroupError::Internal(
-                            "a center generator is not central".into(),
-                        ));
-                    }
-                    let zk: Vec<usize> = (0..r)
-                        .map(|k| cls.class_of[g.mul(c, cls.reps[k])])
-                        .collect();
-                    for (a, ch) in self.characters.iter().enumerate() {
-                        let d = ch.degree % p;
-                        for k in 0..r {
-                            if f.mul(d, x[a][zk[k]]) != f.mul(x[a][cz], x[a][k]) {
-                                return Err(GroupError::Internal(format!(
-                                    "character {a} is not a multiple of a linear character on the center"
-                                )));
-                            }
-                        }
-                        key[a].push(f.mul(x[a][cz], f.inv(d)));
-                    }
-                }
-            }
-        }
-        for a in 0..r {
-            let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], sizes[j])).collect();
-            for b in 0..r {
-                if key[a] != key[b] {
-                    continue; // different central characters: orthogonal (see above)
-                }
-                let acc = if small {
-                    f.reduce((0..r).map(|j| xa[j] * xc[b][j]).sum::<u64>())
-                } else {
-                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64
-                };
-                let want = if a == b { n % p } else { 0 };
-                if acc != want {
-                    return Err(GroupError::Internal(format!(
-                        "row orthogonality fails for characters {a}, {b}"
-                    )));
-                }
-            }
-        }
-        for (a, c) in self.characters.iter().enumerate() {
-            if (c.conjugate == a) != (c.indicator != 0) {
-                return Err(GroupError::Internal(format!(
-                    "indicator of character {a} contradicts its values"
-                )));
-            }
-        }
-        Ok(())
     }
 
     /// The same checks as [`verify`](Self::verify), by direct exact arithmetic in `Q(ζ_e)`
@@ -720,6 +654,118 @@ impl CharacterTable {
             out.push(m);
         }
         Ok(out)
+    }
+}
+
+/// The values of a table under one embedding ζ_e ↦ z into F_p (p ≡ 1 mod e above a bound) and
+/// under its complex conjugate, with the class sizes mod p.
+struct ModpImages {
+    f: Fp,
+    /// `x[a][j]` = σ(χ_a(g_j)) mod p.
+    x: Vec<Vec<u64>>,
+    /// `xc[a][j]` = σ(conj χ_a(g_j)) mod p.
+    xc: Vec<Vec<u64>>,
+    sizes: Vec<u64>,
+}
+
+impl ModpImages {
+    /// The images mod the least prime p ≡ 1 (mod e) above `bound`.
+    fn new(t: &CharacterTable, bound: u64) -> Self {
+        let (fld, r) = (&t.field, t.classes.len());
+        let e = fld.n;
+        let mut p = (bound / e + 1) * e + 1;
+        while !is_prime(p) {
+            p += e;
+        }
+        let f = Fp::new(p);
+        let z = f.pow(primitive_root(p), (p - 1) / e);
+        let zp: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(z, k)).collect();
+        let zinv = f.pow(z, e - 1);
+        let zpi: Vec<u64> = (0..fld.phi as u64).map(|k| f.pow(zinv, k)).collect();
+        let embed = |v: &Cyclotomic, pw: &[u64]| -> u64 {
+            v.terms().iter().fold(0u64, |acc, &(k, c)| {
+                f.add(acc, f.mul(f.from_i64(c), pw[k as usize]))
+            })
+        };
+        let rows = |pw: &[u64]| -> Vec<Vec<u64>> {
+            t.characters
+                .iter()
+                .map(|c| c.values.iter().map(|v| embed(v, pw)).collect())
+                .collect()
+        };
+        let (x, xc) = (rows(&zp), rows(&zpi));
+        let sizes = (0..r).map(|k| t.classes.size(k) as u64 % p).collect();
+        ModpImages { f, x, xc, sizes }
+    }
+
+    /// The images of the central characters λ_a on the generators of the center Z(Γ), after
+    /// checking `χ(1) χ(c g) = χ(c) χ(g)` for every generator c and class g (mod p, see
+    /// `verify_bounded`); empty keys for a trivial center.
+    fn central_keys(&self, t: &CharacterTable, g: &PermGroup) -> Result<Vec<Vec<u64>>, GroupError> {
+        let (f, x, cls, r) = (&self.f, &self.x, &t.classes, t.classes.len());
+        let mut key: Vec<Vec<u64>> = vec![Vec::new(); r];
+        let mut zbits = g.empty_set();
+        for k in (0..r).filter(|&k| cls.size(k) == 1) {
+            zbits.insert(cls.reps[k]);
+        }
+        if zbits.count() <= 1 {
+            return Ok(key);
+        }
+        let (zg, map) = g.subgroup_with_map(&zbits)?;
+        for &gi in zg.generator_indices() {
+            let c = map[gi];
+            let cz = cls.class_of[c];
+            if cls.size(cz) != 1 {
+                return Err(GroupError::Internal(
+                    "a center generator is not central".into(),
+                ));
+            }
+            let zk: Vec<usize> = (0..r)
+                .map(|k| cls.class_of[g.mul(c, cls.reps[k])])
+                .collect();
+            for (a, ch) in t.characters.iter().enumerate() {
+                let d = ch.degree % f.p;
+                for k in 0..r {
+                    if f.mul(d, x[a][zk[k]]) != f.mul(x[a][cz], x[a][k]) {
+                        return Err(GroupError::Internal(format!(
+                            "character {a} is not a multiple of a linear character on the center"
+                        )));
+                    }
+                }
+                key[a].push(f.mul(x[a][cz], f.inv(d)));
+            }
+        }
+        Ok(key)
+    }
+
+    /// Row orthogonality Σ_j |C_j| χ_a(g_j) conj χ_b(g_j) = |Γ| δ_ab mod p for every pair with
+    /// equal central keys (pairs with different keys are orthogonal, see `verify_bounded`).
+    fn check_orthogonality(&self, t: &CharacterTable, key: &[Vec<u64>]) -> Result<(), GroupError> {
+        let (f, x, xc, r) = (&self.f, &self.x, &self.xc, t.classes.len());
+        let p = f.p;
+        let n = t.group_order;
+        // products < p² < 2⁵², at most 5040 < 2¹² of them: u64 sums cannot overflow
+        let small = p < (1 << 26) && r < (1 << 12);
+        for a in 0..r {
+            let xa: Vec<u64> = (0..r).map(|j| f.mul(x[a][j], self.sizes[j])).collect();
+            for b in 0..r {
+                if key[a] != key[b] {
+                    continue; // different central characters: orthogonal (see above)
+                }
+                let acc = if small {
+                    f.reduce((0..r).map(|j| xa[j] * xc[b][j]).sum::<u64>())
+                } else {
+                    ((0..r).map(|j| (xa[j] * xc[b][j]) as u128).sum::<u128>() % p as u128) as u64
+                };
+                let want = if a == b { n % p } else { 0 };
+                if acc != want {
+                    return Err(GroupError::Internal(format!(
+                        "row orthogonality fails for characters {a}, {b}"
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 }
 
