@@ -114,146 +114,227 @@ pub fn characters(
     a: &Bits,
 ) -> Result<Vec<RawCharacter>, GroupError> {
     let n = g.order();
-    let err = |m: &str| GroupError::Internal(format!("index-2 character table: {m}"));
-    if a.count() * 2 != n || e % 2 != 0 {
-        return Err(err("not an index-2 subgroup"));
-    }
-    let (sub, map) = g.subgroup_with_map(a)?;
-    if sub.order() * 2 != n || !sub.is_abelian() {
-        return Err(err("the subgroup is not abelian of index 2"));
-    }
-    let mut pos = vec![usize::MAX; n];
-    for (k, &x) in map.iter().enumerate() {
-        pos[x] = k;
-    }
-    let ccs = ConjugacyClasses::new(&sub);
-    let ea = sub.exponent();
-    if e % ea != 0 {
-        return Err(err("exponent of A does not divide e"));
-    }
-    let sc = e / ea;
-    let lam = super::abelian::linear_character_exponents(&sub, &ccs, ea)?;
-    let t = (0..n)
-        .find(|&x| !a.contains(x))
-        .ok_or_else(|| err("no element outside A"))?;
-    let tinv = g.inv(t);
-    let ca = |x: usize| ccs.class_of[pos[x]];
-    // A-class of t⁻¹ a t for each A-class of a (classes of A are singletons)
-    let perm: Vec<usize> = ccs.reps.iter().map(|&k| ca(g.conj(map[k], t))).collect();
-    let r = cc.len();
-    let in_a: Vec<bool> = cc.reps.iter().map(|&x| a.contains(x)).collect();
-    // for x ∈ A its A-class; for x ∉ A the A-class of x t⁻¹
-    let cls: Vec<usize> = cc
-        .reps
-        .iter()
-        .map(|&x| {
-            if a.contains(x) {
-                ca(x)
-            } else {
-                ca(g.mul(x, tinv))
-            }
-        })
-        .collect();
-    let sq: Vec<usize> = cc.reps.iter().map(|&x| ca(g.mul(x, x))).collect();
-    let sizes: Vec<i64> = (0..r).map(|j| cc.size(j) as i64).collect();
-    let ct2 = ca(g.mul(t, t));
-    let fld = super::cyclotomic::CycField::new(e);
-    let reduce = |dense: &[i64]| fld.from_dense(dense).as_integer();
-    let indicator = |vals: &dyn Fn(usize) -> Vec<u64>| -> Result<i64, GroupError> {
-        let mut dense = vec![0i64; e as usize];
-        for j in 0..r {
-            for k in vals(j) {
-                dense[k as usize] += sizes[j];
-            }
-        }
-        reduce(&dense)
-            .filter(|&x| x % n as i64 == 0)
-            .map(|x| x / n as i64)
-            .filter(|x| (-1..=1).contains(x))
-            .ok_or_else(|| err("indicator is not -1, 0 or 1"))
-    };
-    let index: HashMap<&[u64], usize, super::group::FastHash> = lam
+    let c = Clifford::new(g, cc, e, a)?;
+    let index: HashMap<&[u64], usize, super::group::FastHash> = c
+        .lam
         .iter()
         .enumerate()
         .map(|(k, row)| (row.as_slice(), k))
         .collect();
-    let mut out: Vec<RawCharacter> = Vec::with_capacity(r);
-    let mut elem_exp = vec![0u64; n];
-    for (li, row) in lam.iter().enumerate() {
-        let conj: Vec<u64> = perm.iter().map(|&c| row[c]).collect();
+    let mut out: Vec<RawCharacter> = Vec::with_capacity(c.r);
+    for (li, row) in c.lam.iter().enumerate() {
+        let conj: Vec<u64> = c.perm.iter().map(|&k| row[k]).collect();
         if conj == *row {
-            let c = row[ct2] * sc % e;
-            if c % 2 != 0 {
-                return Err(err("λ(t²) has no square root in μ_e"));
-            }
-            for w in [c / 2, (c / 2 + e / 2) % e] {
-                let mu = |j: usize| -> u64 {
-                    if in_a[j] {
-                        row[cls[j]] * sc % e
-                    } else {
-                        (row[cls[j]] * sc + w) % e
-                    }
-                };
-                // homomorphism on all elements
-                for x in 0..n {
-                    elem_exp[x] = if a.contains(x) {
-                        row[ca(x)] * sc % e
-                    } else {
-                        (row[ca(g.mul(x, tinv))] * sc + w) % e
-                    };
-                }
-                for &s in g.generator_indices() {
-                    for x in 0..n {
-                        if elem_exp[g.mul(x, s)] != (elem_exp[x] + elem_exp[s]) % e {
-                            return Err(err("an extension is not a homomorphism"));
-                        }
-                    }
-                }
-                let ind = indicator(&|j| vec![row[sq[j]] * sc % e])?;
-                out.push(RawCharacter {
-                    degree: 1,
-                    exponents: (0..r).map(|j| vec![mu(j)]).collect(),
-                    indicator: ind,
-                });
-            }
+            out.extend(c.extensions(row)?);
         } else {
             let other = *index
                 .get(conj.as_slice())
                 .ok_or_else(|| err("λ^t is not a character of A"))?;
-            if other < li {
-                continue;
+            if other > li {
+                out.push(c.induced(row, &conj)?);
             }
-            let vals = |j: usize| -> Vec<u64> {
-                if in_a[j] {
-                    vec![row[cls[j]] * sc % e, conj[cls[j]] * sc % e]
-                } else {
-                    Vec::new()
-                }
-            };
-            // ⟨χ, χ⟩ = 1 exactly
-            let mut dense = vec![0i64; e as usize];
-            for j in 0..r {
-                if let [x, y] = vals(j)[..] {
-                    dense[0] += 2 * sizes[j];
-                    dense[((x + e - y) % e) as usize] += sizes[j];
-                    dense[((y + e - x) % e) as usize] += sizes[j];
-                }
-            }
-            if reduce(&dense) != Some(n as i64) {
-                return Err(err("an induced character is not irreducible"));
-            }
-            let ind = indicator(&|j| vec![row[sq[j]] * sc % e, conj[sq[j]] * sc % e])?;
-            out.push(RawCharacter {
-                degree: 2,
-                exponents: (0..r).map(vals).collect(),
-                indicator: ind,
-            });
         }
     }
     // completeness (with distinctness, checked by the caller): Σ χ(1)² = |Γ|
     let s: u64 = out.iter().map(|c| c.degree * c.degree).sum();
-    if out.len() != r || s != n as u64 {
+    if out.len() != c.r || s != n as u64 {
         return Err(err("wrong number of characters or Σ χ(1)² ≠ |Γ|"));
     }
     Ok(out)
+}
+
+fn err(m: &str) -> GroupError {
+    GroupError::Internal(format!("index-2 character table: {m}"))
+}
+
+/// Γ with its abelian subgroup A of index 2 and an element t ∉ A: the linear characters λ of A
+/// (exponents of ζ_ea), the action λ ↦ λ^t on them, and for each class of Γ the data its values
+/// need.
+struct Clifford<'a> {
+    g: &'a PermGroup,
+    a: &'a Bits,
+    e: u64,
+    r: usize,
+    /// e / exponent of A: λ's exponents scaled to ζ_e.
+    sc: u64,
+    lam: Vec<Vec<u64>>,
+    /// The A-class of t⁻¹ a t for each A-class of a.
+    perm: Vec<usize>,
+    /// Whether the class representative lies in A.
+    in_a: Vec<bool>,
+    /// For x ∈ A its A-class; for x ∉ A the A-class of x t⁻¹ (class representatives x).
+    cls: Vec<usize>,
+    /// The A-class of x² (class representatives x).
+    sq: Vec<usize>,
+    sizes: Vec<i64>,
+    /// The A-class of t².
+    ct2: usize,
+    tinv: usize,
+    /// `pos[x]` = index in A of x ∈ A.
+    pos: Vec<usize>,
+    a_class: Vec<usize>,
+    fld: super::cyclotomic::CycField,
+}
+
+impl<'a> Clifford<'a> {
+    fn new(
+        g: &'a PermGroup,
+        cc: &ConjugacyClasses,
+        e: u64,
+        a: &'a Bits,
+    ) -> Result<Self, GroupError> {
+        let n = g.order();
+        if a.count() * 2 != n || e % 2 != 0 {
+            return Err(err("not an index-2 subgroup"));
+        }
+        let (sub, map) = g.subgroup_with_map(a)?;
+        if sub.order() * 2 != n || !sub.is_abelian() {
+            return Err(err("the subgroup is not abelian of index 2"));
+        }
+        let mut pos = vec![usize::MAX; n];
+        for (k, &x) in map.iter().enumerate() {
+            pos[x] = k;
+        }
+        let ccs = ConjugacyClasses::new(&sub);
+        let ea = sub.exponent();
+        if e % ea != 0 {
+            return Err(err("exponent of A does not divide e"));
+        }
+        let lam = super::abelian::linear_character_exponents(&sub, &ccs, ea)?;
+        let t = (0..n)
+            .find(|&x| !a.contains(x))
+            .ok_or_else(|| err("no element outside A"))?;
+        let tinv = g.inv(t);
+        let ca = |x: usize| ccs.class_of[pos[x]];
+        // classes of A are singletons
+        let perm: Vec<usize> = ccs.reps.iter().map(|&k| ca(g.conj(map[k], t))).collect();
+        let cls: Vec<usize> = cc
+            .reps
+            .iter()
+            .map(|&x| {
+                if a.contains(x) {
+                    ca(x)
+                } else {
+                    ca(g.mul(x, tinv))
+                }
+            })
+            .collect();
+        let r = cc.len();
+        Ok(Clifford {
+            in_a: cc.reps.iter().map(|&x| a.contains(x)).collect(),
+            sq: cc.reps.iter().map(|&x| ca(g.mul(x, x))).collect(),
+            sizes: (0..r).map(|j| cc.size(j) as i64).collect(),
+            ct2: ca(g.mul(t, t)),
+            a_class: ccs.class_of.clone(),
+            fld: super::cyclotomic::CycField::new(e),
+            sc: e / ea,
+            g,
+            a,
+            e,
+            r,
+            lam,
+            perm,
+            cls,
+            tinv,
+            pos,
+        })
+    }
+
+    /// The A-class of x ∈ A.
+    fn ca(&self, x: usize) -> usize {
+        self.a_class[self.pos[x]]
+    }
+
+    /// The Frobenius–Schur indicator (1/|Γ|) Σ_j |C_j| χ(g_j²) of the character whose value
+    /// χ(g_j²) is Σ ζ_e^k over `vals(j)`, exactly; `Err` unless it is −1, 0 or 1.
+    fn indicator(&self, vals: &dyn Fn(usize) -> Vec<u64>) -> Result<i64, GroupError> {
+        let n = self.g.order() as i64;
+        let mut dense = vec![0i64; self.e as usize];
+        for j in 0..self.r {
+            for k in vals(j) {
+                dense[k as usize] += self.sizes[j];
+            }
+        }
+        self.fld
+            .from_dense(&dense)
+            .as_integer()
+            .filter(|&x| x % n == 0)
+            .map(|x| x / n)
+            .filter(|x| (-1..=1).contains(x))
+            .ok_or_else(|| err("indicator is not -1, 0 or 1"))
+    }
+
+    /// The two linear extensions to Γ of a t-invariant λ (`row`): μ(t) = w with w² = λ(t²),
+    /// each checked to be a homomorphism on every element and generator.
+    fn extensions(&self, row: &[u64]) -> Result<Vec<RawCharacter>, GroupError> {
+        let (g, e, sc) = (self.g, self.e, self.sc);
+        let n = g.order();
+        let c = row[self.ct2] * sc % e;
+        if c % 2 != 0 {
+            return Err(err("λ(t²) has no square root in μ_e"));
+        }
+        let mut out = Vec::with_capacity(2);
+        let mut elem_exp = vec![0u64; n];
+        for w in [c / 2, (c / 2 + e / 2) % e] {
+            // the homomorphism on all elements
+            for x in 0..n {
+                elem_exp[x] = if self.a.contains(x) {
+                    row[self.ca(x)] * sc % e
+                } else {
+                    (row[self.ca(g.mul(x, self.tinv))] * sc + w) % e
+                };
+            }
+            for &s in g.generator_indices() {
+                for x in 0..n {
+                    if elem_exp[g.mul(x, s)] != (elem_exp[x] + elem_exp[s]) % e {
+                        return Err(err("an extension is not a homomorphism"));
+                    }
+                }
+            }
+            let mu = |j: usize| -> u64 {
+                if self.in_a[j] {
+                    row[self.cls[j]] * sc % e
+                } else {
+                    (row[self.cls[j]] * sc + w) % e
+                }
+            };
+            let ind = self.indicator(&|j| vec![row[self.sq[j]] * sc % e])?;
+            out.push(RawCharacter {
+                degree: 1,
+                exponents: (0..self.r).map(|j| vec![mu(j)]).collect(),
+                indicator: ind,
+            });
+        }
+        Ok(out)
+    }
+
+    /// The character induced from λ (`row`, with λ^t = `conj` ≠ λ): λ + λ^t on A, 0 off A;
+    /// ⟨χ, χ⟩ = 1 checked exactly.
+    fn induced(&self, row: &[u64], conj: &[u64]) -> Result<RawCharacter, GroupError> {
+        let (e, sc) = (self.e, self.sc);
+        let vals = |j: usize| -> Vec<u64> {
+            if self.in_a[j] {
+                vec![row[self.cls[j]] * sc % e, conj[self.cls[j]] * sc % e]
+            } else {
+                Vec::new()
+            }
+        };
+        let mut dense = vec![0i64; e as usize];
+        for j in 0..self.r {
+            if let [x, y] = vals(j)[..] {
+                dense[0] += 2 * self.sizes[j];
+                dense[((x + e - y) % e) as usize] += self.sizes[j];
+                dense[((y + e - x) % e) as usize] += self.sizes[j];
+            }
+        }
+        if self.fld.from_dense(&dense).as_integer() != Some(self.g.order() as i64) {
+            return Err(err("an induced character is not irreducible"));
+        }
+        let ind = self.indicator(&|j| vec![row[self.sq[j]] * sc % e, conj[self.sq[j]] * sc % e])?;
+        Ok(RawCharacter {
+            degree: 2,
+            exponents: (0..self.r).map(vals).collect(),
+            indicator: ind,
+        })
+    }
 }
