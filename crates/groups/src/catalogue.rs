@@ -38,22 +38,22 @@ fn factor(name: &str) -> Result<(usize, Vec<Perm>), GroupError> {
     if n > MAX_N {
         return Err(bad("n is too large"));
     }
-    let cyc = |pts: Vec<usize>, deg: usize| -> Perm {
-        Perm::from_cycles(&[pts], deg, name).expect("catalogue cycle is valid")
+    let cyc = |pts: Vec<usize>, deg: usize| -> Result<Perm, GroupError> {
+        Perm::from_cycles(&[pts], deg, name)
     };
     match letter {
         'Z' | 'C' => {
             if n == 1 {
                 return Ok((1, vec![]));
             }
-            Ok((n, vec![cyc((1..=n).collect(), n)]))
+            Ok((n, vec![cyc((1..=n).collect(), n)?]))
         }
         'D' => match n {
-            1 => Ok((2, vec![cyc(vec![1, 2], 2)])),
-            2 => Ok((4, vec![cyc(vec![1, 2], 4), cyc(vec![3, 4], 4)])),
+            1 => Ok((2, vec![cyc(vec![1, 2], 2)?])),
+            2 => Ok((4, vec![cyc(vec![1, 2], 4)?, cyc(vec![3, 4], 4)?])),
             _ => {
                 // rotation (1,...,n); reflection i -> n+2-i fixing 1
-                let r = cyc((1..=n).collect(), n);
+                let r = cyc((1..=n).collect(), n)?;
                 let cycles: Vec<Vec<usize>> = (2..)
                     .take_while(|&i| i < n + 2 - i)
                     .map(|i| vec![i, n + 2 - i])
@@ -64,14 +64,19 @@ fn factor(name: &str) -> Result<(usize, Vec<Perm>), GroupError> {
         },
         'S' => match n {
             1 => Ok((1, vec![])),
-            2 => Ok((2, vec![cyc(vec![1, 2], 2)])),
-            _ => Ok((n, vec![cyc((1..=n).collect(), n), cyc(vec![1, 2], n)])),
+            2 => Ok((2, vec![cyc(vec![1, 2], 2)?])),
+            _ => Ok((n, vec![cyc((1..=n).collect(), n)?, cyc(vec![1, 2], n)?])),
         },
         'A' => {
             if n <= 2 {
                 return Ok((n, vec![]));
             }
-            Ok((n, (3..=n).map(|k| cyc(vec![1, 2, k], n)).collect()))
+            Ok((
+                n,
+                (3..=n)
+                    .map(|k| cyc(vec![1, 2, k], n))
+                    .collect::<Result<_, _>>()?,
+            ))
         }
         _ => Err(bad("unknown letter")),
     }

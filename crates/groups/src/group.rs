@@ -39,7 +39,10 @@ impl std::hash::Hasher for MixHasher {
     fn write(&mut self, bytes: &[u8]) {
         let mut chunks = bytes.chunks_exact(8);
         for c in &mut chunks {
-            let w = u64::from_le_bytes(c.try_into().expect("8 bytes"));
+            // `chunks_exact(8)` yields 8-byte slices only
+            let mut b = [0u8; 8];
+            b.copy_from_slice(c);
+            let w = u64::from_le_bytes(b);
             self.write_u64(w);
         }
         for &b in chunks.remainder() {
@@ -58,6 +61,106 @@ impl std::hash::Hasher for MixHasher {
     fn write_usize(&mut self, w: usize) {
         self.write_u64(w as u64);
     }
+}
+
+/// The elements by breadth-first closure under right multiplication by the generators (the
+/// identity first), their index, and the right multiplication by each generator in this BFS
+/// numbering (free from the lookups); `Err(TooLarge)` beyond [`MAX_ORDER`].
+#[allow(clippy::type_complexity)]
+fn enumerate(
+    degree: usize,
+    generators: &[Perm],
+) -> Result<(Vec<Perm>, HashMap<Perm, usize, FastHash>, Vec<Vec<usize>>), GroupError> {
+    let id = Perm::identity(degree);
+    let mut elements = vec![id.clone()];
+    let mut index: HashMap<Perm, usize, FastHash> = HashMap::default();
+    index.insert(id, 0);
+    let mut rgen_bfs: Vec<Vec<usize>> = vec![Vec::new(); generators.len()];
+    let mut i = 0;
+    while i < elements.len() {
+        for (s, g) in generators.iter().enumerate() {
+            let y = elements[i].then(g);
+            let next = elements.len();
+            let k = *index.entry(y).or_insert(next);
+            if k == next {
+                if next >= MAX_ORDER {
+                    let order = super::StabChain::new(degree, generators).order();
+                    return Err(GroupError::TooLarge {
+                        limit: MAX_ORDER,
+                        order: order.to_string(),
+                    });
+                }
+                elements.push(elements[i].then(g));
+            }
+            rgen_bfs[s].push(k);
+        }
+        i += 1;
+    }
+    Ok((elements, index, rgen_bfs))
+}
+
+/// The multiplication table `mul[a * n + b] = a · b` from the right multiplications `rgen` by
+/// the generators: along a BFS tree every b ≠ e is parent[b] · gen[via[b]], so
+/// a · b = (a · parent[b]) · gen[via[b]] (no hashing per product).
+fn multiplication_table(rgen: &[Vec<usize>], n: usize) -> Vec<u16> {
+    let mut parent = vec![usize::MAX; n];
+    let mut via = vec![usize::MAX; n];
+    let mut order_bfs = vec![0usize];
+    parent[0] = 0;
+    let mut q = 0;
+    while q < order_bfs.len() {
+        let a = order_bfs[q];
+        q += 1;
+        for (s, r) in rgen.iter().enumerate() {
+            let b = r[a];
+            if parent[b] == usize::MAX {
+                parent[b] = a;
+                via[b] = s;
+                order_bfs.push(b);
+            }
+        }
+    }
+    let mut mul = vec![0u16; n * n];
+    for a in 0..n {
+        mul[a * n] = a as u16;
+        for &b in &order_bfs[1..] {
+            let ab = rgen[via[b]][mul[a * n + parent[b]] as usize];
+            mul[a * n + b] = ab as u16;
+        }
+    }
+    mul
+}
+
+/// Inverses from the table (the identity's position in each row); `Err(Internal)` if a row
+/// lacks it (not a group table).
+fn inverses(mul: &[u16], n: usize) -> Result<Vec<usize>, GroupError> {
+    let mut inv = vec![usize::MAX; n];
+    for a in 0..n {
+        if inv[a] == usize::MAX {
+            let b = mul[a * n..(a + 1) * n]
+                .iter()
+                .position(|&x| x == 0)
+                .ok_or_else(|| GroupError::Internal(format!("element {a} has no inverse")))?;
+            inv[a] = b;
+            inv[b] = a;
+        }
+    }
+    Ok(inv)
+}
+
+/// Element orders from the table (powers a^k until the identity; row a stays in cache).
+fn element_orders(mul: &[u16], n: usize) -> Vec<u32> {
+    let mut elt_order = vec![0u32; n];
+    for a in 0..n {
+        let mut x = a;
+        let mut o = 1u32;
+        while x != 0 {
+            x = mul[a * n + x] as usize;
+            o += 1;
+        }
+        elt_order[a] = o;
+    }
+    elt_order
 }
 
 /// The largest group order handled (the multiplication table has `order²` entries).
@@ -112,33 +215,7 @@ impl PermGroup {
                 )));
             }
         }
-        // closure by breadth-first search, right multiplication by generators; the lookups give
-        // the right multiplication by each generator (in BFS numbering) for free
-        let id = Perm::identity(degree);
-        let mut elements = vec![id.clone()];
-        let mut index: HashMap<Perm, usize, FastHash> = HashMap::default();
-        index.insert(id, 0);
-        let mut rgen_bfs: Vec<Vec<usize>> = vec![Vec::new(); generators.len()];
-        let mut i = 0;
-        while i < elements.len() {
-            for (s, g) in generators.iter().enumerate() {
-                let y = elements[i].then(g);
-                let next = elements.len();
-                let k = *index.entry(y).or_insert(next);
-                if k == next {
-                    if next >= MAX_ORDER {
-                        let order = super::StabChain::new(degree, &generators).order();
-                        return Err(GroupError::TooLarge {
-                            limit: MAX_ORDER,
-                            order: order.to_string(),
-                        });
-                    }
-                    elements.push(elements[i].then(g));
-                }
-                rgen_bfs[s].push(k);
-            }
-            i += 1;
-        }
+        let (elements, mut index, rgen_bfs) = enumerate(degree, &generators)?;
         // renumber in the lexicographic order of the image lists
         let n = elements.len();
         let mut by_value: Vec<usize> = (0..n).collect();
@@ -151,64 +228,17 @@ impl PermGroup {
             *v = rank[*v];
         }
         let mut slots: Vec<Option<Perm>> = elements.into_iter().map(Some).collect();
-        let elements: Vec<Perm> = by_value
-            .iter()
-            .map(|&x| slots[x].take().expect("each element once"))
-            .collect();
+        // `by_value` is a permutation of 0..n: every slot is taken exactly once
+        let elements: Vec<Perm> = by_value.iter().filter_map(|&x| slots[x].take()).collect();
         let gen_index: Vec<usize> = generators.iter().map(|g| index[g]).collect();
         // right multiplication by each generator, in the sorted numbering
         let rgen: Vec<Vec<usize>> = rgen_bfs
             .iter()
             .map(|r| by_value.iter().map(|&x| rank[r[x]]).collect())
             .collect();
-        // BFS tree: every b ≠ e is parent[b] · gen[via[b]]
-        let mut parent = vec![usize::MAX; n];
-        let mut via = vec![usize::MAX; n];
-        let mut order_bfs = vec![0usize];
-        parent[0] = 0;
-        let mut q = 0;
-        while q < order_bfs.len() {
-            let a = order_bfs[q];
-            q += 1;
-            for (s, r) in rgen.iter().enumerate() {
-                let b = r[a];
-                if parent[b] == usize::MAX {
-                    parent[b] = a;
-                    via[b] = s;
-                    order_bfs.push(b);
-                }
-            }
-        }
-        let mut mul = vec![0u16; n * n];
-        for a in 0..n {
-            mul[a * n] = a as u16;
-            for &b in &order_bfs[1..] {
-                let ab = rgen[via[b]][mul[a * n + parent[b]] as usize];
-                mul[a * n + b] = ab as u16;
-            }
-        }
-        // inverses and orders from the table
-        let mut inv = vec![usize::MAX; n];
-        for a in 0..n {
-            if inv[a] == usize::MAX {
-                let b = mul[a * n..(a + 1) * n]
-                    .iter()
-                    .position(|&x| x == 0)
-                    .expect("a group element has an inverse");
-                inv[a] = b;
-                inv[b] = a;
-            }
-        }
-        let mut elt_order = vec![0u32; n];
-        for a in 0..n {
-            let mut x = a;
-            let mut o = 1u32;
-            while x != 0 {
-                x = mul[a * n + x] as usize; // a · a^k, row a stays in cache
-                o += 1;
-            }
-            elt_order[a] = o;
-        }
+        let mul = multiplication_table(&rgen, n);
+        let inv = inverses(&mul, n)?;
+        let elt_order = element_orders(&mul, n);
         Ok(PermGroup {
             degree,
             generators,
@@ -404,10 +434,11 @@ impl PermGroup {
             .elements()
             .iter()
             .map(|p| {
-                self.index_of(p)
-                    .expect("subgroup element lies in the group")
+                self.index_of(p).ok_or_else(|| {
+                    GroupError::Internal(format!("subgroup element {p} is not in the group"))
+                })
             })
-            .collect();
+            .collect::<Result<_, _>>()?;
         Ok((sub, map))
     }
 

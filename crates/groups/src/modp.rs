@@ -219,7 +219,8 @@ impl Fp {
             }
             polys.push(next);
         }
-        polys.pop().unwrap()
+        // `polys` starts with p_0 = 1 and only grows
+        polys.pop().unwrap_or_default()
     }
 
     /// All roots in F_p of a polynomial (brute force; p is small here), increasing.

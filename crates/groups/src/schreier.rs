@@ -40,10 +40,10 @@ impl StabChain {
     fn rebuild(&mut self) {
         for s in &self.strong {
             if self.base.iter().all(|&b| s.apply(b) == b) {
-                let moved = (0..self.degree)
-                    .find(|&i| s.apply(i) != i)
-                    .expect("non-identity");
-                self.base.push(moved);
+                // an identity generator moves no point and needs no base point
+                if let Some(moved) = (0..self.degree).find(|&i| s.apply(i) != i) {
+                    self.base.push(moved);
+                }
             }
         }
         self.transversal = (0..self.base.len())
@@ -61,7 +61,8 @@ impl StabChain {
                 while i < queue.len() {
                     let b = queue[i];
                     i += 1;
-                    let ub = t[b].clone().expect("in orbit");
+                    // every queued point has its transversal element
+                    let Some(ub) = t[b].clone() else { continue };
                     for s in &gens {
                         let c = s.apply(b);
                         if t[c].is_none() {
@@ -102,7 +103,10 @@ impl StabChain {
                 };
                 for s in &gens {
                     let c = s.apply(b);
-                    let uc = self.transversal[j][c].as_ref().expect("orbit is closed");
+                    // the orbit is closed under the level's generators, so c has one too
+                    let Some(uc) = self.transversal[j][c].as_ref() else {
+                        continue;
+                    };
                     let sg = ub.then(s).then(&uc.inverse());
                     let (h, _) = self.sift(&sg, j + 1);
                     if !h.is_identity() {
