@@ -519,100 +519,94 @@ fn modinv(a: u64, m: u64) -> u64 {
 
 /// Conductor and Zumbroich coefficients (dense over exponents 0..N−1) of `Σ_k dense[k] ζ_n^k`.
 pub fn gap_normal_form(n: u64, dense: &[i64]) -> (u64, Vec<i64>) {
-    let mut n = n;
     let mut v = vec![0i64; n as usize];
     for (k, &x) in dense.iter().enumerate() {
         v[k % n as usize] += x;
     }
-    // Q(ζ_{2r}) = Q(ζ_r) for odd r: ζ_{2r}^k = (−1)^k ζ_r^{k/2 mod r}
-    if n % 4 == 2 {
-        let r = n / 2;
-        let h = modinv(2, r);
-        let mut w = vec![0i64; r as usize];
-        for (k, &x) in v.iter().enumerate() {
-            if x != 0 {
-                let s = if k % 2 == 1 { -x } else { x };
-                w[((k as u64 * h) % r) as usize] += s;
-            }
-        }
-        n = r;
-        v = w;
-    }
+    let (mut n, mut v) = odd_half_field(n, v);
     if n == 1 {
         return (1, v);
     }
     zumbroich_convert(n, &mut v);
     // reduce the conductor while possible
-    loop {
-        let mut changed = false;
-        for (p, a) in factor(n) {
-            if a >= 2 {
-                if v.iter()
-                    .enumerate()
-                    .all(|(k, &x)| x == 0 || k as u64 % p == 0)
-                {
-                    let m = n / p;
-                    let mut w = vec![0i64; m as usize];
-                    for (k, &x) in v.iter().enumerate() {
-                        if x != 0 {
-                            w[k / p as usize] = x;
-                        }
-                    }
-                    n = m;
-                    v = w;
-                    changed = true;
-                    break;
-                }
-            } else if p == 2 {
-                // N ≡ 2 mod 4 after a reduction: every basis exponent is even
-                let m = n / 2;
-                let mut w = vec![0i64; m as usize];
-                for (k, &x) in v.iter().enumerate() {
-                    if x != 0 {
-                        debug_assert!(k % 2 == 0);
-                        w[k / 2] += x;
-                    }
-                }
-                n = m;
-                v = w;
-                changed = true;
-                break;
-            } else {
-                // p ∥ N, p odd: in Q(ζ_r) iff constant along each coset k + (N/p)Z
-                let step = (n / p) as usize;
-                let mut ok = true;
-                let mut w = vec![0i64; (n / p) as usize];
-                for k0 in 0..n as usize {
-                    if k0 as u64 % p != 0 {
-                        continue; // k0 ranges over the non-basis representatives (u = 0)
-                    }
-                    let first = v[(k0 + step) % n as usize];
-                    for j in 1..p as usize {
-                        if v[(k0 + j * step) % n as usize] != first {
-                            ok = false;
-                        }
-                    }
-                    if !ok {
-                        break;
-                    }
-                    w[k0 / p as usize] = -first;
-                }
-                if ok {
-                    n /= p;
-                    v = w;
-                    changed = true;
-                    break;
-                }
-            }
-        }
-        if !changed || n == 1 {
-            break;
+    while n > 1 {
+        match smaller_conductor(n, &v) {
+            Some((m, w)) => (n, v) = (m, w),
+            None => break,
         }
     }
     if n == 1 {
         return (1, vec![v[0]]);
     }
     (n, v)
+}
+
+/// Q(ζ_{2r}) = Q(ζ_r) for odd r: ζ_{2r}^k = (−1)^k ζ_r^{k/2 mod r}; other n unchanged.
+fn odd_half_field(n: u64, v: Vec<i64>) -> (u64, Vec<i64>) {
+    if n % 4 != 2 {
+        return (n, v);
+    }
+    let r = n / 2;
+    let h = modinv(2, r);
+    let mut w = vec![0i64; r as usize];
+    for (k, &x) in v.iter().enumerate() {
+        if x != 0 {
+            let s = if k % 2 == 1 { -x } else { x };
+            w[((k as u64 * h) % r) as usize] += s;
+        }
+    }
+    (r, w)
+}
+
+/// One step down from conductor N (Zumbroich coefficients `v`): the number in Q(ζ_{N/p}) for
+/// the first prime p of N that allows it, with its coefficients there; `None` if N is minimal.
+fn smaller_conductor(n: u64, v: &[i64]) -> Option<(u64, Vec<i64>)> {
+    for (p, a) in factor(n) {
+        if a >= 2 {
+            // p² | N: in Q(ζ_{N/p}) iff only exponents divisible by p occur
+            if v.iter()
+                .enumerate()
+                .all(|(k, &x)| x == 0 || k as u64 % p == 0)
+            {
+                let mut w = vec![0i64; (n / p) as usize];
+                for (k, &x) in v.iter().enumerate() {
+                    if x != 0 {
+                        w[k / p as usize] = x;
+                    }
+                }
+                return Some((n / p, w));
+            }
+        } else if p == 2 {
+            // N ≡ 2 mod 4 after a reduction: every basis exponent is even
+            let mut w = vec![0i64; (n / 2) as usize];
+            for (k, &x) in v.iter().enumerate() {
+                if x != 0 {
+                    debug_assert!(k % 2 == 0);
+                    w[k / 2] += x;
+                }
+            }
+            return Some((n / 2, w));
+        } else if let Some(w) = drop_simple_odd_prime(n, v, p) {
+            return Some((n / p, w));
+        }
+    }
+    None
+}
+
+/// p ∥ N, p odd: the number lies in Q(ζ_{N/p}) iff its coefficients are constant along each
+/// coset k + (N/p)Z of the non-basis representatives; then its coefficients there.
+fn drop_simple_odd_prime(n: u64, v: &[i64], p: u64) -> Option<Vec<i64>> {
+    let step = (n / p) as usize;
+    let mut w = vec![0i64; (n / p) as usize];
+    for k0 in (0..n as usize).filter(|&k0| k0 as u64 % p == 0) {
+        // k0 ranges over the non-basis representatives (u = 0)
+        let first = v[(k0 + step) % n as usize];
+        if (1..p as usize).any(|j| v[(k0 + j * step) % n as usize] != first) {
+            return None;
+        }
+        w[k0 / p as usize] = -first;
+    }
+    Some(w)
 }
 
 /// Rewrites `v` (dense over exponents mod n, n ≢ 2 mod 4) in the Zumbroich basis of Q(ζ_n).

@@ -514,22 +514,7 @@ fn central_spaces(
     let lam = super::abelian::linear_character_exponents(&zg, &zcc, ez)?;
     let zz = f.pow(z, e / ez); // image of ζ_ez
     let zpow: Vec<u64> = (0..ez).map(|k| f.pow(zz, k)).collect();
-    // orbits of Z on the classes: (representative class, images z·k0 for each z in Z order)
-    let mut seen = vec![false; r];
-    let mut orbits: Vec<Vec<usize>> = Vec::new();
-    for k0 in 0..r {
-        if seen[k0] {
-            continue;
-        }
-        let img: Vec<usize> = map
-            .iter()
-            .map(|&c| cc.class_of[g.mul(c, cc.reps[k0])])
-            .collect();
-        for &k in &img {
-            seen[k] = true;
-        }
-        orbits.push(img);
-    }
+    let orbits = center_orbits(g, cc, &map);
     let mut out = Vec::new();
     let mut total = 0usize;
     for row in &lam {
@@ -561,6 +546,28 @@ fn central_spaces(
     Ok(out)
 }
 
+/// The orbits of the center Z on the classes (`C ↦ zC`): for each orbit the images `z·k0` of
+/// its first class k0, one per element z of Z in the order of `map` (Z's elements in Γ).
+fn center_orbits(g: &PermGroup, cc: &ConjugacyClasses, map: &[usize]) -> Vec<Vec<usize>> {
+    let r = cc.len();
+    let mut seen = vec![false; r];
+    let mut orbits: Vec<Vec<usize>> = Vec::new();
+    for k0 in 0..r {
+        if seen[k0] {
+            continue;
+        }
+        let img: Vec<usize> = map
+            .iter()
+            .map(|&c| cc.class_of[g.mul(c, cc.reps[k0])])
+            .collect();
+        for &k in &img {
+            seen[k] = true;
+        }
+        orbits.push(img);
+    }
+    orbits
+}
+
 /// The non-zero entries (index, value) of a vector.
 fn nonzeros(v: &[u64]) -> Vec<(usize, u64)> {
     v.iter()
@@ -574,29 +581,16 @@ fn nonzeros(v: &[u64]) -> Vec<(usize, u64)> {
 /// eigenspaces of `m` restricted to it.
 fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64>>>, GroupError> {
     let d = basis.len();
-    let r = m.len();
     let (basis, piv) = f.echelon(basis);
     // the basis vectors' non-zero entries (reduced echelon bases are often sparse)
     let sparse: Vec<Vec<(usize, u64)>> = basis.iter().map(|b| nonzeros(b)).collect();
-    // A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]] = Σ_k M[piv t][k] b_s[k]: only the
-    // pivot rows of M are needed (entries < p² < 2⁵⁰, at most 5040 terms: one reduction)
-    let a: Vec<Vec<u64>> = piv
-        .iter()
-        .map(|&i| {
-            let row = &m[i];
-            sparse
-                .iter()
-                .map(|b| f.reduce(b.iter().fold(0u64, |acc, &(k, x)| acc + row[k] * x)))
-                .collect()
-        })
-        .collect();
+    let a = restricted_matrix(f, m, &sparse, &piv);
     // M acts as a scalar on the space (the common case once the spaces are small): no split
     let lam0 = a[0][0];
     if (0..d).all(|t| (0..d).all(|s| a[t][s] == if s == t { lam0 } else { 0 })) {
         return Ok(vec![basis]);
     }
     let cp = f.charpoly(&a);
-    let roots = f.roots(&cp);
     // Krylov vectors u_t = A^t v of a fixed pseudo-random v: for a simple eigenvalue λ,
     // q_λ(A) v with q_λ = charpoly / (x − λ) lies in its (1-dimensional) eigenspace; it is
     // checked to be a non-zero eigenvector, else the eigenspace is found by elimination.
@@ -604,70 +598,15 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
     let mut proj: Option<Vec<(Vec<u64>, Vec<u64>)>> = None;
     let mut out = Vec::new();
     let mut total = 0;
-    for lam in roots {
+    for lam in f.roots(&cp) {
         let (q, rem) = f.divide_linear(&cp, lam);
         debug_assert_eq!(rem, 0);
         let simple = d > 1 && f.divide_linear(&q, lam).1 != 0;
         let mut ns: Vec<Vec<u64>> = Vec::new();
         if simple {
-            let u = krylov.get_or_insert_with(|| {
-                let mut x = 0x9E37_79B9u64;
-                let mut cur: Vec<u64> = (0..d)
-                    .map(|_| {
-                        x = x
-                            .wrapping_mul(6364136223846793005)
-                            .wrapping_add(1442695040888963407);
-                        (x >> 33) % f.p
-                    })
-                    .collect();
-                // A is often sparse (a class matrix on a coordinate space): its non-zeros
-                let a_sparse: Vec<Vec<(usize, u64)>> = a.iter().map(|row| nonzeros(row)).collect();
-                let mut us = Vec::with_capacity(d);
-                for _ in 0..d {
-                    let next: Vec<u64> = a_sparse
-                        .iter()
-                        .map(|row| f.reduce(row.iter().fold(0u64, |acc, &(s, x)| acc + x * cur[s])))
-                        .collect();
-                    us.push(cur);
-                    cur = next;
-                }
-                us
-            });
-            // w = q(A) v = Σ_t q_t u_t (terms < p² < 2⁵⁰, at most d < 2¹⁴: one reduction)
-            let mut w = vec![0u64; d];
-            for (t, &qt) in q.iter().enumerate() {
-                if qt != 0 {
-                    for s in 0..d {
-                        w[s] += qt * u[t][s];
-                    }
-                }
-            }
-            w.iter_mut().for_each(|x| *x = f.reduce(*x));
-            // A w = λ w, tested on two fixed projections yᵀ(A − λ)w (a safety net only: class
-            // matrices are diagonalizable mod p ∤ |Γ|, so q(A)v is an eigenvector or zero, and
-            // a wrong vector could only give a table that the final verification rejects)
-            let ya = proj.get_or_insert_with(|| {
-                (0..2u64)
-                    .map(|j| {
-                        let y: Vec<u64> = (0..d as u64)
-                            .map(|t| f.reduce((t + 1) * (2 * j + 3) * 0x9E37_79B9 + j))
-                            .collect();
-                        let yta: Vec<u64> = (0..d)
-                            .map(|s| f.reduce((0..d).fold(0u64, |acc, t| acc + y[t] * a[t][s])))
-                            .collect();
-                        (y, yta)
-                    })
-                    .collect::<Vec<_>>()
-            });
-            let is_eigen = w.iter().any(|&x| x != 0)
-                && ya.iter().all(|(y, yta)| {
-                    let lhs = f.reduce((0..d).fold(0u64, |acc, s| acc + yta[s] * w[s]));
-                    let yw = f.reduce((0..d).fold(0u64, |acc, s| acc + y[s] * w[s]));
-                    lhs == f.mul(lam, yw)
-                });
-            if is_eigen {
-                ns.push(w);
-            }
+            let u = krylov.get_or_insert_with(|| krylov_vectors(f, &a));
+            let ya = proj.get_or_insert_with(|| test_projections(f, &a));
+            ns.extend(simple_eigenvector(f, &q, u, ya, lam));
         }
         if ns.is_empty() {
             let shifted: Vec<Vec<u64>> = (0..d)
@@ -680,23 +619,7 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
             ns = f.nullspace(&shifted);
         }
         total += ns.len();
-        let vecs: Vec<Vec<u64>> = ns
-            .iter()
-            .map(|c| {
-                // entries < p² < 2⁵⁰, at most d ≤ 5040 < 2¹⁴ of them: reduced once
-                let mut v = vec![0u64; r];
-                for (s, &cs) in c.iter().enumerate() {
-                    if cs != 0 {
-                        for &(i, x) in &sparse[s] {
-                            v[i] += cs * x;
-                        }
-                    }
-                }
-                v.iter_mut().for_each(|x| *x = f.reduce(*x));
-                v
-            })
-            .collect();
-        out.push(vecs);
+        out.push(in_coordinates(f, &ns, &sparse, m.len()));
     }
     if total != d {
         return Err(GroupError::Internal(format!(
@@ -705,4 +628,121 @@ fn split(f: &Fp, m: &[Vec<u64>], basis: Vec<Vec<u64>>) -> Result<Vec<Vec<Vec<u64
         )));
     }
     Ok(out)
+}
+
+/// The matrix of `m` restricted to the space with (echelon) basis `sparse` and pivots `piv`:
+/// A[t][s] = coordinate t of M b_s = (M b_s)[piv[t]] = Σ_k M[piv t][k] b_s[k]; only the pivot
+/// rows of M are needed (entries < p² < 2⁵⁰, at most 5040 terms: one reduction).
+fn restricted_matrix(
+    f: &Fp,
+    m: &[Vec<u64>],
+    sparse: &[Vec<(usize, u64)>],
+    piv: &[usize],
+) -> Vec<Vec<u64>> {
+    piv.iter()
+        .map(|&i| {
+            let row = &m[i];
+            sparse
+                .iter()
+                .map(|b| f.reduce(b.iter().fold(0u64, |acc, &(k, x)| acc + row[k] * x)))
+                .collect()
+        })
+        .collect()
+}
+
+/// The Krylov vectors u_t = A^t v, t < d, of a fixed pseudo-random v (A often sparse: a class
+/// matrix on a coordinate space, so its non-zeros are used).
+fn krylov_vectors(f: &Fp, a: &[Vec<u64>]) -> Vec<Vec<u64>> {
+    let d = a.len();
+    let mut x = 0x9E37_79B9u64;
+    let mut cur: Vec<u64> = (0..d)
+        .map(|_| {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 33) % f.p
+        })
+        .collect();
+    let a_sparse: Vec<Vec<(usize, u64)>> = a.iter().map(|row| nonzeros(row)).collect();
+    let mut us = Vec::with_capacity(d);
+    for _ in 0..d {
+        let next: Vec<u64> = a_sparse
+            .iter()
+            .map(|row| f.reduce(row.iter().fold(0u64, |acc, &(s, x)| acc + x * cur[s])))
+            .collect();
+        us.push(cur);
+        cur = next;
+    }
+    us
+}
+
+/// Two fixed projections (y, yᵀA) for testing A w = λ w as yᵀ(A − λ)w = 0.
+fn test_projections(f: &Fp, a: &[Vec<u64>]) -> Vec<(Vec<u64>, Vec<u64>)> {
+    let d = a.len();
+    (0..2u64)
+        .map(|j| {
+            let y: Vec<u64> = (0..d as u64)
+                .map(|t| f.reduce((t + 1) * (2 * j + 3) * 0x9E37_79B9 + j))
+                .collect();
+            let yta: Vec<u64> = (0..d)
+                .map(|s| f.reduce((0..d).fold(0u64, |acc, t| acc + y[t] * a[t][s])))
+                .collect();
+            (y, yta)
+        })
+        .collect()
+}
+
+/// w = q(A) v = Σ_t q_t u_t for the simple eigenvalue λ (q = charpoly / (x − λ)), if it is a
+/// non-zero eigenvector on the test projections `ya` (a safety net only: class matrices are
+/// diagonalizable mod p ∤ |Γ|, so q(A)v is an eigenvector or zero, and a wrong vector could
+/// only give a table that the final verification rejects).
+fn simple_eigenvector(
+    f: &Fp,
+    q: &[u64],
+    u: &[Vec<u64>],
+    ya: &[(Vec<u64>, Vec<u64>)],
+    lam: u64,
+) -> Option<Vec<u64>> {
+    let d = u.len();
+    // terms < p² < 2⁵⁰, at most d < 2¹⁴: one reduction
+    let mut w = vec![0u64; d];
+    for (t, &qt) in q.iter().enumerate() {
+        if qt != 0 {
+            for s in 0..d {
+                w[s] += qt * u[t][s];
+            }
+        }
+    }
+    w.iter_mut().for_each(|x| *x = f.reduce(*x));
+    let is_eigen = w.iter().any(|&x| x != 0)
+        && ya.iter().all(|(y, yta)| {
+            let lhs = f.reduce((0..d).fold(0u64, |acc, s| acc + yta[s] * w[s]));
+            let yw = f.reduce((0..d).fold(0u64, |acc, s| acc + y[s] * w[s]));
+            lhs == f.mul(lam, yw)
+        });
+    is_eigen.then_some(w)
+}
+
+/// The vectors of F_p^r with coordinates `ns` in the basis `sparse` (entries < p² < 2⁵⁰, at
+/// most d ≤ 5040 < 2¹⁴ of them: reduced once).
+fn in_coordinates(
+    f: &Fp,
+    ns: &[Vec<u64>],
+    sparse: &[Vec<(usize, u64)>],
+    r: usize,
+) -> Vec<Vec<u64>> {
+    ns.iter()
+        .map(|c| {
+            let mut v = vec![0u64; r];
+            for (s, &cs) in c.iter().enumerate() {
+                if cs != 0 {
+                    for &(i, x) in &sparse[s] {
+                        v[i] += cs * x;
+                    }
+                }
+            }
+            v.iter_mut().for_each(|x| *x = f.reduce(*x));
+            v
+        })
+        .collect()
 }
