@@ -201,43 +201,7 @@ impl CharacterTable {
         let idx = gap_order(&chars);
         let mut chars: Vec<Character> = idx.iter().map(|&k| chars[k].clone()).collect();
         let exps: Vec<&Vec<Rc<Vec<u64>>>> = idx.iter().map(|&k| &exps[k]).collect();
-        let row_index: std::collections::HashMap<&Vec<Cyclotomic>, usize, FastHash> = chars
-            .iter()
-            .enumerate()
-            .map(|(k, c)| (&c.values, k))
-            .collect();
-        if row_index.len() != chars.len() {
-            return Err(GroupError::Internal(
-                "index-2 character table: two characters coincide".into(),
-            ));
-        }
-        // conj(Σ ζ^k) = Σ ζ^{−k}
-        let mut cmemo: std::collections::HashMap<&Vec<u64>, Cyclotomic, FastHash> =
-            std::collections::HashMap::default();
-        let mut conjugates = Vec::with_capacity(chars.len());
-        for a in 0..chars.len() {
-            let conj: Vec<Cyclotomic> = exps[a]
-                .iter()
-                .map(|ks| {
-                    cmemo
-                        .entry(ks)
-                        .or_insert_with(|| {
-                            fld.sum_of_roots(&roots, ks.iter().map(|&k| ((e - k) % e, 1)))
-                        })
-                        .clone()
-                })
-                .collect();
-            let b = *row_index
-                .get(&conj)
-                .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
-            if (b == a) != (chars[a].indicator != 0) {
-                return Err(GroupError::Internal(format!(
-                    "indicator of character {a} contradicts its values"
-                )));
-            }
-            conjugates.push(b);
-        }
-        drop(row_index);
+        let conjugates = index2_conjugates(&chars, &exps, &fld, &roots)?;
         for (c, b) in chars.iter_mut().zip(conjugates) {
             c.conjugate = b;
         }
@@ -655,6 +619,54 @@ impl CharacterTable {
         }
         Ok(out)
     }
+}
+
+/// For every row (values as exponent lists of ζ_e, `exps`), the index of its complex conjugate
+/// row (conj(Σ ζ^k) = Σ ζ^{−k}, exact lookup), after checking the rows pairwise distinct and the
+/// indicators consistent (real rows are exactly those with non-zero indicator).
+fn index2_conjugates(
+    chars: &[Character],
+    exps: &[&Vec<Rc<Vec<u64>>>],
+    fld: &CycField,
+    roots: &[Cyclotomic],
+) -> Result<Vec<usize>, GroupError> {
+    let e = fld.n;
+    let row_index: std::collections::HashMap<&Vec<Cyclotomic>, usize, FastHash> = chars
+        .iter()
+        .enumerate()
+        .map(|(k, c)| (&c.values, k))
+        .collect();
+    if row_index.len() != chars.len() {
+        return Err(GroupError::Internal(
+            "index-2 character table: two characters coincide".into(),
+        ));
+    }
+    let mut cmemo: std::collections::HashMap<&Vec<u64>, Cyclotomic, FastHash> =
+        std::collections::HashMap::default();
+    let mut conjugates = Vec::with_capacity(chars.len());
+    for a in 0..chars.len() {
+        let conj: Vec<Cyclotomic> = exps[a]
+            .iter()
+            .map(|ks| {
+                cmemo
+                    .entry(ks)
+                    .or_insert_with(|| {
+                        fld.sum_of_roots(roots, ks.iter().map(|&k| ((e - k) % e, 1)))
+                    })
+                    .clone()
+            })
+            .collect();
+        let b = *row_index
+            .get(&conj)
+            .ok_or_else(|| GroupError::Internal("conjugate character missing".into()))?;
+        if (b == a) != (chars[a].indicator != 0) {
+            return Err(GroupError::Internal(format!(
+                "indicator of character {a} contradicts its values"
+            )));
+        }
+        conjugates.push(b);
+    }
+    Ok(conjugates)
 }
 
 /// The values of a table under one embedding ζ_e ↦ z into F_p (p ≡ 1 mod e above a bound) and
