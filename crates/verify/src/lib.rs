@@ -186,6 +186,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Windows(c) => global::check_windows(c, &ctx),
             Claim::Verdicts(c) => global::check_verdicts(c, &ctx),
             Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
+                .map_err(|e| e.to_string())
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
         };
