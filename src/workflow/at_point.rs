@@ -4,7 +4,7 @@
 
 use crate::certificate::critical::CriticalPointClaim;
 use crate::certificate::degree::{DegreeClaim, ModeRecord, ResonanceComponent, ResonanceRecord};
-use crate::degree::claim::{crossings_of, degree_claim};
+use crate::degree::claim::{crossings_of, degree_claim_in};
 use crate::degree::classify::{Classification, SymmetricSystem};
 use crate::degree::invariant::CriticalPointCrossings;
 use crate::model::Model;
@@ -42,7 +42,8 @@ pub fn degree_at_point(
     }
     let given = res.crossings();
     let cp = crossings_of(model, sys, &point.alpha, &given).map_err(|e| e.to_string())?;
-    let mut claim = degree_claim(
+    let mut claim = degree_claim_in(
+        sys,
         model,
         &point.component,
         point.n,

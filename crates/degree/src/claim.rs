@@ -55,7 +55,9 @@ fn records(sys: &SymmetricSystem, inv: &Invariant) -> Vec<DegreeTermRecord> {
         .collect()
 }
 
-fn system_of(model: &Model) -> Result<SymmetricSystem, DegreeError> {
+/// The symmetric system (Γ = Γ0 × Z2 and all its degree data) of a network model; build it once
+/// and pass it to [`degree_claim_in`] / [`check_claim_in`] for many points.
+pub fn system_of(model: &Model) -> Result<SymmetricSystem, DegreeError> {
     let net = model
         .network
         .as_ref()
@@ -118,8 +120,21 @@ pub fn degree_claim(
     given: &[(String, u32, i64)],
     kappa: u32,
 ) -> Result<DegreeClaim, DegreeError> {
-    let sys = system_of(model)?;
-    let cp = crossings_of(model, &sys, alpha, given)?;
+    degree_claim_in(&system_of(model)?, model, component, n, alpha, given, kappa)
+}
+
+/// [`degree_claim`] with the model's symmetric system `sys` built once by the caller.
+pub fn degree_claim_in(
+    sys: &SymmetricSystem,
+    model: &Model,
+    component: &str,
+    n: usize,
+    alpha: &DecInterval,
+    given: &[(String, u32, i64)],
+    kappa: u32,
+) -> Result<DegreeClaim, DegreeError> {
+    let sys = sys;
+    let cp = crossings_of(model, sys, alpha, given)?;
     let omega = local_invariant(&sys.degrees, &cp)?;
     let reduced = reduced_invariant(&sys.degrees, &cp, kappa)?;
     Ok(DegreeClaim {
@@ -210,7 +225,15 @@ pub enum ClaimError {
 /// characteristic functions), and every recorded coefficient through twisted marks (see the
 /// module documentation). `Err` names the first mismatch.
 pub fn check_claim(model: &Model, claim: &DegreeClaim) -> Result<(), ClaimError> {
-    let sys = system_of(model)?;
+    check_claim_in(&system_of(model)?, model, claim)
+}
+
+/// [`check_claim`] with the model's symmetric system `sys` (from [`system_of`]) built once.
+pub fn check_claim_in(
+    sys: &SymmetricSystem,
+    model: &Model,
+    claim: &DegreeClaim,
+) -> Result<(), ClaimError> {
     let gens: Vec<String> = sys
         .degrees
         .group

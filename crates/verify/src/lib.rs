@@ -177,6 +177,8 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
         model: &model,
         cert,
     };
+    // the degree data of Γ, built once for every degree claim
+    let system = std::cell::OnceCell::new();
     for (index, claim) in cert.claims.iter().enumerate() {
         let result = match claim {
             Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
@@ -185,8 +187,14 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Windows(c) => global::check_windows(c, &ctx),
             Claim::Verdicts(c) => global::check_verdicts(c, &ctx),
-            Claim::Degree(c) => hopfcert_degree::claim::check_claim(&model, c)
+            Claim::Degree(c) => system
+                .get_or_init(|| hopfcert_degree::claim::system_of(&model))
+                .as_ref()
                 .map_err(|e| e.to_string())
+                .and_then(|sys| {
+                    hopfcert_degree::claim::check_claim_in(sys, &model, c)
+                        .map_err(|e| e.to_string())
+                })
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
         };
