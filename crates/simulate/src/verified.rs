@@ -112,7 +112,7 @@ fn pt(x: f64) -> Interval {
 }
 
 fn unit() -> Interval {
-    Interval::try_from((0.0, 1.0)).unwrap()
+    inari::const_interval!(0.0, 1.0)
 }
 
 #[derive(Clone)]
@@ -268,28 +268,19 @@ fn history_slot(
     Ok(Slot { coef, rem, integ })
 }
 
-/// Integrates `dde` from a constant, function or wave/pattern history with rigorous enclosures. Every returned bound
-/// contains the exact solution's value at that time (given the enclosed parameters); returns
-/// an error when an enclosure cannot be continued (the Picard test fails or blows up).
-pub fn enclose(
-    dde: &Dde,
-    hist: &History,
-    t_end: f64,
-    dt: f64,
-    opts: &VerifiedOptions,
-) -> Result<VerifiedRun, SimError> {
-    let n = dde.n;
-    hist.check_agents(n)?;
-    // wave/pattern modes become part of the function history (rigorous literals)
-    let funcs = agent_functions(hist)?;
+/// The largest Taylor degree of a verified step (history order and `max_order`).
+pub const MAX_ORDER: usize = 40;
+
+/// Checks the options against the system and returns each delay's length in steps (`lags`).
+fn check_options(dde: &Dde, opts: &VerifiedOptions, dt: f64) -> Result<Vec<usize>, SimError> {
     let order = opts.order;
-    if order == 0 || order > 40 {
+    if order == 0 || order > MAX_ORDER {
         return Err(SimError::BadOption(format!(
             "verified Taylor order {order} must be in 1..=40"
         )));
     }
     let top = opts.max_order.max(order);
-    if top > 40 {
+    if top > MAX_ORDER {
         return Err(SimError::BadOption(format!(
             "verified maximal Taylor order {top} must be at most 40"
         )));
@@ -320,42 +311,14 @@ pub fn enclose(
             "output spacing dt = {dt} must be positive"
         )));
     }
-    let pool = if opts.pool == 0 {
-        4 * n * (lags.iter().cloned().max().unwrap_or(1) + 1)
-    } else {
-        opts.pool
-    };
-    let pmax = lags.iter().cloned().max().unwrap_or(0);
-    let len = pmax + 1;
-    let slot = |k: i64| ((k + pmax as i64).rem_euclid(len as i64)) as usize;
-    let mut ring = Vec::with_capacity(len);
-    for j in 0..len {
-        // slot j holds the history step k = j − pmax (slot pmax is overwritten by step 0)
-        let k = j as i64 - pmax as i64;
-        ring.push(history_slot(
-            hist,
-            &funcs,
-            (k.min(-1)) as f64 * h,
-            h,
-            order,
-        )?);
-    }
-    let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
-    let mut mem: Vec<Vec<Aff>> = wlags
-        .iter()
-        .map(|&p| {
-            (0..n)
-                .map(|i| {
-                    let mut s = Aff::zero();
-                    for m in 1..=p as i64 {
-                        s = s + ring[slot(-m)].integ[i].clone();
-                    }
-                    s
-                })
-                .collect()
-        })
-        .collect();
-    let mut x0: Vec<Aff> = (0..n)
+    Ok(lags)
+}
+
+/// The enclosure of x(0) from the history: the constant exactly, plus the function part's
+/// interval value at t = 0.
+fn initial_value(hist: &History, funcs: &[Option<(String, Expr)>]) -> Result<Vec<Aff>, SimError> {
+    let n = hist.len();
+    (0..n)
         .map(|i| match &funcs[i] {
             None => Ok(Aff::point(hist.constant[i])),
             Some((text, f)) => {
@@ -369,214 +332,366 @@ pub fn enclose(
                 Ok(Aff::from_interval(v))
             }
         })
-        .collect::<Result<_, _>>()?;
-    let mut next_sym: u32 = 0;
-    let mut live: usize = 0;
-    let mut point_tape = Tape::<Aff>::new(&dde.expr, top);
-    let mut range_tape = Tape::<Aff>::new(&dde.expr, top + 1);
-    let mut grow = top > order;
-    // the degree the truncation error asks for: raised while the remainder's width is a visible
-    // part of the enclosure's width, lowered while it is negligible (then the wrapping of older
-    // errors dominates and a higher degree only costs time)
-    let mut want = top;
-    let mut picard_tape = Tape::<Aff>::new(&dde.expr, 1);
-    let times = output_times(t_end, dt);
-    let mut run = VerifiedRun {
-        t: vec![],
-        bounds: vec![],
-        steps: 0,
-        h,
-        order,
-        max_degree: order,
-        max_width: 0.0,
-        step_widths: vec![],
-    };
-    let mut next_out = 0;
-    while next_out < times.len() && times[next_out] <= 0.0 {
-        run.t.push(times[next_out]);
-        run.bounds.push(
-            x0.iter()
-                .map(|a| (a.range().inf(), a.range().sup()))
-                .collect(),
-        );
-        next_out += 1;
-    }
-    let nsteps = if t_end == 0.0 {
-        0
-    } else {
-        (t_end / h * (1.0 - 1e-13)).ceil() as usize
-    };
-    let nd = lags.len();
-    let mut slots = vec![0usize; nd];
-    for k in 0..nsteps {
-        let ki = k as i64;
-        for (d, &p) in lags.iter().enumerate() {
-            slots[d] = slot(ki - p as i64);
+        .collect()
+}
+
+/// Range over each delayed step of every stored Taylor coefficient: `e[d][i][j]` encloses
+/// coefficient j of x_i at any point of the step that delay d reads (`ring[slots[d]]`), the
+/// last entry being the stored remainder.
+fn delayed_ranges(ring: &[Slot], slots: &[usize], n: usize) -> Vec<Vec<Vec<Aff>>> {
+    slots
+        .iter()
+        .map(|&sd| {
+            let s = &ring[sd];
+            (0..n)
+                .map(|i| {
+                    let cr: Vec<Interval> = s.coef[i].iter().map(|a| a.range()).collect();
+                    let nd = cr.len() - 1;
+                    (0..=nd + 1)
+                        .map(|j| {
+                            if j <= nd {
+                                coef_range(&cr, s.rem[i], j)
+                            } else {
+                                Aff::from_interval(s.rem[i])
+                            }
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Range inputs over one step, shared by the Picard test and the remainder: the delayed jets'
+/// enclosures `e`, the memory integrals at the step's start and h·[0, 1].
+struct RangeInputs<'a> {
+    dde: &'a Dde,
+    mem: &'a [Vec<Aff>],
+    e: &'a [Vec<Vec<Aff>>],
+    hu: Interval,
+    h: f64,
+    /// Degree of the step's point coefficients.
+    deg: usize,
+}
+
+impl<'a> RangeInputs<'a> {
+    fn new(dde: &'a Dde, mem: &'a [Vec<Aff>], e: &'a [Vec<Vec<Aff>>], h: f64, deg: usize) -> Self {
+        RangeInputs {
+            dde,
+            mem,
+            e,
+            hu: pt(h) * unit(),
+            h,
+            deg,
         }
-        // 1. point coefficients, of degree one above the delayed steps' least degree when the
-        // system smooths (retarded terms only), else of that degree
+    }
+
+    /// Runs `tape` on a rough enclosure `y` of x over the step: the memory integrals grown by
+    /// h·(y − x(t − τ)), the state jets started at `y`; returns the computed jets.
+    fn run(&self, y: &[Interval], tape: &mut Tape<Aff>) -> Vec<Vec<Aff>> {
+        let n = y.len();
+        let memr: Vec<Vec<Aff>> = (0..self.mem.len())
+            .map(|w| {
+                let d = self.dde.window_delay[w];
+                (0..n)
+                    .map(|i| {
+                        Aff::from_interval(
+                            self.mem[w][i].range() + self.hu * (y[i] - self.e[d][i][0].range()),
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut xs: Vec<Vec<Aff>> = (0..n)
+            .map(|i| {
+                let mut v = vec![Aff::zero(); self.deg + 3];
+                v[0] = Aff::from_interval(y[i]);
+                v
+            })
+            .collect();
+        let inp = Inputs {
+            delayed: Delayed::Range(self.e),
+            mem: &memr,
+            window_delay: &self.dde.window_delay,
+            h: self.h,
+        };
+        tape.step(&self.dde.expr, &self.dde.rhs, &mut xs, &inp);
+        xs
+    }
+
+    /// h·F(y) over the step (F's range is x_1/h; x_1 is returned, scaled).
+    fn picard_image(&self, y: &[Interval], tape: &mut Tape<Aff>) -> Vec<Interval> {
+        // value of F: evaluate one order of the tape (delayed-only nodes one ahead)
+        self.run(y, tape).iter().map(|v| v[1].range()).collect()
+    }
+}
+
+/// `z` widened on each side by `frac` of its width plus a relative 1e−15 (at least `floor`):
+/// an inflation for the Picard test.
+fn inflate(z: Interval, frac: f64, floor: Option<f64>) -> Interval {
+    let w = z.wid() * frac + 1e-15 * (1.0 + z.mag());
+    let w = floor.map_or(w, |f| w.max(f));
+    z + Interval::try_from((-w, w)).unwrap_or(Interval::ENTIRE)
+}
+
+/// One step's enclosure, before it is stored: point coefficients `xc` (degree `deg`), the
+/// remainder `rem` (coefficient deg + 1 over the step), x at the step's end and its integral.
+struct StepEnclosure {
+    deg: usize,
+    xc: Vec<Vec<Aff>>,
+    rem: Vec<Interval>,
+    x1: Vec<Aff>,
+    integ: Vec<Aff>,
+}
+
+/// Degree control of the steps (see the module documentation).
+struct DegreeControl {
+    /// Least degree (the history's).
+    order: usize,
+    /// Largest degree.
+    top: usize,
+    /// True while the system smooths (no coefficient needed a delayed one above its degree).
+    grow: bool,
+    /// The degree the truncation error asks for.
+    want: usize,
+    /// The highest degree reached.
+    max_degree: usize,
+}
+
+impl DegreeControl {
+    /// The degree of the next step when its delayed steps carry least degree `nmin`.
+    fn propose(&self, nmin: usize) -> usize {
+        if self.grow {
+            self.want.min(nmin + 1)
+        } else {
+            self.want.min(nmin)
+        }
+    }
+
+    /// Raises the wanted degree while the remainder's width `rmax` is a visible part of the
+    /// enclosure's width `wmax`, lowers it (never below `order`) while it is negligible (then
+    /// the wrapping of older errors dominates and a higher degree only costs time).
+    fn update(&mut self, deg: usize, rmax: f64, wmax: f64) {
+        // thresholds measured on CAPD's Mackey–Glass setting and the UAV system: the truncation
+        // error stays below 1e-9 of the width over a few thousand steps
+        if rmax > 1e-6 * wmax {
+            self.want = self.want.max(deg + 1).min(self.top);
+        } else if rmax < 1e-9 * wmax {
+            self.want = deg.saturating_sub(1).max(self.order);
+        } else {
+            self.want = deg;
+        }
+    }
+}
+
+/// The verified integrator's state at a grid point t_k (as a CAPD solver object): the ring of
+/// stored steps (slot of step k: `slot(k)`), the memory integrals, the affine enclosure of
+/// x(t_k), the noise-symbol pool and the tapes of the three stages.
+struct Stepper<'a> {
+    dde: &'a Dde,
+    h: f64,
+    /// Each delay's length in steps, and each memory window's.
+    lags: Vec<usize>,
+    wlags: Vec<usize>,
+    pmax: usize,
+    ring: Vec<Slot>,
+    mem: Vec<Vec<Aff>>,
+    x0: Vec<Aff>,
+    pool: usize,
+    next_sym: u32,
+    live: usize,
+    degree: DegreeControl,
+    point_tape: Tape<Aff>,
+    range_tape: Tape<Aff>,
+    picard_tape: Tape<Aff>,
+}
+
+impl<'a> Stepper<'a> {
+    /// The state at t = 0: the history's steps in the ring, the memory integrals over them and
+    /// x(0).
+    fn new(
+        dde: &'a Dde,
+        hist: &History,
+        funcs: &[Option<(String, Expr)>],
+        opts: &VerifiedOptions,
+        lags: Vec<usize>,
+    ) -> Result<Stepper<'a>, SimError> {
+        let n = dde.n;
+        let (order, top, h) = (opts.order, opts.max_order.max(opts.order), opts.step);
+        let pool = if opts.pool == 0 {
+            4 * n * (lags.iter().cloned().max().unwrap_or(1) + 1)
+        } else {
+            opts.pool
+        };
+        let pmax = lags.iter().cloned().max().unwrap_or(0);
+        let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| lags[d]).collect();
+        let mut st = Stepper {
+            dde,
+            h,
+            lags,
+            wlags,
+            pmax,
+            ring: Vec::with_capacity(pmax + 1),
+            mem: vec![],
+            x0: vec![],
+            pool,
+            next_sym: 0,
+            live: 0,
+            degree: DegreeControl {
+                order,
+                top,
+                grow: top > order,
+                want: top,
+                max_degree: order,
+            },
+            point_tape: Tape::<Aff>::new(&dde.expr, top),
+            range_tape: Tape::<Aff>::new(&dde.expr, top + 1),
+            picard_tape: Tape::<Aff>::new(&dde.expr, 1),
+        };
+        for j in 0..=pmax {
+            // slot j holds the history step k = j − pmax (slot pmax is overwritten by step 0)
+            let k = j as i64 - pmax as i64;
+            st.ring
+                .push(history_slot(hist, funcs, (k.min(-1)) as f64 * h, h, order)?);
+        }
+        st.mem = st.initial_memory();
+        st.x0 = initial_value(hist, funcs)?;
+        Ok(st)
+    }
+
+    /// The ring slot of step k (k ≥ −pmax).
+    fn slot(&self, k: i64) -> usize {
+        let len = self.pmax as i64 + 1;
+        ((k + self.pmax as i64).rem_euclid(len)) as usize
+    }
+
+    /// The memory integrals at t = 0: sums of the history steps' integrals over each window.
+    fn initial_memory(&self) -> Vec<Vec<Aff>> {
+        self.wlags
+            .iter()
+            .map(|&p| {
+                (0..self.dde.n)
+                    .map(|i| {
+                        let mut s = Aff::zero();
+                        for m in 1..=p as i64 {
+                            s = s + self.ring[self.slot(-m)].integ[i].clone();
+                        }
+                        s
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// One step from t_k: point coefficients → Picard enclosure → remainder → affine update of
+    /// x and the memory integrals. Fails when the Picard test finds no rough enclosure.
+    fn step(&mut self, k: usize) -> Result<StepEnclosure, SimError> {
+        let ki = k as i64;
+        let slots: Vec<usize> = self
+            .lags
+            .iter()
+            .map(|&p| self.slot(ki - p as i64))
+            .collect();
+        let (deg, xc) = self.point_coefficients(&slots);
+        self.degree.max_degree = self.degree.max_degree.max(deg);
+        let e = delayed_ranges(&self.ring, &slots, self.dde.n);
+        let y = self.picard_enclosure(k, &e, deg)?;
+        let rem = self.remainder(&e, &y, deg);
+        let (x1, integ) = self.affine_update(ki, deg, &xc, &rem);
+        Ok(StepEnclosure {
+            deg,
+            xc,
+            rem,
+            x1,
+            integ,
+        })
+    }
+
+    /// Stage 1: the point coefficients at t_k on affine forms, of degree one above the delayed
+    /// steps' least degree when the system smooths (retarded terms only), else of that degree.
+    fn point_coefficients(&mut self, slots: &[usize]) -> (usize, Vec<Vec<Aff>>) {
+        let order = self.degree.order;
         let nmin = slots
             .iter()
-            .map(|&s| ring[s].coef.first().map_or(order, |c| c.len() - 1))
+            .map(|&s| self.ring[s].coef.first().map_or(order, |c| c.len() - 1))
             .min()
             .unwrap_or(order);
-        let mut deg = if grow {
-            want.min(nmin + 1)
-        } else {
-            want.min(nmin)
-        };
-        let xc: Vec<Vec<Aff>> = loop {
-            let mut xc: Vec<Vec<Aff>> = (0..n)
+        let mut deg = self.degree.propose(nmin);
+        loop {
+            let mut xc: Vec<Vec<Aff>> = (0..self.dde.n)
                 .map(|i| {
                     let mut v = vec![Aff::zero(); deg + 2];
-                    v[0] = x0[i].clone();
+                    v[0] = self.x0[i].clone();
                     v
                 })
                 .collect();
             let inp = Inputs {
                 delayed: Delayed::Point {
-                    ring: &ring,
-                    slots: &slots,
+                    ring: &self.ring,
+                    slots,
                 },
-                mem: &mem,
-                window_delay: &dde.window_delay,
-                h,
+                mem: &self.mem,
+                window_delay: &self.dde.window_delay,
+                h: self.h,
             };
-            let set = point_tape.set_order(deg);
+            let set = self.point_tape.set_order(deg);
             debug_assert!(set);
-            point_tape.step(&dde.expr, &dde.rhs, &mut xc, &inp);
+            self.point_tape
+                .step(&self.dde.expr, &self.dde.rhs, &mut xc, &inp);
             let bounded = xc.iter().all(|v| {
                 v[..=deg].iter().all(|a| {
                     let r = a.range();
                     r.inf().is_finite() && r.sup().is_finite()
                 })
             });
-            if bounded || !grow || deg <= nmin {
-                break xc;
+            if bounded || !self.degree.grow || deg <= nmin {
+                return (deg, xc);
             }
             // a coefficient needs a delayed one above the stored degree (a neutral term):
             // the system does not smooth, keep the degree from now on
-            grow = false;
+            self.degree.grow = false;
             deg = nmin;
-        };
-        run.max_degree = run.max_degree.max(deg);
-        // delayed jets' enclosures over their steps
-        let e: Vec<Vec<Vec<Aff>>> = (0..nd)
-            .map(|d| {
-                let s = &ring[slots[d]];
-                (0..n)
-                    .map(|i| {
-                        let cr: Vec<Interval> = s.coef[i].iter().map(|a| a.range()).collect();
-                        let nd = cr.len() - 1;
-                        (0..=nd + 1)
-                            .map(|j| {
-                                if j <= nd {
-                                    coef_range(&cr, s.rem[i], j)
-                                } else {
-                                    Aff::from_interval(s.rem[i])
-                                }
-                            })
-                            .collect()
-                    })
-                    .collect()
-            })
-            .collect();
-        // 2. Picard enclosure of x over the step
-        let x0r: Vec<Interval> = x0.iter().map(|a| a.range()).collect();
-        let hu = pt(h) * unit();
-        // Range inputs over the step for a rough enclosure `y` of x: the memory integrals grown by
-        // h·(y − x(t − τ)) and the state jets started at `y` (shared by the Picard test and the
-        // remainder).
-        let range_start = |y: &[Interval]| -> (Vec<Vec<Aff>>, Vec<Vec<Aff>>) {
-            let memr: Vec<Vec<Aff>> = (0..wlags.len())
-                .map(|w| {
-                    let d = dde.window_delay[w];
-                    (0..n)
-                        .map(|i| {
-                            Aff::from_interval(mem[w][i].range() + hu * (y[i] - e[d][i][0].range()))
-                        })
-                        .collect()
-                })
-                .collect();
-            let xs: Vec<Vec<Aff>> = (0..n)
-                .map(|i| {
-                    let mut v = vec![Aff::zero(); deg + 3];
-                    v[0] = Aff::from_interval(y[i]);
-                    v
-                })
-                .collect();
-            (memr, xs)
-        };
-        let f0 = |y: &[Interval], tape: &mut Tape<Aff>| -> Vec<Interval> {
-            let (memr, mut xs) = range_start(y);
-            let inp = Inputs {
-                delayed: Delayed::Range(&e),
-                mem: &memr,
-                window_delay: &dde.window_delay,
-                h,
-            };
-            // value of F: evaluate one order of the tape (delayed-only nodes one ahead)
-            tape.step(&dde.expr, &dde.rhs, &mut xs, &inp);
-            // x_1 = h F / 1, so F's range is x_1 / h; return x_1 (scaled) directly
-            xs.iter().map(|v| v[1].range()).collect()
-        };
-        let mut y: Vec<Interval> = {
-            let f = f0(&x0r, &mut picard_tape);
-            (0..n)
-                .map(|i| {
-                    let z = x0r[i] + unit() * f[i];
-                    let w = (z.wid() * 0.5 + 1e-15 * (1.0 + z.mag())).max(1e-300);
-                    z + Interval::try_from((-w, w)).unwrap_or(Interval::ENTIRE)
-                })
-                .collect()
-        };
-        let mut ok = false;
-        for _ in 0..40 {
-            let f = f0(&y, &mut picard_tape);
-            let z: Vec<Interval> = (0..n).map(|i| x0r[i] + unit() * f[i]).collect();
-            if z.iter()
-                .any(|zi| !(zi.inf().is_finite() && zi.sup().is_finite()))
-            {
-                break;
-            }
-            if z.iter().zip(&y).all(|(zi, yi)| zi.subset(*yi)) {
-                y = z;
-                ok = true;
-                break;
-            }
-            y = z
-                .iter()
-                .zip(&y)
-                .map(|(zi, yi)| {
-                    let hl = zi.convex_hull(*yi);
-                    let w = hl.wid() * 0.25 + 1e-15 * (1.0 + hl.mag());
-                    hl + Interval::try_from((-w, w)).unwrap_or(Interval::ENTIRE)
-                })
-                .collect();
         }
-        if !ok {
-            return Err(SimError::Failed(format!(
+    }
+
+    /// Stage 2: a rough enclosure Y of x over the step by the Picard test
+    /// Y ⊇ x(t_k) + [0, h] F(Y, …), with at most 40 inflations.
+    fn picard_enclosure(
+        &mut self,
+        k: usize,
+        e: &[Vec<Vec<Aff>>],
+        deg: usize,
+    ) -> Result<Vec<Interval>, SimError> {
+        let ri = RangeInputs::new(self.dde, &self.mem, e, self.h, deg);
+        let x0r: Vec<Interval> = self.x0.iter().map(|a| a.range()).collect();
+        picard_search(&ri, &x0r, &mut self.picard_tape).ok_or_else(|| {
+            SimError::Failed(format!(
                 "verified step {k} (t = {}): the Picard test failed (no rough enclosure); try a smaller step",
-                k as f64 * h
-            )));
-        }
-        // 3. remainder: coefficient N + 1 over the step
-        let (memr, mut xr) = range_start(&y);
-        let set = range_tape.set_order(deg + 1);
+                k as f64 * self.h
+            ))
+        })
+    }
+
+    /// Stage 3: the remainder, coefficient deg + 1 of the recurrences run on Y over the step
+    /// with the delayed jets' enclosures (Taylor's theorem for each derivative).
+    fn remainder(&mut self, e: &[Vec<Vec<Aff>>], y: &[Interval], deg: usize) -> Vec<Interval> {
+        let set = self.range_tape.set_order(deg + 1);
         debug_assert!(set);
-        {
-            let inp = Inputs {
-                delayed: Delayed::Range(&e),
-                mem: &memr,
-                window_delay: &dde.window_delay,
-                h,
-            };
-            range_tape.step(&dde.expr, &dde.rhs, &mut xr, &inp);
-        }
-        let rem: Vec<Interval> = (0..n).map(|i| xr[i][deg + 1].range()).collect();
-        // 4. new value, integrals, memory
-        let s_new = slot(ki);
-        let p_old: Vec<usize> = wlags.clone();
+        let xr = RangeInputs::new(self.dde, &self.mem, e, self.h, deg).run(y, &mut self.range_tape);
+        (0..self.dde.n).map(|i| xr[i][deg + 1].range()).collect()
+    }
+
+    /// Stage 4: x(t_{k+1}) ∈ Σ c_j + R with R and the private error moved into one new noise
+    /// symbol per agent, the step integral h·(Σ c_j/(j+1) + R/(deg+2)), and the memory
+    /// integrals advanced by it (minus the integral of the step leaving each window).
+    fn affine_update(
+        &mut self,
+        ki: i64,
+        deg: usize,
+        xc: &[Vec<Aff>],
+        rem: &[Interval],
+    ) -> (Vec<Aff>, Vec<Aff>) {
+        let n = self.dde.n;
         let mut new_integ = Vec::with_capacity(n);
         let mut new_x0 = Vec::with_capacity(n);
         for i in 0..n {
@@ -586,106 +701,208 @@ pub fn enclose(
                 v = v + xc[i][j].clone();
                 integ = integ + xc[i][j].div_int(j as i64 + 1);
             }
-            v.symbolize(next_sym);
-            next_sym += 1;
-            live += 1;
+            v.symbolize(self.next_sym);
+            self.next_sym += 1;
+            self.live += 1;
             new_x0.push(v);
-            new_integ.push(integ * Aff::point(h));
+            new_integ.push(integ * Aff::point(self.h));
         }
-        for (w, &p) in p_old.iter().enumerate() {
+        for w in 0..self.wlags.len() {
+            let old_slot = self.slot(ki - self.wlags[w] as i64);
             for i in 0..n {
-                let old = ring[slot(ki - p as i64)].integ[i].clone();
-                mem[w][i] = mem[w][i].clone() + new_integ[i].clone() - old;
+                let old = self.ring[old_slot].integ[i].clone();
+                self.mem[w][i] = self.mem[w][i].clone() + new_integ[i].clone() - old;
             }
         }
-        // outputs inside this step (before the slot is overwritten)
-        let t0 = pt(k as f64) * pt(h);
-        let t1 = k as f64 * h + h;
-        while next_out < times.len()
-            && (times[next_out] <= t1 || (next_out + 1 == times.len() && k + 1 == nsteps))
-        {
-            let s = ((pt(times[next_out]) - t0) / pt(h)).intersection(unit());
-            let s = if s.is_empty() { unit() } else { s };
-            run.t.push(times[next_out]);
-            run.bounds.push(
-                (0..n)
-                    .map(|i| {
-                        let r = horner_aff(&xc[i][..=deg], rem[i], s);
-                        (r.inf(), r.sup())
-                    })
-                    .collect(),
-            );
-            next_out += 1;
-        }
-        let slot_data = Slot {
-            coef: (0..n).map(|i| xc[i][..=deg].to_vec()).collect(),
-            rem: rem.clone(),
-            integ: new_integ,
+        (new_x0, new_integ)
+    }
+
+    /// Stores step k's enclosure in its slot and moves to t_{k+1}; returns the largest width of
+    /// x(t_{k+1}), failing when it is not finite.
+    fn commit(&mut self, k: usize, enc: StepEnclosure) -> Result<f64, SimError> {
+        let s_new = self.slot(k as i64);
+        let deg = enc.deg;
+        let rmax = enc.rem.iter().map(|r| r.wid()).fold(0.0, f64::max);
+        self.ring[s_new] = Slot {
+            coef: enc.xc.into_iter().map(|c| c[..=deg].to_vec()).collect(),
+            rem: enc.rem,
+            integ: enc.integ,
         };
-        ring[s_new] = slot_data;
-        x0 = new_x0;
-        let wmax = x0.iter().map(|a| a.range().wid()).fold(0.0, f64::max);
+        self.x0 = enc.x1;
+        let wmax = self.x0.iter().map(|a| a.range().wid()).fold(0.0, f64::max);
         if !wmax.is_finite() {
             return Err(SimError::Failed(format!(
-                "verified enclosure lost at t = {t1}"
+                "verified enclosure lost at t = {}",
+                k as f64 * self.h + self.h
             )));
         }
+        self.degree.update(deg, rmax, wmax);
+        Ok(wmax)
+    }
+
+    /// Keeps the pool of live noise symbols bounded: when it overflows, the least significant
+    /// (by total magnitude in x and the stored values) are folded into private errors until
+    /// 3/4 of the pool is left.
+    fn fold_symbols(&mut self) {
+        if self.live <= self.pool {
+            return;
+        }
+        let mut mag: HashMap<u32, f64> = HashMap::new();
+        let mut note = |a: &Aff| {
+            for (s, c) in &a.terms {
+                *mag.entry(*s).or_insert(0.0) += c.mag();
+            }
+        };
+        for a in &self.x0 {
+            note(a);
+        }
+        for s in &self.ring {
+            for ci in &s.coef {
+                note(&ci[0]);
+            }
+        }
+        let mut v: Vec<(u32, f64)> = mag.into_iter().collect();
+        // ties broken by the symbol, so that the run does not depend on the map's order
+        v.sort_by(|a, b| {
+            a.1.partial_cmp(&b.1)
+                .unwrap_or(std::cmp::Ordering::Equal)
+                .then(a.0.cmp(&b.0))
+        });
+        let keep = self.pool * 3 / 4;
+        let ndrop = v.len().saturating_sub(keep);
+        let mut dropped: Vec<u32> = v[..ndrop].iter().map(|x| x.0).collect();
+        dropped.sort_unstable();
+        let drop = |s: u32| dropped.binary_search(&s).is_ok();
+        let all = self.x0.iter_mut().chain(self.mem.iter_mut().flatten());
+        let stored = self.ring.iter_mut().flat_map(|s| {
+            s.coef
+                .iter_mut()
+                .flat_map(|ci| ci.iter_mut())
+                .chain(s.integ.iter_mut())
+        });
+        for a in all.chain(stored) {
+            a.condense(&drop);
+        }
+        self.live = v.len() - ndrop;
+    }
+}
+
+/// The Picard iteration from x(t_k)'s range `x0r`: Y₀ = x0r + [0, 1]·hF(x0r) inflated, then
+/// Z = x0r + [0, 1]·hF(Y); Some(Z) once Z ⊆ Y (Z then encloses x over the step), None when Z is
+/// unbounded or 40 inflations of the hull Z ∪ Y do not succeed.
+fn picard_search(
+    ri: &RangeInputs,
+    x0r: &[Interval],
+    tape: &mut Tape<Aff>,
+) -> Option<Vec<Interval>> {
+    let f = ri.picard_image(x0r, tape);
+    let mut y: Vec<Interval> = (0..x0r.len())
+        .map(|i| inflate(x0r[i] + unit() * f[i], 0.5, Some(1e-300)))
+        .collect();
+    for _ in 0..40 {
+        let f = ri.picard_image(&y, tape);
+        let z: Vec<Interval> = (0..x0r.len()).map(|i| x0r[i] + unit() * f[i]).collect();
+        if z.iter()
+            .any(|zi| !(zi.inf().is_finite() && zi.sup().is_finite()))
+        {
+            return None;
+        }
+        if z.iter().zip(&y).all(|(zi, yi)| zi.subset(*yi)) {
+            return Some(z);
+        }
+        y = z
+            .iter()
+            .zip(&y)
+            .map(|(zi, yi)| inflate(zi.convex_hull(*yi), 0.25, None))
+            .collect();
+    }
+    None
+}
+
+/// Appends the outputs inside step k (on [t_k, t_k + h]; the last output once the last step is
+/// done) to `run`, from the step's polynomial and remainder.
+fn write_outputs(
+    run: &mut VerifiedRun,
+    times: &[f64],
+    next_out: &mut usize,
+    (k, nsteps): (usize, usize),
+    enc: &StepEnclosure,
+) {
+    let h = run.h;
+    let t0 = pt(k as f64) * pt(h);
+    let t1 = k as f64 * h + h;
+    while *next_out < times.len()
+        && (times[*next_out] <= t1 || (*next_out + 1 == times.len() && k + 1 == nsteps))
+    {
+        let s = ((pt(times[*next_out]) - t0) / pt(h)).intersection(unit());
+        let s = if s.is_empty() { unit() } else { s };
+        run.t.push(times[*next_out]);
+        run.bounds.push(
+            (0..enc.xc.len())
+                .map(|i| {
+                    let r = horner_aff(&enc.xc[i][..=enc.deg], enc.rem[i], s);
+                    (r.inf(), r.sup())
+                })
+                .collect(),
+        );
+        *next_out += 1;
+    }
+}
+
+/// Integrates `dde` from a constant, function or wave/pattern history with rigorous
+/// enclosures. Every returned bound contains the exact solution's value at that time (given
+/// the enclosed parameters); returns an error when an enclosure cannot be continued (the
+/// Picard test fails or blows up).
+pub fn enclose(
+    dde: &Dde,
+    hist: &History,
+    t_end: f64,
+    dt: f64,
+    opts: &VerifiedOptions,
+) -> Result<VerifiedRun, SimError> {
+    hist.check_agents(dde.n)?;
+    // wave/pattern modes become part of the function history (rigorous literals)
+    let funcs = agent_functions(hist)?;
+    let lags = check_options(dde, opts, dt)?;
+    let mut st = Stepper::new(dde, hist, &funcs, opts, lags)?;
+    let times = output_times(t_end, dt);
+    let mut run = VerifiedRun {
+        t: vec![],
+        bounds: vec![],
+        steps: 0,
+        h: opts.step,
+        order: opts.order,
+        max_degree: opts.order,
+        max_width: 0.0,
+        step_widths: vec![],
+    };
+    let mut next_out = 0;
+    while next_out < times.len() && times[next_out] <= 0.0 {
+        run.t.push(times[next_out]);
+        run.bounds.push(
+            st.x0
+                .iter()
+                .map(|a| (a.range().inf(), a.range().sup()))
+                .collect(),
+        );
+        next_out += 1;
+    }
+    let nsteps = if t_end == 0.0 {
+        0
+    } else {
+        (t_end / opts.step * (1.0 - 1e-13)).ceil() as usize
+    };
+    for k in 0..nsteps {
+        let enc = st.step(k)?;
+        run.max_degree = st.degree.max_degree;
+        // outputs inside this step (before the slot is overwritten)
+        write_outputs(&mut run, &times, &mut next_out, (k, nsteps), &enc);
+        let wmax = st.commit(k, enc)?;
         run.max_width = run.max_width.max(wmax);
-        let rmax = rem.iter().map(|r| r.wid()).fold(0.0, f64::max);
-        // thresholds measured on CAPD's Mackey–Glass setting and the UAV system: the truncation
-        // error stays below 1e-9 of the width over a few thousand steps
-        if rmax > 1e-6 * wmax {
-            want = want.max(deg + 1).min(top);
-        } else if rmax < 1e-9 * wmax {
-            want = deg.saturating_sub(1).max(order);
-        } else {
-            want = deg;
-        }
-        run.step_widths.push((t1, wmax));
+        run.step_widths
+            .push((k as f64 * opts.step + opts.step, wmax));
         run.steps = k + 1;
-        // bounded pool of noise symbols
-        if live > pool {
-            let mut mag: HashMap<u32, f64> = HashMap::new();
-            let mut note = |a: &Aff| {
-                for (s, c) in &a.terms {
-                    *mag.entry(*s).or_insert(0.0) += c.mag();
-                }
-            };
-            for a in &x0 {
-                note(a);
-            }
-            for s in &ring {
-                for ci in &s.coef {
-                    note(&ci[0]);
-                }
-            }
-            let mut v: Vec<(u32, f64)> = mag.into_iter().collect();
-            v.sort_by(|a, b| a.1.partial_cmp(&b.1).unwrap_or(std::cmp::Ordering::Equal));
-            let keep = pool * 3 / 4;
-            let ndrop = v.len().saturating_sub(keep);
-            let mut dropped: Vec<u32> = v[..ndrop].iter().map(|x| x.0).collect();
-            dropped.sort_unstable();
-            let drop = |s: u32| dropped.binary_search(&s).is_ok();
-            for a in x0.iter_mut() {
-                a.condense(&drop);
-            }
-            for w in mem.iter_mut() {
-                for a in w.iter_mut() {
-                    a.condense(&drop);
-                }
-            }
-            for s in ring.iter_mut() {
-                for ci in s.coef.iter_mut() {
-                    for a in ci.iter_mut() {
-                        a.condense(&drop);
-                    }
-                }
-                for a in s.integ.iter_mut() {
-                    a.condense(&drop);
-                }
-            }
-            live = v.len() - ndrop;
-        }
+        st.fold_symbols();
     }
     Ok(run)
 }
