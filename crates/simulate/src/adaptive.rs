@@ -61,7 +61,7 @@ pub(crate) fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64>
                 }
             }
         }
-        next.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        next.sort_by(f64::total_cmp);
         next.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
         if next.is_empty() {
             break;
@@ -72,7 +72,7 @@ pub(crate) fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64>
             break;
         }
     }
-    pts.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    pts.sort_by(f64::total_cmp);
     pts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
     pts.retain(|&p| p > 0.0);
     pts
@@ -198,6 +198,147 @@ impl StepInputs<f64> for Inputs<'_> {
     }
 }
 
+/// The adaptive integrator's state at time t: the stored steps within the largest delay, the
+/// Taylor tape and its working buffers (unscaled coefficients `x`, the delayed jets) and the
+/// memory integrals.
+struct AdaptiveState<'a> {
+    dde: &'a Dde,
+    hist: &'a History,
+    order: usize,
+    tol: f64,
+    delays: Vec<f64>,
+    windows: Vec<f64>,
+    h_cap: f64,
+    steps: VecDeque<Stored>,
+    tape: Tape<f64>,
+    x: Vec<Vec<f64>>,
+    mem: Vec<Vec<f64>>,
+    delayed: Vec<Vec<Vec<f64>>>,
+}
+
+impl<'a> AdaptiveState<'a> {
+    fn new(dde: &'a Dde, hist: &'a History, opts: &AdaptiveOptions) -> Self {
+        let (n, order) = (dde.n, opts.order);
+        let delays: Vec<f64> = dde.delays.iter().map(|d| d.mid).collect();
+        let dmin = delays.iter().cloned().fold(f64::INFINITY, f64::min);
+        let mut x = vec![vec![0.0; order + 1]; n];
+        for (i, xi) in x.iter_mut().enumerate() {
+            xi[0] = hist.value(i, 0.0);
+        }
+        let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
+        let steps = VecDeque::new();
+        let mem = {
+            let past = Past {
+                hist,
+                steps: &steps,
+            };
+            windows
+                .iter()
+                .map(|&w| (0..n).map(|i| past.integral(i, -w, 0.0)).collect())
+                .collect()
+        };
+        AdaptiveState {
+            dde,
+            hist,
+            order,
+            tol: opts.tol,
+            h_cap: opts.h_max.unwrap_or(f64::INFINITY).min(dmin),
+            steps,
+            tape: Tape::<f64>::new(&dde.expr, order),
+            x,
+            mem,
+            delayed: vec![vec![vec![0.0; order + 2]; n]; delays.len()],
+            delays,
+            windows,
+        }
+    }
+
+    /// The unscaled Taylor coefficients of x at t into `x`, the delayed jets expanded for a
+    /// step of `h`.
+    fn expand(&mut self, t: f64, h: f64) {
+        let past = Past {
+            hist: self.hist,
+            steps: &self.steps,
+        };
+        for (dl, &tau) in self.delayed.iter_mut().zip(&self.delays) {
+            for (i, di) in dl.iter_mut().enumerate() {
+                past.jet(i, t - tau, h, self.order, di);
+            }
+        }
+        let inp = Inputs {
+            delayed: &self.delayed,
+            mem0: &self.mem,
+            window_delay: &self.dde.window_delay,
+        };
+        self.tape
+            .step(&self.dde.expr, &self.dde.rhs, &mut self.x, &inp);
+    }
+
+    /// The step the last two coefficients allow (h = 0.9 (tol/|c_k|)^{1/k}), capped.
+    fn step_from_coefficients(&self, cap: f64, t_end: f64) -> f64 {
+        let order = self.order;
+        let mut hn = f64::INFINITY;
+        for xi in &self.x {
+            let scale = 1.0 + xi[0].abs();
+            for kk in [order - 1, order] {
+                let c = xi[kk].abs();
+                if c > 0.0 {
+                    hn = hn.min(0.9 * (self.tol * scale / c).powf(1.0 / kk as f64));
+                }
+            }
+        }
+        if !hn.is_finite() {
+            hn = self.h_cap.min(t_end);
+        }
+        hn.min(self.h_cap).min(cap)
+    }
+
+    /// Expands at t and chooses the step: the coefficients depend on the delayed jets for
+    /// some h, so the previous step is the expansion window, re-checked up to three times.
+    fn choose_step(&mut self, t: f64, h_prev: f64, t_next_bp: f64, t_end: f64) -> f64 {
+        let mut h = h_prev.min(t_next_bp - t).min(self.h_cap);
+        for attempt in 0..3 {
+            self.expand(t, h);
+            let hn = self.step_from_coefficients(t_next_bp - t, t_end);
+            if hn >= 0.7 * h || attempt == 2 {
+                return hn.min(h * 2.0).max(h.min(hn));
+            }
+            h = hn;
+        }
+        h
+    }
+
+    /// Memory at t1: M += ∫_t^{t1} x − ∫_{t−w}^{t1−w} x (recomputed every 512 steps).
+    fn advance_memory(&mut self, k: usize, t: f64, t1: f64) {
+        let past = Past {
+            hist: self.hist,
+            steps: &self.steps,
+        };
+        for (mw, &win) in self.mem.iter_mut().zip(&self.windows) {
+            for (i, m) in mw.iter_mut().enumerate() {
+                if k % 512 == 511 {
+                    *m = past.integral(i, t1 - win, t1);
+                } else {
+                    *m += past.integral(i, t, t1) - past.integral(i, t - win, t1 - win);
+                }
+            }
+        }
+    }
+}
+
+/// The coefficients `x` (unscaled) scaled to a step of `h`: c_k h^k.
+fn scaled(x: &[Vec<f64>], h: f64) -> Vec<Vec<f64>> {
+    let mut c = x.to_vec();
+    for ci in c.iter_mut() {
+        let mut f = 1.0;
+        for v in ci.iter_mut() {
+            *v *= f;
+            f *= h;
+        }
+    }
+    c
+}
+
 /// Integrates `dde` (any positive delays) from the history to `t_end`, reporting each step.
 pub fn integrate_adaptive(
     dde: &Dde,
@@ -206,8 +347,7 @@ pub fn integrate_adaptive(
     opts: &AdaptiveOptions,
     observer: &mut dyn FnMut(&StepJet) -> bool,
 ) -> Result<RunStats, SimError> {
-    let n = dde.n;
-    hist.check_agents(n)?;
+    hist.check_agents(dde.n)?;
     check_t_end(t_end)?;
     if opts.tol.is_nan() || opts.tol <= 0.0 || opts.order < 4 || opts.order > 40 {
         return Err(SimError::BadOption(
@@ -215,145 +355,56 @@ pub fn integrate_adaptive(
         ));
     }
     let order = opts.order;
-    let delays: Vec<f64> = dde.delays.iter().map(|d| d.mid).collect();
-    let dmin = delays.iter().cloned().fold(f64::INFINITY, f64::min);
-    let dmax = delays.iter().cloned().fold(0.0, f64::max);
+    let mut st = AdaptiveState::new(dde, hist, opts);
+    let dmin = st.delays.iter().cloned().fold(f64::INFINITY, f64::min);
+    let dmax = st.delays.iter().cloned().fold(0.0, f64::max);
     let neutral = dde.expr.nodes.iter().any(|nd| matches!(nd, Node::Deriv(_)));
     let levels = if neutral { usize::MAX } else { order + 2 };
-    let bps = if delays.is_empty() {
+    let bps = if st.delays.is_empty() {
         vec![]
     } else {
-        breakpoints(&delays, t_end, levels)
+        breakpoints(&st.delays, t_end, levels)
     };
-    let h_cap = opts.h_max.unwrap_or(f64::INFINITY).min(dmin);
-    let mut steps: VecDeque<Stored> = VecDeque::new();
-    let mut tape = Tape::<f64>::new(&dde.expr, order);
-    let mut x = vec![vec![0.0; order + 1]; n];
-    for (i, xi) in x.iter_mut().enumerate() {
-        xi[0] = hist.value(i, 0.0);
-    }
-    let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
-    let mut mem: Vec<Vec<f64>> = {
-        let past = Past {
-            hist,
-            steps: &steps,
-        };
-        windows
-            .iter()
-            .map(|&w| (0..n).map(|i| past.integral(i, -w, 0.0)).collect())
-            .collect()
-    };
-    let mut delayed = vec![vec![vec![0.0; order + 2]; n]; delays.len()];
-    let mut t = 0.0f64;
-    let mut k = 0usize;
-    let mut bi = 0usize;
-    let mut h_prev = h_cap.min(1e-3 * (1.0 + dmin));
+    let (mut t, mut k, mut bi) = (0.0f64, 0usize, 0usize);
+    let mut h_prev = st.h_cap.min(1e-3 * (1.0 + dmin));
     let mut degree_sum = 0usize;
     while t < t_end * (1.0 - 1e-14) {
         while bi < bps.len() && bps[bi] <= t * (1.0 + 1e-13) + 1e-300 {
             bi += 1;
         }
         let t_next_bp = bps.get(bi).cloned().unwrap_or(f64::INFINITY).min(t_end);
-        // the step size depends on the coefficients, which need the delayed jets for some h;
-        // use the previous step size as the expansion window, then re-check
-        let mut h = h_prev.min(t_next_bp - t).min(h_cap);
-        for _attempt in 0..3 {
-            {
-                let past = Past {
-                    hist,
-                    steps: &steps,
-                };
-                for (dl, &tau) in delayed.iter_mut().zip(&delays) {
-                    for (i, di) in dl.iter_mut().enumerate() {
-                        past.jet(i, t - tau, h, order, di);
-                    }
-                }
-            }
-            let inp = Inputs {
-                delayed: &delayed,
-                mem0: &mem,
-                window_delay: &dde.window_delay,
-            };
-            tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
-            // step from the last two coefficients (unscaled)
-            let mut hn = f64::INFINITY;
-            for xi in &x {
-                let scale = 1.0 + xi[0].abs();
-                for kk in [order - 1, order] {
-                    let c = xi[kk].abs();
-                    if c > 0.0 {
-                        hn = hn.min(0.9 * (opts.tol * scale / c).powf(1.0 / kk as f64));
-                    }
-                }
-            }
-            if !hn.is_finite() {
-                hn = h_cap.min(t_end);
-            }
-            let hn = hn.min(h_cap).min(t_next_bp - t);
-            if hn >= 0.7 * h || _attempt == 2 {
-                h = hn.min(h * 2.0).max(h.min(hn));
-                break;
-            }
-            h = hn;
-        }
-        if h.is_nan() || h <= 0.0 || x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
+        let h = st.choose_step(t, h_prev, t_next_bp, t_end);
+        if h.is_nan() || h <= 0.0 || st.x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
             return Err(SimError::Failed(format!(
                 "the adaptive path failed at t = {t} (step {h:e})"
             )));
         }
         let snap = (t_next_bp - (t + h)).abs() <= 1e-12 * (1.0 + t.abs());
         let h = if snap { t_next_bp - t } else { h };
-        // scaled coefficients
-        let mut c = x.clone();
-        for ci in c.iter_mut() {
-            let mut f = 1.0;
-            for v in ci.iter_mut() {
-                *v *= f;
-                f *= h;
-            }
-        }
+        let c = scaled(&st.x, h);
         let t1 = if snap { t_next_bp } else { t + h };
-        steps.push_back(Stored { t0: t, h, c });
-        {
-            let jet_store = steps.back().unwrap();
-            let jet = StepJet {
-                index: k,
-                t0: t,
+        let jet = StepJet {
+            index: k,
+            t0: t,
+            h,
+            coeffs: &c,
+        };
+        if !observer(&jet) {
+            return Ok(RunStats {
+                steps: k + 1,
                 h,
-                coeffs: &jet_store.c,
-            };
-            if !observer(&jet) {
-                return Ok(RunStats {
-                    steps: k + 1,
-                    h,
-                    order,
-                    mean_degree: order as f64,
-                });
-            }
+                order,
+                mean_degree: order as f64,
+            });
         }
-        // memory at t1: M += ∫_t^{t1} x − ∫_{t−w}^{t1−w} x
-        {
-            let past = Past {
-                hist,
-                steps: &steps,
-            };
-            for (mw, &win) in mem.iter_mut().zip(&windows) {
-                for (i, m) in mw.iter_mut().enumerate() {
-                    if k % 512 == 511 {
-                        *m = past.integral(i, t1 - win, t1);
-                    } else {
-                        *m += past.integral(i, t, t1) - past.integral(i, t - win, t1 - win);
-                    }
-                }
-            }
+        for (xi, ci) in st.x.iter_mut().zip(&c) {
+            xi[0] = ci.iter().sum();
         }
-        let last = steps.back().unwrap();
-        for (i, xi) in x.iter_mut().enumerate() {
-            xi[0] = last.c[i].iter().sum();
-        }
+        st.steps.push_back(Stored { t0: t, h, c });
+        st.advance_memory(k, t, t1);
         // drop steps older than the largest delay (keep a margin of one step)
-        while steps.len() > 2 && steps[1].t0 + steps[1].h < t1 - dmax - h {
-            steps.pop_front();
+        while st.steps.len() > 2 && st.steps[1].t0 + st.steps[1].h < t1 - dmax - h {
+            st.steps.pop_front();
         }
         degree_sum += order;
         h_prev = h;

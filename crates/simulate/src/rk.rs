@@ -122,6 +122,164 @@ fn value_deriv(past: &Past, i: usize, s: f64) -> [f64; 2] {
     [v, dv / st.h]
 }
 
+/// The right-hand side of the extended system y = (x, m_0, m_1, …): x' from the tape with the
+/// delayed values and derivatives read from the past, and m_w' = x − x(t − w) for each
+/// memory window (scratch buffers kept between calls).
+struct RkRhs<'a> {
+    dde: &'a Dde,
+    hist: &'a History,
+    delays: Vec<f64>,
+    tape: Tape<f64>,
+    xs: Vec<Vec<f64>>,
+    dl: Vec<Vec<[f64; 2]>>,
+    memv: Vec<Vec<f64>>,
+}
+
+impl<'a> RkRhs<'a> {
+    fn new(dde: &'a Dde, hist: &'a History) -> Self {
+        let n = dde.n;
+        let delays: Vec<f64> = dde.delays.iter().map(|d| d.mid).collect();
+        RkRhs {
+            dde,
+            hist,
+            tape: Tape::<f64>::new(&dde.expr, 1),
+            xs: vec![vec![0.0; 2]; n],
+            dl: vec![vec![[0.0; 2]; n]; delays.len()],
+            memv: vec![vec![0.0; n]; dde.windows.len()],
+            delays,
+        }
+    }
+
+    /// `out` = y'(t) given the accepted steps so far.
+    fn eval(&mut self, t: f64, y: &[f64], steps: &VecDeque<Stored>, out: &mut [f64]) {
+        let n = self.dde.n;
+        let nw = self.memv.len();
+        let past = Past {
+            hist: self.hist,
+            steps,
+        };
+        for (dd, &tau) in self.dl.iter_mut().zip(&self.delays) {
+            for (i, v) in dd.iter_mut().enumerate() {
+                *v = value_deriv(&past, i, t - tau);
+            }
+        }
+        for (w, mw) in self.memv.iter_mut().enumerate() {
+            mw.copy_from_slice(&y[n + w * n..n + (w + 1) * n]);
+        }
+        for (xi, yi) in self.xs.iter_mut().zip(y) {
+            xi[0] = *yi;
+        }
+        let inp = Inputs {
+            delayed: &self.dl,
+            mem: &self.memv,
+            window_delay: &self.dde.window_delay,
+        };
+        self.tape
+            .step(&self.dde.expr, &self.dde.rhs, &mut self.xs, &inp);
+        for i in 0..n {
+            out[i] = self.xs[i][1];
+        }
+        for w in 0..nw {
+            let d = self.dde.window_delay[w];
+            for i in 0..n {
+                out[n + w * n + i] = y[i] - self.dl[d][i][0];
+            }
+        }
+    }
+}
+
+/// The Runge–Kutta state: time, extended state, stages `k[0..7]` (k[0] = y'(t)), scratch
+/// vectors and the accepted steps (dense output) still within the largest delay.
+struct RkState {
+    t: f64,
+    y: Vec<f64>,
+    k: Vec<Vec<f64>>,
+    ytmp: Vec<f64>,
+    y5: Vec<f64>,
+    steps: VecDeque<Stored>,
+}
+
+impl RkState {
+    /// Stages 1..6 of a step of size `hh` from (t, y); `y5` the fifth-order solution.
+    fn stages(&mut self, rhs: &mut RkRhs, hh: f64) {
+        let dim = self.y.len();
+        for s in 1..7 {
+            for j in 0..dim {
+                let mut acc = self.y[j];
+                for (q, aq) in A[s].iter().enumerate().take(s) {
+                    acc += hh * aq * self.k[q][j];
+                }
+                self.ytmp[j] = acc;
+            }
+            let (_, tail) = self.k.split_at_mut(s);
+            rhs.eval(self.t + C[s] * hh, &self.ytmp, &self.steps, &mut tail[0]);
+            if s == 6 {
+                self.y5.copy_from_slice(&self.ytmp);
+            }
+        }
+    }
+
+    /// The embedded error estimate of the last stages (RMS of the scaled componentwise errors).
+    fn error(&self, opts: &RkOptions, hh: f64) -> f64 {
+        let dim = self.y.len();
+        let mut err = 0.0;
+        for j in 0..dim {
+            let mut e = 0.0;
+            for (q, eq) in E.iter().enumerate() {
+                e += eq * self.k[q][j];
+            }
+            let sc = opts.atol + opts.rtol * self.y[j].abs().max(self.y5[j].abs());
+            err += (hh * e / sc).powi(2);
+        }
+        (err / dim as f64).sqrt()
+    }
+
+    /// Dense output of the agents on the step: y(θ) = p0 + p1 θ + p2 θ² + p3 θ³ + p4 θ⁴.
+    fn dense_output(&self, n: usize, hh: f64) -> Vec<Vec<f64>> {
+        let (y, y5, k) = (&self.y, &self.y5, &self.k);
+        (0..n)
+            .map(|i| {
+                let ydiff = y5[i] - y[i];
+                let bspl = hh * k[0][i] - ydiff;
+                let r4 = ydiff - hh * k[6][i] - bspl;
+                let mut r5 = 0.0;
+                for (q, dq) in D.iter().enumerate() {
+                    r5 += dq * k[q][i];
+                }
+                let r5 = hh * r5;
+                vec![y[i], ydiff + bspl, r4 + r5 - bspl, -r4 - 2.0 * r5, r5]
+            })
+            .collect()
+    }
+}
+
+/// Ok when the options and t_end are usable by the RK path.
+fn check_rk(t_end: f64, opts: &RkOptions) -> Result<(), SimError> {
+    if !(t_end >= 0.0 && t_end.is_finite())
+        || opts.rtol.is_nan()
+        || opts.rtol <= 0.0
+        || opts.atol.is_nan()
+        || opts.atol < 0.0
+    {
+        return Err(SimError::BadOption(
+            "RK path: t-end >= 0, rtol > 0, atol >= 0 needed".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// The initial state: x(0) and each memory window's history integral ∫_{−w}^0 x.
+fn initial_state(hist: &History, windows: &[f64], n: usize, steps: &VecDeque<Stored>) -> Vec<f64> {
+    let mut y: Vec<f64> = (0..n).map(|i| hist.value(i, 0.0)).collect();
+    let past = Past { hist, steps };
+    for &w in windows {
+        for i in 0..n {
+            y.push(past.integral(i, -w, 0.0));
+        }
+    }
+    y
+}
+
 /// Integrates `dde` (any positive delays) with Dormand–Prince 5(4), reporting each accepted
 /// step as its quartic dense-output polynomial.
 pub fn integrate_rk(
@@ -133,191 +291,97 @@ pub fn integrate_rk(
 ) -> Result<RunStats, SimError> {
     let n = dde.n;
     hist.check_agents(n)?;
-    if !(t_end >= 0.0 && t_end.is_finite())
-        || opts.rtol.is_nan()
-        || opts.rtol <= 0.0
-        || opts.atol.is_nan()
-        || opts.atol < 0.0
-    {
-        return Err(SimError::BadOption(
-            "RK path: t-end >= 0, rtol > 0, atol >= 0 needed".into(),
-        ));
-    }
-    let delays: Vec<f64> = dde.delays.iter().map(|d| d.mid).collect();
+    check_rk(t_end, opts)?;
+    let mut rhs = RkRhs::new(dde, hist);
     let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
-    let dmin = delays.iter().cloned().fold(f64::INFINITY, f64::min);
-    let dmax = delays.iter().cloned().fold(0.0, f64::max);
+    let dmin = rhs.delays.iter().cloned().fold(f64::INFINITY, f64::min);
+    let dmax = rhs.delays.iter().cloned().fold(0.0, f64::max);
     let neutral = dde.expr.nodes.iter().any(|nd| matches!(nd, Node::Deriv(_)));
-    let bps = if delays.is_empty() {
+    let bps = if rhs.delays.is_empty() {
         vec![]
     } else {
-        breakpoints(&delays, t_end, if neutral { usize::MAX } else { 8 })
+        breakpoints(&rhs.delays, t_end, if neutral { usize::MAX } else { 8 })
     };
     let h_cap = opts.h_max.unwrap_or(f64::INFINITY).min(dmin);
-    let nw = windows.len();
-    let dim = n + nw * n;
-    let mut steps: VecDeque<Stored> = VecDeque::new();
-    let mut tape = Tape::<f64>::new(&dde.expr, 1);
-    let mut xs = vec![vec![0.0; 2]; n];
-    let mut dl = vec![vec![[0.0; 2]; n]; delays.len()];
-    let mut memv = vec![vec![0.0; n]; nw];
-    // state y = (x, m_0, m_1, …)
-    let mut y: Vec<f64> = (0..n).map(|i| hist.value(i, 0.0)).collect();
-    {
-        let past = Past {
-            hist,
-            steps: &steps,
-        };
-        for &w in &windows {
-            for i in 0..n {
-                y.push(past.integral(i, -w, 0.0));
-            }
-        }
-    }
-    let mut rhs = |t: f64, y: &[f64], steps: &VecDeque<Stored>, out: &mut [f64]| {
-        let past = Past { hist, steps };
-        for (dd, &tau) in dl.iter_mut().zip(&delays) {
-            for (i, v) in dd.iter_mut().enumerate() {
-                *v = value_deriv(&past, i, t - tau);
-            }
-        }
-        for (w, mw) in memv.iter_mut().enumerate() {
-            mw.copy_from_slice(&y[n + w * n..n + (w + 1) * n]);
-        }
-        for (xi, yi) in xs.iter_mut().zip(y) {
-            xi[0] = *yi;
-        }
-        let inp = Inputs {
-            delayed: &dl,
-            mem: &memv,
-            window_delay: &dde.window_delay,
-        };
-        tape.step(&dde.expr, &dde.rhs, &mut xs, &inp);
-        for i in 0..n {
-            out[i] = xs[i][1];
-        }
-        for w in 0..nw {
-            let d = dde.window_delay[w];
-            for i in 0..n {
-                out[n + w * n + i] = y[i] - dl[d][i][0];
-            }
-        }
+    let dim = n + windows.len() * n;
+    let steps = VecDeque::new();
+    let y = initial_state(hist, &windows, n, &steps);
+    let mut st = RkState {
+        t: 0.0,
+        y,
+        k: vec![vec![0.0; dim]; 7],
+        ytmp: vec![0.0; dim],
+        y5: vec![0.0; dim],
+        steps,
     };
-    let mut k = vec![vec![0.0; dim]; 7];
-    let mut t = 0.0f64;
-    rhs(t, &y, &steps, &mut k[0]);
+    rhs.eval(st.t, &st.y, &st.steps, &mut st.k[0]);
     let mut h = {
-        let f = k[0].iter().map(|v| v.abs()).fold(0.0, f64::max);
-        (0.01 * (1.0 + y.iter().map(|v| v.abs()).fold(0.0, f64::max)) / f.max(1e-12))
+        let f = st.k[0].iter().map(|v| v.abs()).fold(0.0, f64::max);
+        (0.01 * (1.0 + st.y.iter().map(|v| v.abs()).fold(0.0, f64::max)) / f.max(1e-12))
             .min(h_cap)
             .min(0.1)
     };
-    let mut bi = 0usize;
-    let mut accepted = 0usize;
-    let mut ytmp = vec![0.0; dim];
-    let mut y5 = vec![0.0; dim];
-    let mut guard = 0usize;
-    while t < t_end * (1.0 - 1e-14) {
+    let (mut bi, mut accepted, mut guard) = (0usize, 0usize, 0usize);
+    let stats = |steps: usize, h: f64| RunStats {
+        steps,
+        h,
+        order: 5,
+        mean_degree: 4.0,
+    };
+    while st.t < t_end * (1.0 - 1e-14) {
         guard += 1;
         if guard > 50_000_000 {
             return Err(SimError::Failed("RK path: too many steps".into()));
         }
+        let t = st.t;
         while bi < bps.len() && bps[bi] <= t * (1.0 + 1e-13) + 1e-300 {
             bi += 1;
         }
         let t_bp = bps.get(bi).cloned().unwrap_or(f64::INFINITY).min(t_end);
         let hh = h.min(h_cap).min(t_bp - t);
-        for s in 1..7 {
-            for j in 0..dim {
-                let mut acc = y[j];
-                for (q, aq) in A[s].iter().enumerate().take(s) {
-                    acc += hh * aq * k[q][j];
-                }
-                ytmp[j] = acc;
-            }
-            let (head, tail) = k.split_at_mut(s);
-            let _ = head;
-            rhs(t + C[s] * hh, &ytmp, &steps, &mut tail[0]);
-            if s == 6 {
-                y5.copy_from_slice(&ytmp);
-            }
-        }
-        // error estimate
-        let mut err = 0.0;
-        for j in 0..dim {
-            let mut e = 0.0;
-            for (q, eq) in E.iter().enumerate() {
-                e += eq * k[q][j];
-            }
-            let sc = opts.atol + opts.rtol * y[j].abs().max(y5[j].abs());
-            err += (hh * e / sc).powi(2);
-        }
-        let err = (err / dim as f64).sqrt();
+        st.stages(&mut rhs, hh);
+        let err = st.error(opts, hh);
         if !err.is_finite() {
             return Err(SimError::Failed(format!("the RK path failed at t = {t}")));
         }
         let fac = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
-        if err <= 1.0 {
-            // dense output: y(θ) = p0 + p1 θ + p2 θ² + p3 θ³ + p4 θ⁴ for the agents
-            let mut c = vec![vec![0.0; 5]; n];
-            for i in 0..n {
-                let ydiff = y5[i] - y[i];
-                let bspl = hh * k[0][i] - ydiff;
-                let r4 = ydiff - hh * k[6][i] - bspl;
-                let mut r5 = 0.0;
-                for (q, dq) in D.iter().enumerate() {
-                    r5 += dq * k[q][i];
-                }
-                let r5 = hh * r5;
-                c[i] = vec![y[i], ydiff + bspl, r4 + r5 - bspl, -r4 - 2.0 * r5, r5];
-            }
-            let t1 = if (t_bp - (t + hh)).abs() <= 1e-12 * (1.0 + t.abs()) {
-                t_bp
-            } else {
-                t + hh
-            };
-            steps.push_back(Stored {
-                t0: t,
-                h: t1 - t,
-                c,
-            });
-            {
-                let st = steps.back().unwrap();
-                if !observer(&StepJet {
-                    index: accepted,
-                    t0: t,
-                    h: st.h,
-                    coeffs: &st.c,
-                }) {
-                    return Ok(RunStats {
-                        steps: accepted + 1,
-                        h: hh,
-                        order: 5,
-                        mean_degree: 4.0,
-                    });
-                }
-            }
-            y.copy_from_slice(&y5);
-            let k6 = k[6].clone();
-            k[0].copy_from_slice(&k6);
-            t = t1;
-            accepted += 1;
-            while steps.len() > 2 && steps[1].t0 + steps[1].h < t - dmax - hh {
-                steps.pop_front();
-            }
-            // after a breaking point the derivative may jump: re-evaluate instead of FSAL
-            if t == t_bp {
-                rhs(t, &y, &steps, &mut k[0]);
-            }
-            h = hh * fac;
-        } else {
+        if err > 1.0 {
             h = hh * fac.min(1.0);
+            continue;
         }
+        let c = st.dense_output(n, hh);
+        let t1 = if (t_bp - (t + hh)).abs() <= 1e-12 * (1.0 + t.abs()) {
+            t_bp
+        } else {
+            t + hh
+        };
+        let jet = StepJet {
+            index: accepted,
+            t0: t,
+            h: t1 - t,
+            coeffs: &c,
+        };
+        if !observer(&jet) {
+            return Ok(stats(accepted + 1, hh));
+        }
+        st.steps.push_back(Stored {
+            t0: t,
+            h: t1 - t,
+            c,
+        });
+        st.y.copy_from_slice(&st.y5);
+        let k6 = st.k[6].clone();
+        st.k[0].copy_from_slice(&k6);
+        st.t = t1;
+        accepted += 1;
+        while st.steps.len() > 2 && st.steps[1].t0 + st.steps[1].h < t1 - dmax - hh {
+            st.steps.pop_front();
+        }
+        // after a breaking point the derivative may jump: re-evaluate instead of FSAL
+        if t1 == t_bp {
+            rhs.eval(t1, &st.y, &st.steps, &mut st.k[0]);
+        }
+        h = hh * fac;
     }
-    Ok(RunStats {
-        steps: accepted,
-        h,
-        order: 5,
-        mean_degree: 4.0,
-    })
+    Ok(stats(accepted, h))
 }

@@ -233,6 +233,122 @@ pub(crate) fn check_t_end(t_end: f64) -> Result<(), SimError> {
     Ok(())
 }
 
+/// The fast integrator's stored past: step k (k ≥ −pmax) lives in slot (k + pmax) mod
+/// (pmax + 1), `ring[slot][i]` its polynomial and `integ[slot][i]` its exact segment integral;
+/// `mem[w][i]` the memory integral of window w at the current grid point.
+struct GridPast {
+    h: f64,
+    pmax: usize,
+    wlags: Vec<usize>,
+    ring: Vec<Vec<Vec<f64>>>,
+    integ: Vec<Vec<f64>>,
+    mem: Vec<Vec<f64>>,
+}
+
+impl GridPast {
+    /// The history's steps on the grid (Taylor jets of degree `order`) and the memory at 0.
+    fn new(dde: &Dde, hist: &History, grid: &Grid, order: usize) -> GridPast {
+        let (n, h) = (dde.n, grid.h);
+        let pmax = grid.lags.iter().cloned().max().unwrap_or(0);
+        let len = pmax + 1;
+        let mut past = GridPast {
+            h,
+            pmax,
+            wlags: dde.window_delay.iter().map(|&d| grid.lags[d]).collect(),
+            ring: vec![vec![vec![0.0; order + 1]; n]; len],
+            integ: vec![vec![0.0; n]; len],
+            mem: vec![],
+        };
+        for j in -(pmax as i64)..0 {
+            let s = past.slot(j);
+            for i in 0..n {
+                past.ring[s][i] = hist.jet(i, j as f64 * h, h, order);
+                past.integ[s][i] = seg_integral(&past.ring[s][i], h);
+            }
+        }
+        past.mem = past
+            .wlags
+            .iter()
+            .map(|&p| (0..n).map(|i| past.resum(0, p, i)).collect())
+            .collect();
+        past
+    }
+
+    fn slot(&self, k: i64) -> usize {
+        let len = self.pmax as i64 + 1;
+        ((k + self.pmax as i64).rem_euclid(len)) as usize
+    }
+
+    /// Σ_{m=1}^{p} I_{k−m}: the memory integral of a window of p steps at grid point k.
+    fn resum(&self, k: i64, p: usize, i: usize) -> f64 {
+        (1..=p as i64)
+            .map(|m| self.integ[self.slot(k - m)][i])
+            .sum()
+    }
+
+    /// Stores step k's polynomials `x` and advances the memory integrals to t_{k+1}
+    /// (M(t_{k+1}) = M(t_k) + I_k − I_{k−p}, resummed exactly every p steps); returns the slot.
+    fn store(&mut self, k: usize, x: &[Vec<f64>]) -> usize {
+        let ki = k as i64;
+        let s = self.slot(ki);
+        for (i, xi) in x.iter().enumerate() {
+            let ik = seg_integral(xi, self.h);
+            for w in 0..self.wlags.len() {
+                let old = self.integ[self.slot(ki - self.wlags[w] as i64)][i];
+                self.mem[w][i] += ik - old;
+            }
+            self.ring[s][i].copy_from_slice(xi);
+            self.integ[s][i] = ik;
+        }
+        for w in 0..self.wlags.len() {
+            let p = self.wlags[w];
+            if (k + 1) % p.max(1) == 0 {
+                for i in 0..self.mem[w].len() {
+                    self.mem[w][i] = self.resum(ki + 1, p, i);
+                }
+            }
+        }
+        s
+    }
+}
+
+/// The Taylor coefficients of step k into `x` (x[i][0] set), the delayed inputs from the
+/// stored steps k − p_d; returns the degree reached (variable order with `tol`).
+fn grid_step(
+    dde: &Dde,
+    past: &GridPast,
+    lags: &[usize],
+    k: usize,
+    (tape, tol): (&mut Tape<f64>, Option<f64>),
+    x: &mut [Vec<f64>],
+) -> usize {
+    let slots: Vec<usize> = lags
+        .iter()
+        .map(|&p| past.slot(k as i64 - p as i64))
+        .collect();
+    let inp = Inputs {
+        ring: &past.ring,
+        slots: &slots,
+        mem0: &past.mem,
+        window_delay: &dde.window_delay,
+        h: past.h,
+    };
+    match tol {
+        None => {
+            tape.step(&dde.expr, &dde.rhs, x, &inp);
+            0
+        }
+        Some(tol) => {
+            let stop = |x: &[Vec<f64>], k: usize| {
+                k >= 4
+                    && x.iter()
+                        .all(|xi| xi[k].abs() + xi[k - 1].abs() <= tol * (1.0 + xi[0].abs()))
+            };
+            tape.step_until(&dde.expr, &dde.rhs, x, &inp, &stop)
+        }
+    }
+}
+
 /// Integrates `dde` from the history on [−τmax, 0] to `t_end`, calling `observer` after each
 /// step (return false to stop early). Floating point: no enclosure is claimed.
 pub fn integrate(
@@ -254,27 +370,7 @@ pub fn integrate(
     let order = opts.order;
     let grid = Grid::new(&dde.delays, opts.step.unwrap_or_else(|| default_step(dde)))?;
     let h = grid.h;
-    let pmax = grid.lags.iter().cloned().max().unwrap_or(0);
-    let len = pmax + 1;
-    // ring[slot][i][k]; step k (k ≥ −pmax) lives in slot (k + pmax) mod len
-    let mut ring = vec![vec![vec![0.0; order + 1]; n]; len];
-    let mut integ = vec![vec![0.0; n]; len];
-    let slot = |k: i64| ((k + pmax as i64).rem_euclid(len as i64)) as usize;
-    for j in -(pmax as i64)..0 {
-        let s = slot(j);
-        for i in 0..n {
-            ring[s][i] = hist.jet(i, j as f64 * h, h, order);
-            integ[s][i] = seg_integral(&ring[s][i], h);
-        }
-    }
-    let wlags: Vec<usize> = dde.window_delay.iter().map(|&d| grid.lags[d]).collect();
-    let resum = |integ: &Vec<Vec<f64>>, k: i64, p: usize, i: usize| -> f64 {
-        (1..=p as i64).map(|m| integ[slot(k - m)][i]).sum()
-    };
-    let mut mem: Vec<Vec<f64>> = wlags
-        .iter()
-        .map(|&p| (0..n).map(|i| resum(&integ, 0, p, i)).collect())
-        .collect();
+    let mut past = GridPast::new(dde, hist, &grid, order);
     let mut tape = Tape::<f64>::new(&dde.expr, order);
     let mut x = vec![vec![0.0; order + 1]; n];
     for (i, xi) in x.iter_mut().enumerate() {
@@ -285,93 +381,40 @@ pub fn integrate(
     } else {
         (t_end / h * (1.0 - 1e-13)).ceil() as usize
     };
-    let mut slots = vec![0usize; grid.lags.len()];
     let mut degree_sum = 0usize;
+    let stats = |steps: usize, degree_sum: usize| RunStats {
+        steps,
+        h,
+        order,
+        mean_degree: if opts.tol.is_some() && steps > 0 {
+            degree_sum as f64 / steps as f64
+        } else {
+            order as f64
+        },
+    };
     for k in 0..nsteps {
-        let ki = k as i64;
-        for (d, &p) in grid.lags.iter().enumerate() {
-            slots[d] = slot(ki - p as i64);
-        }
-        {
-            let inp = Inputs {
-                ring: &ring,
-                slots: &slots,
-                mem0: &mem,
-                window_delay: &dde.window_delay,
-                h,
-            };
-            match opts.tol {
-                None => {
-                    tape.step(&dde.expr, &dde.rhs, &mut x, &inp);
-                }
-                Some(tol) => {
-                    let stop = |x: &[Vec<f64>], k: usize| {
-                        k >= 4
-                            && x.iter().all(|xi| {
-                                xi[k].abs() + xi[k - 1].abs() <= tol * (1.0 + xi[0].abs())
-                            })
-                    };
-                    degree_sum += tape.step_until(&dde.expr, &dde.rhs, &mut x, &inp, &stop);
-                }
-            }
-        }
+        degree_sum += grid_step(dde, &past, &grid.lags, k, (&mut tape, opts.tol), &mut x);
         if x.iter().any(|xi| xi.iter().any(|c| !c.is_finite())) {
             return Err(SimError::Failed(format!(
                 "the solution is not finite at t = {}",
                 k as f64 * h
             )));
         }
-        let s = slot(ki);
-        for i in 0..n {
-            let ik = seg_integral(&x[i], h);
-            for (w, &p) in wlags.iter().enumerate() {
-                // M(t_{k+1}) = M(t_k) + I_k − I_{k−p}; resummed exactly every p steps
-                mem[w][i] += ik - integ[slot(ki - p as i64)][i];
-            }
-            ring[s][i].copy_from_slice(&x[i]);
-            integ[s][i] = ik;
-        }
-        for (w, &p) in wlags.iter().enumerate() {
-            if (k + 1) % p.max(1) == 0 {
-                for (i, m) in mem[w].iter_mut().enumerate() {
-                    *m = resum(&integ, ki + 1, p, i);
-                }
-            }
-        }
+        let s = past.store(k, &x);
         let jet = StepJet {
             index: k,
             t0: k as f64 * h,
             h,
-            coeffs: &ring[s],
+            coeffs: &past.ring[s],
         };
         if !observer(&jet) {
-            let md = if opts.tol.is_some() {
-                degree_sum as f64 / (k + 1) as f64
-            } else {
-                order as f64
-            };
-            return Ok(RunStats {
-                steps: k + 1,
-                h,
-                order,
-                mean_degree: md,
-            });
+            return Ok(stats(k + 1, degree_sum));
         }
         for i in 0..n {
-            x[i][0] = horner(&ring[s][i], 1.0);
+            x[i][0] = horner(&past.ring[s][i], 1.0);
         }
     }
-    let md = if opts.tol.is_some() && nsteps > 0 {
-        degree_sum as f64 / nsteps as f64
-    } else {
-        order as f64
-    };
-    Ok(RunStats {
-        steps: nsteps,
-        h,
-        order,
-        mean_degree: md,
-    })
+    Ok(stats(nsteps, degree_sum))
 }
 
 /// A solution sampled at output times.
