@@ -269,24 +269,24 @@ pub struct SimulateArgs {
     pub model: Option<PathBuf>,
     #[arg(long)]
     pub alpha: String,
-    #[arg(long)]
-    pub t_end: String,
+    #[arg(long, value_parser = simulate::number_arg)]
+    pub t_end: f64,
     /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns. Works with every
     /// history and perturbation (wave:/pattern: modes enter as c cos(βt) + d sin(βt) functions).
     #[arg(long)]
     pub verified: bool,
     /// Taylor order K of the verified steps, 1..=40 (default 8; remainder of order K+1).
-    #[arg(long = "order", requires = "verified")]
-    pub order: Option<String>,
+    #[arg(long = "order", requires = "verified", value_parser = simulate::order_arg)]
+    pub order: Option<usize>,
     /// Largest Taylor order K_max of the verified steps, up to 40 (default 16, or --order if
     /// larger): a retarded system's solution gains one order of smoothness per delay, and the
     /// steps' order rises with it from --order to K_max (neutral terms keep it at --order).
-    #[arg(long = "max-order", requires = "verified")]
-    pub max_order: Option<String>,
+    #[arg(long = "max-order", requires = "verified", value_parser = simulate::max_order_arg)]
+    pub max_order: Option<usize>,
     /// Bound N on the live noise symbols of the verified affine forms, at least the number of
     /// agents (default 24 per agent); more symbols, less wrapping, slower steps.
-    #[arg(long = "symbols", requires = "verified")]
-    pub symbols: Option<String>,
+    #[arg(long = "symbols", requires = "verified", value_parser = simulate::symbols_arg)]
+    pub symbols: Option<usize>,
     /// const:X, const:X1,...,Xn or fn:EXPR (of t, agent i from 0, n, pi; + - * / ^k, sin cos
     /// exp tanh), e.g. fn:0.1*sin(2*t)+0.01*i; default: the model's [history] x, else const:0
     #[arg(long, allow_hyphen_values = true)]
@@ -298,14 +298,14 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub perturb: Option<String>,
     /// Step target (fast: largest h <= H dividing every delay; verified: exactly H).
-    #[arg(long)]
-    pub step: Option<String>,
+    #[arg(long, value_parser = simulate::number_arg)]
+    pub step: Option<f64>,
     /// Truncation tolerance: variable Taylor order on the grid, step control on the adaptive path.
-    #[arg(long)]
-    pub tol: Option<String>,
+    #[arg(long, value_parser = simulate::number_arg)]
+    pub tol: Option<f64>,
     /// Output spacing (default t-end/1000); the row for t-end is always written.
-    #[arg(long)]
-    pub dt: Option<String>,
+    #[arg(long, value_parser = simulate::number_arg)]
+    pub dt: Option<f64>,
     /// CSV file (standard output when left out).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -317,8 +317,8 @@ pub struct SimulateArgs {
     pub phase: Option<String>,
     /// grid (fixed-grid Taylor), adaptive (variable-step Taylor) or rk (Dormand–Prince 5(4));
     /// default: grid when the delays are commensurate, adaptive otherwise.
-    #[arg(long)]
-    pub method: Option<String>,
+    #[arg(long, value_enum)]
+    pub method: Option<simulate::MethodArg>,
 }
 
 /// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).

@@ -8,12 +8,73 @@
 //! symmetry group (and complex conjugation, i.e. time reversal; the overall phase and sign are
 //! free) by the cosine similarity |⟨z, g·p⟩| / (|z| |p|), 1 for a perfect match.
 
-use crate::simulate::history::History;
-use crate::simulate::system::{Dde, System};
+use crate::model::{Model, ModelError};
+use crate::simulate::history::{History, Perturbation};
+use crate::simulate::system::{konst_of, Dde, System};
 use crate::simulate::taylor::{sample, FastOptions};
 use crate::simulate::{Konst, SimError};
+use crate::spectrum::critical::CriticalError;
 use num_complex::Complex64;
 use serde::Serialize;
+
+/// Errors of the experiment workflows and of the histories they build; each says what is wrong
+/// and, for command-line input, which option.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A number option that does not parse exactly.
+    #[error("--{flag} '{text}': {reason}")]
+    BadNumber {
+        flag: &'static str,
+        text: String,
+        reason: String,
+    },
+    #[error("cannot certify the first critical point of {component} (give --alpha and --beta): {source}")]
+    Uncertified {
+        component: String,
+        source: CriticalError,
+    },
+    #[error("{component} has no critical point with beta <= {bound} (give --alpha and --beta)")]
+    NoCriticalPoint { component: String, bound: f64 },
+    #[error("--perturb pattern:{spec}: expected pattern:[COMP/]SEL[:EPS[:BETA]]")]
+    PatternSyntax { spec: String },
+    #[error("--perturb pattern:{spec}: name the component, pattern:COMP/SEL[:EPS:BETA] (e.g. pattern:V1/1:0.01:0.5); the components are {components}")]
+    PatternComponent { spec: String, components: String },
+    #[error("--perturb pattern:{spec}: {source}")]
+    PatternCritical {
+        spec: String,
+        source: Box<ExperimentError>,
+    },
+    #[error("unknown pattern '{selector}' of {component}: the degree stage gives {names} (by index or orbit type: {list})")]
+    UnknownPattern {
+        selector: String,
+        component: String,
+        names: String,
+        list: String,
+    },
+    #[error("--{0} is required")]
+    Required(&'static str),
+    #[error("need --noise >= 0, --kick > 0, --t-end > 0 and 0 < --window <= --t-end")]
+    BadBranchSettings,
+}
+
+/// Parses a number given for option `flag` exactly, as the enclosing [`Konst`].
+pub fn parse_konst(flag: &'static str, text: &str) -> Result<Konst, ExperimentError> {
+    let q = crate::model::number::parse_exact(text).map_err(|e| ExperimentError::BadNumber {
+        flag,
+        text: text.to_string(),
+        reason: e.to_string(),
+    })?;
+    Ok(konst_of(&q))
+}
+
+/// The double nearest to a number given for option `flag` (the midpoint of [`parse_konst`]).
+pub fn parse_number(flag: &'static str, text: &str) -> Result<f64, ExperimentError> {
+    Ok(parse_konst(flag, text)?.mid)
+}
 
 /// An oscillation pattern: agent i moves as Re(z_i e^{iβt}).
 #[derive(Clone, Debug, Serialize)]
@@ -468,4 +529,289 @@ pub fn run_branches(
         }
     }
     Ok(out)
+}
+
+/// True for the embedded UAV model's system (its V2 has the built-in patterns of
+/// [`uav_v2_patterns`] and the reference critical point of [`reference_point`]).
+pub fn is_uav(sys: &System) -> bool {
+    let uav = System::uav_octahedron();
+    sys.n == 6
+        && sys.kind == uav.kind
+        && sys.coupling == uav.coupling
+        && (sys.a, sys.b, sys.tau) == (uav.a, uav.b, uav.tau)
+}
+
+/// A component's reference critical point for the experiments' defaults.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReferencePoint {
+    /// α₀ and β₀ of the first critical point.
+    pub alpha: f64,
+    pub beta: f64,
+    /// The default coupling strength of `experiment branches`, as text.
+    pub default_alpha: String,
+}
+
+/// Relative distance above the critical α of the default α in `experiment branches`.
+pub const ALPHA_ABOVE: f64 = 0.03;
+
+/// The reference critical point of the embedded UAV model's V2 (seed-errata "Holds" digits,
+/// reproduced by the spectral core; default α 6.2, about 3% above critical), None for any
+/// other system or component. Fixed digits so that runs and their tests stay reproducible.
+pub fn reference_point(sys: &System, component: &str) -> Option<ReferencePoint> {
+    (component == "V2" && is_uav(sys)).then(|| ReferencePoint {
+        alpha: 6.0109295,
+        beta: 3.4310143,
+        default_alpha: "6.2".into(),
+    })
+}
+
+/// The first critical point (smallest β) of `component`, certified by the spectral core
+/// ([`crate::spectrum::critical::critical_set`]): the midpoints (α₀, β₀) of its Krawczyk box.
+/// Fails naming the component if the critical set cannot be certified or is empty.
+pub fn first_critical(m: &Model, component: &str) -> Result<(f64, f64), ExperimentError> {
+    use crate::spectrum::critical::{critical_set, Range};
+    let comp = m.component(component)?;
+    let set = critical_set(&m.charfn(comp), Range::Count(1)).map_err(|source| {
+        ExperimentError::Uncertified {
+            component: component.to_string(),
+            source,
+        }
+    })?;
+    let pt = set
+        .points
+        .first()
+        .ok_or_else(|| ExperimentError::NoCriticalPoint {
+            component: component.to_string(),
+            bound: set.complete_up_to,
+        })?;
+    Ok((pt.bx.alpha.mid(), pt.bx.beta.mid()))
+}
+
+/// The oscillation patterns of `component` from the degree stage ([`degree_patterns`]) at
+/// α = `alpha` (text, read exactly); on the embedded UAV model's V2 each is named after the
+/// built-in pattern in its group orbit (standing, twisted, travelling).
+pub fn component_patterns(
+    m: &Model,
+    sys: &System,
+    component: &str,
+    alpha: &str,
+) -> Result<Vec<Pattern>, ExperimentError> {
+    let q = crate::model::number::parse_exact(alpha).map_err(|e| ExperimentError::BadNumber {
+        flag: "alpha",
+        text: alpha.to_string(),
+        reason: e.to_string(),
+    })?;
+    let mut pats = degree_patterns(m, component, &q)?;
+    if let (Some(net), true) = (&m.network, component == "V2" && is_uav(sys)) {
+        let group = group_closure(&net.generators, net.agents);
+        for p in pats.iter_mut() {
+            for b in uav_v2_patterns() {
+                if orbit_similarity(p, &b, &group) > 1.0 - 1e-9 {
+                    p.name = b.name.clone();
+                }
+            }
+        }
+    }
+    Ok(pats)
+}
+
+/// The pattern `sel` among `pats`: a 1-based index, `P<k>`, a pattern's name or its orbit
+/// type's name (with or without parentheses).
+fn select_pattern<'p>(
+    pats: &'p [Pattern],
+    sel: &str,
+    component: &str,
+) -> Result<&'p Pattern, ExperimentError> {
+    let strip = |s: &str| {
+        s.trim()
+            .trim_start_matches('(')
+            .trim_end_matches(')')
+            .to_string()
+    };
+    let idx: Option<usize> = sel
+        .strip_prefix('P')
+        .unwrap_or(sel)
+        .parse::<usize>()
+        .ok()
+        .filter(|&k| k >= 1 && k <= pats.len());
+    if let Some(k) = idx {
+        return Ok(&pats[k - 1]);
+    }
+    pats.iter()
+        .find(|p| p.name == sel || strip(&p.orbit_type) == strip(sel))
+        .ok_or_else(|| {
+            let list: Vec<String> = pats
+                .iter()
+                .enumerate()
+                .map(|(k, p)| format!("{} = {} {}", k + 1, p.name, p.orbit_type))
+                .collect();
+            let names: Vec<&str> = pats.iter().map(|p| p.name.as_str()).collect();
+            ExperimentError::UnknownPattern {
+                selector: sel.to_string(),
+                component: component.to_string(),
+                names: names.join(", "),
+                list: list.join("; "),
+            }
+        })
+}
+
+/// `pattern:[COMP/]SEL[:EPS[:BETA]]` (`spec` without the prefix) as a wave perturbation: the
+/// degree stage's pattern SEL ([`select_pattern`]) of component COMP (default V2 on the
+/// embedded UAV model) at frequency BETA (default: the reference point's β₀, else β₀ of COMP's
+/// first critical point, certified by the spectral core), size EPS (default 0.01); agent i
+/// moves with amplitude |z_i|/max|z| and phase arg z_i.
+pub fn pattern_perturbation(
+    m: &Model,
+    sys: &System,
+    alpha: &str,
+    spec: &str,
+) -> Result<Perturbation, ExperimentError> {
+    let fields: Vec<&str> = spec.split(':').collect();
+    if fields.len() > 3 {
+        return Err(ExperimentError::PatternSyntax { spec: spec.into() });
+    }
+    let eps = match fields.get(1) {
+        Some(e) => parse_number("perturb", e)?,
+        None => 0.01,
+    };
+    let (comp, sel) = match fields[0].split_once('/') {
+        Some((c, s)) => (c.trim(), s.trim()),
+        None if is_uav(sys) => ("V2", fields[0].trim()),
+        None => {
+            let names: Vec<&str> = m.components.iter().map(|c| c.name.as_str()).collect();
+            return Err(ExperimentError::PatternComponent {
+                spec: spec.into(),
+                components: names.join(", "),
+            });
+        }
+    };
+    let beta = match (fields.get(2), reference_point(sys, comp)) {
+        (Some(b), _) => parse_number("perturb", b)?,
+        (None, Some(r)) => r.beta,
+        (None, None) => {
+            first_critical(m, comp)
+                .map_err(|e| ExperimentError::PatternCritical {
+                    spec: spec.into(),
+                    source: Box::new(e),
+                })?
+                .1
+        }
+    };
+    let pats = component_patterns(m, sys, comp, alpha)?;
+    let p = select_pattern(&pats, sel, comp)?;
+    let amax = p.z.iter().map(|&(a, b)| a.hypot(b)).fold(0.0, f64::max);
+    Ok(Perturbation::Wave {
+        omega: beta,
+        amp: p.z.iter().map(|&(a, b)| a.hypot(b) / amax).collect(),
+        phase_deg: p.z.iter().map(|&(a, b)| b.atan2(a).to_degrees()).collect(),
+        eps,
+    })
+}
+
+/// The history of a `simulate` run: `history` (`const:…`/`fn:…`; default the model's
+/// `[history]`, else `const:0`) plus the perturbations `perturb` joined by `+`, where
+/// `pattern:` ones ask the degree stage ([`pattern_perturbation`], zero-mode signs at the
+/// run's α = `alpha`).
+pub fn simulation_history(
+    m: &Model,
+    sys: &System,
+    alpha: &str,
+    history: Option<&str>,
+    perturb: Option<&str>,
+) -> Result<History, ExperimentError> {
+    let model_history = m.history.as_ref().map(|x| format!("fn:{x}"));
+    let mut h = match history.map(str::to_string).or(model_history) {
+        Some(s) => History::parse(&s, sys.n)?,
+        None => History::constant(vec![0.0; sys.n]),
+    };
+    for part in perturb.into_iter().flat_map(|p| p.split('+')) {
+        let part = part.trim();
+        match part.strip_prefix("pattern:") {
+            Some(rest) => h.apply(&pattern_perturbation(m, sys, alpha, rest)?)?,
+            None => h.perturb(part)?,
+        }
+    }
+    Ok(h)
+}
+
+/// The defaults of `experiment branches` on `component`: the critical α₀ when known, the run's
+/// α (text), β₀.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchDefaults {
+    pub alpha_critical: Option<f64>,
+    pub alpha_text: String,
+    pub beta0: f64,
+}
+
+/// Resolves α and β₀ of `experiment branches`: given values win; otherwise the reference point
+/// ([`reference_point`]), else the first critical point certified by the spectral core
+/// (α = α₀·(1 + [`ALPHA_ABOVE`])).
+pub fn branch_defaults(
+    m: &Model,
+    sys: &System,
+    component: &str,
+    alpha: Option<&str>,
+    beta: Option<&str>,
+) -> Result<BranchDefaults, ExperimentError> {
+    m.component(component)?;
+    let reference = reference_point(sys, component);
+    let (alpha_c, beta_c) = match &reference {
+        Some(r) => (Some(r.alpha), Some(r.beta)),
+        None if alpha.is_none() || beta.is_none() => {
+            let (a0, b0) = first_critical(m, component)?;
+            (Some(a0), Some(b0))
+        }
+        None => (None, None),
+    };
+    let alpha_text = match (alpha, &reference, alpha_c) {
+        (Some(s), _, _) => s.to_string(),
+        (None, Some(r), _) => r.default_alpha.clone(),
+        (None, None, Some(a0)) => format!("{}", a0 * (1.0 + ALPHA_ABOVE)),
+        (None, None, None) => return Err(ExperimentError::Required("alpha")),
+    };
+    let beta0 = match (beta, beta_c) {
+        (Some(s), _) => parse_number("beta", s)?,
+        (None, Some(b)) => b,
+        (None, None) => return Err(ExperimentError::Required("beta")),
+    };
+    Ok(BranchDefaults {
+        alpha_critical: alpha_c,
+        alpha_text,
+        beta0,
+    })
+}
+
+/// The symmetry group of the model's network by closure (the identity without a network).
+pub fn network_group(m: &Model, n: usize) -> Vec<Vec<usize>> {
+    match &m.network {
+        Some(net) => group_closure(&net.generators, net.agents),
+        None => vec![(0..n).collect()],
+    }
+}
+
+impl BranchSettings {
+    /// Settings with the fixed-grid defaults for `sys` (step min(τmax/8, 1/8), order 12);
+    /// fails unless noise ≥ 0, kick > 0, t_end > 0 and 0 < window ≤ t_end.
+    pub fn new(
+        sys: &System,
+        (alpha, beta0): (Konst, f64),
+        (kick, noise): (f64, f64),
+        seeds: u64,
+        (t_end, window): (f64, f64),
+    ) -> Result<BranchSettings, ExperimentError> {
+        if !(noise >= 0.0 && kick > 0.0 && t_end > 0.0 && window > 0.0 && window <= t_end) {
+            return Err(ExperimentError::BadBranchSettings);
+        }
+        Ok(BranchSettings {
+            alpha,
+            beta0,
+            kick,
+            noise,
+            seeds: (1..=seeds.max(1)).collect(),
+            t_end,
+            window,
+            step: (sys.tau_max() / 8.0).min(0.125),
+            order: 12,
+        })
+    }
 }

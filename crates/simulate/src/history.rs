@@ -52,6 +52,11 @@ impl History {
         Ok(())
     }
 
+    /// True when the history is the consensus x = 0 (an equilibrium of every model kind).
+    pub fn is_zero(&self) -> bool {
+        self.is_constant() && self.constant.iter().all(|&c| c == 0.0)
+    }
+
     /// True when the history is a constant (no modes, no function).
     pub fn is_constant(&self) -> bool {
         self.modes.is_empty() && self.func.is_none()
@@ -97,88 +102,43 @@ impl History {
             }
             return Ok(());
         }
+        let p = Perturbation::parse(spec, self.len())?;
+        self.apply(&p)
+    }
+
+    /// Adds the perturbation `p`; fails when its number of entries is not the history's.
+    pub fn apply(&mut self, p: &Perturbation) -> Result<(), SimError> {
         let n = self.len();
-        if let Some(rest) = spec.strip_prefix("wave:") {
-            let bad = |m: String| SimError::BadPerturb(format!("'{spec}': {m}"));
-            let mut parts = rest.split(':');
-            let omega =
-                parse_num(parts.next().unwrap_or("")).map_err(|e| bad(format!("frequency {e}")))?;
-            let list = parts
-                .next()
-                .ok_or_else(|| bad("expected wave:OMEGA:A1@P1,...,An@Pn[:EPS]".into()))?;
-            let eps = match parts.next() {
-                Some(e) => parse_num(e).map_err(|e| bad(format!("size {e}")))?,
-                None => 1.0,
-            };
-            if parts.next().is_some() {
-                return Err(bad("too many ':' fields".into()));
+        match p {
+            Perturbation::Noise { eps, seed } => self.add_noise(*eps, *seed),
+            Perturbation::Direction { v, eps } => {
+                if v.len() != n {
+                    return Err(SimError::BadPerturb(format!(
+                        "direction has {} entries but the system has {n} agents",
+                        v.len()
+                    )));
+                }
+                for (c, vi) in self.constant.iter_mut().zip(v) {
+                    *c += eps * vi;
+                }
             }
-            let mut amp = vec![];
-            let mut ph = vec![];
-            for item in list.split(',') {
-                let (a, p) = item.split_once('@').unwrap_or((item, "0"));
-                amp.push(parse_num(a).map_err(|e| bad(format!("amplitude {e}")))?);
-                ph.push(
-                    parse_num(p)
-                        .map_err(|e| bad(format!("phase {e}")))?
-                        .to_radians(),
-                );
+            Perturbation::Wave {
+                omega,
+                amp,
+                phase_deg,
+                eps,
+            } => {
+                if amp.len() != n || phase_deg.len() != n {
+                    return Err(SimError::BadPerturb(format!(
+                        "wave: {} entries but the system has {n} agents",
+                        amp.len()
+                    )));
+                }
+                let ph: Vec<f64> = phase_deg.iter().map(|p| p.to_radians()).collect();
+                self.add_pattern(*omega, amp, &ph, *eps);
             }
-            if amp.len() != n {
-                return Err(bad(format!(
-                    "{} entries but the system has {n} agents",
-                    amp.len()
-                )));
-            }
-            self.add_pattern(omega, &amp, &ph, eps);
-            return Ok(());
         }
-        let bad = |m: String| Err(SimError::BadPerturb(m));
-        if let Some(rest) = spec.strip_prefix("noise:") {
-            let parts: Vec<&str> = rest.split(':').collect();
-            if parts.is_empty() || parts.len() > 2 {
-                return bad(format!("'{spec}': expected noise:EPS or noise:EPS:SEED"));
-            }
-            let eps = parse_num(parts[0])
-                .map_err(|e| SimError::BadPerturb(format!("'{spec}': noise size {e}")))?;
-            if eps < 0.0 {
-                return bad(format!("'{spec}': the noise size must be >= 0"));
-            }
-            let seed = match parts.get(1) {
-                None => 0,
-                Some(s) => s.trim().parse::<u64>().map_err(|_| {
-                    SimError::BadPerturb(format!(
-                        "'{spec}': seed '{s}' is not a non-negative integer"
-                    ))
-                })?,
-            };
-            self.add_noise(eps, seed);
-            Ok(())
-        } else if let Some(rest) = spec.strip_prefix("dir:") {
-            let (list, eps) = match rest.split_once(':') {
-                Some((l, e)) => (
-                    l,
-                    parse_num(e)
-                        .map_err(|e| SimError::BadPerturb(format!("'{spec}': size {e}")))?,
-                ),
-                None => (rest, 1.0),
-            };
-            let v = parse_list(list).map_err(|e| SimError::BadPerturb(format!("'{spec}': {e}")))?;
-            if v.len() != n {
-                return bad(format!(
-                    "direction has {} entries but the system has {n} agents",
-                    v.len()
-                ));
-            }
-            for (c, vi) in self.constant.iter_mut().zip(&v) {
-                *c += eps * vi;
-            }
-            Ok(())
-        } else {
-            bad(format!(
-                "unknown perturbation '{spec}': expected noise:EPS[:SEED] or dir:V1,...,V{n}[:EPS]"
-            ))
-        }
+        Ok(())
     }
 
     /// Adds uniform noise in [−eps, eps] to each agent's constant part (seeded, reproducible).
@@ -277,20 +237,134 @@ impl History {
     }
 }
 
-fn parse_num(s: &str) -> Result<f64, String> {
+/// A perturbation of a history, as a typed value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Perturbation {
+    /// `noise:EPS[:SEED]`: uniform noise in [−eps, eps] per agent (ChaCha8, seeded).
+    Noise { eps: f64, seed: u64 },
+    /// `dir:V1,…,Vn[:EPS]`: adds eps·v to the constant part.
+    Direction { v: Vec<f64>, eps: f64 },
+    /// `wave:OMEGA:A1@P1,…,An@Pn[:EPS]`: adds eps·amp_i cos(ω t + phase_i), phases in degrees.
+    Wave {
+        omega: f64,
+        amp: Vec<f64>,
+        phase_deg: Vec<f64>,
+        eps: f64,
+    },
+}
+
+impl Perturbation {
+    /// Parses one perturbation (no `+`) for a system of `n` agents; see [`History::perturb`].
+    pub fn parse(spec: &str, n: usize) -> Result<Perturbation, SimError> {
+        if let Some(rest) = spec.strip_prefix("wave:") {
+            return Perturbation::parse_wave(spec, rest, n);
+        }
+        let bad = |m: String| Err(SimError::BadPerturb(m));
+        if let Some(rest) = spec.strip_prefix("noise:") {
+            let parts: Vec<&str> = rest.split(':').collect();
+            if parts.is_empty() || parts.len() > 2 {
+                return bad(format!("'{spec}': expected noise:EPS or noise:EPS:SEED"));
+            }
+            let eps = parse_num(parts[0])
+                .map_err(|e| SimError::BadPerturb(format!("'{spec}': noise size {e}")))?;
+            if eps < 0.0 {
+                return bad(format!("'{spec}': the noise size must be >= 0"));
+            }
+            let seed = match parts.get(1) {
+                None => 0,
+                Some(s) => s.trim().parse::<u64>().map_err(|_| {
+                    SimError::BadPerturb(format!(
+                        "'{spec}': seed '{s}' is not a non-negative integer"
+                    ))
+                })?,
+            };
+            Ok(Perturbation::Noise { eps, seed })
+        } else if let Some(rest) = spec.strip_prefix("dir:") {
+            let (list, eps) = match rest.split_once(':') {
+                Some((l, e)) => (
+                    l,
+                    parse_num(e)
+                        .map_err(|e| SimError::BadPerturb(format!("'{spec}': size {e}")))?,
+                ),
+                None => (rest, 1.0),
+            };
+            let v = parse_list(list).map_err(|e| SimError::BadPerturb(format!("'{spec}': {e}")))?;
+            if v.len() != n {
+                return bad(format!(
+                    "direction has {} entries but the system has {n} agents",
+                    v.len()
+                ));
+            }
+            Ok(Perturbation::Direction { v, eps })
+        } else {
+            bad(format!(
+                "unknown perturbation '{spec}': expected noise:EPS[:SEED] or dir:V1,...,V{n}[:EPS]"
+            ))
+        }
+    }
+
+    fn parse_wave(spec: &str, rest: &str, n: usize) -> Result<Perturbation, SimError> {
+        let bad = |m: String| SimError::BadPerturb(format!("'{spec}': {m}"));
+        let mut parts = rest.split(':');
+        let omega =
+            parse_num(parts.next().unwrap_or("")).map_err(|e| bad(format!("frequency {e}")))?;
+        let list = parts
+            .next()
+            .ok_or_else(|| bad("expected wave:OMEGA:A1@P1,...,An@Pn[:EPS]".into()))?;
+        let eps = match parts.next() {
+            Some(e) => parse_num(e).map_err(|e| bad(format!("size {e}")))?,
+            None => 1.0,
+        };
+        if parts.next().is_some() {
+            return Err(bad("too many ':' fields".into()));
+        }
+        let mut amp = vec![];
+        let mut phase_deg = vec![];
+        for item in list.split(',') {
+            let (a, p) = item.split_once('@').unwrap_or((item, "0"));
+            amp.push(parse_num(a).map_err(|e| bad(format!("amplitude {e}")))?);
+            phase_deg.push(parse_num(p).map_err(|e| bad(format!("phase {e}")))?);
+        }
+        if amp.len() != n {
+            return Err(bad(format!(
+                "{} entries but the system has {n} agents",
+                amp.len()
+            )));
+        }
+        Ok(Perturbation::Wave {
+            omega,
+            amp,
+            phase_deg,
+            eps,
+        })
+    }
+}
+
+/// A number that does not parse (private to the history parsers, whose errors name the field).
+#[derive(Debug, thiserror::Error)]
+enum NumberError {
+    #[error("'{0}' is not a number")]
+    NotANumber(String),
+    #[error("'{0}' is not finite")]
+    NotFinite(String),
+    #[error("empty list of values")]
+    EmptyList,
+}
+
+fn parse_num(s: &str) -> Result<f64, NumberError> {
     let v: f64 = s
         .trim()
         .parse()
-        .map_err(|_| format!("'{s}' is not a number"))?;
+        .map_err(|_| NumberError::NotANumber(s.to_string()))?;
     if !v.is_finite() {
-        return Err(format!("'{s}' is not finite"));
+        return Err(NumberError::NotFinite(s.to_string()));
     }
     Ok(v)
 }
 
-fn parse_list(s: &str) -> Result<Vec<f64>, String> {
+fn parse_list(s: &str) -> Result<Vec<f64>, NumberError> {
     if s.trim().is_empty() {
-        return Err("empty list of values".into());
+        return Err(NumberError::EmptyList);
     }
     s.split(',').map(parse_num).collect()
 }

@@ -18,10 +18,12 @@
 //! - [`verified`] with [`affine`] — interval Taylor steps with Picard remainder enclosures and
 //!   first-order Taylor models (bounded pool of noise symbols); every reported bound contains
 //!   the exact solution.
-//! - [`experiment`] — branch-stability experiments (which pattern survives noise).
-//! - [`output`], [`plot`] — CSV and SVG/PNG output.
+//! - [`run`] — the typed facade: [`SimulateOptions`] (method, step, tolerance, orders, output
+//!   spacing) → [`plan`] (the method dispatch and defaults) → [`SimulationRun`] (samples or
+//!   verified enclosures, with [`Diagnostics`]).
+//! - [`output`], `plot` (feature `plot`) — CSV and SVG/PNG output.
 //!
-//! Floating-point modes (fast, adaptive, experiment) claim nothing; only [`verified`] encloses.
+//! Floating-point modes (fast, adaptive, RK) claim nothing; only [`verified`] encloses.
 
 pub mod adaptive;
 pub mod affine;
@@ -31,12 +33,14 @@ pub mod output;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod rk;
+pub mod run;
 pub mod series;
 pub mod system;
 pub mod taylor;
 pub mod verified;
 
-pub use history::History;
+pub use history::{History, Perturbation};
+pub use run::{plan, run, Diagnostics, Method, Plan, SimulateOptions, SimulationRun};
 pub use series::{Konst, Shape};
 pub use system::{Dde, Kind, System};
 pub use taylor::{integrate, sample, FastOptions, Trajectory};
@@ -54,4 +58,19 @@ pub enum SimError {
     BadOption(String),
     #[error("integration failed: {0}")]
     Failed(String),
+    /// A verified enclosure could not be continued (the Picard test failed or the enclosure
+    /// became unbounded): the run is not certified, the input was not wrong.
+    #[error("integration failed: {0}")]
+    EnclosureLost(String),
+    /// An option that must be a positive number is not.
+    #[error("--{what} {value} must be positive")]
+    NotPositive { what: &'static str, value: f64 },
+    /// No default step for the verified mode.
+    #[error("no power-of-two step divides every delay exactly: give --step H with H dividing each delay in double precision")]
+    NoVerifiedStep,
+    /// The plotting backend failed.
+    #[error("{0}")]
+    Plot(String),
+    #[error("plot file {} must end in .svg or .png", .0.display())]
+    PlotFormat(std::path::PathBuf),
 }

@@ -1,7 +1,12 @@
 //! Plots of agent trajectories (SVG or PNG by the file's extension) with plotters.
 
+use super::SimError;
 use plotters::prelude::*;
 use std::path::Path;
+
+fn plot_error(e: impl std::fmt::Display) -> SimError {
+    SimError::Plot(e.to_string())
+}
 
 /// Draws every agent's trajectory x_i(t); with `bounds`, also the enclosure width against time
 /// in a lower panel. SVG carries axis labels; the PNG backend is built without a font renderer,
@@ -12,7 +17,7 @@ pub fn plot_trajectories(
     t: &[f64],
     x: &[Vec<f64>],
     widths: Option<&[f64]>,
-) -> Result<(), String> {
+) -> Result<(), SimError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -21,18 +26,15 @@ pub fn plot_trajectories(
     match ext.as_str() {
         "svg" => {
             let root = SVGBackend::new(path, (1000, 600)).into_drawing_area();
-            draw(&root, title, t, x, widths, true).map_err(|e| e.to_string())?;
-            root.present().map_err(|e| e.to_string())
+            draw(&root, title, t, x, widths, true).map_err(plot_error)?;
+            root.present().map_err(plot_error)
         }
         "png" => {
             let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
-            draw(&root, title, t, x, widths, false).map_err(|e| e.to_string())?;
-            root.present().map_err(|e| e.to_string())
+            draw(&root, title, t, x, widths, false).map_err(plot_error)?;
+            root.present().map_err(plot_error)
         }
-        _ => Err(format!(
-            "plot file {} must end in .svg or .png",
-            path.display()
-        )),
+        _ => Err(SimError::PlotFormat(path.to_path_buf())),
     }
 }
 
@@ -150,7 +152,7 @@ pub fn plot_phase(
     x: &[Vec<f64>],
     i: usize,
     j: usize,
-) -> Result<(), String> {
+) -> Result<(), SimError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -160,18 +162,15 @@ pub fn plot_phase(
     match ext.as_str() {
         "svg" => {
             let root = SVGBackend::new(path, (700, 700)).into_drawing_area();
-            draw_phase(&root, title, &pts, (i, j), true).map_err(|e| e.to_string())?;
-            root.present().map_err(|e| e.to_string())
+            draw_phase(&root, title, &pts, (i, j), true).map_err(plot_error)?;
+            root.present().map_err(plot_error)
         }
         "png" => {
             let root = BitMapBackend::new(path, (700, 700)).into_drawing_area();
-            draw_phase(&root, title, &pts, (i, j), false).map_err(|e| e.to_string())?;
-            root.present().map_err(|e| e.to_string())
+            draw_phase(&root, title, &pts, (i, j), false).map_err(plot_error)?;
+            root.present().map_err(plot_error)
         }
-        _ => Err(format!(
-            "plot file {} must end in .svg or .png",
-            path.display()
-        )),
+        _ => Err(SimError::PlotFormat(path.to_path_buf())),
     }
 }
 

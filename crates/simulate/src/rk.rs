@@ -200,6 +200,57 @@ struct RkState {
 }
 
 impl RkState {
+    /// The state at t = 0 with k[0] = y'(0).
+    fn new(rhs: &mut RkRhs, hist: &History, windows: &[f64]) -> RkState {
+        let n = rhs.dde.n;
+        let dim = n + windows.len() * n;
+        let steps = VecDeque::new();
+        let y = initial_state(hist, windows, n, &steps);
+        let mut st = RkState {
+            t: 0.0,
+            y,
+            k: vec![vec![0.0; dim]; 7],
+            ytmp: vec![0.0; dim],
+            y5: vec![0.0; dim],
+            steps,
+        };
+        rhs.eval(st.t, &st.y, &st.steps, &mut st.k[0]);
+        st
+    }
+
+    /// The first step: 0.01 (1 + |y|) / |y'|, at most `h_cap` and 0.1.
+    fn initial_step(&self, h_cap: f64) -> f64 {
+        let f = self.k[0].iter().map(|v| v.abs()).fold(0.0, f64::max);
+        (0.01 * (1.0 + self.y.iter().map(|v| v.abs()).fold(0.0, f64::max)) / f.max(1e-12))
+            .min(h_cap)
+            .min(0.1)
+    }
+
+    /// Accepts the step to `t1` with dense output `c`: y ← y5, FSAL (k[0] ← k[6], re-evaluated
+    /// at a breaking point, where the derivative may jump), steps ending before
+    /// t1 − dmax − hh dropped.
+    fn accept(
+        &mut self,
+        rhs: &mut RkRhs,
+        c: Vec<Vec<f64>>,
+        t1: f64,
+        at_bp: bool,
+        (dmax, hh): (f64, f64),
+    ) {
+        let t = self.t;
+        self.steps.push_back(Stored { t0: t, h: t1 - t, c });
+        self.y.copy_from_slice(&self.y5);
+        let k6 = self.k[6].clone();
+        self.k[0].copy_from_slice(&k6);
+        self.t = t1;
+        while self.steps.len() > 2 && self.steps[1].t0 + self.steps[1].h < t1 - dmax - hh {
+            self.steps.pop_front();
+        }
+        if at_bp {
+            rhs.eval(t1, &self.y, &self.steps, &mut self.k[0]);
+        }
+    }
+
     /// Stages 1..6 of a step of size `hh` from (t, y); `y5` the fifth-order solution.
     fn stages(&mut self, rhs: &mut RkRhs, hh: f64) {
         let dim = self.y.len();
@@ -303,24 +354,8 @@ pub fn integrate_rk(
         breakpoints(&rhs.delays, t_end, if neutral { usize::MAX } else { 8 })
     };
     let h_cap = opts.h_max.unwrap_or(f64::INFINITY).min(dmin);
-    let dim = n + windows.len() * n;
-    let steps = VecDeque::new();
-    let y = initial_state(hist, &windows, n, &steps);
-    let mut st = RkState {
-        t: 0.0,
-        y,
-        k: vec![vec![0.0; dim]; 7],
-        ytmp: vec![0.0; dim],
-        y5: vec![0.0; dim],
-        steps,
-    };
-    rhs.eval(st.t, &st.y, &st.steps, &mut st.k[0]);
-    let mut h = {
-        let f = st.k[0].iter().map(|v| v.abs()).fold(0.0, f64::max);
-        (0.01 * (1.0 + st.y.iter().map(|v| v.abs()).fold(0.0, f64::max)) / f.max(1e-12))
-            .min(h_cap)
-            .min(0.1)
-    };
+    let mut st = RkState::new(&mut rhs, hist, &windows);
+    let mut h = st.initial_step(h_cap);
     let (mut bi, mut accepted, mut guard) = (0usize, 0usize, 0usize);
     let stats = |steps: usize, h: f64| RunStats {
         steps,
@@ -364,23 +399,8 @@ pub fn integrate_rk(
         if !observer(&jet) {
             return Ok(stats(accepted + 1, hh));
         }
-        st.steps.push_back(Stored {
-            t0: t,
-            h: t1 - t,
-            c,
-        });
-        st.y.copy_from_slice(&st.y5);
-        let k6 = st.k[6].clone();
-        st.k[0].copy_from_slice(&k6);
-        st.t = t1;
+        st.accept(&mut rhs, c, t1, t1 == t_bp, (dmax, hh));
         accepted += 1;
-        while st.steps.len() > 2 && st.steps[1].t0 + st.steps[1].h < t1 - dmax - hh {
-            st.steps.pop_front();
-        }
-        // after a breaking point the derivative may jump: re-evaluate instead of FSAL
-        if t1 == t_bp {
-            rhs.eval(t1, &st.y, &st.steps, &mut st.k[0]);
-        }
         h = hh * fac;
     }
     Ok(stats(accepted, h))

@@ -234,7 +234,8 @@ impl Expr {
             }
             base = self.mul(base, base);
         }
-        result.unwrap()
+        // m ≥ 1 (asserted above): its highest set bit assigns `result`
+        result.unwrap_or(u)
     }
 
     /// For each node, whether it depends on delayed values and constants only (then all its
@@ -258,27 +259,27 @@ impl Expr {
     }
 
     /// Checks the structural rules: children precede parents, `Deriv` only of delayed-only nodes,
-    /// indices in range. Returns a description of the first violation.
-    pub fn check(&self, n: usize, ndelays: usize, nwindows: usize) -> Result<(), String> {
+    /// indices in range. Returns the first violation.
+    pub fn check(&self, n: usize, ndelays: usize, nwindows: usize) -> Result<(), GraphError> {
         let d = self.delayed_only();
         for (k, node) in self.nodes.iter().enumerate() {
             let kids: Vec<NodeId> = match node {
                 Node::Const(_) => vec![],
                 Node::Var(i) => {
                     if *i >= n {
-                        return Err(format!("node {k}: state index {i} out of range"));
+                        return Err(GraphError::StateIndex { node: k, index: *i });
                     }
                     vec![]
                 }
                 Node::Delayed(i, j) => {
                     if *i >= n || *j >= ndelays {
-                        return Err(format!("node {k}: delayed index out of range"));
+                        return Err(GraphError::DelayedIndex { node: k });
                     }
                     vec![]
                 }
                 Node::Memory(i, j) => {
                     if *i >= n || *j >= nwindows {
-                        return Err(format!("node {k}: memory index out of range"));
+                        return Err(GraphError::MemoryIndex { node: k });
                     }
                     vec![]
                 }
@@ -289,17 +290,32 @@ impl Expr {
                 Node::Lin(t) => t.iter().map(|(_, a)| *a).collect(),
                 Node::Deriv(a) => {
                     if !d[*a] {
-                        return Err(format!("node {k}: d/dt of a term that is not delayed-only"));
+                        return Err(GraphError::DerivOfState { node: k });
                     }
                     vec![*a]
                 }
             };
             if kids.iter().any(|&c| c >= k) {
-                return Err(format!("node {k}: child after parent"));
+                return Err(GraphError::ChildAfterParent { node: k });
             }
         }
         Ok(())
     }
+}
+
+/// A violation of the expression graph's structural rules ([`Expr::check`]).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum GraphError {
+    #[error("node {node}: state index {index} out of range")]
+    StateIndex { node: usize, index: usize },
+    #[error("node {node}: delayed index out of range")]
+    DelayedIndex { node: usize },
+    #[error("node {node}: memory index out of range")]
+    MemoryIndex { node: usize },
+    #[error("node {node}: d/dt of a term that is not delayed-only")]
+    DerivOfState { node: usize },
+    #[error("node {node}: child after parent")]
+    ChildAfterParent { node: usize },
 }
 
 /// Σ_{i=0}^{k} a_i b_{k−i}.

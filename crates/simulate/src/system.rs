@@ -242,7 +242,7 @@ impl Dde {
             ));
         }
         expr.check(n, delays.len(), windows.len())
-            .map_err(SimError::BadSystem)?;
+            .map_err(|e| SimError::BadSystem(e.to_string()))?;
         Ok(Dde {
             n,
             expr,

@@ -665,7 +665,7 @@ impl<'a> Stepper<'a> {
         let ri = RangeInputs::new(self.dde, &self.mem, e, self.h, deg);
         let x0r: Vec<Interval> = self.x0.iter().map(|a| a.range()).collect();
         picard_search(&ri, &x0r, &mut self.picard_tape).ok_or_else(|| {
-            SimError::Failed(format!(
+            SimError::EnclosureLost(format!(
                 "verified step {k} (t = {}): the Picard test failed (no rough enclosure); try a smaller step",
                 k as f64 * self.h
             ))
@@ -731,7 +731,7 @@ impl<'a> Stepper<'a> {
         self.x0 = enc.x1;
         let wmax = self.x0.iter().map(|a| a.range().wid()).fold(0.0, f64::max);
         if !wmax.is_finite() {
-            return Err(SimError::Failed(format!(
+            return Err(SimError::EnclosureLost(format!(
                 "verified enclosure lost at t = {}",
                 k as f64 * self.h + self.h
             )));
