@@ -327,6 +327,104 @@ pub struct Measurement {
     pub phase_deg: Vec<f64>,
 }
 
+/// Upward zero crossings of agent `big` over `rows` (linear interpolation) and the mean period
+/// between them (NaN with fewer than three).
+fn upward_crossings(t: &[f64], x: &[Vec<f64>], rows: &[usize], big: usize) -> (Vec<f64>, f64) {
+    let mut ups = vec![];
+    for w in rows.windows(2) {
+        let (a, b) = (x[w[0]][big], x[w[1]][big]);
+        if a < 0.0 && b >= 0.0 {
+            ups.push(t[w[0]] + (t[w[1]] - t[w[0]]) * a / (a - b));
+        }
+    }
+    let period = if ups.len() >= 3 {
+        (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64
+    } else {
+        f64::NAN
+    };
+    (ups, period)
+}
+
+/// The first harmonic 2/T ∫ x_i(t) e^{−iωt} dt per agent over the rows with t in [t0, t1]
+/// (midpoint rule on the sampled rows).
+fn first_harmonic(
+    t: &[f64],
+    x: &[Vec<f64>],
+    rows: &[usize],
+    omega: f64,
+    (t0, t1): (f64, f64),
+) -> Vec<Complex64> {
+    let n = x[0].len();
+    let mut z = vec![Complex64::new(0.0, 0.0); n];
+    let mut tw = 0.0;
+    for w in rows.windows(2) {
+        let (ta, tb) = (t[w[0]], t[w[1]]);
+        if ta < t0 || tb > t1 {
+            continue;
+        }
+        let dt = tb - ta;
+        tw += dt;
+        let tm = 0.5 * (ta + tb);
+        let e = Complex64::from_polar(1.0, -omega * tm);
+        for i in 0..n {
+            z[i] += e * (0.5 * (x[w[0]][i] + x[w[1]][i]) * dt);
+        }
+    }
+    if tw > 0.0 {
+        for zi in z.iter_mut() {
+            *zi *= 2.0 / tw;
+        }
+    }
+    z
+}
+
+fn norm(v: &[Complex64]) -> f64 {
+    v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt()
+}
+
+/// The best cosine similarity of `z` with the orbit of pattern `p` under `group` and complex
+/// conjugation (0 when either is zero).
+fn similarity(z: &[Complex64], p: &Pattern, group: &[Vec<usize>]) -> f64 {
+    let n = z.len();
+    let nz = norm(z);
+    let pc = p.zc();
+    let np = norm(&pc);
+    let mut best: f64 = 0.0;
+    for g in group {
+        // (g·p)_{g(i)} = p_i
+        let mut gp = vec![Complex64::new(0.0, 0.0); n];
+        for i in 0..n {
+            gp[g[i]] = pc[i];
+        }
+        for conj in [false, true] {
+            let ip: Complex64 = (0..n)
+                .map(|i| z[i] * if conj { gp[i] } else { gp[i].conj() })
+                .sum();
+            if nz > 0.0 && np > 0.0 {
+                best = best.max(ip.norm() / (nz * np));
+            }
+        }
+    }
+    best
+}
+
+/// Each agent's phase (degrees in [−180, 180)) relative to agent `refi`; NaN for agents at
+/// rest (|z_i| < 1e−3 |z|).
+fn relative_phases(z: &[Complex64], refi: usize) -> Vec<f64> {
+    let nz = norm(z);
+    z.iter()
+        .map(|c| {
+            let d = (c.arg() - z[refi].arg()).to_degrees();
+            let d = (d + 540.0).rem_euclid(360.0) - 180.0;
+            if c.norm() < 1e-3 * nz {
+                f64::NAN
+            } else {
+                d
+            }
+        })
+        .collect()
+}
+
 /// Measures the rows of `(t, x)` with `t ≥ from` against the patterns.
 pub fn measure(
     t: &[f64],
@@ -349,18 +447,7 @@ pub fn measure(
             ma.partial_cmp(&mb).unwrap_or(std::cmp::Ordering::Equal)
         })
         .unwrap_or(0);
-    let mut ups = vec![];
-    for w in rows.windows(2) {
-        let (a, b) = (x[w[0]][big], x[w[1]][big]);
-        if a < 0.0 && b >= 0.0 {
-            ups.push(t[w[0]] + (t[w[1]] - t[w[0]]) * a / (a - b));
-        }
-    }
-    let period = if ups.len() >= 3 {
-        (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64
-    } else {
-        f64::NAN
-    };
+    let (ups, period) = upward_crossings(t, x, &rows, big);
     // first harmonic over whole periods between the first and last upward crossing
     let (omega, t0, t1) = if period.is_finite() {
         (
@@ -369,70 +456,17 @@ pub fn measure(
             ups[ups.len() - 1],
         )
     } else {
-        (beta_hint, from, *t.last().unwrap())
+        (beta_hint, from, t.last().copied().unwrap_or(from))
     };
-    let mut z = vec![Complex64::new(0.0, 0.0); n];
-    let mut tw = 0.0;
-    for w in rows.windows(2) {
-        let (ta, tb) = (t[w[0]], t[w[1]]);
-        if ta < t0 || tb > t1 {
-            continue;
-        }
-        let dt = tb - ta;
-        tw += dt;
-        let tm = 0.5 * (ta + tb);
-        let e = Complex64::from_polar(1.0, -omega * tm);
-        for i in 0..n {
-            z[i] += e * (0.5 * (x[w[0]][i] + x[w[1]][i]) * dt);
-        }
-    }
-    if tw > 0.0 {
-        for zi in z.iter_mut() {
-            *zi *= 2.0 / tw;
-        }
-    }
-    let norm = |v: &[Complex64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    let z = first_harmonic(t, x, &rows, omega, (t0, t1));
     let nz = norm(&z);
-    let mut sims = vec![];
-    for p in patterns {
-        let pc = p.zc();
-        let np = norm(&pc);
-        let mut best: f64 = 0.0;
-        for g in group {
-            // (g·p)_{g(i)} = p_i
-            let mut gp = vec![Complex64::new(0.0, 0.0); n];
-            for i in 0..n {
-                gp[g[i]] = pc[i];
-            }
-            for conj in [false, true] {
-                let ip: Complex64 = (0..n)
-                    .map(|i| z[i] * if conj { gp[i] } else { gp[i].conj() })
-                    .sum();
-                if nz > 0.0 && np > 0.0 {
-                    best = best.max(ip.norm() / (nz * np));
-                }
-            }
-        }
-        sims.push(best);
-    }
+    let sims: Vec<f64> = patterns.iter().map(|p| similarity(&z, p, group)).collect();
     let (bi, bs) =
         sims.iter().cloned().enumerate().fold(
             (0, -1.0),
             |acc, (i, s)| if s > acc.1 { (i, s) } else { acc },
         );
     let refi = if z[0].norm() > 1e-3 * nz { 0 } else { big };
-    let phase_deg = z
-        .iter()
-        .map(|c| {
-            let d = (c.arg() - z[refi].arg()).to_degrees();
-            let d = (d + 540.0).rem_euclid(360.0) - 180.0;
-            if c.norm() < 1e-3 * nz {
-                f64::NAN
-            } else {
-                d
-            }
-        })
-        .collect();
     Measurement {
         pattern: patterns.get(bi).map_or(String::new(), |p| p.name.clone()),
         similarity: bs,
@@ -440,7 +474,7 @@ pub fn measure(
         period,
         amplitude,
         harmonic_amplitude: z.iter().map(|c| c.norm()).collect(),
-        phase_deg,
+        phase_deg: relative_phases(&z, refi),
     }
 }
 

@@ -120,6 +120,62 @@ fn jmul<C: JetNum>(a: &[C], b: &[C]) -> Vec<C> {
         .collect()
 }
 
+/// The jet of f(x) from the jet `x` (scaled coefficients): the recurrences of exp, sin/cos
+/// and tanh through t·(f∘x)' = f'(x)·t·x'.
+fn call_jet<C: JetNum>(f: Func, x: &[C]) -> Vec<C> {
+    let len = x.len();
+    // j·x_j, the coefficients of t·x'(t) (scaled)
+    let dx: Vec<C> = (0..len).map(|j| C::int(j as i64) * x[j].clone()).collect();
+    let conv = |u: &[C], k: usize| {
+        let mut s = dx[1].clone() * u[k - 1].clone();
+        for j in 2..=k {
+            s = s + dx[j].clone() * u[k - j].clone();
+        }
+        s / C::int(k as i64)
+    };
+    match f {
+        Func::Exp => {
+            let mut e = vec![x[0].exp()];
+            for k in 1..len {
+                let v = conv(&e, k);
+                e.push(v);
+            }
+            e
+        }
+        Func::Sin | Func::Cos => {
+            let mut s = vec![x[0].sin()];
+            let mut c = vec![x[0].cos()];
+            for k in 1..len {
+                let sk = conv(&c, k);
+                let ck = -conv(&s, k);
+                s.push(sk);
+                c.push(ck);
+            }
+            if f == Func::Sin {
+                s
+            } else {
+                c
+            }
+        }
+        Func::Tanh => {
+            // y' = u x' with u = 1 − y²
+            let y0 = x[0].tanh();
+            let mut y = vec![y0.clone()];
+            let mut u = vec![C::int(1) - y0.clone() * y0];
+            for k in 1..len {
+                let yk = conv(&u, k);
+                y.push(yk);
+                let mut sq = y[0].clone() * y[k].clone();
+                for j in 1..=k {
+                    sq = sq + y[j].clone() * y[k - j].clone();
+                }
+                u.push(-sq);
+            }
+            y
+        }
+    }
+}
+
 fn jdiv<C: JetNum>(a: &[C], b: &[C]) -> Vec<C> {
     let mut q: Vec<C> = Vec::with_capacity(a.len());
     for k in 0..a.len() {
@@ -189,59 +245,7 @@ impl ExprJet for Expr {
                 }
                 p
             }
-            Expr::Call(f, a) => {
-                let x = a.jet(t, h, i, n, order);
-                // j·x_j, the coefficients of t·x'(t) (scaled)
-                let dx: Vec<C> = (0..len).map(|j| C::int(j as i64) * x[j].clone()).collect();
-                let conv = |u: &[C], k: usize| {
-                    let mut s = dx[1].clone() * u[k - 1].clone();
-                    for j in 2..=k {
-                        s = s + dx[j].clone() * u[k - j].clone();
-                    }
-                    s / C::int(k as i64)
-                };
-                match f {
-                    Func::Exp => {
-                        let mut e = vec![x[0].exp()];
-                        for k in 1..len {
-                            let v = conv(&e, k);
-                            e.push(v);
-                        }
-                        e
-                    }
-                    Func::Sin | Func::Cos => {
-                        let mut s = vec![x[0].sin()];
-                        let mut c = vec![x[0].cos()];
-                        for k in 1..len {
-                            let sk = conv(&c, k);
-                            let ck = -conv(&s, k);
-                            s.push(sk);
-                            c.push(ck);
-                        }
-                        if *f == Func::Sin {
-                            s
-                        } else {
-                            c
-                        }
-                    }
-                    Func::Tanh => {
-                        // y' = u x' with u = 1 − y²
-                        let y0 = x[0].tanh();
-                        let mut y = vec![y0.clone()];
-                        let mut u = vec![C::int(1) - y0.clone() * y0];
-                        for k in 1..len {
-                            let yk = conv(&u, k);
-                            y.push(yk);
-                            let mut sq = y[0].clone() * y[k].clone();
-                            for j in 1..=k {
-                                sq = sq + y[j].clone() * y[k - j].clone();
-                            }
-                            u.push(-sq);
-                        }
-                        y
-                    }
-                }
-            }
+            Expr::Call(f, a) => call_jet(*f, &a.jet(t, h, i, n, order)),
         }
     }
 

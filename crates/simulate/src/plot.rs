@@ -59,24 +59,7 @@ where
     };
     let t0 = t.first().cloned().unwrap_or(0.0);
     let t1 = t.last().cloned().unwrap_or(1.0).max(t0 + 1e-12);
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for r in x {
-        for &v in r {
-            if v.is_finite() {
-                lo = lo.min(v);
-                hi = hi.max(v);
-            }
-        }
-    }
-    if !lo.is_finite() {
-        lo = -1.0;
-        hi = 1.0;
-    }
-    if hi - lo < 1e-12 {
-        lo -= 1e-6;
-        hi += 1e-6;
-    }
+    let (lo, hi) = value_range(x);
     let n = x.first().map_or(0, |r| r.len());
     let mut b = ChartBuilder::on(&top);
     b.margin(10);
@@ -116,32 +99,70 @@ where
             .draw()?;
     }
     if let (Some(area), Some(w)) = (bottom, widths) {
-        let wl: Vec<f64> = w.iter().map(|v| v.max(1e-300).log10()).collect();
-        let (mut a, mut z) = (f64::INFINITY, f64::NEG_INFINITY);
-        for &v in &wl {
-            a = a.min(v);
-            z = z.max(v);
-        }
-        if z.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
-            z = a + 1.0;
-        }
-        let mut b = ChartBuilder::on(&area);
-        b.margin(10);
-        if text {
-            b.x_label_area_size(30).y_label_area_size(60);
-        }
-        let mut c2 = b.build_cartesian_2d(t0..t1, a..z)?;
-        if text {
-            c2.configure_mesh()
-                .x_desc("t")
-                .y_desc("log10 max enclosure width")
-                .draw()?;
-        }
-        c2.draw_series(LineSeries::new(
-            t.iter().zip(&wl).map(|(&tt, &v)| (tt, v)),
-            &RED,
-        ))?;
+        draw_widths(&area, (t0, t1), t, w, text)?;
     }
+    Ok(())
+}
+
+/// The finite range of the values (±1 when there is none, widened to at least 2e−6).
+fn value_range(x: &[Vec<f64>]) -> (f64, f64) {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for r in x {
+        for &v in r {
+            if v.is_finite() {
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+    }
+    if !lo.is_finite() {
+        lo = -1.0;
+        hi = 1.0;
+    }
+    if hi - lo < 1e-12 {
+        lo -= 1e-6;
+        hi += 1e-6;
+    }
+    (lo, hi)
+}
+
+/// The lower panel: log10 of the enclosure widths `w` against `t`.
+fn draw_widths<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    (t0, t1): (f64, f64),
+    t: &[f64],
+    w: &[f64],
+    text: bool,
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
+    let wl: Vec<f64> = w.iter().map(|v| v.max(1e-300).log10()).collect();
+    let (mut a, mut z) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in &wl {
+        a = a.min(v);
+        z = z.max(v);
+    }
+    if z.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
+        z = a + 1.0;
+    }
+    let mut b = ChartBuilder::on(area);
+    b.margin(10);
+    if text {
+        b.x_label_area_size(30).y_label_area_size(60);
+    }
+    let mut c2 = b.build_cartesian_2d(t0..t1, a..z)?;
+    if text {
+        c2.configure_mesh()
+            .x_desc("t")
+            .y_desc("log10 max enclosure width")
+            .draw()?;
+    }
+    c2.draw_series(LineSeries::new(
+        t.iter().zip(&wl).map(|(&tt, &v)| (tt, v)),
+        &RED,
+    ))?;
     Ok(())
 }
 

@@ -238,7 +238,11 @@ impl RkState {
         (dmax, hh): (f64, f64),
     ) {
         let t = self.t;
-        self.steps.push_back(Stored { t0: t, h: t1 - t, c });
+        self.steps.push_back(Stored {
+            t0: t,
+            h: t1 - t,
+            c,
+        });
         self.y.copy_from_slice(&self.y5);
         let k6 = self.k[6].clone();
         self.k[0].copy_from_slice(&k6);

@@ -61,7 +61,10 @@ pub struct Plan {
 /// An integrator with its options.
 #[derive(Clone, Debug)]
 pub enum Integrator {
-    Grid { opts: FastOptions, grid: Grid },
+    Grid {
+        opts: FastOptions,
+        grid: Grid,
+    },
     /// `fallback`: chosen by [`Method::Auto`] because the delays are not commensurate.
     Adaptive {
         opts: AdaptiveOptions,
@@ -126,7 +129,10 @@ pub fn plan(dde: &Dde, opts: &SimulateOptions) -> Result<Plan, SimError> {
             })
         }
         method => {
-            let grid = Grid::new(&dde.delays, step.unwrap_or_else(|| taylor::default_step(dde)));
+            let grid = Grid::new(
+                &dde.delays,
+                step.unwrap_or_else(|| taylor::default_step(dde)),
+            );
             match (method, grid) {
                 (Method::Grid, Err(e)) => return Err(e),
                 (Method::Grid | Method::Auto, Ok(grid)) => Integrator::Grid {
