@@ -690,7 +690,8 @@ fn select_pattern<'p>(
 }
 
 /// `pattern:[COMP/]SEL[:EPS[:BETA]]` (`spec` without the prefix) as a wave perturbation: the
-/// degree stage's pattern SEL ([`select_pattern`]) of component COMP (default V2 on the
+/// degree stage's pattern SEL (a 1-based index, `P<k>`, a pattern's name or its orbit type's
+/// name) of component COMP (default V2 on the
 /// embedded UAV model) at frequency BETA (default: the reference point's β₀, else β₀ of COMP's
 /// first critical point, certified by the spectral core), size EPS (default 0.01); agent i
 /// moves with amplitude |z_i|/max|z| and phase arg z_i.

@@ -18,7 +18,7 @@
 //! - [`verified`] with [`affine`] — interval Taylor steps with Picard remainder enclosures and
 //!   first-order Taylor models (bounded pool of noise symbols); every reported bound contains
 //!   the exact solution.
-//! - [`run`] — the typed facade: [`SimulateOptions`] (method, step, tolerance, orders, output
+//! - [`mod@run`] — the typed facade: [`SimulateOptions`] (method, step, tolerance, orders, output
 //!   spacing) → [`plan`] (the method dispatch and defaults) → [`SimulationRun`] (samples or
 //!   verified enclosures, with [`Diagnostics`]).
 //! - [`output`], `plot` (feature `plot`) — CSV and SVG/PNG output.

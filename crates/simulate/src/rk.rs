@@ -176,8 +176,8 @@ impl<'a> RkRhs<'a> {
         };
         self.tape
             .step(&self.dde.expr, &self.dde.rhs, &mut self.xs, &inp);
-        for i in 0..n {
-            out[i] = self.xs[i][1];
+        for (o, xi) in out[..n].iter_mut().zip(&self.xs) {
+            *o = xi[1];
         }
         for w in 0..nw {
             let d = self.dde.window_delay[w];

@@ -93,8 +93,8 @@ pub enum Diagnostics {
     },
 }
 
-/// A run's samples: `x[row][i]` ≈ x_i(t[row]) (the enclosures' midpoints for a verified run,
-/// whose `bounds[row][i]` then contains the exact x_i(t[row])).
+/// A run's samples: `x[row][i]` ≈ x_i(`t[row]`) (the enclosures' midpoints for a verified run,
+/// whose `bounds[row][i]` then contains the exact x_i(`t[row]`)).
 #[derive(Clone, Debug)]
 pub struct SimulationRun {
     pub t: Vec<f64>,

@@ -410,8 +410,8 @@ pub fn integrate(
         if !observer(&jet) {
             return Ok(stats(k + 1, degree_sum));
         }
-        for i in 0..n {
-            x[i][0] = horner(&past.ring[s][i], 1.0);
+        for (xi, ri) in x.iter_mut().zip(&past.ring[s]) {
+            xi[0] = horner(ri, 1.0);
         }
     }
     Ok(stats(nsteps, degree_sum))

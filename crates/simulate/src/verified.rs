@@ -709,9 +709,9 @@ impl<'a> Stepper<'a> {
         }
         for w in 0..self.wlags.len() {
             let old_slot = self.slot(ki - self.wlags[w] as i64);
-            for i in 0..n {
+            for (i, ni) in new_integ.iter().enumerate() {
                 let old = self.ring[old_slot].integ[i].clone();
-                self.mem[w][i] = self.mem[w][i].clone() + new_integ[i].clone() - old;
+                self.mem[w][i] = self.mem[w][i].clone() + ni.clone() - old;
             }
         }
         (new_x0, new_integ)
