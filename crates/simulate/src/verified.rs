@@ -23,6 +23,11 @@
 //! (a neutral term) produces an unbounded coefficient and the degree stops rising. Within that
 //! bound the degree follows the truncation error: raised while the remainder's width exceeds
 //! 1e-6 of the enclosure's width, lowered (never below the history's) while it is under 1e-9.
+//!
+//! The integrator is a stepper object (as CAPD's solvers): the state between steps (ring of
+//! stored steps, memory integrals, x(t_k) as affine forms, the symbol pool, the degree control)
+//! and one method per stage above (`point_coefficients`, `picard_enclosure`, `remainder`,
+//! `affine_update`, then `commit` and `fold_symbols`); [`enclose`] drives it and samples.
 
 use super::affine::Aff;
 use super::histfn::{Expr, ExprJet};
