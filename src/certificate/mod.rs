@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 pub mod critical;
 pub mod degree;
 pub mod roots;
+pub mod tail;
 
 /// The value of the `format` field.
 pub const FORMAT: &str = "hopfcert-certificate";
@@ -42,6 +43,8 @@ pub enum Claim {
     RootCount(roots::RootCountClaim),
     /// A degree-theoretic claim (bifurcation invariant, orbit types).
     Degree(degree::DegreeClaim),
+    /// Every critical point beyond a frequency bound (periodic tail) plus the head count.
+    Tail(tail::TailClaim),
 }
 
 /// A whole certificate document.

@@ -20,6 +20,7 @@ pub fn run(cmd: CertifyCommand) -> i32 {
         CertifyCommand::Stability(a) => stability(a),
         CertifyCommand::Roots(a) => roots_cmd::run(a),
         CertifyCommand::All(a) => all(a),
+        CertifyCommand::Tail(a) => tail_cmd::run(a),
     }
 }
 

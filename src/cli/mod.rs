@@ -13,6 +13,7 @@ pub mod group;
 pub mod model_cmd;
 pub mod roots_cmd;
 pub mod simulate;
+pub mod tail_cmd;
 pub mod verify_cmd;
 
 /// Exit code: success.
@@ -124,6 +125,19 @@ pub enum CertifyCommand {
     Roots(RootsArgs),
     /// Every certification available on the model, in one certificate.
     All(AllArgs),
+    /// Every critical point beyond a frequency bound (periodic tail), with the head below it.
+    Tail(TailArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct TailArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

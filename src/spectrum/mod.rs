@@ -22,6 +22,7 @@ pub mod report;
 pub mod resonance;
 pub mod roots;
 pub mod stability;
+pub mod tail;
 
 pub use critical::{critical_set, CriticalError, CriticalPoint, CriticalSet, Range};
 pub use crossing::{crossing, Crossing, CrossingError};

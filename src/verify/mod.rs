@@ -14,6 +14,7 @@
 pub mod critical;
 pub mod degree;
 pub mod roots;
+pub mod tail;
 
 use crate::certificate::{Certificate, Claim, FORMAT, VERSION};
 use crate::model::Model;
@@ -90,6 +91,7 @@ fn describe(c: &Claim) -> String {
         Claim::Stability(s) => format!("stability for α below {:?}", s.alpha_hat),
         Claim::RootCount(_) => "root_count".to_string(),
         Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
+        Claim::Tail(t) => format!("tail {} from β = {}", t.component, t.from_beta),
     }
 }
 
@@ -200,6 +202,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Degree(c) => crate::degree::claim::check_claim(&model, c)
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
+            Claim::Tail(c) => tail::check_tail(c, &ctx),
         };
         report.outcomes.push(ClaimOutcome {
             index,
@@ -209,5 +212,6 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     }
     report.errors.extend(critical::check_summary(&ctx));
     report.errors.extend(check_degree_summary(&ctx));
+    report.errors.extend(tail::check_tail_summary(&ctx));
     report
 }

@@ -1,0 +1,536 @@
+//! Proven crossing tails (issue 10 §1): every critical point beyond a frequency bound B.
+//!
+//! For `P = Q + αR` with commensurate delays (unit g, period `T = 2π/g`), each function of the
+//! proof is, after division by its leading power of β, a polynomial in `ε = 1/β` with
+//! trigonometric coefficients in `θ = β mod T` (`charfn::axis_series`). The search covers one
+//! period `[θ_s, θ_s + T]` by θ-boxes, each proven for every `ε ∈ [0, ε₀]` (uniform, including the
+//! limit ε = 0) to hold no critical point (`Ĝ ≠ 0`; `Â > 0`: α < 0; a known zero of R with
+//! `P = Q ≠ 0`) or exactly one simple critical point per period (monotone along the line
+//! `β ↦ (β mod T, 1/β)`, sign change, `α > 0`, crossing expression of one sign). ε₀ shrinks (B
+//! grows) until the proof succeeds; the head `0 < β ≤ B` is the critical set with completeness.
+//! This is search: `verify::tail` re-checks every box from the record.
+
+use inari::Interval;
+use rayon::prelude::*;
+use rug::Rational;
+
+use super::axis::split_affine;
+use super::critical::{CriticalError, Range};
+use super::report::{certify_component, ComponentRun, Options};
+use crate::certificate::tail::{TailBox, TailBoxProof, TailClaim};
+use crate::certificate::{dec_pair_f64, parse_dec_point};
+use crate::charfn::axis_series::{delay_gcd, tail_functions, CompiledScaled, Scaled};
+use crate::charfn::{CharFn, Kernel};
+use crate::interval::real::f64_decimal_directed;
+use crate::interval::{f64_decimal, RealScalar};
+use crate::model::{Component, Model};
+
+/// The compiled functions of the tail proof (double intervals).
+pub struct TailEval {
+    pub g: CompiledScaled<Interval>,
+    pub g_theta: CompiledScaled<Interval>,
+    pub line: CompiledScaled<Interval>,
+    pub a: CompiledScaled<Interval>,
+    pub d: CompiledScaled<Interval>,
+    pub q: CompiledScaled<Interval>,
+    /// the exact scaled forms (for reports)
+    pub g_exact: Scaled,
+    pub d_exact: Scaled,
+    /// the largest |σ|/g among the θ-frequencies of Ĝ (features per period)
+    pub frequency_index: f64,
+    /// `Some(τ)` when every term of R has the kernel `(1 − e^{−λτ})/λ` with this τ
+    pub r_zero_tau: Option<Rational>,
+}
+
+/// Why a tail was not proven (the reason is the user's message).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TailError {
+    #[error("not certified: {0}")]
+    NotCertified(String),
+    #[error("bad request: {0}")]
+    BadRequest(String),
+}
+
+fn nc(s: impl Into<String>) -> TailError {
+    TailError::NotCertified(s.into())
+}
+
+/// The largest ratio `τ_max/g` (points per period, roughly) the search accepts.
+pub const MAX_FREQUENCY_INDEX: f64 = 4096.0;
+/// The largest B the automatic choice tries.
+pub const MAX_B: f64 = 65536.0;
+
+fn iv(x: f64) -> Interval {
+    <Interval as RealScalar>::from_f64(x, 53)
+}
+fn ivb(a: f64, b: f64) -> Interval {
+    <Interval as RealScalar>::from_f64_bounds(a, b, 53)
+}
+fn sign(x: &Interval) -> Option<i8> {
+    RealScalar::sign(x)
+}
+
+/// Encloses `T = 2π/g`.
+pub fn period_enclosure(g: &Rational) -> Interval {
+    Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(g, 53)
+}
+
+impl TailEval {
+    /// Builds the functions for `p`; `Err` with the reason when the tail method does not apply.
+    pub fn new(p: &CharFn) -> Result<(TailEval, Rational), TailError> {
+        let split = split_affine(p)
+            .ok_or_else(|| nc("the characteristic function is not affine in α"))?;
+        if split.r.terms.is_empty() {
+            return Err(nc("P does not depend on α"));
+        }
+        let g = delay_gcd(p)
+            .ok_or_else(|| nc("no delay: there is no periodic tail (finitely many roots)"))?;
+        let tf = tail_functions(&split.q, &split.r);
+        let sc = |s: &crate::charfn::axis_series::AxisSeries, what: &str| {
+            s.scaled()
+                .ok_or_else(|| nc(format!("{what} vanishes identically on the axis")))
+        };
+        let gs = sc(&tf.g, "g = Im(Q conj R)")?;
+        let a = sc(&tf.a, "Re(Q conj R)")?;
+        let d = sc(&tf.d, "the crossing expression")?;
+        let q = sc(&tf.q, "Q")?;
+        let gf = g.to_f64();
+        let frequency_index = tf
+            .g
+            .sigmas()
+            .iter()
+            .map(|s| s.to_f64().abs() / gf)
+            .fold(1.0, f64::max);
+        if frequency_index > MAX_FREQUENCY_INDEX {
+            return Err(nc(format!(
+                "incommensurate delays (in effect): the common period T = 2π/{g} holds about \
+                 {frequency_index:.0} oscillations of the critical equation, more than the \
+                 {MAX_FREQUENCY_INDEX} this search handles"
+            )));
+        }
+        let c = |s: &Scaled| s.compile::<Interval>(53);
+        Ok((
+            TailEval {
+                g: c(&gs),
+                g_theta: c(&gs.d_theta()),
+                line: c(&gs.line_derivative()),
+                a: c(&a),
+                d: c(&d),
+                q: c(&q),
+                g_exact: gs,
+                d_exact: d,
+                frequency_index,
+                r_zero_tau: split.r_zero_tau.clone().filter(|_| {
+                    split
+                        .r
+                        .terms
+                        .iter()
+                        .all(|t| matches!(t.kernel, Kernel::Phi { .. }))
+                }),
+            },
+            g,
+        ))
+    }
+
+    /// Encloses Ĝ on `th × e`: the natural enclosure intersected with the mean-value form.
+    pub fn g_range(&self, th: Interval, e: Interval) -> Interval {
+        let nat = self.g.eval(&th, &e).re;
+        let m = iv(th.mid());
+        let mv = self.g.eval(&m, &e).re + self.g_theta.eval(&th, &e).re * (th - m);
+        RealScalar::intersect(&nat, &mv).unwrap_or(mv)
+    }
+}
+
+/// The outcome of one box test.
+enum Outcome {
+    Proven(TailBoxProof),
+    Split,
+}
+
+/// Everything one attempt (one ε₀) found.
+struct Partition {
+    theta_start: f64,
+    boxes: Vec<(f64, f64, TailBoxProof)>,
+}
+
+struct Ctx<'a> {
+    ev: &'a TailEval,
+    e: Interval,
+    min_width: f64,
+}
+
+impl Ctx<'_> {
+    fn rzero_in(&self, a: f64, b: f64) -> Option<(i64, Interval)> {
+        let tau = self.ev.r_zero_tau.as_ref()?;
+        let step = Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(tau, 53);
+        // θ₀ = 2πj/τ in [a, b]
+        let lo = (a / step.sup()).floor() as i64 - 1;
+        let hi = (b / step.inf()).ceil() as i64 + 1;
+        for j in lo..=hi {
+            let t0 = step * iv(j as f64);
+            if t0.sup() < a || t0.inf() > b {
+                continue;
+            }
+            return Some((j, t0));
+        }
+        None
+    }
+
+    fn test(&self, a: f64, b: f64) -> Outcome {
+        let ev = self.ev;
+        let th = ivb(a, b);
+        let e = self.e;
+        if !ev.g_range(th, e).contains_zero() {
+            return Outcome::Proven(TailBoxProof::Exclude);
+        }
+        let av = ev.a.eval(&th, &e).re;
+        if sign(&av) == Some(1) {
+            return Outcome::Proven(TailBoxProof::AlphaNegative);
+        }
+        let lv = ev.line.eval(&th, &e).re;
+        if let Some((j, t0)) = self.rzero_in(a, b) {
+            if !RealScalar::interior(&t0, &th) || sign(&lv).is_none() {
+                return Outcome::Split;
+            }
+            if ev.q.eval(&t0, &e).contains_zero() {
+                return Outcome::Split;
+            }
+            return Outcome::Proven(TailBoxProof::RZero { j });
+        }
+        let (Some(_), Some(_)) = (sign(&lv), sign(&ev.g_theta.eval(&th, &e).re)) else {
+            return Outcome::Split;
+        };
+        let (sa, sb) = (
+            sign(&ev.g.eval(&iv(a), &e).re),
+            sign(&ev.g.eval(&iv(b), &e).re),
+        );
+        match (sa, sb) {
+            (Some(x), Some(y)) if x == -y => {}
+            _ => return Outcome::Split,
+        }
+        if sign(&av) != Some(-1) {
+            return Outcome::Split;
+        }
+        let Some(s) = sign(&ev.d.eval(&th, &e).re) else {
+            return Outcome::Split;
+        };
+        let limit = self.limit_root(a, b, sa.unwrap_or(0));
+        Outcome::Proven(TailBoxProof::Root {
+            l: 0,
+            sign: s,
+            limit_root: [f64_decimal(limit.0), f64_decimal(limit.1)],
+        })
+    }
+
+    /// The zero of `Ĝ(·, 0)` in `[a, b]` (strict signs `sa`, `−sa` at the ends) by bisection.
+    fn limit_root(&self, a: f64, b: f64, sa: i8) -> (f64, f64) {
+        let z = iv(0.0);
+        let (mut lo, mut hi) = (a, b);
+        for _ in 0..60 {
+            if hi - lo < 1e-11 * lo.abs().max(1.0) {
+                break;
+            }
+            let m = 0.5 * (lo + hi);
+            if m <= lo || m >= hi {
+                break;
+            }
+            match sign(&self.ev.g.eval(&iv(m), &z).re) {
+                Some(s) if s == sa => lo = m,
+                Some(_) => hi = m,
+                None => break,
+            }
+        }
+        (lo, hi)
+    }
+
+    /// Covers `[a, b]` by proven boxes, bisecting; `Err((lo, hi))` at the first box that fails at
+    /// the minimal width.
+    fn cover(&self, a: f64, b: f64) -> Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(a, b)];
+        while let Some((x, y)) = stack.pop() {
+            match self.test(x, y) {
+                Outcome::Proven(p) => out.push((x, y, p)),
+                Outcome::Split => {
+                    let m = 0.5 * (x + y);
+                    if y - x < self.min_width || m <= x || m >= y {
+                        return Err((x, y));
+                    }
+                    stack.push((m, y));
+                    stack.push((x, m));
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Why an attempt at one ε₀ failed.
+struct Failure {
+    lo: f64,
+    hi: f64,
+    /// the same box also fails with ε = 0 alone: a property of the limit equation
+    intrinsic: bool,
+}
+
+fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Failure> {
+    let t = period.mid();
+    let w0 = t / (8.0 * ev.frequency_index.max(1.0)).ceil();
+    let ctx = Ctx {
+        ev,
+        e: ivb(0.0, eps0),
+        min_width: t * 1e-10,
+    };
+    // θ_s: a point left of 0 with Ĝ ≠ 0 on [θ_s − h, θ_s + h] for every ε
+    let h = w0 / 4.0;
+    let mut theta_start = None;
+    for k in 1..200 {
+        let th = -(w0 * 0.37 * k as f64);
+        if !ev.g_range(ivb(th - h, th + h), ctx.e).contains_zero() {
+            theta_start = Some(th);
+            break;
+        }
+    }
+    let Some(ts) = theta_start else {
+        return Err(Failure {
+            lo: -w0,
+            hi: 0.0,
+            intrinsic: false,
+        });
+    };
+    let tm = ts + t - 0.5 * h;
+    let te = ts + t + 0.5 * h;
+    let n = ((tm - ts) / w0).ceil().max(1.0) as usize;
+    let ends: Vec<f64> = (0..=n)
+        .map(|i| {
+            if i == n {
+                tm
+            } else {
+                ts + (tm - ts) * (i as f64 / n as f64)
+            }
+        })
+        .collect();
+    let parts: Vec<Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)>> = (0..n)
+        .into_par_iter()
+        .map(|i| ctx.cover(ends[i], ends[i + 1]))
+        .collect();
+    let mut boxes = Vec::new();
+    for p in parts {
+        match p {
+            Ok(v) => boxes.extend(v),
+            Err((lo, hi)) => {
+                let lim = Ctx {
+                    ev,
+                    e: iv(0.0),
+                    min_width: ctx.min_width,
+                };
+                let intrinsic = lim.cover(lo, hi).is_err();
+                return Err(Failure { lo, hi, intrinsic });
+            }
+        }
+    }
+    // the last box around θ_s + T
+    let last = ivb(tm, te);
+    if ev.g_range(last, ctx.e).contains_zero() {
+        return Err(Failure {
+            lo: tm,
+            hi: te,
+            intrinsic: false,
+        });
+    }
+    boxes.push((tm, te, TailBoxProof::Exclude));
+    Ok(Partition {
+        theta_start: ts,
+        boxes,
+    })
+}
+
+/// A proven tail with its head.
+#[derive(Clone, Debug)]
+pub struct TailRun {
+    pub claim: TailClaim,
+    /// The head: the critical set up to `from_beta`, with crossings.
+    pub head: ComponentRun,
+    /// Encloses the limit value of the scaled crossing expression `D̂(θ̃_l, 0)` (the periodic
+    /// limiting sequence Υ, up to a positive factor), per limit root.
+    pub upsilon: Vec<Interval>,
+    /// How many boxes of each kind (exclude, alpha_negative, r_zero, root).
+    pub box_counts: [usize; 4],
+}
+
+/// Proves the tail of component `comp` of `model` (see [`TailClaim`] for what is guaranteed),
+/// with B chosen automatically, and certifies the head up to B; `Err` with the reason otherwise.
+pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailError> {
+    let p = model.charfn(comp);
+    let (ev, g) = TailEval::new(&p)?;
+    let period = period_enclosure(&g);
+    let t = period.mid();
+    let mut b0 = 8.0f64;
+    while b0 < 2.0 * t {
+        b0 *= 2.0;
+    }
+    let mut last_reason = String::new();
+    let part = loop {
+        if b0 > MAX_B {
+            return Err(nc(format!(
+                "the uniform proof on [0, T] × [0, 1/B] did not succeed up to B = {MAX_B}: \
+                 {last_reason}"
+            )));
+        }
+        let eps0 = 1.0 / b0;
+        match attempt(&ev, period, eps0) {
+            Ok(p) => break p,
+            Err(f) => {
+                let where_ = format!("θ ∈ [{:.6}, {:.6}] (mod T)", f.lo, f.hi);
+                if f.intrinsic {
+                    return Err(nc(format!(
+                        "the limit equation (ε = 0) is degenerate at {where_}: a double root or \
+                         tangency of Ĝ(·, 0), α = 0, or a vanishing crossing expression along \
+                         the zero curve (a higher-order expansion would be needed)"
+                    )));
+                }
+                last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
+                b0 *= 4.0;
+            }
+        }
+    };
+    let eps0 = 1.0 / b0;
+    finish(model, comp, &ev, &g, period, part, eps0)
+}
+
+fn finish(
+    model: &Model,
+    comp: &Component,
+    ev: &TailEval,
+    g: &Rational,
+    period: Interval,
+    part: Partition,
+    eps0: f64,
+) -> Result<TailRun, TailError> {
+    let t = period.mid();
+    let b0 = 1.0 / eps0;
+    // the junction: the widest box that is not a root box, B = kT + its middle ≥ 1/ε₀
+    let (jlo, jhi) = part
+        .boxes
+        .iter()
+        .filter(|b| !matches!(b.2, TailBoxProof::Root { .. }))
+        .map(|b| (b.0, b.1))
+        .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
+        .ok_or_else(|| nc("no box without a critical point"))?;
+    let c = 0.5 * (jlo + jhi);
+    let eps_s = f64_decimal_directed(eps0, rug::float::Round::Down);
+    let eps_q = parse_dec_point(&eps_s).map_err(nc)?;
+    let mut k = ((b0 - c) / t).ceil().max(1.0);
+    let from = loop {
+        let bh = c + k * t;
+        let s = f64_decimal_directed(bh, rug::float::Round::Down);
+        let q = parse_dec_point(&s).map_err(nc)?;
+        let qi = <Interval as RealScalar>::from_rational(&q, 53);
+        let th = qi - period * iv(k);
+        let ok_eps = Rational::from(&q * &eps_q) >= 1;
+        if ok_eps && RealScalar::interior(&th, &ivb(jlo, jhi)) {
+            break (bh, s);
+        }
+        k += 1.0;
+        if k > 1e9 {
+            return Err(nc("could not place the head bound"));
+        }
+    };
+    let head = certify_component(
+        model,
+        comp,
+        Range::BetaMax(from.0),
+        &Options {
+            digits: None,
+            crossing: true,
+        },
+    )
+    .map_err(|e| match e {
+        CriticalError::BadRequest(s) => nc(format!("the head up to B = {}: {s}", from.1)),
+        e => nc(format!("the head up to B = {}: {e}", from.1)),
+    })?;
+    if head.completeness.beta_max != from.1 {
+        return Err(nc(format!(
+            "the head cover ends at {}, not at B = {}",
+            head.completeness.beta_max, from.1
+        )));
+    }
+    // limit roots reduced to [0, T), increasing
+    let mut roots: Vec<(usize, Interval)> = Vec::new();
+    for (i, b) in part.boxes.iter().enumerate() {
+        if let TailBoxProof::Root { limit_root, .. } = &b.2 {
+            let lo: f64 = limit_root[0].parse().unwrap_or(f64::NAN);
+            let hi: f64 = limit_root[1].parse().unwrap_or(f64::NAN);
+            let r = if lo >= 0.0 {
+                ivb(lo, hi)
+            } else if hi < 0.0 {
+                ivb(lo, hi) + period
+            } else {
+                return Err(nc("a limit root sits at θ = 0 (ambiguous reduction)"));
+            };
+            roots.push((i, r));
+        }
+    }
+    roots.sort_by(|x, y| x.1.inf().total_cmp(&y.1.inf()));
+    let mut boxes = part.boxes;
+    let mut limit_roots = Vec::new();
+    let mut signs = Vec::new();
+    let mut upsilon = Vec::new();
+    for (l, (i, r)) in roots.iter().enumerate() {
+        if let TailBoxProof::Root {
+            l: ref mut ll,
+            sign,
+            ref limit_root,
+        } = boxes[*i].2
+        {
+            *ll = l;
+            signs.push(sign);
+            let lr = ivb(
+                limit_root[0].parse().unwrap_or(0.0),
+                limit_root[1].parse().unwrap_or(0.0),
+            );
+            upsilon.push(ev.d.eval(&lr, &iv(0.0)).re);
+        }
+        limit_roots.push(dec_pair_f64(*r));
+    }
+    let m = comp.multiplicity;
+    let crossing_numbers: Vec<i64> = signs.iter().map(|s| -(*s as i64) * m as i64).collect();
+    let mut counts = [0usize; 4];
+    for b in &boxes {
+        counts[match b.2 {
+            TailBoxProof::Exclude => 0,
+            TailBoxProof::AlphaNegative => 1,
+            TailBoxProof::RZero { .. } => 2,
+            TailBoxProof::Root { .. } => 3,
+        }] += 1;
+    }
+    let claim = TailClaim {
+        component: comp.name.clone(),
+        delay_unit: crate::model::exact_string(g),
+        period: dec_pair_f64(period),
+        eps_max: eps_s,
+        from_beta: from.1,
+        head_count: head.points.len(),
+        theta_start: f64_decimal(part.theta_start),
+        boxes: boxes
+            .into_iter()
+            .map(|(lo, hi, proof)| TailBox {
+                lo: f64_decimal(lo),
+                hi: f64_decimal(hi),
+                proof,
+            })
+            .collect(),
+        points_per_period: signs.len(),
+        limit_roots,
+        sum_per_period: crossing_numbers.iter().sum(),
+        crossing_numbers,
+        signs,
+        multiplicity: m,
+    };
+    Ok(TailRun {
+        claim,
+        head,
+        upsilon,
+        box_counts: counts,
+    })
+}

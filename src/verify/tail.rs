@@ -1,0 +1,365 @@
+//! Re-checking a tail claim (see `certificate::tail`) from its recorded boxes, without search.
+//!
+//! The functions Ĝ, L, ∂θĜ, Â, D̂, Q̂ are rebuilt exactly from the model's characteristic function
+//! (`charfn::axis_series`), each box's proof is re-run by interval evaluation on
+//! `[lo, hi] × [0, eps_max]`, and the junction with the head (the completeness claim up to
+//! `from_beta`), the counts, signs and crossing numbers are re-derived. Independent of `spectrum`.
+
+use inari::Interval;
+use rug::Rational;
+
+use super::Context;
+use crate::certificate::tail::{TailBoxProof, TailClaim};
+use crate::certificate::{parse_dec, parse_dec_point, parse_f64_endpoint, Claim};
+use crate::charfn::axis_series::{delay_gcd, tail_functions, CompiledScaled};
+use crate::charfn::{CharFn, Kernel};
+use crate::interval::RealScalar;
+
+fn iv(x: f64) -> Interval {
+    <Interval as RealScalar>::from_f64(x, 53)
+}
+fn ivb(a: f64, b: f64) -> Interval {
+    <Interval as RealScalar>::from_f64_bounds(a, b, 53)
+}
+fn sign(x: &Interval) -> Option<i8> {
+    RealScalar::sign(x)
+}
+
+struct Fns {
+    g: CompiledScaled<Interval>,
+    g_theta: CompiledScaled<Interval>,
+    line: CompiledScaled<Interval>,
+    a: CompiledScaled<Interval>,
+    d: CompiledScaled<Interval>,
+    q: CompiledScaled<Interval>,
+    /// every term of R has the kernel (1 − e^{−λτ})/λ with this one τ
+    r_zero_tau: Option<Rational>,
+}
+
+fn build(p: &CharFn) -> Result<(Fns, Rational), String> {
+    let (q, r) = p
+        .split_affine()
+        .ok_or("P is not affine in α; a tail claim cannot hold")?;
+    if r.terms.is_empty() {
+        return Err("P does not depend on α".into());
+    }
+    let unit = delay_gcd(p).ok_or("P has no delay")?;
+    let tf = tail_functions(&q, &r);
+    let sc = |s: &crate::charfn::axis_series::AxisSeries| {
+        s.scaled()
+            .ok_or_else(|| "a tail function vanishes identically".to_string())
+    };
+    let g = sc(&tf.g)?;
+    let c = |s: &crate::charfn::axis_series::Scaled| s.compile::<Interval>(53);
+    let mut taus = r.terms.iter().map(|t| match &t.kernel {
+        Kernel::Phi { tau } if *tau > 0 => Some(tau.clone()),
+        _ => None,
+    });
+    let first = taus.next().flatten();
+    let r_zero_tau = first.filter(|t0| {
+        r.terms
+            .iter()
+            .all(|t| matches!(&t.kernel, Kernel::Phi { tau } if tau == t0))
+    });
+    Ok((
+        Fns {
+            g_theta: c(&g.d_theta()),
+            line: c(&g.line_derivative()),
+            g: c(&g),
+            a: c(&sc(&tf.a)?),
+            d: c(&sc(&tf.d)?),
+            q: c(&sc(&tf.q)?),
+            r_zero_tau,
+        },
+        unit,
+    ))
+}
+
+impl Fns {
+    /// Ĝ on the box: natural enclosure ∩ mean-value form.
+    fn g_range(&self, th: Interval, e: Interval) -> Interval {
+        let nat = self.g.eval(&th, &e).re;
+        let m = iv(th.mid());
+        let mv = self.g.eval(&m, &e).re + self.g_theta.eval(&th, &e).re * (th - m);
+        RealScalar::intersect(&nat, &mv).unwrap_or(mv)
+    }
+}
+
+/// `true` iff `pred` holds on `[lo, hi]` or (up to `depth` halvings) on both halves.
+fn on_box(lo: f64, hi: f64, depth: u32, pred: &dyn Fn(Interval) -> bool) -> bool {
+    if pred(ivb(lo, hi)) {
+        return true;
+    }
+    let m = 0.5 * (lo + hi);
+    depth > 0
+        && m > lo
+        && m < hi
+        && on_box(lo, m, depth - 1, pred)
+        && on_box(m, hi, depth - 1, pred)
+}
+
+const DEPTH: u32 = 4;
+
+/// Re-checks a tail claim (every box, the junction with the head, counts and signs).
+pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
+    let comp = ctx
+        .model
+        .component(&claim.component)
+        .map_err(|e| e.to_string())?;
+    let p = ctx.model.charfn(comp);
+    let (f, unit) = build(&p)?;
+    let rec_unit = crate::model::number::parse_exact(&claim.delay_unit)
+        .map_err(|e| format!("delay_unit: {e}"))?;
+    if rec_unit != unit {
+        return Err(format!(
+            "delay_unit {} is not the delays' unit {}",
+            claim.delay_unit,
+            crate::model::exact_string(&unit)
+        ));
+    }
+    let period = Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(&unit, 53);
+    let prec_period: Interval = parse_dec(&claim.period, 53).map_err(|e| format!("period: {e}"))?;
+    if !period.subset(prec_period) {
+        return Err("period does not enclose 2π/delay_unit".into());
+    }
+    // ε₀ and B
+    let eps_q = parse_dec_point(&claim.eps_max).map_err(|e| format!("eps_max: {e}"))?;
+    if eps_q <= 0 {
+        return Err("eps_max must be positive".into());
+    }
+    let from_q = parse_dec_point(&claim.from_beta).map_err(|e| format!("from_beta: {e}"))?;
+    if Rational::from(&from_q * &eps_q) < 1 {
+        return Err("from_beta · eps_max < 1: the tail proof does not reach from_beta".into());
+    }
+    let e = ivb(0.0, crate::interval::rat_up(&eps_q));
+    let z = iv(0.0);
+    // the boxes
+    let ts = parse_f64_endpoint(&claim.theta_start)?;
+    if claim.boxes.is_empty() {
+        return Err("no boxes".into());
+    }
+    let mut prev = ts;
+    let mut roots: Vec<(usize, i8, Interval)> = Vec::new();
+    let n_boxes = claim.boxes.len();
+    let mut bounds: Vec<(f64, f64, bool)> = Vec::with_capacity(n_boxes);
+    for (i, b) in claim.boxes.iter().enumerate() {
+        let where_ = || format!("box {} [{}, {}]", i + 1, b.lo, b.hi);
+        let lo = parse_f64_endpoint(&b.lo).map_err(|e| format!("{}: {e}", where_()))?;
+        let hi = parse_f64_endpoint(&b.hi).map_err(|e| format!("{}: {e}", where_()))?;
+        if lo != prev {
+            return Err(format!("{}: gap or overlap", where_()));
+        }
+        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
+            return Err(format!("{}: empty or reversed", where_()));
+        }
+        prev = hi;
+        let th = ivb(lo, hi);
+        let fail = |s: &str| Err(format!("{}: {s}", where_()));
+        match &b.proof {
+            TailBoxProof::Exclude => {
+                if !on_box(lo, hi, DEPTH, &|t| !f.g_range(t, e).contains_zero()) {
+                    return fail("Ĝ may vanish");
+                }
+            }
+            TailBoxProof::AlphaNegative => {
+                if !on_box(lo, hi, DEPTH, &|t| sign(&f.a.eval(&t, &e).re) == Some(1)) {
+                    return fail("Â > 0 is not proven");
+                }
+            }
+            TailBoxProof::RZero { j } => {
+                let tau = f
+                    .r_zero_tau
+                    .as_ref()
+                    .ok_or("R is not of the form Σ c λ^m (1 − e^{−λτ})/λ with one τ")?;
+                if j.unsigned_abs() > (1u64 << 40) {
+                    return fail("j out of range");
+                }
+                let t0 = Interval::PI * iv(2.0) * iv(*j as f64)
+                    / <Interval as RealScalar>::from_rational(tau, 53);
+                if !RealScalar::interior(&t0, &th) {
+                    return fail("2πj/τ is not inside the box");
+                }
+                if !on_box(lo, hi, DEPTH, &|t| sign(&f.line.eval(&t, &e).re).is_some()) {
+                    return fail("L may vanish");
+                }
+                if f.q.eval(&t0, &e).contains_zero() {
+                    return fail("Q̂ may vanish at the zero of R");
+                }
+            }
+            TailBoxProof::Root {
+                l,
+                sign: s,
+                limit_root,
+            } => {
+                let sl = sign(&f.line.eval(&th, &e).re);
+                if sl.is_none() || !on_box(lo, hi, DEPTH, &|t| sign(&f.line.eval(&t, &e).re) == sl)
+                {
+                    return fail("L may vanish");
+                }
+                let sg = sign(&f.g_theta.eval(&th, &e).re);
+                if sg.is_none()
+                    || !on_box(lo, hi, DEPTH, &|t| sign(&f.g_theta.eval(&t, &e).re) == sg)
+                {
+                    return fail("∂θĜ may vanish");
+                }
+                let (sa, sb) = (
+                    sign(&f.g.eval(&iv(lo), &e).re),
+                    sign(&f.g.eval(&iv(hi), &e).re),
+                );
+                if sa.is_none() || sb.is_none() || sa != sb.map(|x| -x) {
+                    return fail("Ĝ has no strict sign change across the box");
+                }
+                if !on_box(lo, hi, DEPTH, &|t| sign(&f.a.eval(&t, &e).re) == Some(-1)) {
+                    return fail("Â < 0 (α > 0) is not proven");
+                }
+                if !on_box(lo, hi, DEPTH, &|t| sign(&f.d.eval(&t, &e).re) == Some(*s)) {
+                    return fail("the crossing expression D̂ does not have the recorded sign");
+                }
+                let rl = parse_f64_endpoint(&limit_root[0])?;
+                let rh = parse_f64_endpoint(&limit_root[1])?;
+                if !(lo <= rl && rl < rh && rh <= hi) {
+                    return fail("limit_root is not inside the box");
+                }
+                let (ga, gb) = (
+                    sign(&f.g.eval(&iv(rl), &z).re),
+                    sign(&f.g.eval(&iv(rh), &z).re),
+                );
+                if ga.is_none() || gb.is_none() || ga != gb.map(|x| -x) {
+                    return fail("Ĝ(·, 0) has no strict sign change across limit_root");
+                }
+                roots.push((*l, *s, ivb(rl, rh)));
+            }
+        }
+        bounds.push((lo, hi, matches!(b.proof, TailBoxProof::Root { .. })));
+    }
+    // the last box holds θ_s + T in its interior and has no critical point
+    let end = iv(ts) + period;
+    let (llo, lhi, _) = bounds[n_boxes - 1];
+    if !RealScalar::interior(&end, &ivb(llo, lhi)) {
+        return Err("the last box does not hold θ_start + T in its interior".into());
+    }
+    if !matches!(
+        claim.boxes[n_boxes - 1].proof,
+        TailBoxProof::Exclude | TailBoxProof::AlphaNegative
+    ) {
+        return Err("the last box must be exclude or alpha_negative".into());
+    }
+    // counts, order, signs, crossing numbers
+    let pcount = roots.len();
+    if claim.points_per_period != pcount
+        || claim.limit_roots.len() != pcount
+        || claim.signs.len() != pcount
+        || claim.crossing_numbers.len() != pcount
+    {
+        return Err(format!(
+            "the boxes hold {pcount} root boxes; points_per_period, limit_roots, signs or \
+             crossing_numbers disagree"
+        ));
+    }
+    let mut seen = vec![false; pcount];
+    for (l, s, r) in &roots {
+        if *l >= pcount || seen[*l] {
+            return Err(format!("root index l = {l} is out of range or repeated"));
+        }
+        seen[*l] = true;
+        let rec: Interval =
+            parse_dec(&claim.limit_roots[*l], 53).map_err(|e| format!("limit_roots: {e}"))?;
+        let reduced = if r.inf() >= 0.0 {
+            *r
+        } else if r.sup() < 0.0 {
+            *r + period
+        } else {
+            return Err("a limit root straddles θ = 0".into());
+        };
+        if !reduced.subset(rec) {
+            return Err(format!("limit_roots[{l}] does not enclose the box's limit root"));
+        }
+        if rec.inf() < 0.0 || !(rec.sup() < period.inf()) {
+            return Err(format!("limit_roots[{l}] is not in [0, T)"));
+        }
+        if claim.signs[*l] != *s {
+            return Err(format!("signs[{l}] differs from its box"));
+        }
+    }
+    for l in 1..pcount {
+        let a: Interval = parse_dec(&claim.limit_roots[l - 1], 53)?;
+        let b: Interval = parse_dec(&claim.limit_roots[l], 53)?;
+        if !(a.sup() < b.inf()) {
+            return Err("limit_roots are not increasing".into());
+        }
+    }
+    if claim.multiplicity != comp.multiplicity {
+        return Err("multiplicity differs from the model".into());
+    }
+    for l in 0..pcount {
+        if claim.crossing_numbers[l] != -(claim.signs[l] as i64) * comp.multiplicity as i64 {
+            return Err(format!("crossing_numbers[{l}] ≠ −signs[{l}]·m_j"));
+        }
+    }
+    if claim.sum_per_period != claim.crossing_numbers.iter().sum::<i64>() {
+        return Err("sum_per_period is not the sum of crossing_numbers".into());
+    }
+    // the junction with the head
+    let head = ctx
+        .cert
+        .claims
+        .iter()
+        .find_map(|c| match c {
+            Claim::CriticalSetComplete(h) if h.component == claim.component => Some(h),
+            _ => None,
+        })
+        .ok_or("no completeness claim for the head")?;
+    if head.beta_max != claim.from_beta || head.count != claim.head_count {
+        return Err(format!(
+            "the head's completeness claim (up to {}, {} points) is not from_beta {} with \
+             head_count {}",
+            head.beta_max, head.count, claim.from_beta, claim.head_count
+        ));
+    }
+    let bq = <Interval as RealScalar>::from_rational(&from_q, 53);
+    let kk = ((bq - iv(ts)) / period).floor();
+    if kk.inf() != kk.sup() || !kk.inf().is_finite() {
+        return Err("the period index of from_beta is not determined".into());
+    }
+    let theta_b = bq - period * kk;
+    let inside = bounds
+        .iter()
+        .any(|(lo, hi, root)| !root && RealScalar::interior(&theta_b, &ivb(*lo, *hi)));
+    if !inside {
+        return Err("from_beta mod T is not inside a box without critical points".into());
+    }
+    Ok(())
+}
+
+/// The summary's `tail` entries (one object, or a list) against the tail claims: a certified
+/// entry must be the claim's own summary; an uncertified one must not have a claim.
+pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
+    use crate::certificate::tail::summary_entry;
+    let mut errs = Vec::new();
+    let Some(v) = ctx.cert.summary.get("tail") else {
+        return errs;
+    };
+    let list: Vec<&serde_json::Value> = match v {
+        serde_json::Value::Array(a) => a.iter().collect(),
+        other => vec![other],
+    };
+    for e in list {
+        let comp = e.get("component").and_then(|c| c.as_str()).unwrap_or("");
+        let claim = ctx.cert.claims.iter().find_map(|c| match c {
+            Claim::Tail(t) if t.component == comp => Some(t),
+            _ => None,
+        });
+        let certified = e.get("certified").and_then(|c| c.as_bool());
+        match (certified, claim) {
+            (Some(true), Some(t)) => {
+                if summary_entry(t) != *e {
+                    errs.push(format!("tail ({comp}) differs from its claim"));
+                }
+            }
+            (Some(true), None) => errs.push(format!("tail ({comp}) has no tail claim")),
+            (Some(false), _) => {}
+            _ => errs.push(format!("tail ({comp}): certified is not a boolean")),
+        }
+    }
+    errs
+}
