@@ -2,8 +2,7 @@
 
 use super::certify::{certain_digits, emit};
 use super::*;
-use crate::certificate::tail::summary_entry;
-use crate::certificate::{Certificate, Claim};
+use crate::certificate::Certificate;
 use crate::spectrum::tail::{certify_tail, TailError, TailRun};
 
 /// Runs `certify tail`; returns the exit code.
@@ -19,7 +18,7 @@ pub fn run(a: TailArgs) -> i32 {
     let mut cert = Certificate::new(&m);
     match certify_tail(&m, &comp) {
         Ok(run) => {
-            add_tail(&mut cert, &run);
+            run.add_to(&mut cert);
             if let Err(code) = emit(&cert, a.output.as_deref(), a.json) {
                 return code;
             }
@@ -49,18 +48,6 @@ pub fn run(a: TailArgs) -> i32 {
             EXIT_NOT_CERTIFIED
         }
     }
-}
-
-/// Adds the head's claims, the tail claim and the summary's `tail` entry to `cert`.
-pub fn add_tail(cert: &mut Certificate, run: &TailRun) {
-    run.head.add_to(cert);
-    cert.summary.insert(
-        "complete_up_to_beta".into(),
-        serde_json::Value::String(run.head.completeness.beta_max.clone()),
-    );
-    cert.summary
-        .insert("tail".into(), summary_entry(&run.claim));
-    cert.claims.push(Claim::Tail(run.claim.clone()));
 }
 
 /// The readable report of a proven tail.

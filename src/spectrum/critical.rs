@@ -307,9 +307,16 @@ impl Search {
             }
             Interval::from_f64_bounds(lo, hi, 53)
         };
+        // the α- and β-radii are chosen apart: at large β, α ~ β² needs a relative radius
+        // far above the β-room a narrow piece leaves (one common relative radius made the
+        // neutral markets' V1 cover fail near β ≈ 1454.6)
+        let room = 0.5 * (b - inner.inf()).min(inner.sup() - b);
         for rel in [1e-14, 1e-12, 1e-10, 1e-8, 1e-6] {
             let ra = rel * a.abs().max(1e-300);
-            let rb = rel * b.abs();
+            let rb = (rel * b.abs()).min(room);
+            if rb.is_nan() || rb <= 0.0 {
+                break;
+            }
             let x = Box2 {
                 alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
                 beta: Interval::from_f64_bounds(b - rb, b + rb, 53),

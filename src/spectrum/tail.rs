@@ -390,7 +390,7 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
                     )));
                 }
                 last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
-                b0 *= 4.0;
+                b0 *= 2.0;
             }
         }
     };
@@ -533,4 +533,22 @@ fn finish(
         upsilon,
         box_counts: counts,
     })
+}
+
+impl TailRun {
+    /// Appends the head's claims (critical points, completeness, root counts), the tail claim
+    /// and the summary's `tail` entry (and `complete_up_to_beta`) to `cert`.
+    pub fn add_to(&self, cert: &mut crate::certificate::Certificate) {
+        use crate::certificate::Claim;
+        self.head.add_to(cert);
+        cert.summary.insert(
+            "complete_up_to_beta".into(),
+            serde_json::Value::String(self.head.completeness.beta_max.clone()),
+        );
+        cert.summary.insert(
+            "tail".into(),
+            crate::certificate::tail::summary_entry(&self.claim),
+        );
+        cert.claims.push(Claim::Tail(self.claim.clone()));
+    }
 }
