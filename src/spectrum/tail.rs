@@ -300,33 +300,86 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
     };
     let tm = ts + t - 0.5 * h;
     let te = ts + t + 0.5 * h;
-    let n = ((tm - ts) / w0).ceil().max(1.0) as usize;
-    let ends: Vec<f64> = (0..=n)
-        .map(|i| {
-            if i == n {
-                tm
-            } else {
-                ts + (tm - ts) * (i as f64 / n as f64)
+    let grid = |a: f64, b: f64| -> Vec<f64> {
+        let n = ((b - a) / w0).ceil().max(1.0) as usize;
+        (0..=n)
+            .map(|i| if i == n { b } else { a + (b - a) * (i as f64 / n as f64) })
+            .collect()
+    };
+    let cover_all = |c: &Ctx, a: f64, b: f64| -> Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)> {
+        let ends = grid(a, b);
+        let parts: Vec<_> = (0..ends.len() - 1)
+            .into_par_iter()
+            .map(|i| c.cover(ends[i], ends[i + 1]))
+            .collect();
+        let mut out = Vec::new();
+        for p in parts {
+            out.extend(p?);
+        }
+        Ok(out)
+    };
+    // stage 1: the limit equation alone (ε = 0) locates the zero curves' starting points
+    let lim = Ctx {
+        ev,
+        e: iv(0.0),
+        min_width: ctx.min_width,
+    };
+    let lim_boxes = cover_all(&lim, ts, tm).map_err(|(lo, hi)| Failure {
+        lo,
+        hi,
+        intrinsic: true,
+    })?;
+    let centres: Vec<(f64, f64, f64)> = lim_boxes
+        .iter()
+        .filter_map(|(a, b, p)| match p {
+            TailBoxProof::Root { limit_root, .. } => {
+                let lo: f64 = limit_root[0].parse().ok()?;
+                let hi: f64 = limit_root[1].parse().ok()?;
+                Some((0.5 * (lo + hi), *a, *b))
             }
+            _ => None,
         })
         .collect();
-    let parts: Vec<Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)>> = (0..n)
-        .into_par_iter()
-        .map(|i| ctx.cover(ends[i], ends[i + 1]))
-        .collect();
-    let mut boxes = Vec::new();
-    for p in parts {
-        match p {
-            Ok(v) => boxes.extend(v),
-            Err((lo, hi)) => {
-                let lim = Ctx {
-                    ev,
-                    e: iv(0.0),
-                    min_width: ctx.min_width,
-                };
-                let intrinsic = lim.cover(lo, hi).is_err();
-                return Err(Failure { lo, hi, intrinsic });
+    // stage 2: one box per zero curve, centred on its limit root, as wide as its neighbours
+    // allow (a zero curve sweeping across a fixed grid point would defeat every bisection)
+    let mut roots: Vec<(f64, f64, TailBoxProof)> = Vec::new();
+    for (i, (c, _, _)) in centres.iter().enumerate() {
+        let left = if i == 0 { ts } else { centres[i - 1].0 };
+        let right = if i + 1 == centres.len() { tm } else { centres[i + 1].0 };
+        let mut h = 0.45 * (c - left).min(right - c).min(2.0 * w0);
+        let mut done = None;
+        while h > ctx.min_width {
+            if let Outcome::Proven(p @ TailBoxProof::Root { .. }) = ctx.test(c - h, c + h) {
+                done = Some((c - h, c + h, p));
+                break;
             }
+            h *= 0.5;
+        }
+        match done {
+            Some(b) => roots.push(b),
+            None => {
+                return Err(Failure {
+                    lo: c - 1e-9,
+                    hi: c + 1e-9,
+                    intrinsic: false,
+                })
+            }
+        }
+    }
+    // the gaps between the root boxes
+    let mut boxes = Vec::new();
+    let mut at = ts;
+    for r in roots.into_iter().chain(std::iter::once((tm, tm, TailBoxProof::Exclude))) {
+        if r.0 > at {
+            boxes.extend(cover_all(&ctx, at, r.0).map_err(|(lo, hi)| Failure {
+                lo,
+                hi,
+                intrinsic: false,
+            })?);
+        }
+        at = r.1;
+        if r.0 < r.1 {
+            boxes.push(r);
         }
     }
     // the last box around θ_s + T
@@ -390,6 +443,7 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
                     )));
                 }
                 last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
+                if std::env::var("HOPFCERT_TAIL_DEBUG").is_ok() { eprintln!("{last_reason}"); }
                 b0 *= 2.0;
             }
         }
