@@ -113,7 +113,10 @@ fn distributed_negative_a_j_tail() {
     let aj = m.a_j(m.component("V").unwrap()).lo.to_f64();
     assert_eq!(aj, -5.0);
     let first = iv(&run.head.points[0].alpha);
-    assert!(first.inf() > -aj, "the zero-mode factor changes sign below the first point");
+    assert!(
+        first.inf() > -aj,
+        "the zero-mode factor changes sign below the first point"
+    );
     assert!(head_signs(&run).iter().all(|s| *s == 1));
     verify(&cert).unwrap();
 }
@@ -151,7 +154,11 @@ fn chartists_tail_has_eventually_constant_sign() {
         assert_eq!(c.signs[0], 1);
         let last = run.head.points.last().unwrap();
         let (a, be) = (iv(&last.alpha).inf(), iv(&last.beta).inf());
-        assert!((a / (be * be) - 1.0 / (2.0 * b)).abs() < 0.2, "α/β² = {}", a / (be * be));
+        assert!(
+            (a / (be * be) - 1.0 / (2.0 * b)).abs() < 0.2,
+            "α/β² = {}",
+            a / (be * be)
+        );
         verify(&cert).unwrap_or_else(|e| panic!("{}: {e}", comp.name));
     }
 }
@@ -183,10 +190,9 @@ fn printed_upsilon(b: &Float, gamma: &Float, t1: &Float, t2: &Float) -> Float {
     let bt2 = Float::with_val(PREC, b * t2);
     let d = Float::with_val(PREC, t1 - t2);
     let s = Float::with_val(PREC, t1 + t2);
-    let x = Float::with_val(PREC, &gt1 * c(bt1)) + Float::with_val(PREC, t2 * c(bt2))
+    Float::with_val(PREC, &gt1 * c(bt1)) + Float::with_val(PREC, t2 * c(bt2))
         - Float::with_val(PREC, &gt1 * c(Float::with_val(PREC, b * &d)))
-        - Float::with_val(PREC, &gt2 * c(Float::with_val(PREC, b * &s)));
-    x
+        - Float::with_val(PREC, &gt2 * c(Float::with_val(PREC, b * &s)))
 }
 
 /// The zeros in [0, T) of the limit equation: 50-digit scan on a fine grid, then bisection.
@@ -233,11 +239,10 @@ fn neutral_v1_periodic_limiting_sequence() {
     let t_certify = t0.elapsed().as_secs_f64();
     let c = claim_of(&cert).clone();
     assert_eq!(c.points_per_period, 120);
-    let (gamma, t1, t2, b) = (
+    let (gamma, t1, t2) = (
         Float::with_val(PREC, Float::parse("0.2").unwrap()),
         fl(0.5),
         fl(60.0),
-        0.2f64,
     );
     let period = Float::with_val(PREC, rug::float::Constant::Pi) * 4u32;
     // (a) the limit roots against an independent 50-digit scan
@@ -247,7 +252,11 @@ fn neutral_v1_periodic_limiting_sequence() {
         let lo = hopfcert::certificate::parse_dec_point(&c.limit_roots[l][0]).unwrap();
         let hi = hopfcert::certificate::parse_dec_point(&c.limit_roots[l][1]).unwrap();
         let q = r.to_rational().unwrap();
-        assert!(lo <= q && q <= hi, "root {l}: {r} not in {:?}", c.limit_roots[l]);
+        assert!(
+            lo <= q && q <= hi,
+            "root {l}: {r} not in {:?}",
+            c.limit_roots[l]
+        );
     }
     // (b) the proven signs: Re dλ/dα > 0 at every tail point; the printed Υ_j has the opposite
     // sign at every limit root (erratum 9), so its periodic sequence and its sum are wrong
@@ -268,7 +277,7 @@ fn neutral_v1_periodic_limiting_sequence() {
     let (q, r) = p.split_affine().unwrap();
     let tf = iv(&c.period).mid();
     let from: f64 = c.from_beta.parse().unwrap();
-    let k0 = (4.0 * from / tf).ceil();
+    let k0 = (4.0 * from / tf).ceil().max(200.0);
     let mut checked = 0;
     for k in [k0, k0 + 1.0, k0 + 2.0] {
         for l in 0..120 {
@@ -311,7 +320,6 @@ fn neutral_v1_periodic_limiting_sequence() {
         }
     }
     assert_eq!(checked, 360);
-    let _ = b;
     // every head point has a certified sign too, all +1
     assert!(head_signs(&run).iter().all(|s| *s == 1));
     let t1v = std::time::Instant::now();
@@ -371,7 +379,10 @@ fn tampering_with_any_tail_field_fails_verification() {
             "crossing_numbers",
             Box::new(|c| tail_mut(c).crossing_numbers[2] = 1),
         ),
-        ("sum_per_period", Box::new(|c| tail_mut(c).sum_per_period = 3)),
+        (
+            "sum_per_period",
+            Box::new(|c| tail_mut(c).sum_per_period = 3),
+        ),
         ("eps_max", Box::new(|c| tail_mut(c).eps_max = "0.5".into())),
         (
             "theta_start",
@@ -535,4 +546,19 @@ fn cli_certify_tail_json_and_not_certified() {
         .as_str()
         .unwrap()
         .contains("incommensurate"));
+}
+
+#[test]
+fn head_cover_passes_the_old_double_precision_stop() {
+    // the neutral markets' cover used to stop at β ≈ 1454.6163981566 ("multiple zero"): there a
+    // simple zero of g has α ≈ 5.5·10⁶, and one common relative radius for α and β made every
+    // Krawczyk box wider in β than the narrow piece; the radii are now chosen apart
+    let m = load("examples/markets_momentum.toml");
+    for name in ["V0", "V1"] {
+        let p = m.charfn(m.component(name).unwrap());
+        let s = hopfcert::spectrum::critical::Search::new(&p).unwrap();
+        let pieces = s.cover_chunk(1454.0, 1455.0).unwrap();
+        assert!(pieces.iter().any(|(_, b)| b.is_some()), "{name}");
+        assert_eq!(pieces.last().unwrap().0.hi, 1455.0);
+    }
 }

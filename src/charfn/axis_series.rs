@@ -226,8 +226,7 @@ impl AxisSeries {
                 .map(|m| Mono {
                     n: m.n,
                     sigma: m.sigma.clone(),
-                    c: m
-                        .c
+                    c: m.c
                         .mul(&CRat::new(Rational::new(), Rational::from(-&m.sigma))),
                 })
                 .collect(),
@@ -274,7 +273,10 @@ impl Scaled {
         let mut out: Vec<Vec<(Rational, CRat)>> = vec![Vec::new(); d + 1];
         for (m, c) in self.coeffs.iter().enumerate() {
             for (s, z) in c {
-                out[m].push((s.clone(), z.mul(&CRat::new(Rational::new(), Rational::from(-s)))));
+                out[m].push((
+                    s.clone(),
+                    z.mul(&CRat::new(Rational::new(), Rational::from(-s))),
+                ));
                 if m >= 1 {
                     out[m + 1].push((s.clone(), z.scale(&Rational::from(-(m as i64)))));
                 }
@@ -296,7 +298,10 @@ impl Scaled {
                     merge(
                         c.iter()
                             .map(|(s, z)| {
-                                (s.clone(), z.mul(&CRat::new(Rational::new(), Rational::from(-s))))
+                                (
+                                    s.clone(),
+                                    z.mul(&CRat::new(Rational::new(), Rational::from(-s))),
+                                )
                             })
                             .collect(),
                     )
@@ -379,16 +384,28 @@ impl<R: RealScalar> CompiledScaled<R> {
 fn kernel_on_axis(k: &Kernel) -> (AxisSeries, AxisSeries) {
     let one = AxisSeries::constant(CRat::new(Rational::from(1), Rational::new()));
     // 1/λ = −i β^{−1}
-    let inv_lam = AxisSeries::mono(CRat::new(Rational::new(), Rational::from(-1)), -1, Rational::new());
+    let inv_lam = AxisSeries::mono(
+        CRat::new(Rational::new(), Rational::from(-1)),
+        -1,
+        Rational::new(),
+    );
     match k {
         Kernel::One => (one, AxisSeries::default()),
         Kernel::Exp { tau } => {
-            let e = AxisSeries::mono(CRat::new(Rational::from(1), Rational::new()), 0, tau.clone());
+            let e = AxisSeries::mono(
+                CRat::new(Rational::from(1), Rational::new()),
+                0,
+                tau.clone(),
+            );
             let d = e.scale(&Rational::from(-tau));
             (e, d)
         }
         Kernel::Phi { tau } => {
-            let e = AxisSeries::mono(CRat::new(Rational::from(1), Rational::new()), 0, tau.clone());
+            let e = AxisSeries::mono(
+                CRat::new(Rational::from(1), Rational::new()),
+                0,
+                tau.clone(),
+            );
             let phi = one.sub(&e).mul(&inv_lam);
             // Φ′ = (τE − Φ)/λ
             let d = e.scale(tau).sub(&phi).mul(&inv_lam);

@@ -80,7 +80,10 @@ pub fn tail_text(run: &TailRun) -> String {
             c.crossing_numbers[l]
         ));
     }
-    out.push_str(&format!("  sum of crossing numbers per period: {}\n", c.sum_per_period));
+    out.push_str(&format!(
+        "  sum of crossing numbers per period: {}\n",
+        c.sum_per_period
+    ));
     let signs: Vec<i8> = run
         .head
         .points

@@ -431,13 +431,28 @@ impl Search {
                     streak = 0;
                     w = 0.5 * (b - a);
                     if a + w <= a || w.is_nan() || w <= 1e-13 * b.abs().max(1.0) {
+                        // name the cause: a strict sign change of g means a zero of odd
+                        // multiplicity that double precision could not box
+                        let (ga, gb) = (
+                            RealScalar::sign(&self.g_point(a)),
+                            RealScalar::sign(&self.g_point(b)),
+                        );
+                        let reason = match (ga, gb) {
+                            (Some(x), Some(y)) if x == -y => format!(
+                                "g changes sign on the piece, but no Krawczyk box for its zero \
+                                 could be proven in double precision down to the piece-width \
+                                 floor {:.1e} (≈ 1e-13·β)",
+                                1e-13 * b.abs().max(1.0)
+                            ),
+                            _ => "no test succeeded down to the double-precision piece-width \
+                                  floor (≈ 1e-13·β): a multiple or tangential zero of g, or R \
+                                  and Q vanishing together"
+                                .into(),
+                        };
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
-                            reason:
-                                "no test succeeded down to the minimal piece width (a multiple \
-                                     or tangential zero, or R and Q vanishing together?)"
-                                    .into(),
+                            reason,
                         });
                     }
                 }

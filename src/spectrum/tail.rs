@@ -78,8 +78,8 @@ pub fn period_enclosure(g: &Rational) -> Interval {
 impl TailEval {
     /// Builds the functions for `p`; `Err` with the reason when the tail method does not apply.
     pub fn new(p: &CharFn) -> Result<(TailEval, Rational), TailError> {
-        let split = split_affine(p)
-            .ok_or_else(|| nc("the characteristic function is not affine in α"))?;
+        let split =
+            split_affine(p).ok_or_else(|| nc("the characteristic function is not affine in α"))?;
         if split.r.terms.is_empty() {
             return Err(nc("P does not depend on α"));
         }
@@ -95,12 +95,11 @@ impl TailEval {
         let d = sc(&tf.d, "the crossing expression")?;
         let q = sc(&tf.q, "Q")?;
         let gf = g.to_f64();
-        let frequency_index = tf
-            .g
-            .sigmas()
-            .iter()
-            .map(|s| s.to_f64().abs() / gf)
-            .fold(1.0, f64::max);
+        let frequency_index =
+            tf.g.sigmas()
+                .iter()
+                .map(|s| s.to_f64().abs() / gf)
+                .fold(1.0, f64::max);
         if frequency_index > MAX_FREQUENCY_INDEX {
             return Err(nc(format!(
                 "incommensurate delays (in effect): the common period T = 2π/{g} holds about \
@@ -141,6 +140,9 @@ impl TailEval {
     }
 }
 
+/// Proven θ-boxes `(lo, hi, proof)`.
+type Boxes = Vec<(f64, f64, TailBoxProof)>;
+
 /// The outcome of one box test.
 enum Outcome {
     Proven(TailBoxProof),
@@ -150,7 +152,7 @@ enum Outcome {
 /// Everything one attempt (one ε₀) found.
 struct Partition {
     theta_start: f64,
-    boxes: Vec<(f64, f64, TailBoxProof)>,
+    boxes: Boxes,
 }
 
 struct Ctx<'a> {
@@ -245,7 +247,7 @@ impl Ctx<'_> {
 
     /// Covers `[a, b]` by proven boxes, bisecting; `Err((lo, hi))` at the first box that fails at
     /// the minimal width.
-    fn cover(&self, a: f64, b: f64) -> Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)> {
+    fn cover(&self, a: f64, b: f64) -> Result<Boxes, (f64, f64)> {
         let mut out = Vec::new();
         let mut stack = vec![(a, b)];
         while let Some((x, y)) = stack.pop() {
@@ -303,10 +305,16 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
     let grid = |a: f64, b: f64| -> Vec<f64> {
         let n = ((b - a) / w0).ceil().max(1.0) as usize;
         (0..=n)
-            .map(|i| if i == n { b } else { a + (b - a) * (i as f64 / n as f64) })
+            .map(|i| {
+                if i == n {
+                    b
+                } else {
+                    a + (b - a) * (i as f64 / n as f64)
+                }
+            })
             .collect()
     };
-    let cover_all = |c: &Ctx, a: f64, b: f64| -> Result<Vec<(f64, f64, TailBoxProof)>, (f64, f64)> {
+    let cover_all = |c: &Ctx, a: f64, b: f64| -> Result<Boxes, (f64, f64)> {
         let ends = grid(a, b);
         let parts: Vec<_> = (0..ends.len() - 1)
             .into_par_iter()
@@ -345,7 +353,11 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
     let mut roots: Vec<(f64, f64, TailBoxProof)> = Vec::new();
     for (i, (c, _, _)) in centres.iter().enumerate() {
         let left = if i == 0 { ts } else { centres[i - 1].0 };
-        let right = if i + 1 == centres.len() { tm } else { centres[i + 1].0 };
+        let right = if i + 1 == centres.len() {
+            tm
+        } else {
+            centres[i + 1].0
+        };
         let mut h = 0.45 * (c - left).min(right - c).min(2.0 * w0);
         let mut done = None;
         while h > ctx.min_width {
@@ -369,7 +381,10 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
     // the gaps between the root boxes
     let mut boxes = Vec::new();
     let mut at = ts;
-    for r in roots.into_iter().chain(std::iter::once((tm, tm, TailBoxProof::Exclude))) {
+    for r in roots
+        .into_iter()
+        .chain(std::iter::once((tm, tm, TailBoxProof::Exclude)))
+    {
         if r.0 > at {
             boxes.extend(cover_all(&ctx, at, r.0).map_err(|(lo, hi)| Failure {
                 lo,
@@ -443,7 +458,9 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
                     )));
                 }
                 last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
-                if std::env::var("HOPFCERT_TAIL_DEBUG").is_ok() { eprintln!("{last_reason}"); }
+                if std::env::var("HOPFCERT_TAIL_DEBUG").is_ok() {
+                    eprintln!("{last_reason}");
+                }
                 b0 *= 2.0;
             }
         }

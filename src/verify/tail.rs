@@ -272,9 +272,11 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
             return Err("a limit root straddles θ = 0".into());
         };
         if !reduced.subset(rec) {
-            return Err(format!("limit_roots[{l}] does not enclose the box's limit root"));
+            return Err(format!(
+                "limit_roots[{l}] does not enclose the box's limit root"
+            ));
         }
-        if rec.inf() < 0.0 || !(rec.sup() < period.inf()) {
+        if rec.inf() < 0.0 || rec.sup() >= period.inf() || rec.sup().is_nan() {
             return Err(format!("limit_roots[{l}] is not in [0, T)"));
         }
         if claim.signs[*l] != *s {
@@ -284,7 +286,7 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
     for l in 1..pcount {
         let a: Interval = parse_dec(&claim.limit_roots[l - 1], 53)?;
         let b: Interval = parse_dec(&claim.limit_roots[l], 53)?;
-        if !(a.sup() < b.inf()) {
+        if a.sup() >= b.inf() || a.sup().is_nan() {
             return Err("limit_roots are not increasing".into());
         }
     }
