@@ -467,6 +467,12 @@ fn tampering_with_any_tail_field_fails_verification() {
             }),
         ),
         (
+            "summary head_signs",
+            Box::new(|c| {
+                c.summary.get_mut("tail").unwrap()["head_signs"][0] = serde_json::json!(-1);
+            }),
+        ),
+        (
             "head cover",
             Box::new(|c| {
                 for x in &mut c.claims {
@@ -514,6 +520,9 @@ fn cli_certify_tail_json_and_not_certified() {
         assert!(t.get(key).is_some(), "missing {key}");
     }
     assert_eq!(t["signs"], serde_json::json!([1]));
+    let hs = t["head_signs"].as_array().unwrap();
+    assert_eq!(hs.len() as u64, t["head_count"].as_u64().unwrap());
+    assert!(hs.iter().all(|s| *s == 1));
     let (code, out, _) = common::run(&[
         "certify",
         "tail",

@@ -94,3 +94,22 @@ pub fn summary_entry(c: &TailClaim) -> serde_json::Value {
         "eps_max": c.eps_max,
     })
 }
+
+/// The crossing signs of the head's critical points `1..=head_count` of `component` as the
+/// certificate's critical-point claims record them (0 where a point has no crossing record or
+/// no claim): the summary's `head_signs`.
+pub fn head_signs(component: &str, head_count: usize, claims: &[super::Claim]) -> Vec<i8> {
+    (1..=head_count)
+        .map(|n| {
+            claims
+                .iter()
+                .find_map(|c| match c {
+                    super::Claim::CriticalPoint(p) if p.component == component && p.n == n => {
+                        Some(p.crossing.as_ref().map(|x| x.sign).unwrap_or(0))
+                    }
+                    _ => None,
+                })
+                .unwrap_or(0)
+        })
+        .collect()
+}

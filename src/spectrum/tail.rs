@@ -616,10 +616,13 @@ impl TailRun {
             "complete_up_to_beta".into(),
             serde_json::Value::String(self.head.completeness.beta_max.clone()),
         );
-        cert.summary.insert(
-            "tail".into(),
-            crate::certificate::tail::summary_entry(&self.claim),
-        );
+        let mut entry = crate::certificate::tail::summary_entry(&self.claim);
+        entry["head_signs"] = serde_json::json!(crate::certificate::tail::head_signs(
+            &self.claim.component,
+            self.claim.head_count,
+            &cert.claims
+        ));
+        cert.summary.insert("tail".into(), entry);
         cert.claims.push(Claim::Tail(self.claim.clone()));
     }
 }

@@ -336,7 +336,7 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
 /// The summary's `tail` entries (one object, or a list) against the tail claims: a certified
 /// entry must be the claim's own summary; an uncertified one must not have a claim.
 pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
-    use crate::certificate::tail::summary_entry;
+    use crate::certificate::tail::{head_signs, summary_entry};
     let mut errs = Vec::new();
     let Some(v) = ctx.cert.summary.get("tail") else {
         return errs;
@@ -354,8 +354,18 @@ pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
         let certified = e.get("certified").and_then(|c| c.as_bool());
         match (certified, claim) {
             (Some(true), Some(t)) => {
-                if summary_entry(t) != *e {
+                let mut own = e.clone();
+                let hs = own.as_object_mut().and_then(|o| o.remove("head_signs"));
+                if summary_entry(t) != own {
                     errs.push(format!("tail ({comp}) differs from its claim"));
+                }
+                if let Some(hs) = hs {
+                    let want = serde_json::json!(head_signs(comp, t.head_count, &ctx.cert.claims));
+                    if hs != want {
+                        errs.push(format!(
+                            "tail ({comp}): head_signs differ from the critical-point claims"
+                        ));
+                    }
                 }
             }
             (Some(true), None) => errs.push(format!("tail ({comp}) has no tail claim")),
