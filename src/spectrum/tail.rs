@@ -164,12 +164,13 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     fn rzero_in(&self, a: f64, b: f64) -> Option<(i64, Interval)> {
         let tau = self.ev.r_zero_tau.as_ref()?;
-        let step = Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(tau, 53);
-        // θ₀ = 2πj/τ in [a, b]
+        let tau_i = <Interval as RealScalar>::from_rational(tau, 53);
+        let step = Interval::PI * iv(2.0) / tau_i;
+        // θ₀ = 2πj/τ in [a, b], enclosed exactly as `verify` encloses it
         let lo = (a / step.sup()).floor() as i64 - 1;
         let hi = (b / step.inf()).ceil() as i64 + 1;
         for j in lo..=hi {
-            let t0 = step * iv(j as f64);
+            let t0 = Interval::PI * iv(2.0) * iv(j as f64) / tau_i;
             if t0.sup() < a || t0.inf() > b {
                 continue;
             }
