@@ -555,6 +555,26 @@ fn cli_certify_tail_json_and_not_certified() {
         .as_str()
         .unwrap()
         .contains("incommensurate"));
+    // P = λ + α(1 + e^{−λ})²: the limit equation Re (1 + e^{−iθ})² = 2cos θ (1 + cos θ) = 0 has
+    // a double zero at θ = π (where R vanishes too): not certified, with the reason
+    let path = common::tmp("double.toml");
+    std::fs::write(
+        &path,
+        "name = \"double root\"\nkind = \"quasipolynomial\"\n[[term]]\ncoeff = \"1\"\npower = 1\n\
+         [[term]]\ncoeff = [\"0\", \"1\"]\n[[term]]\ncoeff = [\"0\", \"2\"]\nkernel = \"exp\"\n\
+         tau = \"1\"\n[[term]]\ncoeff = [\"0\", \"1\"]\nkernel = \"exp\"\ntau = \"2\"\n",
+    )
+    .unwrap();
+    let p = path.display().to_string();
+    let (code, out, _) = common::run(&["certify", "tail", &p, "--component", "P", "--json"]);
+    assert_eq!(code, 1);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["tail"]["certified"], false);
+    let why = v["tail"]["reason"].as_str().unwrap();
+    assert!(
+        why.contains("degenerate") && why.contains("multiple zero"),
+        "{why}"
+    );
 }
 
 #[test]

@@ -131,6 +131,27 @@ impl TailEval {
         ))
     }
 
+    /// What fails at ε = 0 near the narrow box `[lo, hi]` (for the "not certified" reason).
+    fn diagnose(&self, lo: f64, hi: f64) -> String {
+        let r = 1e-7 * lo.abs().max(hi.abs()).max(1.0);
+        let (th, z) = (ivb(lo - r, hi + r), iv(0.0));
+        let mut why = Vec::new();
+        if self.g_theta.eval(&th, &z).re.contains_zero() {
+            why.push("Ĝ(·, 0) has a multiple zero or a tangency (∂θĜ may vanish)");
+        }
+        if self.a.eval(&th, &z).re.contains_zero() {
+            why.push("Re(Q R̄) may vanish (R = 0 or α = 0 on the zero curve)");
+        }
+        if self.d.eval(&th, &z).re.contains_zero() {
+            why.push("the crossing expression may vanish (tangential crossing)");
+        }
+        if why.is_empty() {
+            "no test succeeded".into()
+        } else {
+            why.join("; ")
+        }
+    }
+
     /// Encloses Ĝ on `th × e`: the natural enclosure intersected with the mean-value form.
     pub fn g_range(&self, th: Interval, e: Interval) -> Interval {
         let nat = self.g.eval(&th, &e).re;
@@ -453,9 +474,9 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
                 let where_ = format!("θ ∈ [{:.6}, {:.6}] (mod T)", f.lo, f.hi);
                 if f.intrinsic {
                     return Err(nc(format!(
-                        "the limit equation (ε = 0) is degenerate at {where_}: a double root or \
-                         tangency of Ĝ(·, 0), α = 0, or a vanishing crossing expression along \
-                         the zero curve (a higher-order expansion would be needed)"
+                        "the limit equation (ε = 0) is degenerate at {where_}: {} (a higher-order \
+                         expansion would be needed)",
+                        ev.diagnose(f.lo, f.hi)
                     )));
                 }
                 last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
