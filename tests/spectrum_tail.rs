@@ -261,6 +261,7 @@ fn neutral_v1_periodic_limiting_sequence() {
     // (b) the proven signs: Re dλ/dα > 0 at every tail point; the printed Υ_j has the opposite
     // sign at every limit root (erratum 9), so its periodic sequence and its sum are wrong
     assert!(c.signs.iter().all(|s| *s == 1), "{:?}", c.signs);
+    assert!(c.upsilon.iter().all(|u| iv(u).inf() > 0.0));
     assert_eq!(c.sum_per_period, -120);
     let mut printed_sum = 0i64;
     for (l, r) in roots.iter().enumerate() {
@@ -375,6 +376,10 @@ fn tampering_with_any_tail_field_fails_verification() {
             Box::new(|c| tail_mut(c).limit_roots[1] = ["0.01".into(), "0.02".into()]),
         ),
         ("signs", Box::new(|c| tail_mut(c).signs[0] = -1)),
+        (
+            "upsilon",
+            Box::new(|c| tail_mut(c).upsilon[1] = ["-2".into(), "-1".into()]),
+        ),
         (
             "crossing_numbers",
             Box::new(|c| tail_mut(c).crossing_numbers[2] = 1),

@@ -70,6 +70,9 @@ pub struct TailClaim {
     pub limit_roots: Vec<DecInterval>,
     /// `signs[l]`: the sign of `Re dλ/dα` at every tail point with `β ≡ θ_l(1/β)`.
     pub signs: Vec<i8>,
+    /// `upsilon[l]` encloses `D̂(θ̃_l, 0)`, the limit of the scaled crossing expression at the
+    /// limit root (the periodic limiting sequence Υ up to a positive factor; sign `signs[l]`).
+    pub upsilon: Vec<DecInterval>,
     /// `−signs[l] · multiplicity`.
     pub crossing_numbers: Vec<i64>,
     pub multiplicity: usize,
@@ -92,6 +95,7 @@ pub fn summary_entry(c: &TailClaim) -> serde_json::Value {
         "crossing_numbers": c.crossing_numbers,
         "sum_per_period": c.sum_per_period,
         "eps_max": c.eps_max,
+        "upsilon": c.upsilon,
     })
 }
 

@@ -68,14 +68,15 @@ pub fn tail_text(run: &TailRun) -> String {
         run.box_counts[3]
     ));
     out.push_str(&format!(
-        "  {:>4}  {:<28} {:>4} {:>4}\n",
-        "l", "limit root θ̃_l (mod T)", "sign", "t"
+        "  {:>4}  {:<28} {:<24} {:>4} {:>4}\n",
+        "l", "limit root θ̃_l (mod T)", "Υ_l = D̂(θ̃_l, 0)", "sign", "t"
     ));
     for l in 0..c.points_per_period {
         out.push_str(&format!(
-            "  {:>4}  {:<28} {:>+4} {:>+4}\n",
+            "  {:>4}  {:<28} {:<24} {:>+4} {:>+4}\n",
             l + 1,
             certain_digits(&c.limit_roots[l]),
+            certain_digits(&c.upsilon[l]),
             c.signs[l],
             c.crossing_numbers[l]
         ));

@@ -618,6 +618,7 @@ fn finish(
         sum_per_period: crossing_numbers.iter().sum(),
         crossing_numbers,
         signs,
+        upsilon: upsilon.iter().map(|u| dec_pair_f64(*u)).collect(),
         multiplicity: m,
     };
     Ok(TailRun {

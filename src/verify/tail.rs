@@ -250,6 +250,7 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
         || claim.limit_roots.len() != pcount
         || claim.signs.len() != pcount
         || claim.crossing_numbers.len() != pcount
+        || claim.upsilon.len() != pcount
     {
         return Err(format!(
             "the boxes hold {pcount} root boxes; points_per_period, limit_roots, signs or \
@@ -281,6 +282,14 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
         }
         if claim.signs[*l] != *s {
             return Err(format!("signs[{l}] differs from its box"));
+        }
+        let ups: Interval = parse_dec(claim.upsilon.get(*l).ok_or("upsilon is too short")?, 53)
+            .map_err(|e| format!("upsilon: {e}"))?;
+        let own = f.d.eval(r, &z).re;
+        if !own.subset(ups) || sign(&ups) != Some(*s) {
+            return Err(format!(
+                "upsilon[{l}] does not enclose D̂(θ̃_l, 0) with the sign signs[{l}]"
+            ));
         }
     }
     for l in 1..pcount {
