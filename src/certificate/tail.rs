@@ -24,7 +24,9 @@ pub enum TailBoxProof {
     RZero { j: i64 },
     /// `L` and `∂θĜ` have strict signs, `Ĝ` has strict opposite signs at `lo` and `hi`, `Â < 0`,
     /// `D̂` has the strict sign `sign`: exactly one critical point per period, simple, `α > 0`,
-    /// `sign(Re dλ/dα) = sign`. `limit_root` encloses the zero of `Ĝ(·, 0)` in the box (a strict
+    /// `sign(Re dλ/dα) = sign`. Simple: there `g′(β) = β^top·L ≠ 0`, and at a zero of P
+    /// `g′ = Re(R̄·P_λ)` is the Jacobian determinant of `(Re P, Im P)` in `(α, β)`, so the zero
+    /// is nondegenerate (Krawczyk-unique in a small box) and `P_λ ≠ 0` (a simple root in λ). `limit_root` encloses the zero of `Ĝ(·, 0)` in the box (a strict
     /// sign change of `Ĝ(·, 0)` at its ends); `l` is its index in the claim's `limit_roots`.
     Root {
         l: usize,
