@@ -480,9 +480,6 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
                     )));
                 }
                 last_reason = format!("the box {where_} could not be decided for ε ≤ 1/{b0}");
-                if std::env::var("HOPFCERT_TAIL_DEBUG").is_ok() {
-                    eprintln!("{last_reason}");
-                }
                 b0 *= 2.0;
             }
         }
