@@ -596,3 +596,55 @@ fn head_cover_passes_the_old_double_precision_stop() {
         assert_eq!(pieces.last().unwrap().0.hi, 1455.0);
     }
 }
+
+#[test]
+fn axis_series_equal_the_direct_evaluation() {
+    // the exact series of charfn::axis_series, scaled and evaluated at (β mod T, 1/β), times
+    // β^top, must meet the direct interval evaluation of g = Im(QR̄), Re(QR̄) and
+    // d = Re(−R·conj(Q_λ|R|² − Re(QR̄)R_λ)) from the term language's own jets
+    use hopfcert::charfn::axis_series::{delay_gcd, tail_functions};
+    use hopfcert::interval::RealScalar;
+    let cases = [
+        ("examples/uav_octahedron.toml", "V2"),
+        ("examples/markets_chartists.toml", "V3"),
+        ("examples/markets_momentum.toml", "V1"),
+        ("examples/wright.toml", ""),
+    ];
+    for (file, name) in cases {
+        let m = load(file);
+        let comp = if name.is_empty() {
+            &m.components[0]
+        } else {
+            m.component(name).unwrap()
+        };
+        let p = m.charfn(comp);
+        let split = hopfcert::spectrum::axis::split_affine(&p).unwrap();
+        let tf = tail_functions(&split.q, &split.r);
+        let unit = delay_gcd(&p).unwrap();
+        let t = Interval::PI * Interval::try_from((2.0, 2.0)).unwrap()
+            / <Interval as RealScalar>::from_rational(&unit, 53);
+        for beta in [3.75, 37.3125, 123.4375, 1000.0625] {
+            let b = Interval::try_from((beta, beta)).unwrap();
+            let k = (beta / t.mid()).floor();
+            let th = b - t * Interval::try_from((k, k)).unwrap();
+            let eps = Interval::try_from((1.0, 1.0)).unwrap() / b;
+            let j = split.axis_jet::<CInterval>(&b);
+            let n = j.r_norm2();
+            let a = j.re_qr();
+            let pl = j.q1.scale(&n) - j.r1.scale(&a);
+            let d = -(j.r.re * pl.re + j.r.im * pl.im);
+            for (series, direct, what) in [(&tf.g, j.g(), "g"), (&tf.a, a, "a"), (&tf.d, d, "d")] {
+                let s = series.scaled().unwrap();
+                let v = s.compile::<Interval>(53).eval(&th, &eps).re;
+                let scale = b.powi(s.top);
+                let via = v * scale;
+                assert!(
+                    RealScalar::intersect(&via, &direct).is_some(),
+                    "{file} {what} at β = {beta}: {via:?} vs {direct:?}"
+                );
+                // and not vacuously: both enclosures are tight
+                assert!(via.wid() <= 1e-6 * via.mag().max(1.0), "{what} {via:?}");
+            }
+        }
+    }
+}
