@@ -22,6 +22,7 @@ pub fn run(cmd: CertifyCommand) -> i32 {
         CertifyCommand::Roots(a) => roots_cmd::run(a),
         CertifyCommand::All(a) => all(a),
         CertifyCommand::Global(a) => global(a),
+        CertifyCommand::Tail(a) => tail_cmd::run(a),
     }
 }
 

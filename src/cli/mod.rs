@@ -14,6 +14,7 @@ pub mod group;
 pub mod model_cmd;
 pub mod roots_cmd;
 pub mod simulate;
+pub mod tail_cmd;
 pub mod verify_cmd;
 
 /// Exit code: success.
@@ -130,6 +131,8 @@ pub enum CertifyCommand {
     /// Every critical α up to --alpha-max ordered by α, and the certified number of unstable
     /// roots on each α-window between them.
     Global(GlobalArgs),
+    /// Every critical point beyond a frequency bound (periodic tail), with the head below it.
+    Tail(TailArgs),
 }
 
 #[derive(Args, Debug)]
@@ -159,6 +162,17 @@ pub struct GlobalArgs {
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
     /// Print the certificate JSON on standard output instead of the text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct TailArgs {
+    pub model: Option<PathBuf>,
+    #[arg(long)]
+    pub component: String,
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
 }

@@ -12,6 +12,7 @@ pub mod degree;
 pub mod global;
 pub mod roots;
 pub mod summary;
+pub mod tail;
 
 pub use summary::Summary;
 
@@ -50,6 +51,8 @@ pub enum Claim {
     Windows(global::WindowsClaim),
     /// Global statements per orbit type over the critical points of a windows claim.
     Verdicts(global::VerdictsClaim),
+    /// Every critical point beyond a frequency bound (periodic tail) plus the head count.
+    Tail(tail::TailClaim),
 }
 
 /// Who wrote a certificate, from what: the tool and its version, the git revision it was built

@@ -51,6 +51,9 @@ pub struct SpectrumSummary {
     pub stability: Option<StabilitySummary>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub degree: Option<Vec<DegreeEntry>>,
+    /// `certify tail`: the proven tail (or why not).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tail: Option<crate::tail::TailEntry>,
     /// `certify global`: every critical α up to `alpha_max`, by increasing α.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub critical_alphas: Option<Vec<CriticalAlpha>>,
@@ -291,7 +294,7 @@ impl Summary {
 /// which `deny_unknown_fields` cannot check through the flattened part, so it is done here).
 fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_json::Error> {
     use serde::de::Error;
-    const KNOWN: [&str; 13] = [
+    const KNOWN: [&str; 14] = [
         "critical_points",
         "complete_up_to_beta",
         "complete_up_to_beta_by_component",
@@ -302,6 +305,7 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         "alpha_zero_included",
         "first_n",
         "degree",
+        "tail",
         "critical_alphas",
         "windows",
         "orbit_types",
@@ -331,6 +335,8 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         #[serde(default)]
         degree: Option<Vec<DegreeEntry>>,
         #[serde(default)]
+        tail: Option<crate::tail::TailEntry>,
+        #[serde(default)]
         critical_alphas: Option<Vec<CriticalAlpha>>,
         #[serde(default)]
         windows: Option<Vec<Window>>,
@@ -344,6 +350,7 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         complete_up_to_beta_by_component: r.complete_up_to_beta_by_component,
         stability: r.stability,
         degree: r.degree,
+        tail: r.tail,
         critical_alphas: r.critical_alphas,
         windows: r.windows,
         orbit_types: r.orbit_types,

@@ -307,9 +307,16 @@ impl Search {
             }
             Interval::from_f64_bounds(lo, hi, 53)
         };
+        // the α- and β-radii are chosen apart: at large β, α ~ β² needs a relative radius
+        // far above the β-room a narrow piece leaves (one common relative radius made the
+        // neutral markets' V1 cover fail near β ≈ 1454.6)
+        let room = 0.5 * (b - inner.inf()).min(inner.sup() - b);
         for rel in [1e-14, 1e-12, 1e-10, 1e-8, 1e-6] {
             let ra = rel * a.abs().max(1e-300);
-            let rb = rel * b.abs();
+            let rb = (rel * b.abs()).min(room);
+            if rb.is_nan() || rb <= 0.0 {
+                break;
+            }
             let x = Box2 {
                 alpha: Interval::from_f64_bounds(a - ra, a + ra, 53),
                 beta: Interval::from_f64_bounds(b - rb, b + rb, 53),
@@ -424,13 +431,28 @@ impl Search {
                     streak = 0;
                     w = 0.5 * (b - a);
                     if a + w <= a || w.is_nan() || w <= 1e-13 * b.abs().max(1.0) {
+                        // name the cause: a strict sign change of g means a zero of odd
+                        // multiplicity that double precision could not box
+                        let (ga, gb) = (
+                            RealScalar::sign(&self.g_point(a)),
+                            RealScalar::sign(&self.g_point(b)),
+                        );
+                        let reason = match (ga, gb) {
+                            (Some(x), Some(y)) if x == -y => format!(
+                                "g changes sign on the piece, but no Krawczyk box for its zero \
+                                 could be proven in double precision down to the piece-width \
+                                 floor {:.1e} (≈ 1e-13·β)",
+                                1e-13 * b.abs().max(1.0)
+                            ),
+                            _ => "no test succeeded down to the double-precision piece-width \
+                                  floor (≈ 1e-13·β): a multiple or tangential zero of g, or R \
+                                  and Q vanishing together"
+                                .into(),
+                        };
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
-                            reason:
-                                "no test succeeded down to the minimal piece width (a multiple \
-                                     or tangential zero, or R and Q vanishing together?)"
-                                    .into(),
+                            reason,
                         });
                     }
                 }

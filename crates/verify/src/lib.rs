@@ -16,6 +16,7 @@ pub mod degree;
 pub mod global;
 pub mod roots;
 pub mod summary;
+pub mod tail;
 
 use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
 use hopfcert_model::Model;
@@ -94,6 +95,7 @@ fn describe(c: &Claim) -> String {
         Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
         Claim::Windows(w) => format!("stability windows for α ≤ {}", w.alpha_max),
         Claim::Verdicts(v) => format!("global verdicts for α ≤ {}", v.alpha_max),
+        Claim::Tail(t) => format!("tail {} from β = {}", t.component, t.from_beta),
     }
 }
 
@@ -197,6 +199,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
                 })
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
+            Claim::Tail(c) => tail::check_tail(c, &ctx),
         };
         report.outcomes.push(ClaimOutcome {
             index,
@@ -206,5 +209,6 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     }
     report.errors.extend(summary::check_summary(&ctx));
     report.errors.extend(check_not_vacuous(cert));
+    report.errors.extend(tail::check_tail_summary(&ctx));
     report
 }
