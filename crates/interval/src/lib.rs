@@ -31,6 +31,7 @@ pub mod kernel;
 pub mod mp;
 pub mod rational;
 pub mod real;
+pub mod rigour;
 pub mod scalar;
 
 pub use complex::{CInterval, CRect, MpCInterval};
@@ -43,6 +44,8 @@ pub use mp::{
 pub use num_complex::Complex64;
 pub use rational::RatInterval;
 pub use real::{
-    f64_decimal, f64_decimal_directed, next_down, next_up, rat_down, rat_up, RealScalar,
+    consts, f64_decimal, f64_decimal_directed, next_down, next_up, point, rat_down, rat_up,
+    RealScalar,
 };
+pub use rigour::{Rigorous, RigorousComplex, RigorousReal};
 pub use scalar::ComplexScalar;

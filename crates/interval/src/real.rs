@@ -193,6 +193,23 @@ pub fn rat_up(q: &Rational) -> f64 {
         .to_f64_round(Round::Up)
 }
 
+/// Exact point intervals of the constants the checkers use (built at compile time).
+pub mod consts {
+    use inari::{const_interval, Interval};
+    /// Exactly 0.
+    pub const ZERO: Interval = const_interval!(0.0, 0.0);
+    /// Exactly 1.
+    pub const ONE: Interval = const_interval!(1.0, 1.0);
+    /// Exactly 1/2.
+    pub const HALF: Interval = const_interval!(0.5, 0.5);
+}
+
+/// Exactly the double `x` when it is finite (the one checked constructor of a point interval);
+/// never panics: NaN gives the whole line, ±∞ the half line beyond ±`f64::MAX`.
+pub fn point(x: f64) -> Interval {
+    ival(x, x)
+}
+
 /// The interval `[lo, hi]` of doubles; the whole line if either bound is NaN; panics never.
 pub(crate) fn ival(lo: f64, hi: f64) -> Interval {
     let lo = if lo.is_nan() { f64::NEG_INFINITY } else { lo };

@@ -6,7 +6,7 @@
 
 use super::krawczyk::Box2;
 use hopfcert_charfn::CharFn;
-use hopfcert_interval::{ComplexScalar, RealScalar};
+use hopfcert_interval::{RealScalar, RigorousComplex};
 use rug::ops::Pow;
 
 /// A certified crossing.
@@ -33,7 +33,7 @@ pub enum CrossingError {
 
 /// Encloses `dλ/dα = −P_α/P_λ` on the box (real and imaginary parts); `Err` if `P_λ` may
 /// vanish there.
-pub fn dlambda_dalpha<C: ComplexScalar>(
+pub fn dlambda_dalpha<C: RigorousComplex>(
     p: &CharFn,
     bx: &Box2<C::Real>,
 ) -> Result<(C::Real, C::Real), CrossingError> {
@@ -67,7 +67,7 @@ pub fn dlambda_dalpha_fast(
 /// The crossing at a critical point in `bx` (the box must hold it; see
 /// [`super::krawczyk::krawczyk`]): certified sign of `Re dλ/dα` and `t = −sign·m_j`, or the
 /// reason it could not be decided (never a guess).
-pub fn crossing<C: ComplexScalar>(
+pub fn crossing<C: RigorousComplex>(
     p: &CharFn,
     bx: &Box2<C::Real>,
     multiplicity: usize,

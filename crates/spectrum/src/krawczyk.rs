@@ -6,7 +6,7 @@
 //! double intervals for proofs, MPFR for `--digits`, `Complex64` only for Newton guesses.
 
 use hopfcert_charfn::CharFn;
-use hopfcert_interval::{ComplexScalar, RealScalar};
+use hopfcert_interval::{ComplexScalar, RealScalar, RigorousComplex};
 
 /// A box `alpha × beta` in the (α, β) plane.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,11 +57,15 @@ fn approx_inverse<R: RealScalar>(j: &[[R; 2]; 2]) -> Option<[[f64; 2]; 2]> {
 
 /// The Krawczyk image `K(X)` (midpoint `x̃` of X, `Y` the double inverse of mid J(X)).
 /// Returns `Some(K(X))` only if `K(X) ⊂ int X` is proven: then X holds exactly one zero of F,
-/// and it lies in `K(X)`. `None` if the test fails (which proves nothing).
-pub fn krawczyk<C: ComplexScalar>(p: &CharFn, x: &Box2<C::Real>) -> Option<Box2<C::Real>> {
-    if !C::RIGOROUS {
-        return None;
-    }
+/// and it lies in `K(X)`. `None` if the test fails (which proves nothing). Only rigorous types:
+///
+/// ```compile_fail
+/// # use hopfcert_spectrum::krawczyk::{krawczyk, Box2};
+/// # let p = hopfcert_charfn::CharFn::default();
+/// // Complex64 is a search type: a proof cannot be instantiated with it
+/// krawczyk::<num_complex::Complex64>(&p, &Box2 { alpha: 1.0, beta: 1.0 });
+/// ```
+pub fn krawczyk<C: RigorousComplex>(p: &CharFn, x: &Box2<C::Real>) -> Option<Box2<C::Real>> {
     let prec = x.beta.prec().max(x.alpha.prec());
     let xa = x.alpha.mid();
     let xb = x.beta.mid();

@@ -7,7 +7,7 @@ use super::krawczyk::{krawczyk, newton_step, Box2};
 use hopfcert_certificate::critical::DecInterval;
 use hopfcert_certificate::{dec_pair, parse_dec};
 use hopfcert_charfn::CharFn;
-use hopfcert_interval::{bits_for_digits, ComplexScalar, RealScalar};
+use hopfcert_interval::{bits_for_digits, RealScalar, RigorousComplex};
 
 /// The working precision (bits) used for `--digits D`: `bits_for_digits(D)` plus 32 more guard bits.
 pub fn precision_for_digits(digits: u32) -> u32 {
@@ -41,7 +41,7 @@ pub struct Recorded<R> {
 /// A box inside `start` (which must hold exactly one zero, e.g. a Krawczyk box), proven by
 /// Krawczyk at `precision_for_digits(digits)` bits to hold that zero, with both α and β certified
 /// to `digits` significant digits, as recorded (decimal endpoints). `Err` says why not.
-pub fn polish<C: ComplexScalar>(
+pub fn polish<C: RigorousComplex>(
     p: &CharFn,
     start: &Box2<Interval>,
     digits: u32,

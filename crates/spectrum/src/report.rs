@@ -51,7 +51,7 @@ pub fn box_f64(c: &CriticalPointClaim) -> Option<Box2<Interval>> {
     Some(Box2 { alpha: a, beta: b })
 }
 
-fn crossing_record<R: RealScalar>(
+fn crossing_record<R: hopfcert_interval::RigorousReal>(
     p: &CharFn,
     bx: &Box2<R>,
     m: usize,
@@ -102,7 +102,7 @@ fn crossing_record_f64(
     })
 }
 
-fn crossing_generic<R: RealScalar>(
+fn crossing_generic<R: hopfcert_interval::RigorousReal>(
     p: &CharFn,
     bx: &Box2<R>,
     m: usize,

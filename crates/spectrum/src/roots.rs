@@ -13,6 +13,8 @@
 //! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^max_depth`,
 //! exact rationals; the corners are the exact rationals the caller gave.
 
+use hopfcert_interval::consts::HALF;
+use hopfcert_interval::point;
 use inari::Interval;
 use rayon::prelude::*;
 use rug::Rational;
@@ -283,9 +285,9 @@ impl Positions {
             // u = k/2^62 is a double exactly (k has at most max_depth + 1 significant bits).
             let u = k as f64 / (1u64 << POS_BITS) as f64;
             if (u * (1u64 << POS_BITS) as f64) as u64 == k {
-                let ai = Interval::try_from((a, a)).expect("finite");
-                let bi = Interval::try_from((b, b)).expect("finite");
-                let ui = Interval::try_from((u, u)).expect("finite");
+                let ai = point(a);
+                let bi = point(b);
+                let ui = point(u);
                 let t = ai + (bi - ai) * ui;
                 if t.inf() == t.sup() {
                     // A point interval is exact: it is the checker's interval of the exact rational.
@@ -306,7 +308,7 @@ const PREDICT: f64 = 0.8;
 fn step_scale(img: &PieceImage) -> Option<f64> {
     let l = Label::new(img.nearest_label()?)?;
     let u = l.normal();
-    let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+    let half = HALF;
     let v = along(u, &img.v_m).mid();
     let a = along_product(u, &img.d_m, &img.s).mag();
     let b = along_product(u, &img.dd_b.scale(&half), &img.s2).mag();

@@ -12,7 +12,7 @@ use hopfcert_certificate::critical::{
 };
 use hopfcert_certificate::{parse_dec, parse_dec_point, Claim};
 use hopfcert_charfn::{CharFn, Kernel, RatInterval, Term};
-use hopfcert_interval::{CInterval, CRect, ComplexScalar, MpInterval, RealScalar};
+use hopfcert_interval::{CInterval, CRect, ComplexScalar, MpInterval, RealScalar, RigorousReal};
 use hopfcert_model::Component;
 
 fn component<'a>(ctx: &'a Context, name: &str) -> Result<&'a Component, String> {
@@ -23,7 +23,7 @@ fn component<'a>(ctx: &'a Context, name: &str) -> Result<&'a Component, String> 
 
 /// `Some(true)` iff `K(X) ⊂ int X` for `F(α, β) = (Re P, Im P)(α, iβ)` (X then holds exactly one
 /// zero); `Some(false)` if not proven.
-fn krawczyk_holds<R: RealScalar>(p: &CharFn, alpha: &R, beta: &R) -> bool {
+fn krawczyk_holds<R: RigorousReal>(p: &CharFn, alpha: &R, beta: &R) -> bool {
     type C<R> = CRect<R>;
     let prec = beta.prec().max(alpha.prec());
     let z = R::zero(prec);
@@ -64,13 +64,13 @@ fn krawczyk_holds<R: RealScalar>(p: &CharFn, alpha: &R, beta: &R) -> bool {
 }
 
 /// Encloses `Re(−P_α/P_λ)` on the box; `None` if `P_λ` may vanish.
-fn re_dlambda<R: RealScalar>(p: &CharFn, alpha: &R, beta: &R) -> Option<R> {
+fn re_dlambda<R: RigorousReal>(p: &CharFn, alpha: &R, beta: &R) -> Option<R> {
     let prec = beta.prec();
     let jet = p.eval_jet::<CRect<R>>(alpha, &CRect::<R>::new(R::zero(prec), beta.clone()));
     (-jet.d_a).checked_div(&jet.d_l).map(|q| q.re())
 }
 
-fn check_point_at<R: RealScalar>(
+fn check_point_at<R: RigorousReal>(
     claim: &CriticalPointClaim,
     p: &CharFn,
     comp: &Component,

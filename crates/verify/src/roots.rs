@@ -24,7 +24,8 @@ use rug::Rational;
 
 use hopfcert_certificate::roots::{Label, RootCountClaim, Side};
 use hopfcert_charfn::{CharFn, Compiled, RatInterval};
-use hopfcert_interval::{CInterval, RealScalar};
+use hopfcert_interval::consts::{HALF, ONE, ZERO};
+use hopfcert_interval::{point, CInterval, RealScalar};
 use hopfcert_model::number::parse_exact;
 use hopfcert_model::Model;
 
@@ -260,16 +261,16 @@ pub fn piece_image(f: &Compiled<Interval>, alpha: &Interval, bx: &CInterval) -> 
 
 /// Contains Re(conj(u)·z) for every z in `z`, u = p + iq exact.
 pub fn along(u: (i32, i32), z: &CInterval) -> Interval {
-    let p = Interval::try_from((f64::from(u.0), f64::from(u.0))).expect("small integer");
-    let q = Interval::try_from((f64::from(u.1), f64::from(u.1))).expect("small integer");
+    let p = point(f64::from(u.0));
+    let q = point(f64::from(u.1));
     p * z.re + q * z.im
 }
 
 /// Contains Re(conj(u)·a·s) for all a in `a`, s in `s` (linear in the parts of s, so the
 /// cancellation along u is kept).
 pub fn along_product(u: (i32, i32), a: &CInterval, s: &CInterval) -> Interval {
-    let p = Interval::try_from((f64::from(u.0), f64::from(u.0))).expect("small integer");
-    let q = Interval::try_from((f64::from(u.1), f64::from(u.1))).expect("small integer");
+    let p = point(f64::from(u.0));
+    let q = point(f64::from(u.1));
     // w = conj(u)·a = (p − iq)(x + iy) = (px + qy) + i(py − qx)
     let w_re = p * a.re + q * a.im;
     let w_im = p * a.im - q * a.re;
@@ -283,7 +284,7 @@ impl PieceImage {
     /// which stays in the box), each projected on u_c before any rounding to a box.
     pub fn lower_bound(&self, l: Label) -> f64 {
         let u = l.normal();
-        let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+        let half = HALF;
         let direct = along(u, &self.v_b);
         let mean_value = along(u, &self.v_m) + along_product(u, &self.d_b, &self.s);
         let taylor = along(u, &self.v_m)
@@ -383,8 +384,8 @@ pub fn modulus_margin(
     use hopfcert_charfn::Kernel;
     use std::collections::BTreeMap;
     let s_iv = rational_interval(s);
-    let zero = Interval::try_from((0.0, 0.0)).expect("0");
-    let one = Interval::try_from((1.0, 1.0)).expect("1");
+    let zero = ZERO;
+    let one = ONE;
     // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0.
     let exp_bound = |tau: &Rational| (-(s_iv * rational_interval(tau))).exp();
     // (degree, constant part, exponential parts by τ, or a bound B for a lower-degree term)
@@ -404,7 +405,7 @@ pub fn modulus_margin(
             continue;
         }
         let k = i64::from(t.power);
-        let cmag = Interval::try_from((0.0, c.mag())).expect("mag");
+        let cmag = Interval::from_f64_bounds(0.0, c.mag(), 53);
         let part = match &t.kernel {
             Kernel::One => Part {
                 deg: k,
@@ -476,9 +477,9 @@ pub fn modulus_margin(
             lower += p.bound / r.powi(pw as i32);
         }
     }
-    let mut kappa = Interval::try_from((konst.mig(), konst.mig())).expect("mig");
+    let mut kappa = point(konst.mig());
     for (tau, c) in &exps {
-        kappa -= Interval::try_from((0.0, c.mag())).expect("mag") * exp_bound(tau);
+        kappa -= Interval::from_f64_bounds(0.0, c.mag(), 53) * exp_bound(tau);
     }
     if kappa.inf().is_nan() || kappa.inf() <= 0.0 {
         return Err(format!(
