@@ -1,23 +1,15 @@
 //! A TOML document as a tree whose every value remembers where it was written.
 //!
-//! The `toml` crate reports spans for syntax errors; semantic errors ("`tau` must not be
-//! negative") need the position of a value too. Each [`Node`] records the byte span of its value
-//! when the deserializer supplies one (through the same private protocol as `toml::Spanned`), and
-//! falls back to no span where it does not (e.g. implicit tables) — never an error.
+//! Parsing reports spans for syntax errors; semantic errors ("`tau` must not be negative") need
+//! the position of a value too. The document is parsed by `toml_edit` (the parser behind the
+//! `toml` crate) into an [`ImDocument`], whose items keep their byte spans (`Item::span`, a
+//! supported API); each [`Node`] copies its item's span, `None` where the parser has none (e.g.
+//! implicit tables) — never an error.
 
-use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use std::collections::BTreeMap;
-use std::fmt;
 use std::ops::Range;
 
-// The (de facto stable) field names of serde_spanned 0.6, which toml 0.8 answers to.
-const SPANNED_NAME: &str = "$__serde_spanned_private_Spanned";
-const SPANNED_START: &str = "$__serde_spanned_private_start";
-const SPANNED_END: &str = "$__serde_spanned_private_end";
-const SPANNED_VALUE: &str = "$__serde_spanned_private_value";
-const SPANNED_FIELDS: &[&str] = &[SPANNED_START, SPANNED_END, SPANNED_VALUE];
-// How toml 0.8 hands a datetime to `deserialize_any`.
-const DATETIME_KEY: &str = "$__toml_private_datetime";
+use toml_edit::{ImDocument, Item, Table};
 
 /// One TOML value and (when known) the byte range of its text in the document.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,104 +45,64 @@ impl Value {
     }
 }
 
-/// Parses a whole document; the root is a table without a span.
-pub fn parse_document(text: &str) -> Result<Node, toml::de::Error> {
-    let root: Plain = toml::from_str(text)?;
-    Ok(root.0)
+/// Parses a whole document; the root is a table without a span. The error is the parser's,
+/// with its own message and span.
+pub fn parse_document(text: &str) -> Result<Node, toml_edit::TomlError> {
+    let doc = ImDocument::parse(text)?;
+    Ok(Node {
+        span: None,
+        value: table_value(doc.as_table()),
+    })
 }
 
-impl<'de> Deserialize<'de> for Node {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Node, D::Error> {
-        d.deserialize_struct(SPANNED_NAME, SPANNED_FIELDS, NodeVisitor { spanned: true })
-    }
+fn table_value(t: &Table) -> Value {
+    Value::Table(
+        t.iter()
+            .filter_map(|(k, item)| Some((k.to_owned(), item_node(item)?)))
+            .collect(),
+    )
 }
 
-/// A node deserialized without asking for its span (the inner value of a spanned node, and the
-/// root, which has none).
-struct Plain(Node);
-
-impl<'de> Deserialize<'de> for Plain {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Plain, D::Error> {
-        d.deserialize_any(NodeVisitor { spanned: false }).map(Plain)
-    }
+/// The node of one item with the item's span; `None` for an empty item (which the parser does
+/// not produce and `Table::iter` skips).
+fn item_node(item: &Item) -> Option<Node> {
+    let value = match item {
+        Item::None => return None,
+        Item::Value(v) => return Some(value_node(v)),
+        Item::Table(t) => table_value(t),
+        Item::ArrayOfTables(a) => Value::Array(
+            a.iter()
+                .map(|t| Node {
+                    span: t.span(),
+                    value: table_value(t),
+                })
+                .collect(),
+        ),
+    };
+    Some(Node {
+        span: item.span(),
+        value,
+    })
 }
 
-struct NodeVisitor {
-    /// Whether a map may be the spanned-value protocol (first key `SPANNED_START`).
-    spanned: bool,
-}
-
-fn leaf(value: Value) -> Node {
-    Node { span: None, value }
-}
-
-impl<'de> Visitor<'de> for NodeVisitor {
-    type Value = Node;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a TOML value")
-    }
-    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Node, E> {
-        Ok(leaf(Value::Bool(v)))
-    }
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Node, E> {
-        Ok(leaf(Value::Int(v)))
-    }
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Node, E> {
-        match i64::try_from(v) {
-            Ok(i) => Ok(leaf(Value::Int(i))),
-            Err(_) => Err(E::custom("integer out of range")),
-        }
-    }
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Node, E> {
-        Ok(leaf(Value::Float(v)))
-    }
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<Node, E> {
-        Ok(leaf(Value::Str(v.to_owned())))
-    }
-    fn visit_string<E: de::Error>(self, v: String) -> Result<Node, E> {
-        Ok(leaf(Value::Str(v)))
-    }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Node, A::Error> {
-        let mut items = Vec::new();
-        while let Some(n) = seq.next_element::<Node>()? {
-            items.push(n);
-        }
-        Ok(leaf(Value::Array(items)))
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Node, A::Error> {
-        let mut table = BTreeMap::new();
-        let Some(first) = map.next_key::<String>()? else {
-            return Ok(leaf(Value::Table(table)));
-        };
-        if self.spanned && first == SPANNED_START {
-            let start: usize = map.next_value()?;
-            let mut end = start;
-            let mut inner = None;
-            while let Some(k) = map.next_key::<String>()? {
-                if k == SPANNED_END {
-                    end = map.next_value()?;
-                } else if k == SPANNED_VALUE {
-                    inner = Some(map.next_value::<Plain>()?.0);
-                } else {
-                    return Err(de::Error::custom("unexpected field in a spanned value"));
-                }
-            }
-            let mut node = inner.ok_or_else(|| de::Error::custom("spanned value without value"))?;
-            node.span = Some(start..end.max(start));
-            return Ok(node);
-        }
-        if first == DATETIME_KEY {
-            let s: String = map.next_value()?;
-            return Ok(leaf(Value::Datetime(s)));
-        }
-        let v: Node = map.next_value()?;
-        table.insert(first, v);
-        while let Some(k) = map.next_key::<String>()? {
-            let v: Node = map.next_value()?;
-            table.insert(k, v);
-        }
-        Ok(leaf(Value::Table(table)))
+fn value_node(v: &toml_edit::Value) -> Node {
+    use toml_edit::Value as V;
+    let value = match v {
+        V::String(s) => Value::Str(s.value().clone()),
+        V::Integer(i) => Value::Int(*i.value()),
+        V::Float(f) => Value::Float(*f.value()),
+        V::Boolean(b) => Value::Bool(*b.value()),
+        V::Datetime(d) => Value::Datetime(d.value().to_string()),
+        V::Array(a) => Value::Array(a.iter().map(value_node).collect()),
+        V::InlineTable(t) => Value::Table(
+            t.iter()
+                .map(|(k, v)| (k.to_owned(), value_node(v)))
+                .collect(),
+        ),
+    };
+    Node {
+        span: v.span(),
+        value,
     }
 }
 
