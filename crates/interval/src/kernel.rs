@@ -239,6 +239,7 @@ pub fn phi<C: ComplexScalar>(z: &C) -> C {
 
 /// Contains `[φ(z), φ′(z), φ″(z)]` for every z in `z`.
 pub fn phi_jet<C: ComplexScalar>(z: &C) -> [C; 3] {
-    let mut v = phi_derivs(z, 2).into_iter();
-    [v.next().unwrap(), v.next().unwrap(), v.next().unwrap()]
+    // phi_derivs(z, k) returns exactly k + 1 values (φ, φ′, …, φ^(k)), here 3.
+    let v = phi_derivs(z, 2);
+    [v[0].clone(), v[1].clone(), v[2].clone()]
 }

@@ -39,7 +39,8 @@ pub use inari::Interval;
 pub use jet::Jet;
 pub use kernel::{phi, phi_derivs, phi_jet};
 pub use mp::{
-    bits_for_digits, float_decimal, parse_decimal, parse_decimal_pair, rational_decimal, MpInterval,
+    bits_for_digits, float_decimal, parse_decimal, parse_decimal_pair, rational_decimal, Decimal,
+    MpInterval, MAX_DECIMAL_SCALE,
 };
 pub use num_complex::Complex64;
 pub use rational::RatInterval;

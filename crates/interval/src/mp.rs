@@ -338,44 +338,87 @@ pub fn float_decimal(x: &Float, sig: u32, r: Round) -> String {
     }
 }
 
-/// Parses a decimal string (`-12.5`, `3`, `.5`, `1.5e-3`; `"inf"`, `"nan"` are rejected) into
-/// the exact rational it denotes; `None` if it is not a finite decimal.
+/// A written decimal `[+|-]I[.F][(e|E)[+|-]X]` (I, F, X ASCII digits, I and F not both empty,
+/// no blanks), read exactly: its value is `mantissa · 10^scale`. The one decimal grammar of the
+/// trusted path: certificates ([`parse_decimal`]) and model files (`hopfcert_model::number`)
+/// read numbers through it, each with its own size limits.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Decimal {
+    /// The digits `IF` with the sign.
+    pub mantissa: Integer,
+    /// The written exponent `X` (0 when absent).
+    pub exponent: i64,
+    /// How many digits `X` was written with (0 when absent).
+    pub exponent_digits: usize,
+    /// `exponent − len(F)`.
+    pub scale: i64,
+}
+
+impl Decimal {
+    /// Reads `s` by the grammar above; `None` if it does not match (or the exponent does not
+    /// fit an `i64`).
+    pub fn parse(s: &str) -> Option<Decimal> {
+        let (neg, rest) = match s.as_bytes().first()? {
+            b'-' => (true, &s[1..]),
+            b'+' => (false, &s[1..]),
+            _ => (false, s),
+        };
+        let (mant, exponent, exponent_digits) = match rest.find(['e', 'E']) {
+            Some(i) => {
+                let e = &rest[i + 1..];
+                let digits = e.strip_prefix(['-', '+']).unwrap_or(e);
+                if !all_digits(digits) {
+                    return None;
+                }
+                (&rest[..i], e.parse::<i64>().ok()?, digits.len())
+            }
+            None => (rest, 0, 0),
+        };
+        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
+        if int.is_empty() && frac.is_empty() {
+            return None;
+        }
+        if !(int.is_empty() || all_digits(int)) || !(frac.is_empty() || all_digits(frac)) {
+            return None;
+        }
+        let scale = exponent.checked_sub(i64::try_from(frac.len()).ok()?)?;
+        let digits = format!("{int}{frac}");
+        let n = Integer::from_str_radix(&digits, 10).ok()?;
+        Some(Decimal {
+            mantissa: if neg { -n } else { n },
+            exponent,
+            exponent_digits,
+            scale,
+        })
+    }
+
+    /// The exact value `mantissa · 10^scale` (the caller bounds `scale`).
+    pub fn value(&self) -> Rational {
+        let p = Integer::from(10).pow(u32::try_from(self.scale.unsigned_abs()).unwrap_or(u32::MAX));
+        if self.scale >= 0 {
+            Rational::from(&self.mantissa * p)
+        } else {
+            Rational::from((self.mantissa.clone(), p))
+        }
+    }
+}
+
+fn all_digits(s: &str) -> bool {
+    !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())
+}
+
+/// Largest `|scale|` of a [`Decimal`] that [`parse_decimal`] evaluates.
+pub const MAX_DECIMAL_SCALE: u64 = 100_000;
+
+/// Parses a decimal string (`-12.5`, `3`, `.5`, `1.5e-3`; surrounding blanks ignored; `"inf"`,
+/// `"nan"` rejected) into the exact rational it denotes; `None` if it is not a finite
+/// [`Decimal`] or its scale exceeds [`MAX_DECIMAL_SCALE`].
 pub fn parse_decimal(s: &str) -> Option<Rational> {
-    let s = s.trim();
-    let (mant, exp) = match s.find(['e', 'E']) {
-        Some(i) => (&s[..i], s[i + 1..].parse::<i64>().ok()?),
-        None => (s, 0),
-    };
-    let (neg, mant) = match mant.strip_prefix('-') {
-        Some(m) => (true, m),
-        None => (false, mant.strip_prefix('+').unwrap_or(mant)),
-    };
-    let (int, frac) = match mant.find('.') {
-        Some(i) => (&mant[..i], &mant[i + 1..]),
-        None => (mant, ""),
-    };
-    if int.is_empty() && frac.is_empty() {
+    let d = Decimal::parse(s.trim())?;
+    if d.scale.unsigned_abs() > MAX_DECIMAL_SCALE {
         return None;
     }
-    if !int.bytes().all(|b| b.is_ascii_digit()) || !frac.bytes().all(|b| b.is_ascii_digit()) {
-        return None;
-    }
-    let digits = format!("{int}{frac}");
-    let n = Integer::from_str_radix(if digits.is_empty() { "0" } else { &digits }, 10).ok()?;
-    let k = exp - frac.len() as i64;
-    if k.unsigned_abs() > 100_000 {
-        return None;
-    }
-    let mut q = Rational::from(n);
-    if k >= 0 {
-        q *= Integer::from(10).pow(k as u32);
-    } else {
-        q /= Integer::from(10).pow((-k) as u32);
-    }
-    if neg {
-        q = -q;
-    }
-    Some(q)
+    Some(d.value())
 }
 
 /// Parses a contract interval `["LO", "HI"]` into the exact rational interval it denotes;

@@ -2,6 +2,7 @@
 //! rationals back as decimal strings (exact, or outward-rounded enclosures).
 
 use hopfcert_charfn::RatInterval;
+use hopfcert_interval::Decimal;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
 
@@ -18,29 +19,53 @@ fn all_digits(s: &str) -> bool {
     !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())
 }
 
+/// Why a written number was refused (the text is the number as written, trimmed).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum NumberError {
+    #[error("empty number")]
+    Empty,
+    #[error("number longer than {MAX_DIGITS} characters")]
+    TooLong,
+    #[error("`{text}`: the numerator `{part}` is not an integer")]
+    Numerator { text: String, part: String },
+    #[error("`{text}`: the denominator `{part}` is not an integer")]
+    Denominator { text: String, part: String },
+    #[error("`{text}`: zero denominator")]
+    ZeroDenominator { text: String },
+    #[error(
+        "`{text}` is not a number (write a decimal like \"0.15\" or \"-2.1e-3\", or a rational like \"1/4\")"
+    )]
+    NotANumber { text: String },
+    #[error("{0} is not a finite number")]
+    NotFinite(f64),
+}
+
 /// Parses a decimal (`"0.15"`, `"-2.1e-3"`, `"+3"`, `".5"`) or a rational (`"1/4"`, `"-7/3"`) into the
-/// exact rational it denotes. Surrounding blanks are ignored; anything else is an error message.
-pub fn parse_exact(text: &str) -> Result<Rational, String> {
+/// exact rational it denotes. Surrounding blanks are ignored; anything else is an error.
+pub fn parse_exact(text: &str) -> Result<Rational, NumberError> {
     let s = text.trim();
     if s.is_empty() {
-        return Err("empty number".into());
+        return Err(NumberError::Empty);
     }
     if s.len() > MAX_DIGITS {
-        return Err(format!("number longer than {MAX_DIGITS} characters"));
+        return Err(NumberError::TooLong);
     }
     if let Some((num, den)) = s.split_once('/') {
-        let n = parse_integer(num.trim())
-            .ok_or_else(|| format!("`{s}`: the numerator `{}` is not an integer", num.trim()))?;
-        let d = parse_integer(den.trim())
-            .ok_or_else(|| format!("`{s}`: the denominator `{}` is not an integer", den.trim()))?;
+        let (num, den) = (num.trim(), den.trim());
+        let n = parse_integer(num).ok_or_else(|| NumberError::Numerator {
+            text: s.to_owned(),
+            part: num.to_owned(),
+        })?;
+        let d = parse_integer(den).ok_or_else(|| NumberError::Denominator {
+            text: s.to_owned(),
+            part: den.to_owned(),
+        })?;
         if d.cmp0() == Ordering::Equal {
-            return Err(format!("`{s}`: zero denominator"));
+            return Err(NumberError::ZeroDenominator { text: s.to_owned() });
         }
         return Ok(Rational::from((n, d)));
     }
-    parse_decimal(s).ok_or_else(|| {
-        format!("`{s}` is not a number (write a decimal like \"0.15\" or \"-2.1e-3\", or a rational like \"1/4\")")
-    })
+    parse_decimal(s).ok_or_else(|| NumberError::NotANumber { text: s.to_owned() })
 }
 
 fn parse_integer(s: &str) -> Option<Integer> {
@@ -56,61 +81,21 @@ fn parse_integer(s: &str) -> Option<Integer> {
     Some(if neg { -i } else { i })
 }
 
+/// A decimal of a model file: the trusted path's one grammar ([`Decimal`]), with an exponent of
+/// at most 6 digits and at most [`MAX_EXPONENT`] in size.
 fn parse_decimal(s: &str) -> Option<Rational> {
-    let (neg, rest) = match s.as_bytes().first()? {
-        b'-' => (true, &s[1..]),
-        b'+' => (false, &s[1..]),
-        _ => (false, s),
-    };
-    let (mantissa, exp) = match rest.find(['e', 'E']) {
-        Some(i) => {
-            let e = &rest[i + 1..];
-            let (eneg, edigits) = match e.as_bytes().first()? {
-                b'-' => (true, &e[1..]),
-                b'+' => (false, &e[1..]),
-                _ => (false, e),
-            };
-            if !all_digits(edigits) || edigits.len() > 6 {
-                return None;
-            }
-            let v: i64 = edigits.parse().ok()?;
-            (&rest[..i], if eneg { -v } else { v })
-        }
-        None => (rest, 0),
-    };
-    let (int_part, frac_part) = match mantissa.split_once('.') {
-        Some((i, f)) => (i, f),
-        None => (mantissa, ""),
-    };
-    if int_part.is_empty() && frac_part.is_empty() {
+    let d = Decimal::parse(s)?;
+    if d.exponent_digits > 6 || d.exponent.abs() > MAX_EXPONENT {
         return None;
     }
-    if !(int_part.is_empty() || all_digits(int_part))
-        || !(frac_part.is_empty() || all_digits(frac_part))
-    {
-        return None;
-    }
-    if exp.abs() > MAX_EXPONENT {
-        return None;
-    }
-    let digits = format!("{int_part}{frac_part}");
-    let mut n = Integer::from_str_radix(&digits, 10).ok()?;
-    if neg {
-        n = -n;
-    }
-    let e = exp - frac_part.len() as i64;
-    Some(if e >= 0 {
-        Rational::from(n * pow10(e as u32))
-    } else {
-        Rational::from((n, pow10((-e) as u32)))
-    })
+    Some(d.value())
 }
 
 /// The exact rational value of a TOML float, taken as the decimal it is written as: Rust's shortest
 /// round-trip representation (`format!("{x}")`). Refuses NaN and infinities.
-pub fn from_f64_decimal(x: f64) -> Result<Rational, String> {
+pub fn from_f64_decimal(x: f64) -> Result<Rational, NumberError> {
     if !x.is_finite() {
-        return Err(format!("{x} is not a finite number"));
+        return Err(NumberError::NotFinite(x));
     }
     parse_exact(&format!("{x}"))
 }

@@ -49,10 +49,10 @@ impl Ctx<'_> {
             line_col: span.map(|s| line_col(self.text, s.start)),
         }
     }
-    fn err(&self, key: &str, node: Option<&Node>, message: impl Into<String>) -> ModelError {
+    fn err(&self, key: &str, node: Option<&Node>, message: impl fmt::Display) -> ModelError {
         ModelError::Invalid {
             at: self.at(key, node.and_then(|n| n.span.as_ref())),
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 

@@ -1,24 +1,45 @@
 //! Permutations of agents in cycle notation, as model files write them: `"(1,5,3,6)(2,4)"`,
 //! points 1..n, disjoint cycles, `"()"` the identity.
 
+/// Why a permutation in cycle notation was refused (`text` as written, `n` the number of points).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum CycleError {
+    #[error("empty permutation (write \"()\" for the identity)")]
+    Empty,
+    #[error("`{text}`: expected `(` at `{rest}` (cycle notation like \"(1,5,3,6)(2,4)\")")]
+    ExpectedOpen { text: String, rest: String },
+    #[error("`{text}`: unclosed `(`")]
+    Unclosed { text: String },
+    #[error("`{text}`: `{token}` is not a point (points are 1..{n})")]
+    NotAPoint { text: String, token: String, n: usize },
+    #[error("`{text}`: point `{token}` is out of range 1..{n}")]
+    TooLarge { text: String, token: String, n: usize },
+    #[error("`{text}`: point {point} is out of range 1..{n}")]
+    OutOfRange { text: String, point: usize, n: usize },
+    #[error("`{text}`: point {point} appears twice, so this is not a permutation in disjoint-cycle notation")]
+    Repeated { text: String, point: usize },
+}
+
 /// Parses `text` as a permutation of `1..=n` in disjoint-cycle notation and returns its 0-based
 /// image vector (`images[i]` is where point `i + 1` goes, minus one). Errors say what is wrong.
-pub fn parse_cycles(text: &str, n: usize) -> Result<Vec<usize>, String> {
+pub fn parse_cycles(text: &str, n: usize) -> Result<Vec<usize>, CycleError> {
     let mut images: Vec<usize> = (0..n).collect();
     let mut seen = vec![false; n];
     let s: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     if s.is_empty() {
-        return Err("empty permutation (write \"()\" for the identity)".into());
+        return Err(CycleError::Empty);
     }
+    let text = || text.to_owned();
     let mut rest = s.as_str();
     while !rest.is_empty() {
         let Some(body) = rest.strip_prefix('(') else {
-            return Err(format!(
-                "`{text}`: expected `(` at `{rest}` (cycle notation like \"(1,5,3,6)(2,4)\")"
-            ));
+            return Err(CycleError::ExpectedOpen {
+                text: text(),
+                rest: rest.to_owned(),
+            });
         };
         let Some(close) = body.find(')') else {
-            return Err(format!("`{text}`: unclosed `(`"));
+            return Err(CycleError::Unclosed { text: text() });
         };
         let inner = &body[..close];
         rest = &body[close + 1..];
@@ -28,20 +49,19 @@ pub fn parse_cycles(text: &str, n: usize) -> Result<Vec<usize>, String> {
         let mut cycle = Vec::new();
         for tok in inner.split(',') {
             if tok.is_empty() || !tok.bytes().all(|b| b.is_ascii_digit()) {
-                return Err(format!(
-                    "`{text}`: `{tok}` is not a point (points are 1..{n})"
-                ));
+                let token = tok.to_owned();
+                return Err(CycleError::NotAPoint { text: text(), token, n });
             }
-            let p: usize = tok
-                .parse()
-                .map_err(|_| format!("`{text}`: point `{tok}` is out of range 1..{n}"))?;
+            let p: usize = tok.parse().map_err(|_| CycleError::TooLarge {
+                text: text(),
+                token: tok.to_owned(),
+                n,
+            })?;
             if p == 0 || p > n {
-                return Err(format!("`{text}`: point {p} is out of range 1..{n}"));
+                return Err(CycleError::OutOfRange { text: text(), point: p, n });
             }
             if seen[p - 1] {
-                return Err(format!(
-                    "`{text}`: point {p} appears twice, so this is not a permutation in disjoint-cycle notation"
-                ));
+                return Err(CycleError::Repeated { text: text(), point: p });
             }
             seen[p - 1] = true;
             cycle.push(p - 1);

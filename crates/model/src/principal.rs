@@ -59,31 +59,54 @@ impl PrincipalPart {
     /// `Ok` if `c0 ≠ 0` and `Σ|c_k| < |c0|` for every coefficient in the enclosures: the difference
     /// operator is then strongly stable (Hale), so for some ε > 0 no root chain accumulates in
     /// Re λ ≥ −ε. Otherwise an explanation (the condition is sufficient, not necessary).
-    pub fn check_stable(&self) -> Result<(), String> {
-        let d = self.degree;
+    pub fn check_stable(&self) -> Result<(), PrincipalError> {
+        let degree = self.degree;
         let m0 = mig(&self.c0);
         if m0 == 0 {
-            return Err(format!(
-                "the highest power λ^{d} has no non-delayed part (advanced type, or its coefficient may vanish): \
-                 the equation must be retarded or neutral"
-            ));
+            return Err(PrincipalError::NoUndelayedPart { degree });
         }
         let s = self.delayed_mag_sum();
         if s >= m0 {
-            return Err(format!(
-                "the difference operator is not strongly stable: for the λ^{d} terms, Σ|c_k| over the delayed parts = {} ≥ |c0| = {} \
-                 (neutral equations need Σ|c_k| < |c0|, e.g. |gamma| < 1)",
-                exact_string(&s),
-                exact_string(&m0)
-            ));
+            return Err(PrincipalError::NotStronglyStable {
+                degree,
+                delayed: exact_string(&s),
+                undelayed: exact_string(&m0),
+            });
         }
         Ok(())
     }
 }
 
+/// Why a characteristic function has no usable principal part, or its difference operator is
+/// not proven strongly stable.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PrincipalError {
+    #[error("the characteristic function is identically zero")]
+    Zero,
+    #[error(
+        "the coefficient of the highest power λ^{degree} depends on α; hopfcert needs it constant \
+         (so that the type — retarded or neutral — and the difference operator do not change with α)"
+    )]
+    DependsOnAlpha { degree: i64 },
+    #[error(
+        "the highest power λ^{degree} has no non-delayed part (advanced type, or its coefficient may vanish): \
+         the equation must be retarded or neutral"
+    )]
+    NoUndelayedPart { degree: i64 },
+    #[error(
+        "the difference operator is not strongly stable: for the λ^{degree} terms, Σ|c_k| over the delayed parts = {delayed} ≥ |c0| = {undelayed} \
+         (neutral equations need Σ|c_k| < |c0|, e.g. |gamma| < 1)"
+    )]
+    NotStronglyStable {
+        degree: i64,
+        delayed: String,
+        undelayed: String,
+    },
+}
+
 /// The principal part of `f`; an error if `f` has no terms or a principal coefficient depends on α
 /// (then the type could change with α, which hopfcert does not handle).
-pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, String> {
+pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, PrincipalError> {
     let eff = |t: &Term| -> i64 {
         t.power as i64
             - if matches!(t.kernel, Kernel::Phi { .. }) {
@@ -93,7 +116,7 @@ pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, String> {
             }
     };
     let Some(degree) = f.terms.iter().map(eff).max() else {
-        return Err("the characteristic function is identically zero".into());
+        return Err(PrincipalError::Zero);
     };
     let mut c0 = RatInterval::point(Rational::new());
     let mut delayed: Vec<(Rational, RatInterval)> = Vec::new();
@@ -109,12 +132,12 @@ pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, String> {
     };
     for t in f.terms.iter().filter(|t| eff(t) == degree) {
         if t.coeff.len() > 1 {
-            return Err(format!(
-                "the coefficient of the highest power λ^{degree} depends on α; hopfcert needs it constant \
-                 (so that the type — retarded or neutral — and the difference operator do not change with α)"
-            ));
+            return Err(PrincipalError::DependsOnAlpha { degree });
         }
-        let c = t.coeff[0].clone();
+        // an empty coefficient list is the zero polynomial: nothing to add
+        let Some(c) = t.coeff.first().cloned() else {
+            continue;
+        };
         match &t.kernel {
             Kernel::One => c0 = add(&c0, &c),
             Kernel::Exp { tau } => put(tau, c, &mut c0),

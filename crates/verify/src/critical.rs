@@ -182,7 +182,7 @@ fn check_root_counts(
 }
 
 fn parse_dec_or_rational(s: &str) -> Result<Rational, String> {
-    hopfcert_model::number::parse_exact(s)
+    hopfcert_model::number::parse_exact(s).map_err(|e| e.to_string())
 }
 
 /// Re-checks a critical-point claim.
