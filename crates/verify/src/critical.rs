@@ -2,27 +2,238 @@
 //! completeness covers (each piece's test), and the composition of the stability claim.
 //!
 //! Deliberately independent of `spectrum`: the few formulas are written again here, small.
+//! Each check answers `Ok(())` (certified) or the [`Rejection`] saying what failed and where.
 
 use inari::Interval;
 use rug::Rational;
 
 use super::Context;
 use hopfcert_certificate::critical::{
-    CompletenessClaim, CriticalPointClaim, PieceProof, StabilityClaim,
+    CompletenessClaim, CriticalPointClaim, PieceProof, RootCountCheck, StabilityClaim,
 };
 use hopfcert_certificate::{parse_dec, parse_dec_point, Claim};
 use hopfcert_charfn::{CharFn, Kernel, RatInterval, Term};
 use hopfcert_interval::{CInterval, CRect, ComplexScalar, MpInterval, RealScalar, RigorousReal};
 use hopfcert_model::Component;
 
-fn component<'a>(ctx: &'a Context, name: &str) -> Result<&'a Component, String> {
-    ctx.model.component(name).map_err(|e| e.to_string())
+// ---------------------------------------------------------------- why a claim is rejected
+
+/// Why a spectral claim (critical point, completeness cover, stability) is not accepted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Rejection {
+    /// The claim names a component the model does not have (the model's message).
+    #[error("{0}")]
+    Component(String),
+    /// A recorded field does not read as the number it must be.
+    #[error("{field}: {reason}")]
+    Unreadable { field: String, reason: String },
+    #[error("n must be ≥ 1")]
+    ZeroIndex,
+    #[error("precision_bits {0} < 53")]
+    PrecisionTooLow(u32),
+    #[error("precision_bits {0} is unreasonable")]
+    PrecisionTooHigh(u32),
+    #[error("the α-interval is not positive")]
+    AlphaNotPositive,
+    #[error("the β-interval is not positive")]
+    BetaNotPositive,
+    #[error("digits {0} is unreasonable")]
+    TooManyDigits(u32),
+    #[error("the box is not certified to {0} digits")]
+    NotCertifiedToDigits(u32),
+    #[error("the Krawczyk test K(X) ⊂ int X fails on the stored box")]
+    Krawczyk,
+    #[error("crossing: {0}")]
+    Crossing(CrossingRejection),
+    #[error("{0}")]
+    Cover(CoverRejection),
+    /// One piece of a completeness cover (1-based index, endpoints as recorded).
+    #[error("piece {index} [{lo}, {hi}]: {reason}")]
+    Piece {
+        index: usize,
+        lo: String,
+        hi: String,
+        reason: PieceRejection,
+    },
+    #[error("{0}")]
+    Stability(StabilityRejection),
+}
+
+/// Why the crossing record of a critical point is not accepted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CrossingRejection {
+    #[error("multiplicity {recorded} recorded, the model says {model}")]
+    Multiplicity { recorded: usize, model: usize },
+    #[error("P_λ may vanish on the box (multiple root)")]
+    MultipleRoot,
+    #[error("the sign of Re dλ/dα is not determined")]
+    SignUndecided,
+    #[error("recorded sign {recorded}, the box gives {found}")]
+    Sign { recorded: i8, found: i8 },
+    #[error("{field}: {reason}")]
+    Unreadable { field: &'static str, reason: String },
+    #[error("the enclosure of Re dλ/dα is not inside the recorded interval")]
+    NotInside,
+    #[error("recorded crossing number {recorded}, but −sign·m_j = {expected}")]
+    CrossingNumber { recorded: i64, expected: i64 },
+    #[error("the root counts of the cross-check are not in the certificate")]
+    CountsMissing,
+    #[error("cross-check needs alpha_minus < alpha_plus")]
+    CountsOrder,
+    #[error("the root counts disagree with the crossing number")]
+    CountsDisagree,
+}
+
+/// Why a completeness cover as a whole is not accepted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CoverRejection {
+    #[error("P is not affine in α; this cover cannot be checked")]
+    NotAffine,
+    #[error("P does not depend on α")]
+    NoAlpha,
+    #[error("empty cover")]
+    Empty,
+    #[error("beta_max {beta_max} exceeds the end of the cover {end}")]
+    BeyondCover { beta_max: String, end: String },
+    #[error("the cover holds {found} critical points, the claim says {claimed}")]
+    Count { found: usize, claimed: usize },
+}
+
+/// Why one piece of a completeness cover is not accepted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PieceRejection {
+    #[error("{0}")]
+    Unreadable(String),
+    #[error("the cover must start at 0")]
+    NotFromZero,
+    #[error("gap or overlap in the cover")]
+    Gap,
+    #[error("empty or reversed piece")]
+    Reversed,
+    #[error("g may vanish")]
+    GMayVanish,
+    #[error("Re(Q conj R) > 0 not proven")]
+    AlphaNotNegative,
+    #[error("does not start at 0")]
+    MonotoneNotFromZero,
+    #[error("g' may vanish")]
+    DgMayVanish,
+    #[error("g does not have the same strict sign at both ends")]
+    SignChange,
+    #[error("R is not of the form Σ c λ^m (1 − e^{{−λτ}})/λ")]
+    RNotPhi,
+    #[error("k out of range")]
+    KOutOfRange,
+    #[error("β_k is not in the piece")]
+    BetaKOutside,
+    #[error("Q(iβ_k) may vanish")]
+    QMayVanish,
+    #[error("critical point {n} out of order (expected {expected})")]
+    OutOfOrder { n: usize, expected: usize },
+    #[error("no critical-point claim {component} n = {n} in the certificate")]
+    NoPointClaim { component: String, n: usize },
+    #[error("the β-interval of critical point {n} is not inside the piece")]
+    PointOutside { n: usize },
+    #[error("the box is not inside the piece")]
+    BoxOutside,
+    #[error("the box's α is not negative")]
+    BoxAlphaNotNegative,
+    #[error("the Krawczyk test fails on the box")]
+    Krawczyk,
+}
+
+/// Why the composition of a stability claim is not accepted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StabilityRejection {
+    #[error("alpha_hat is not a positive interval")]
+    AlphaHatNotPositive,
+    #[error("base_alpha must lie in (0, α̂)")]
+    BaseAlpha,
+    #[error("component {0} is missing from the stability claim")]
+    MissingComponent(String),
+    #[error("{0}: P is not affine in α")]
+    NotAffine(String),
+    #[error("{component}: no root-count claim with count 0 on Re λ ≥ 0 at α = {base}")]
+    NoHalfPlaneCount { component: String, base: Rational },
+    #[error("{component}: frequency_bound: {reason}")]
+    FrequencyBoundUnreadable { component: String, reason: String },
+    #[error("{component}: frequency bound: {reason}")]
+    FrequencyBoundFails { component: String, reason: String },
+    #[error("{component}: the frequency bound {bound} is not proven for α ∈ [0, {alpha_hi}]")]
+    FrequencyBoundNotProven {
+        component: String,
+        bound: String,
+        alpha_hi: String,
+    },
+    #[error("{0}: no completeness claim")]
+    NoCover(String),
+    #[error(
+        "{component}: the critical set is complete only up to {beta_max} < frequency bound {bound}"
+    )]
+    CoverShort {
+        component: String,
+        beta_max: String,
+        bound: String,
+    },
+    #[error("{0}: the cover claims more critical points than the certificate holds")]
+    CoverCount(String),
+    #[error("{component}: critical point {n} missing")]
+    PointMissing { component: String, n: usize },
+    #[error("{0}: steady_state_alpha does not enclose −Q(0)/R(0)")]
+    SteadyStateNotEnclosed(String),
+    #[error("{0}: R(0) may vanish")]
+    R0MayVanish(String),
+    #[error("{component}: P(α, 0) may vanish for some α ∈ [0, {alpha_hi}] (steady state)")]
+    SteadyState { component: String, alpha_hi: String },
+    #[error("no critical point at all")]
+    NoCandidate,
+    #[error(
+        "alpha_hat [{lo}, {hi}] is not [min LO, min HI] of the critical points and steady states"
+    )]
+    AlphaHatNotMin { lo: String, hi: String },
+    #[error("first_component / first_n does not attain alpha_hat")]
+    FirstNotAttained,
+    #[error("loss is {found:?}, expected {expected:?}")]
+    Loss {
+        found: String,
+        expected: &'static str,
+    },
+}
+
+impl From<CrossingRejection> for Rejection {
+    fn from(e: CrossingRejection) -> Self {
+        Rejection::Crossing(e)
+    }
+}
+impl From<CoverRejection> for Rejection {
+    fn from(e: CoverRejection) -> Self {
+        Rejection::Cover(e)
+    }
+}
+impl From<StabilityRejection> for Rejection {
+    fn from(e: StabilityRejection) -> Self {
+        Rejection::Stability(e)
+    }
+}
+
+/// A recorded decimal field read exactly; `Rejection::Unreadable` naming the field otherwise.
+fn read_point(field: &str, s: &str) -> Result<Rational, Rejection> {
+    parse_dec_point(s).map_err(|reason| Rejection::Unreadable {
+        field: field.to_owned(),
+        reason,
+    })
+}
+
+fn component<'a>(ctx: &'a Context, name: &str) -> Result<&'a Component, Rejection> {
+    ctx.model
+        .component(name)
+        .map_err(|e| Rejection::Component(e.to_string()))
 }
 
 // ---------------------------------------------------------------- Krawczyk (2×2 real system)
 
-/// `Some(true)` iff `K(X) ⊂ int X` for `F(α, β) = (Re P, Im P)(α, iβ)` (X then holds exactly one
-/// zero); `Some(false)` if not proven.
+/// `true` only if `K(X) ⊂ int X` is proven for `F(α, β) = (Re P, Im P)(α, iβ)` on the box
+/// `alpha × beta` (X then holds exactly one zero of F).
 fn krawczyk_holds<R: RigorousReal>(p: &CharFn, alpha: &R, beta: &R) -> bool {
     type C<R> = CRect<R>;
     let prec = beta.prec().max(alpha.prec());
@@ -70,73 +281,94 @@ fn re_dlambda<R: RigorousReal>(p: &CharFn, alpha: &R, beta: &R) -> Option<R> {
     (-jet.d_a).checked_div(&jet.d_l).map(|q| q.re())
 }
 
+/// The stored box, re-read at its precision: positive, certified to its digits, and holding
+/// exactly one zero of `P(α, iβ)` (Krawczyk); then its crossing record, if any.
 fn check_point_at<R: RigorousReal>(
     claim: &CriticalPointClaim,
     p: &CharFn,
     comp: &Component,
     ctx: &Context,
-) -> Result<(), String> {
+) -> Result<(), Rejection> {
     let prec = claim.precision_bits;
-    let alpha: R = parse_dec(&claim.alpha, prec).map_err(|e| format!("alpha: {e}"))?;
-    let beta: R = parse_dec(&claim.beta, prec).map_err(|e| format!("beta: {e}"))?;
+    let read = |field: &str, v: &[String; 2]| {
+        parse_dec::<R>(v, prec).map_err(|reason| Rejection::Unreadable {
+            field: field.to_owned(),
+            reason,
+        })
+    };
+    let alpha = read("alpha", &claim.alpha)?;
+    let beta = read("beta", &claim.beta)?;
     if alpha.sign() != Some(1) {
-        return Err("the α-interval is not positive".into());
+        return Err(Rejection::AlphaNotPositive);
     }
     if beta.sign() != Some(1) {
-        return Err("the β-interval is not positive".into());
+        return Err(Rejection::BetaNotPositive);
     }
     if let Some(d) = claim.digits {
         if d > 10_000 {
-            return Err(format!("digits {d} is unreasonable"));
+            return Err(Rejection::TooManyDigits(d));
         }
         if !(alpha.certified_to_digits(d) && beta.certified_to_digits(d)) {
-            return Err(format!("the box is not certified to {d} digits"));
+            return Err(Rejection::NotCertifiedToDigits(d));
         }
     }
     if !krawczyk_holds(p, &alpha, &beta) {
-        return Err("the Krawczyk test K(X) ⊂ int X fails on the stored box".into());
+        return Err(Rejection::Krawczyk);
     }
     if let Some(x) = &claim.crossing {
-        if x.multiplicity != comp.multiplicity {
-            return Err(format!(
-                "crossing: multiplicity {} recorded, the model says {}",
-                x.multiplicity, comp.multiplicity
-            ));
+        check_crossing(claim, x, p, comp, (&alpha, &beta), ctx)?;
+    }
+    Ok(())
+}
+
+/// The crossing record on the (already proven) box: multiplicity, the sign of Re dλ/dα and its
+/// recorded enclosure, the optional root-count cross-check, and `t = −sign·m_j`.
+fn check_crossing<R: RigorousReal>(
+    claim: &CriticalPointClaim,
+    x: &hopfcert_certificate::critical::CrossingRecord,
+    p: &CharFn,
+    comp: &Component,
+    (alpha, beta): (&R, &R),
+    ctx: &Context,
+) -> Result<(), CrossingRejection> {
+    if x.multiplicity != comp.multiplicity {
+        return Err(CrossingRejection::Multiplicity {
+            recorded: x.multiplicity,
+            model: comp.multiplicity,
+        });
+    }
+    let re = re_dlambda(p, alpha, beta).ok_or(CrossingRejection::MultipleRoot)?;
+    let s = re.sign().ok_or(CrossingRejection::SignUndecided)?;
+    if s != x.sign {
+        return Err(CrossingRejection::Sign {
+            recorded: x.sign,
+            found: s,
+        });
+    }
+    let rec: R = parse_dec(&x.re_dlambda_dalpha, claim.precision_bits).map_err(|reason| {
+        CrossingRejection::Unreadable {
+            field: "re_dlambda_dalpha",
+            reason,
         }
-        let re = re_dlambda(p, &alpha, &beta)
-            .ok_or("crossing: P_λ may vanish on the box (multiple root)")?;
-        let s = re
-            .sign()
-            .ok_or("crossing: the sign of Re dλ/dα is not determined")?;
-        if s != x.sign {
-            return Err(format!(
-                "crossing: recorded sign {}, the box gives {s}",
-                x.sign
-            ));
-        }
-        let rec: R =
-            parse_dec(&x.re_dlambda_dalpha, prec).map_err(|e| format!("re_dlambda_dalpha: {e}"))?;
-        if !re.subset(&rec) {
-            return Err(
-                "crossing: the enclosure of Re dλ/dα is not inside the recorded interval".into(),
-            );
-        }
-        let t = -(x.sign as i64) * comp.multiplicity as i64;
-        if let Some(chk) = &x.root_count_check {
-            check_root_counts(
-                chk,
-                &claim.component,
-                comp.multiplicity,
-                x.crossing_number,
-                ctx,
-            )?;
-        }
-        if x.crossing_number != t {
-            return Err(format!(
-                "crossing: recorded crossing number {}, but −sign·m_j = {t}",
-                x.crossing_number
-            ));
-        }
+    })?;
+    if !re.subset(&rec) {
+        return Err(CrossingRejection::NotInside);
+    }
+    let t = -(x.sign as i64) * comp.multiplicity as i64;
+    if let Some(chk) = &x.root_count_check {
+        check_root_counts(
+            chk,
+            &claim.component,
+            comp.multiplicity,
+            x.crossing_number,
+            ctx,
+        )?;
+    }
+    if x.crossing_number != t {
+        return Err(CrossingRejection::CrossingNumber {
+            recorded: x.crossing_number,
+            expected: t,
+        });
     }
     Ok(())
 }
@@ -144,12 +376,12 @@ fn check_point_at<R: RigorousReal>(
 /// The root-count cross-check: both counts are `root_count` claims of the certificate (each
 /// re-checked on its own) and `(t₋ − t₊)·m_j` is the crossing number.
 fn check_root_counts(
-    chk: &hopfcert_certificate::critical::RootCountCheck,
+    chk: &RootCountCheck,
     comp: &str,
     m: usize,
     t: i64,
     ctx: &Context,
-) -> Result<(), String> {
+) -> Result<(), CrossingRejection> {
     let find = |a: &str, n: u64| {
         ctx.cert.claims.iter().any(|c| match c {
             Claim::RootCount(r) => {
@@ -164,46 +396,50 @@ fn check_root_counts(
         })
     };
     if !find(&chk.alpha_minus, chk.t_minus) || !find(&chk.alpha_plus, chk.t_plus) {
-        return Err(
-            "crossing: the root counts of the cross-check are not in the certificate".into(),
-        );
+        return Err(CrossingRejection::CountsMissing);
     }
+    let read = |field: &'static str, s: &str| {
+        parse_dec_or_rational(s).map_err(|e| CrossingRejection::Unreadable {
+            field,
+            reason: e.to_string(),
+        })
+    };
     let (am, ap) = (
-        parse_dec_or_rational(&chk.alpha_minus)?,
-        parse_dec_or_rational(&chk.alpha_plus)?,
+        read("alpha_minus", &chk.alpha_minus)?,
+        read("alpha_plus", &chk.alpha_plus)?,
     );
     if am >= ap {
-        return Err("crossing: cross-check needs alpha_minus < alpha_plus".into());
+        return Err(CrossingRejection::CountsOrder);
     }
     if (chk.t_minus as i64 - chk.t_plus as i64) * m as i64 != t {
-        return Err("crossing: the root counts disagree with the crossing number".into());
+        return Err(CrossingRejection::CountsDisagree);
     }
     Ok(())
 }
 
-fn parse_dec_or_rational(s: &str) -> Result<Rational, String> {
-    hopfcert_model::number::parse_exact(s).map_err(|e| e.to_string())
+fn parse_dec_or_rational(s: &str) -> Result<Rational, hopfcert_model::number::NumberError> {
+    hopfcert_model::number::parse_exact(s)
 }
 
-/// Re-checks a critical-point claim.
+/// Certified iff the critical-point claim's box re-checks at its precision (see
+/// [`critical_point`]); the reason as text otherwise (the form `verify`'s report keeps).
 pub fn check_critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result<(), String> {
+    critical_point(claim, ctx).map_err(|e| e.to_string())
+}
+
+/// Re-checks a critical-point claim: `Ok` only if its stored box is proven (Krawczyk) to hold
+/// exactly one critical point of the component, with the recorded crossing.
+pub fn critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result<(), Rejection> {
     let comp = component(ctx, &claim.component)?;
     let p = ctx.model.charfn(comp);
     if claim.n == 0 {
-        return Err("n must be ≥ 1".into());
+        return Err(Rejection::ZeroIndex);
     }
-    if claim.precision_bits <= 53 {
-        if claim.precision_bits != 53 {
-            return Err(format!("precision_bits {} < 53", claim.precision_bits));
-        }
-        check_point_at::<Interval>(claim, &p, comp, ctx)
-    } else if claim.precision_bits > 20_000 {
-        Err(format!(
-            "precision_bits {} is unreasonable",
-            claim.precision_bits
-        ))
-    } else {
-        check_point_at::<MpInterval>(claim, &p, comp, ctx)
+    match claim.precision_bits {
+        53 => check_point_at::<Interval>(claim, &p, comp, ctx),
+        b if b < 53 => Err(Rejection::PrecisionTooLow(b)),
+        b if b > 20_000 => Err(Rejection::PrecisionTooHigh(b)),
+        _ => check_point_at::<MpInterval>(claim, &p, comp, ctx),
     }
 }
 
@@ -317,11 +553,6 @@ fn g_at(s: &Split, x: f64) -> Interval {
     imc(&q, &r)
 }
 
-/// A piece endpoint: the double the string stands for (nearest).
-fn endpoint(s: &str) -> Result<f64, String> {
-    hopfcert_certificate::parse_f64_endpoint(s)
-}
-
 fn critical_claim<'a>(ctx: &'a Context, comp: &str, n: usize) -> Option<&'a CriticalPointClaim> {
     ctx.cert.claims.iter().find_map(|c| match c {
         Claim::CriticalPoint(p) if p.component == comp && p.n == n => Some(p),
@@ -329,183 +560,241 @@ fn critical_claim<'a>(ctx: &'a Context, comp: &str, n: usize) -> Option<&'a Crit
     })
 }
 
-/// Re-checks a completeness claim: contiguity of the cover and each piece's proof.
+/// Certified iff the completeness claim re-checks (see [`completeness`]); the reason as text
+/// otherwise (the form `verify`'s report keeps).
 pub fn check_completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), String> {
+    completeness(claim, ctx).map_err(|e| e.to_string())
+}
+
+/// Re-checks a completeness claim: `Ok` only if the pieces cover `[0, beta_max]` without gap or
+/// overlap, each piece's proof holds, and the pieces hold exactly `count` critical points.
+pub fn completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), Rejection> {
     let comp = component(ctx, &claim.component)?;
     let p = ctx.model.charfn(comp);
-    let s = split(&p).ok_or("P is not affine in α; this cover cannot be checked")?;
+    let s = split(&p).ok_or(CoverRejection::NotAffine)?;
     if s.r.terms.is_empty() {
-        return Err("P does not depend on α".into());
+        return Err(CoverRejection::NoAlpha.into());
     }
-    let bmax = parse_dec_point(&claim.beta_max)?;
-    if claim.pieces.is_empty() {
-        return Err("empty cover".into());
-    }
-    let mut prev: Option<f64> = None;
-    let mut next_n = 1usize;
+    let bmax = read_point("beta_max", &claim.beta_max)?;
+    let Some(last_piece) = claim.pieces.last() else {
+        return Err(CoverRejection::Empty.into());
+    };
+    let mut cover = Cover {
+        p: &p,
+        s: &s,
+        ctx,
+        comp: &claim.component,
+        prev: None,
+        next_n: 1,
+    };
     for (i, pc) in claim.pieces.iter().enumerate() {
-        let where_ = || format!("piece {} [{}, {}]", i + 1, pc.lo, pc.hi);
-        let lo = endpoint(&pc.lo).map_err(|e| format!("{}: {e}", where_()))?;
-        let hi = endpoint(&pc.hi).map_err(|e| format!("{}: {e}", where_()))?;
-        match prev {
-            None if parse_dec_point(&pc.lo)? != 0 => {
-                return Err(format!("{}: the cover must start at 0", where_()))
-            }
-            Some(p) if p != lo => return Err(format!("{}: gap or overlap in the cover", where_())),
-            _ => {}
-        }
-        if lo >= hi || lo.is_nan() || hi.is_nan() {
-            return Err(format!("{}: empty or reversed piece", where_()));
-        }
-        let (lq, hq) = (
-            Rational::from_f64(lo).ok_or("not finite")?,
-            Rational::from_f64(hi).ok_or("not finite")?,
-        );
-        check_piece(
-            &p,
-            &s,
-            lo,
-            hi,
-            &lq,
-            &hq,
-            &pc.proof,
-            ctx,
-            &claim.component,
-            &mut next_n,
-        )
-        .map_err(|e| format!("{}: {e}", where_()))?;
-        prev = Some(hi);
+        cover.piece(pc).map_err(|reason| Rejection::Piece {
+            index: i + 1,
+            lo: pc.lo.clone(),
+            hi: pc.hi.clone(),
+            reason,
+        })?;
     }
-    let last = prev.and_then(Rational::from_f64).ok_or("no end")?;
+    // the last piece's end: a double, read exactly
+    let last = cover
+        .prev
+        .and_then(Rational::from_f64)
+        .ok_or_else(|| Rejection::Unreadable {
+            field: "the end of the cover".into(),
+            reason: format!("{:?} is not finite", last_piece.hi),
+        })?;
     if bmax > last {
-        return Err(format!(
-            "beta_max {} exceeds the end of the cover {}",
-            claim.beta_max,
-            claim.pieces.last().map(|p| p.hi.as_str()).unwrap_or("?")
-        ));
+        return Err(CoverRejection::BeyondCover {
+            beta_max: claim.beta_max.clone(),
+            end: last_piece.hi.clone(),
+        }
+        .into());
     }
-    if next_n - 1 != claim.count {
-        return Err(format!(
-            "the cover holds {} critical points, the claim says {}",
-            next_n - 1,
-            claim.count
-        ));
+    if cover.next_n - 1 != claim.count {
+        return Err(CoverRejection::Count {
+            found: cover.next_n - 1,
+            claimed: claim.count,
+        }
+        .into());
     }
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
-fn check_piece(
-    p: &CharFn,
-    s: &Split,
+/// The walk along a cover: what every piece's check needs, the previous piece's end and the
+/// number of the next critical point expected.
+struct Cover<'a> {
+    p: &'a CharFn,
+    s: &'a Split,
+    ctx: &'a Context<'a>,
+    comp: &'a str,
+    prev: Option<f64>,
+    next_n: usize,
+}
+
+/// One piece `[lo, hi]` of a cover, its endpoints as doubles and as exact rationals.
+struct Piece {
     lo: f64,
     hi: f64,
-    lq: &Rational,
-    hq: &Rational,
-    proof: &PieceProof,
-    ctx: &Context,
-    comp: &str,
-    next_n: &mut usize,
-) -> Result<(), String> {
-    // a property of the whole piece, proven on the piece or, failing that, on its halves
-    let holds = |pred: &dyn Fn(&Axis) -> bool| proven_on(s, lo, hi, REFINE_DEPTH, pred);
-    let dg_nonzero = |a: &Axis| !a.dg.contains_zero();
-    let beta_inside = |b: &[String; 2]| -> Result<bool, String> {
-        let bl = parse_dec_point(&b[0])?;
-        let bh = parse_dec_point(&b[1])?;
-        Ok(bl >= *lq && bh <= *hq)
-    };
-    match proof {
-        PieceProof::GNonzero => {
-            if !holds(&|a| !a.g.contains_zero()) {
-                return Err("g may vanish".into());
+    lq: Rational,
+    hq: Rational,
+}
+
+impl Cover<'_> {
+    /// Checks that `pc` continues the cover, then its proof.
+    fn piece(&mut self, pc: &hopfcert_certificate::critical::Piece) -> Result<(), PieceRejection> {
+        let endpoint = |s: &str| {
+            hopfcert_certificate::parse_f64_endpoint(s).map_err(PieceRejection::Unreadable)
+        };
+        let (lo, hi) = (endpoint(&pc.lo)?, endpoint(&pc.hi)?);
+        match self.prev {
+            None if parse_dec_point(&pc.lo).map_err(PieceRejection::Unreadable)? != 0 => {
+                return Err(PieceRejection::NotFromZero)
             }
+            Some(p) if p != lo => return Err(PieceRejection::Gap),
+            _ => {}
         }
-        PieceProof::AlphaNegative => {
-            if !holds(&|a| RealScalar::sign(&a.re_qr) == Some(1)) {
-                return Err("Re(Q conj R) > 0 not proven".into());
-            }
+        if lo >= hi || lo.is_nan() || hi.is_nan() {
+            return Err(PieceRejection::Reversed);
         }
-        PieceProof::MonotoneFromZero => {
-            if lo != 0.0 {
-                return Err("does not start at 0".into());
-            }
-            if !holds(&dg_nonzero) {
-                return Err("g' may vanish".into());
-            }
-        }
-        PieceProof::MonotoneNoSignChange => {
-            if !holds(&dg_nonzero) {
-                return Err("g' may vanish".into());
-            }
-            let (a, b) = (
-                RealScalar::sign(&g_at(s, lo)),
-                RealScalar::sign(&g_at(s, hi)),
-            );
-            if a.is_none() || a != b {
-                return Err("g does not have the same strict sign at both ends".into());
-            }
-        }
-        PieceProof::RZero { k } => {
-            let tau = s
-                .r_phi_tau
-                .as_ref()
-                .ok_or("R is not of the form Σ c λ^m (1 − e^{−λτ})/λ")?;
-            if *k == 0 || *k > (1u64 << 40) {
-                return Err("k out of range".into());
-            }
-            let two_pi = Interval::PI * Interval::from_f64(2.0, 53);
-            let bk = two_pi * Interval::from_f64(*k as f64, 53)
-                / <Interval as RealScalar>::from_rational(tau, 53);
-            let b = Interval::from_f64_bounds(lo, hi, 53);
-            if RealScalar::intersect(&bk, &b).is_none() {
-                return Err("β_k is not in the piece".into());
-            }
-            let j = b.convex_hull(bk);
-            if !proven_on(s, j.inf(), j.sup(), REFINE_DEPTH, &dg_nonzero) {
-                return Err("g' may vanish".into());
-            }
-            if axis(s, bk.inf(), bk.sup()).q.contains_zero() {
-                return Err("Q(iβ_k) may vanish".into());
-            }
-        }
-        PieceProof::CriticalPoint { n } => {
-            if *n != *next_n {
-                return Err(format!(
-                    "critical point {n} out of order (expected {next_n})"
-                ));
-            }
-            *next_n += 1;
-            let c = critical_claim(ctx, comp, *n).ok_or(format!(
-                "no critical-point claim {comp} n = {n} in the certificate"
-            ))?;
-            if !beta_inside(&c.beta)? {
-                return Err(format!(
-                    "the β-interval of critical point {n} is not inside the piece"
-                ));
-            }
-            if !holds(&dg_nonzero) {
-                return Err("g' may vanish".into());
-            }
-        }
-        PieceProof::NegativeAlphaZero { alpha, beta } => {
-            if !beta_inside(beta)? {
-                return Err("the box is not inside the piece".into());
-            }
-            let a: Interval = parse_dec(alpha, 53)?;
-            let b: Interval = parse_dec(beta, 53)?;
-            if RealScalar::sign(&a) != Some(-1) {
-                return Err("the box's α is not negative".into());
-            }
-            if !krawczyk_holds(p, &a, &b) {
-                return Err("the Krawczyk test fails on the box".into());
-            }
-            if !holds(&dg_nonzero) {
-                return Err("g' may vanish".into());
-            }
+        let exact = |x: f64| {
+            Rational::from_f64(x).ok_or_else(|| PieceRejection::Unreadable("not finite".into()))
+        };
+        let piece = Piece {
+            lo,
+            hi,
+            lq: exact(lo)?,
+            hq: exact(hi)?,
+        };
+        self.proof(&piece, &pc.proof)?;
+        self.prev = Some(hi);
+        Ok(())
+    }
+
+    /// `true` only if `pred` is proven on the whole piece (or, failing that, on its halves).
+    fn holds(&self, x: &Piece, pred: &dyn Fn(&Axis) -> bool) -> bool {
+        proven_on(self.s, x.lo, x.hi, REFINE_DEPTH, pred)
+    }
+
+    /// g' ≠ 0 on the piece (at most one zero of g there).
+    fn monotone(&self, x: &Piece) -> Result<(), PieceRejection> {
+        if self.holds(x, &|a| !a.dg.contains_zero()) {
+            Ok(())
+        } else {
+            Err(PieceRejection::DgMayVanish)
         }
     }
-    Ok(())
+
+    /// Whether the recorded β-interval lies inside the piece (exact comparison).
+    fn beta_inside(&self, x: &Piece, b: &[String; 2]) -> Result<bool, PieceRejection> {
+        let read = |s: &str| parse_dec_point(s).map_err(PieceRejection::Unreadable);
+        Ok(read(&b[0])? >= x.lq && read(&b[1])? <= x.hq)
+    }
+
+    /// The piece's named exclusion (or inclusion) test.
+    fn proof(&mut self, x: &Piece, proof: &PieceProof) -> Result<(), PieceRejection> {
+        match proof {
+            PieceProof::GNonzero => {
+                if !self.holds(x, &|a| !a.g.contains_zero()) {
+                    return Err(PieceRejection::GMayVanish);
+                }
+            }
+            PieceProof::AlphaNegative => {
+                if !self.holds(x, &|a| RealScalar::sign(&a.re_qr) == Some(1)) {
+                    return Err(PieceRejection::AlphaNotNegative);
+                }
+            }
+            PieceProof::MonotoneFromZero => {
+                if x.lo != 0.0 {
+                    return Err(PieceRejection::MonotoneNotFromZero);
+                }
+                self.monotone(x)?;
+            }
+            PieceProof::MonotoneNoSignChange => {
+                self.monotone(x)?;
+                let a = RealScalar::sign(&g_at(self.s, x.lo));
+                let b = RealScalar::sign(&g_at(self.s, x.hi));
+                if a.is_none() || a != b {
+                    return Err(PieceRejection::SignChange);
+                }
+            }
+            PieceProof::RZero { k } => self.r_zero(x, *k)?,
+            PieceProof::CriticalPoint { n } => self.critical_point(x, *n)?,
+            PieceProof::NegativeAlphaZero { alpha, beta } => {
+                self.negative_alpha_zero(x, alpha, beta)?
+            }
+        }
+        Ok(())
+    }
+
+    /// A zero of R at β_k = 2πk/τ in the piece: g' ≠ 0 on the hull of the piece and β_k, and
+    /// Q(iβ_k) ≠ 0 (so β_k carries no critical point).
+    fn r_zero(&self, x: &Piece, k: u64) -> Result<(), PieceRejection> {
+        let tau = self.s.r_phi_tau.as_ref().ok_or(PieceRejection::RNotPhi)?;
+        if k == 0 || k > (1u64 << 40) {
+            return Err(PieceRejection::KOutOfRange);
+        }
+        let two_pi = Interval::PI * Interval::from_f64(2.0, 53);
+        let bk = two_pi * Interval::from_f64(k as f64, 53)
+            / <Interval as RealScalar>::from_rational(tau, 53);
+        let b = Interval::from_f64_bounds(x.lo, x.hi, 53);
+        if RealScalar::intersect(&bk, &b).is_none() {
+            return Err(PieceRejection::BetaKOutside);
+        }
+        let j = b.convex_hull(bk);
+        if !proven_on(self.s, j.inf(), j.sup(), REFINE_DEPTH, &|a| {
+            !a.dg.contains_zero()
+        }) {
+            return Err(PieceRejection::DgMayVanish);
+        }
+        if axis(self.s, bk.inf(), bk.sup()).q.contains_zero() {
+            return Err(PieceRejection::QMayVanish);
+        }
+        Ok(())
+    }
+
+    /// The piece holds critical point `n` (the next in order, a claim of the certificate whose
+    /// β-interval lies inside) and g' ≠ 0 on it (no other).
+    fn critical_point(&mut self, x: &Piece, n: usize) -> Result<(), PieceRejection> {
+        if n != self.next_n {
+            return Err(PieceRejection::OutOfOrder {
+                n,
+                expected: self.next_n,
+            });
+        }
+        self.next_n += 1;
+        let c = critical_claim(self.ctx, self.comp, n).ok_or_else(|| {
+            PieceRejection::NoPointClaim {
+                component: self.comp.to_owned(),
+                n,
+            }
+        })?;
+        if !self.beta_inside(x, &c.beta)? {
+            return Err(PieceRejection::PointOutside { n });
+        }
+        self.monotone(x)
+    }
+
+    /// The piece's zero of g belongs to a Krawczyk box with negative α (outside the parameter
+    /// range), and g' ≠ 0 on the piece (no other).
+    fn negative_alpha_zero(
+        &self,
+        x: &Piece,
+        alpha: &[String; 2],
+        beta: &[String; 2],
+    ) -> Result<(), PieceRejection> {
+        if !self.beta_inside(x, beta)? {
+            return Err(PieceRejection::BoxOutside);
+        }
+        let a: Interval = parse_dec(alpha, 53).map_err(PieceRejection::Unreadable)?;
+        let b: Interval = parse_dec(beta, 53).map_err(PieceRejection::Unreadable)?;
+        if RealScalar::sign(&a) != Some(-1) {
+            return Err(PieceRejection::BoxAlphaNotNegative);
+        }
+        if !krawczyk_holds(self.p, &a, &b) {
+            return Err(PieceRejection::Krawczyk);
+        }
+        self.monotone(x)
+    }
 }
 
 // ---------------------------------------------------------------- stability
@@ -523,165 +812,265 @@ fn steady_state_enclosure(s: &Split) -> Option<Interval> {
     }
 }
 
+/// A candidate for α̂: `[lo, hi]`, its component, and `Some(n)` for critical point n, `None` for
+/// a steady state.
+struct Candidate {
+    lo: Rational,
+    hi: Rational,
+    component: String,
+    n: Option<usize>,
+}
+
+/// The stability claim's α-range `[0, α̂_hi]` and the α of its root counts.
+struct StabilityFrame<'a> {
+    claim: &'a StabilityClaim,
+    ctx: &'a Context<'a>,
+    /// Contains `[0, α̂_hi]`.
+    alphas: Interval,
+    /// The α of the half-plane root counts: 0, or a base α in (0, α̂).
+    base: Rational,
+}
+
+/// Certified iff the stability claim re-checks (see [`stability`]); the reason as text otherwise
+/// (the form `verify`'s report keeps).
+pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), String> {
+    stability(claim, ctx).map_err(|e| e.to_string())
+}
+
 /// Re-checks the composition of a stability claim: for every component of the model, a root
 /// count 0 on `Re λ ≥ 0` at α = 0 (a `root_count` claim, re-checked on its own), the frequency bound
 /// (re-proven here for α ∈ [0, α̂_hi]), a completeness claim reaching it, no root at λ = 0 for
 /// α < α̂, and `alpha_hat = [min LO, min HI]` over all those critical points and steady states.
-pub fn check_stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), String> {
-    let lo_hat = parse_dec_point(&claim.alpha_hat[0])?;
-    let hi_hat = parse_dec_point(&claim.alpha_hat[1])?;
+pub fn stability(claim: &StabilityClaim, ctx: &Context) -> Result<(), Rejection> {
+    let lo_hat = read_point("alpha_hat", &claim.alpha_hat[0])?;
+    let hi_hat = read_point("alpha_hat", &claim.alpha_hat[1])?;
     if lo_hat > hi_hat || lo_hat <= 0 {
-        return Err("alpha_hat is not a positive interval".into());
+        return Err(StabilityRejection::AlphaHatNotPositive.into());
     }
     let arange = RatInterval::new(Rational::new(), hi_hat.clone());
-    let ai = super::roots::alpha_interval(&arange);
-    // the α of the root counts: 0, or a base α in (0, α̂) when α = 0 has a root at λ = 0
     let base = match &claim.base_alpha {
         None => Rational::new(),
         Some(b) => {
-            let q = parse_dec_point(b)?;
+            let q = read_point("base_alpha", b)?;
             if q <= 0 || q >= lo_hat {
-                return Err("base_alpha must lie in (0, α̂)".into());
+                return Err(StabilityRejection::BaseAlpha.into());
             }
             q
         }
     };
-    // (lo, hi, component, n) of every candidate
-    let mut cands: Vec<(Rational, Rational, String, Option<usize>)> = Vec::new();
+    let frame = StabilityFrame {
+        claim,
+        ctx,
+        alphas: super::roots::alpha_interval(&arange),
+        base,
+    };
+    let mut cands = Vec::new();
     for comp in &ctx.model.components {
+        cands.extend(frame.component(comp)?);
+    }
+    for sc in &claim.components {
+        component(ctx, &sc.component)?;
+    }
+    frame.check_alpha_hat(&cands, &lo_hat, &hi_hat)?;
+    Ok(())
+}
+
+impl StabilityFrame<'_> {
+    /// Every check on one component of the model; its candidates for α̂.
+    fn component(&self, comp: &Component) -> Result<Vec<Candidate>, Rejection> {
         let name = &comp.name;
-        let sc = claim
+        let sc = self
+            .claim
             .components
             .iter()
             .find(|c| c.component == *name)
-            .ok_or(format!(
-                "component {name} is missing from the stability claim"
-            ))?;
-        let p = ctx.model.charfn(comp);
-        let s = split(&p).ok_or(format!("{name}: P is not affine in α"))?;
-        // 1. the α = 0 half-plane count
-        let has_count = ctx.cert.claims.iter().any(|c| match c {
+            .ok_or_else(|| StabilityRejection::MissingComponent(name.clone()))?;
+        let p = self.ctx.model.charfn(comp);
+        let s = split(&p).ok_or_else(|| StabilityRejection::NotAffine(name.clone()))?;
+        self.half_plane_count(name)?;
+        let bound = self.frequency_bound(name, &p, &sc.frequency_bound)?;
+        let mut cands = self.cover_points(name, &bound, &sc.frequency_bound)?;
+        cands.extend(self.steady_state(name, &p, &s, sc.steady_state_alpha.as_ref())?);
+        Ok(cands)
+    }
+
+    /// 1. A root count 0 on `Re λ ≥ 0` at the base α (a claim of the certificate).
+    fn half_plane_count(&self, name: &str) -> Result<(), StabilityRejection> {
+        let base = Some(&self.base);
+        let has_count = self.ctx.cert.claims.iter().any(|c| match c {
             Claim::RootCount(r) => {
                 r.component == *name
-                    && parse_dec_or_rational(&r.alpha[0]).ok().as_ref() == Some(&base)
-                    && parse_dec_or_rational(&r.alpha[1]).ok().as_ref() == Some(&base)
+                    && parse_dec_or_rational(&r.alpha[0]).ok().as_ref() == base
+                    && parse_dec_or_rational(&r.alpha[1]).ok().as_ref() == base
                     && parse_dec_point(&r.rect.re_min).ok() == Some(Rational::new())
                     && r.half_plane_radius.is_some()
                     && r.count == 0
             }
             _ => false,
         });
-        if !has_count {
-            return Err(format!(
-                "{name}: no root-count claim with count 0 on Re λ ≥ 0 at α = {base}"
-            ));
+        if has_count {
+            Ok(())
+        } else {
+            Err(StabilityRejection::NoHalfPlaneCount {
+                component: name.to_owned(),
+                base: self.base.clone(),
+            })
         }
-        // 2. the frequency bound
-        let b = hopfcert_model::number::parse_exact(&sc.frequency_bound)
-            .map_err(|e| format!("{name}: frequency_bound: {e}"))?;
-        let bi = <Interval as RealScalar>::from_rational(&b, 53);
-        let margin = super::roots::modulus_margin(&p, &ai, &Rational::new(), bi)
-            .map_err(|e| format!("{name}: frequency bound: {e}"))?;
-        if margin.is_nan() || margin <= 0.0 {
-            return Err(format!(
-                "{name}: the frequency bound {} is not proven for α ∈ [0, {}]",
-                sc.frequency_bound, claim.alpha_hat[1]
-            ));
-        }
-        // 3. completeness up to the bound
-        let cover = completeness_of(ctx, name).ok_or(format!("{name}: no completeness claim"))?;
-        if parse_dec_point(&cover.beta_max)? < b {
-            return Err(format!(
-                "{name}: the critical set is complete only up to {} < frequency bound {}",
-                cover.beta_max, sc.frequency_bound
-            ));
-        }
-        if cover.count > ctx.cert.claims.len() {
-            return Err(format!(
-                "{name}: the cover claims more critical points than the certificate holds"
-            ));
-        }
-        for n in 1..=cover.count {
-            let c = critical_claim(ctx, name, n)
-                .ok_or(format!("{name}: critical point {n} missing"))?;
-            cands.push((
-                parse_dec_point(&c.alpha[0])?,
-                parse_dec_point(&c.alpha[1])?,
-                name.clone(),
-                Some(n),
-            ));
-        }
-        // 4. the steady state
-        let own = steady_state_enclosure(&s);
-        match (&sc.steady_state_alpha, own) {
-            (Some(iv), Some(a)) => {
-                let rec: Interval = parse_dec(iv, 53)?;
-                if !a.subset(rec) {
-                    return Err(format!(
-                        "{name}: steady_state_alpha does not enclose −Q(0)/R(0)"
-                    ));
-                }
-                cands.push((
-                    parse_dec_point(&iv[0])?,
-                    parse_dec_point(&iv[1])?,
-                    name.clone(),
-                    None,
-                ));
+    }
+
+    /// 2. The frequency bound `written`, re-proven here for α ∈ [0, α̂_hi]; its exact value.
+    fn frequency_bound(
+        &self,
+        name: &str,
+        p: &CharFn,
+        written: &str,
+    ) -> Result<Rational, StabilityRejection> {
+        let b = parse_dec_or_rational(written).map_err(|e| {
+            StabilityRejection::FrequencyBoundUnreadable {
+                component: name.to_owned(),
+                reason: e.to_string(),
             }
-            (Some(_), None) => return Err(format!("{name}: R(0) may vanish")),
+        })?;
+        let bi = <Interval as RealScalar>::from_rational(&b, 53);
+        let margin = super::roots::modulus_margin(p, &self.alphas, &Rational::new(), bi)
+            .map_err(|reason| StabilityRejection::FrequencyBoundFails {
+                component: name.to_owned(),
+                reason: reason.to_string(),
+            })?;
+        if margin.is_nan() || margin <= 0.0 {
+            return Err(StabilityRejection::FrequencyBoundNotProven {
+                component: name.to_owned(),
+                bound: written.to_owned(),
+                alpha_hi: self.claim.alpha_hat[1].clone(),
+            });
+        }
+        Ok(b)
+    }
+
+    /// 3. A completeness claim reaching the bound; its critical points as candidates.
+    fn cover_points(
+        &self,
+        name: &str,
+        bound: &Rational,
+        written: &str,
+    ) -> Result<Vec<Candidate>, Rejection> {
+        let cover = completeness_of(self.ctx, name)
+            .ok_or_else(|| StabilityRejection::NoCover(name.to_owned()))?;
+        if read_point("beta_max", &cover.beta_max)? < *bound {
+            return Err(StabilityRejection::CoverShort {
+                component: name.to_owned(),
+                beta_max: cover.beta_max.clone(),
+                bound: written.to_owned(),
+            }
+            .into());
+        }
+        if cover.count > self.ctx.cert.claims.len() {
+            return Err(StabilityRejection::CoverCount(name.to_owned()).into());
+        }
+        let mut cands = Vec::with_capacity(cover.count);
+        for n in 1..=cover.count {
+            let c = critical_claim(self.ctx, name, n).ok_or_else(|| {
+                StabilityRejection::PointMissing {
+                    component: name.to_owned(),
+                    n,
+                }
+            })?;
+            cands.push(Candidate {
+                lo: read_point("alpha", &c.alpha[0])?,
+                hi: read_point("alpha", &c.alpha[1])?,
+                component: name.to_owned(),
+                n: Some(n),
+            });
+        }
+        Ok(cands)
+    }
+
+    /// 4. The steady state: the recorded α enclosing −Q(0)/R(0) (a candidate), or no root at
+    /// λ = 0 for α ∈ [0, α̂_hi].
+    fn steady_state(
+        &self,
+        name: &str,
+        p: &CharFn,
+        s: &Split,
+        recorded: Option<&[String; 2]>,
+    ) -> Result<Option<Candidate>, Rejection> {
+        let own = steady_state_enclosure(s);
+        match (recorded, own) {
+            (Some(iv), Some(a)) => {
+                let rec: Interval = parse_dec(iv, 53).map_err(|reason| Rejection::Unreadable {
+                    field: "steady_state_alpha".into(),
+                    reason,
+                })?;
+                if !a.subset(rec) {
+                    return Err(StabilityRejection::SteadyStateNotEnclosed(name.to_owned()).into());
+                }
+                Ok(Some(Candidate {
+                    lo: read_point("steady_state_alpha", &iv[0])?,
+                    hi: read_point("steady_state_alpha", &iv[1])?,
+                    component: name.to_owned(),
+                    n: None,
+                }))
+            }
+            (Some(_), None) => Err(StabilityRejection::R0MayVanish(name.to_owned()).into()),
             (None, own) => {
                 // no root at λ = 0 for α ∈ [0, α̂_hi]: P(α, 0) = Q(0) + α R(0) ≠ 0 there
                 // with a base α > 0, a steady state at α ≤ 0 is harmless on (0, α̂)
-                let neg = own
-                    .map(|a| a.sup() < 0.0 || (claim.base_alpha.is_some() && a.sup() <= 0.0))
-                    .unwrap_or(false);
+                let based = self.claim.base_alpha.is_some();
+                let neg = own.is_some_and(|a| a.sup() < 0.0 || (based && a.sup() <= 0.0));
                 if !neg {
                     let z = CInterval::new(Interval::zero(53), Interval::zero(53));
-                    let v = p.eval::<CInterval>(&ai, &z);
-                    if v.re.contains_zero() {
-                        return Err(format!(
-                            "{name}: P(α, 0) may vanish for some α ∈ [0, {}] (steady state)",
-                            claim.alpha_hat[1]
-                        ));
+                    if p.eval::<CInterval>(&self.alphas, &z).re.contains_zero() {
+                        return Err(StabilityRejection::SteadyState {
+                            component: name.to_owned(),
+                            alpha_hi: self.claim.alpha_hat[1].clone(),
+                        }
+                        .into());
                     }
                 }
+                Ok(None)
             }
         }
     }
-    for sc in &claim.components {
-        component(ctx, &sc.component)?;
+
+    /// `alpha_hat = [min LO, min HI]` over the candidates, attained by the claim's first point,
+    /// and the loss kind that point implies.
+    fn check_alpha_hat(
+        &self,
+        cands: &[Candidate],
+        lo_hat: &Rational,
+        hi_hat: &Rational,
+    ) -> Result<(), StabilityRejection> {
+        let claim = self.claim;
+        let lo_min = cands.iter().map(|c| &c.lo).min();
+        let hi_min = cands.iter().map(|c| &c.hi).min();
+        let (Some(lo_min), Some(hi_min)) = (lo_min, hi_min) else {
+            return Err(StabilityRejection::NoCandidate);
+        };
+        if lo_min != lo_hat || hi_min != hi_hat {
+            return Err(StabilityRejection::AlphaHatNotMin {
+                lo: claim.alpha_hat[0].clone(),
+                hi: claim.alpha_hat[1].clone(),
+            });
+        }
+        let attains = cands.iter().any(|c| {
+            c.hi == *hi_min && c.component == claim.first_component && c.n == claim.first_n
+        });
+        if !attains {
+            return Err(StabilityRejection::FirstNotAttained);
+        }
+        let expected = if claim.first_n.is_some() {
+            "hopf"
+        } else {
+            "steady_state"
+        };
+        if claim.loss != expected {
+            return Err(StabilityRejection::Loss {
+                found: claim.loss.clone(),
+                expected,
+            });
+        }
+        Ok(())
     }
-    let lo_min = cands
-        .iter()
-        .map(|c| c.0.clone())
-        .min()
-        .ok_or("no critical point at all")?;
-    let hi_min = cands
-        .iter()
-        .map(|c| c.1.clone())
-        .min()
-        .ok_or("no critical point at all")?;
-    if lo_min != lo_hat || hi_min != hi_hat {
-        return Err(format!(
-            "alpha_hat [{}, {}] is not [min LO, min HI] of the critical points and steady states",
-            claim.alpha_hat[0], claim.alpha_hat[1]
-        ));
-    }
-    let attains = cands
-        .iter()
-        .any(|c| c.1 == hi_min && c.2 == claim.first_component && c.3 == claim.first_n);
-    if !attains {
-        return Err("first_component / first_n does not attain alpha_hat".into());
-    }
-    let want_loss = if claim.first_n.is_some() {
-        "hopf"
-    } else {
-        "steady_state"
-    };
-    if claim.loss != want_loss {
-        return Err(format!("loss is {:?}, expected {want_loss:?}", claim.loss));
-    }
-    Ok(())
 }
 
 // ---------------------------------------------------------------- summary fields
