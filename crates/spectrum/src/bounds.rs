@@ -14,18 +14,38 @@ use rug::Rational;
 use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::{CharFn, RatInterval};
 use hopfcert_model::exact_string;
-use hopfcert_verify::roots::{alpha_interval, modulus_margin};
+use hopfcert_verify::roots::{alpha_interval, modulus_margin, MarginError};
 
 use super::roots::{count_in_rect, CertifiedCount, CountError, CountOptions, Rect};
+
+/// Why no a-priori modulus bound was proven.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BoundError {
+    /// The bound's test itself fails (e.g. an unstable difference operator).
+    #[error(transparent)]
+    Margin(#[from] MarginError),
+    #[error("no finite modulus bound is proven")]
+    NotFinite,
+    #[error("modulus bound: rounding lost the proof")]
+    Rounding,
+    #[error("radius {0} is not finite")]
+    Radius(f64),
+}
 
 /// An exact dyadic `R` such that every root λ of P(α, ·), for every α in `alpha`, with
 /// `Re λ ≥ s` satisfies `|λ| < R`. An error (with the reason) if no such bound is proven, in
 /// particular when the difference operator of a neutral equation is not stable on `Re λ ≥ s`.
-pub fn modulus_bound(f: &CharFn, alpha: &RatInterval, s: &Rational) -> Result<Rational, String> {
+pub fn modulus_bound(
+    f: &CharFn,
+    alpha: &RatInterval,
+    s: &Rational,
+) -> Result<Rational, BoundError> {
     let a = alpha_interval(alpha);
-    let margin = |r: f64| -> Result<f64, String> {
-        let ri = inari::Interval::try_from((r, r)).map_err(|_| "radius".to_string())?;
-        modulus_margin(f, &a, s, ri)
+    let margin = |r: f64| -> Result<f64, BoundError> {
+        if !r.is_finite() {
+            return Err(BoundError::Radius(r));
+        }
+        Ok(modulus_margin(f, &a, s, hopfcert_interval::point(r))?)
     };
     // Bracket the smallest proven radius between lo (not proven) and hi (proven).
     let mut hi = 1.0f64;
@@ -40,7 +60,7 @@ pub fn modulus_bound(f: &CharFn, alpha: &RatInterval, s: &Rational) -> Result<Ra
         while margin(hi)? <= 0.0 {
             hi *= 2.0;
             if hi > 1e300 {
-                return Err("no finite modulus bound is proven".into());
+                return Err(BoundError::NotFinite);
             }
         }
         hi = bisect(hi / 2.0, hi, &margin)?;
@@ -50,16 +70,16 @@ pub fn modulus_bound(f: &CharFn, alpha: &RatInterval, s: &Rational) -> Result<Ra
     let unit = 2f64.powi(e);
     let r = (hi / unit).ceil() * unit;
     if margin(r)?.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-        return Err("modulus bound: rounding lost the proof".into());
+        return Err(BoundError::Rounding);
     }
-    Rational::from_f64(r).ok_or_else(|| "modulus bound is not finite".to_string())
+    Rational::from_f64(r).ok_or(BoundError::NotFinite)
 }
 
 fn bisect(
     mut lo: f64,
     mut hi: f64,
-    margin: &dyn Fn(f64) -> Result<f64, String>,
-) -> Result<f64, String> {
+    margin: &dyn Fn(f64) -> Result<f64, BoundError>,
+) -> Result<f64, BoundError> {
     for _ in 0..24 {
         let mid = 0.5 * (lo + hi);
         if margin(mid)? > 0.0 {

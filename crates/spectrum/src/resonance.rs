@@ -101,7 +101,10 @@ pub enum ResonanceError {
     #[error("the critical point's box is unreadable or not positive")]
     BadBox,
     #[error("component {component}: no a-priori modulus bound: {reason}")]
-    NoBound { component: String, reason: String },
+    NoBound {
+        component: String,
+        reason: super::bounds::BoundError,
+    },
     #[error("component {component}: {k_max} modes to check exceeds the limit {MAX_MODES}")]
     TooManyModes { component: String, k_max: u64 },
 }
@@ -159,49 +162,12 @@ pub fn resonances(
         }
         let k_max = k_max as u32;
         bounds.push((comp.name.clone(), exact_string(&b), k_max));
-        let mut fresh: Option<Result<ComponentRun, String>> = None;
+        let mut fresh = None;
         for k in 1..=k_max {
-            if excluded(&p, alpha, beta, k) {
-                modes.push(ModeCheck {
-                    component: comp.name.clone(),
-                    k,
-                    status: ModeStatus::Excluded,
-                });
-                continue;
-            }
-            let kb = Interval::try_from((k as f64, k as f64))
-                .map(|ki| ki * beta)
-                .unwrap_or(beta);
-            let need = kb.sup() * (1.0 + 1e-9) + 1e-9;
-            let given = runs
-                .iter()
-                .find(|r| r.component == comp.name && r.set.complete_up_to >= need);
-            let run: Result<&ComponentRun, String> = match given {
-                Some(r) => Ok(r),
-                None => {
-                    let ok = matches!(&fresh, Some(Ok(r)) if r.set.complete_up_to >= need);
-                    if !ok {
-                        let opts = Options {
-                            digits: None,
-                            crossing: true,
-                        };
-                        fresh = Some(
-                            certify_component(model, comp, Range::BetaMax(need * 1.25), &opts)
-                                .map_err(|e| e.to_string()),
-                        );
-                    }
-                    match &fresh {
-                        Some(Ok(r)) => Ok(r),
-                        Some(Err(e)) => Err(e.clone()),
-                        None => Err("internal: no critical set".into()),
-                    }
-                }
-            };
-            let status = match run {
-                Err(e) => ModeStatus::NotCertified {
-                    reason: format!("critical set up to β = {need}: {e}"),
-                },
-                Ok(run) => match_point(run, alpha, kb),
+            let status = if excluded(&p, alpha, beta, k) {
+                ModeStatus::Excluded
+            } else {
+                mode_status(model, comp, runs, &mut fresh, (alpha, beta), k)
             };
             modes.push(ModeCheck {
                 component: comp.name.clone(),
@@ -216,6 +182,51 @@ pub fn resonances(
         bounds,
         modes,
     })
+}
+
+/// The status of mode `k` of `comp` (not excluded by evaluation): matched against the given
+/// runs' critical sets, or a fresh one reaching k·β (kept in `fresh` for the next modes).
+fn mode_status(
+    model: &Model,
+    comp: &hopfcert_model::Component,
+    runs: &[ComponentRun],
+    fresh: &mut Option<Result<ComponentRun, String>>,
+    (alpha, beta): (Interval, Interval),
+    k: u32,
+) -> ModeStatus {
+    let kb = hopfcert_interval::point(f64::from(k)) * beta;
+    let need = kb.sup() * (1.0 + 1e-9) + 1e-9;
+    let given = runs
+        .iter()
+        .find(|r| r.component == comp.name && r.set.complete_up_to >= need);
+    let run: Result<&ComponentRun, &String> = match given {
+        Some(r) => Ok(r),
+        None => {
+            let ok = matches!(&fresh, Some(Ok(r)) if r.set.complete_up_to >= need);
+            if !ok {
+                let opts = Options {
+                    digits: None,
+                    crossing: true,
+                };
+                let run = certify_component(model, comp, Range::BetaMax(need * 1.25), &opts)
+                    .map_err(|e| e.to_string());
+                *fresh = Some(run);
+            }
+            // `fresh` was just set when it did not reach k·β
+            match fresh.as_ref() {
+                Some(r) => r.as_ref(),
+                None => return ModeStatus::NotCertified {
+                    reason: format!("critical set up to β = {need}: not computed"),
+                },
+            }
+        }
+    };
+    match run {
+        Err(e) => ModeStatus::NotCertified {
+            reason: format!("critical set up to β = {need}: {e}"),
+        },
+        Ok(run) => match_point(run, alpha, kb),
+    }
 }
 
 fn match_point(run: &ComponentRun, alpha: Interval, kb: Interval) -> ModeStatus {

@@ -521,7 +521,7 @@ pub fn count_in_rect(
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let steps = winding_steps(&seq).map_err(CountError::Invalid)?;
+    let steps = winding_steps(&seq).map_err(|e| CountError::Invalid(e.to_string()))?;
     let count = u64::try_from(steps / i64::from(Label::N))
         .map_err(|_| CountError::Invalid("negative winding number (inconsistent)".into()))?;
     Ok(CertifiedCount {

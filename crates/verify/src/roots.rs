@@ -26,8 +26,92 @@ use hopfcert_certificate::roots::{Label, RootCountClaim, Side};
 use hopfcert_charfn::{CharFn, Compiled, RatInterval};
 use hopfcert_interval::consts::{HALF, ONE, ZERO};
 use hopfcert_interval::{point, CInterval, RealScalar};
-use hopfcert_model::number::parse_exact;
+use hopfcert_model::number::{parse_exact, NumberError};
 use hopfcert_model::Model;
+
+/// Why a root-count claim is not accepted: which field, side, piece or check.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RootCountRejection {
+    #[error("root count: {0}")]
+    Component(String),
+    #[error("root count: {field}: {reason}")]
+    Unreadable { field: String, reason: NumberError },
+    #[error("root count: alpha: LO > HI")]
+    AlphaReversed,
+    #[error("root count: empty rectangle (need re_min < re_max, im_min < im_max)")]
+    EmptyRect,
+    #[error("root count: conjugate_symmetric needs im_min = -im_max")]
+    NotSymmetric,
+    #[error("root count: {stored} sides stored, expected {expected}")]
+    SideCount { stored: usize, expected: usize },
+    #[error("root count: side {index} is `{found}`, expected `{expected}`")]
+    Side {
+        index: usize,
+        found: &'static str,
+        expected: &'static str,
+    },
+    #[error("root count: {side}: fixed coordinate {found} is not {expected}")]
+    Fixed {
+        side: &'static str,
+        found: Rational,
+        expected: Rational,
+    },
+    #[error("root count: {side}: bad label `{label}` (a hex digit 0-9, a-f)")]
+    Label { side: &'static str, label: char },
+    #[error(
+        "root count: {side}: {points} points and {labels} labels (need n+1 points for n >= 1 labels)"
+    )]
+    PieceCount {
+        side: &'static str,
+        points: usize,
+        labels: usize,
+    },
+    #[error("root count: {side}: the pieces must run from {start} to {end}")]
+    Ends {
+        side: &'static str,
+        start: Rational,
+        end: Rational,
+    },
+    #[error("root count: {side}: points {k} and {next} are not strictly monotone")]
+    NotMonotone {
+        side: &'static str,
+        k: usize,
+        next: usize,
+    },
+    #[error("root count: half_plane_radius {0} is not covered by the rectangle")]
+    RadiusNotCovered(Rational),
+    #[error("root count: half-plane bound: {0}")]
+    Bound(MarginError),
+    #[error(
+        "root count: half-plane bound: |λ| < {radius} for roots with Re λ ≥ {re_min} is not proven"
+    )]
+    BoundNotProven { radius: Rational, re_min: Rational },
+    #[error(
+        "root count: {side} piece {k} (Re λ in [{re_lo}, {re_hi}], Im λ in [{im_lo}, {im_hi}]): the image is not \
+         proven to lie in half-plane {label}"
+    )]
+    Image {
+        side: &'static str,
+        k: usize,
+        re_lo: f64,
+        re_hi: f64,
+        im_lo: f64,
+        im_hi: f64,
+        label: char,
+    },
+    #[error("{0}")]
+    Winding(WindingError),
+    #[error("root count: count too large")]
+    CountTooLarge,
+    #[error("root count: the labels give winding number {steps}/16, the claim says {claimed}")]
+    Count { steps: i64, claimed: u64 },
+}
+
+/// Certified iff the root-count claim re-checks against `model` (see [`root_count`]); the
+/// reason as text otherwise (the form `verify`'s report keeps).
+pub fn check_root_count(claim: &RootCountClaim, model: &Model) -> Result<(), String> {
+    root_count(claim, model).map_err(|e| e.to_string())
+}
 
 /// Checks a [`RootCountClaim`] against `model`: rebuilds the component's characteristic function,
 /// checks that the stored pieces tile the rectangle's boundary (exact rationals, counterclockwise,
@@ -35,105 +119,105 @@ use hopfcert_model::Model;
 /// and recomputes the winding number from the labels; with `half_plane_radius`, also re-proves the
 /// a-priori modulus bound ([`modulus_margin`]). `Ok(())` only if the claim is proven; otherwise
 /// the reason (which piece, which check). Depends on nothing in `spectrum`.
-pub fn check_root_count(claim: &RootCountClaim, model: &Model) -> Result<(), String> {
+pub fn root_count(claim: &RootCountClaim, model: &Model) -> Result<(), RootCountRejection> {
     let comp = model
         .component(&claim.component)
-        .map_err(|e| format!("root count: {e}"))?;
+        .map_err(|e| RootCountRejection::Component(e.to_string()))?;
     check_root_count_charfn(claim, &model.charfn(comp))
 }
 
-/// As [`check_root_count`], for an explicit characteristic function `f` (the claim's `component`
+/// A recorded rational of a root-count claim, naming the field when it does not read.
+fn read(s: &str, field: &str) -> Result<Rational, RootCountRejection> {
+    parse_exact(s).map_err(|reason| RootCountRejection::Unreadable {
+        field: field.to_owned(),
+        reason,
+    })
+}
+
+/// The claim's rectangle, read exactly.
+struct RectQ {
+    re_min: Rational,
+    re_max: Rational,
+    im_min: Rational,
+    im_max: Rational,
+}
+
+/// A piece of the stored contour: its side's index, its index on the side, its box, its label.
+type StoredPiece = (usize, usize, CInterval, Label);
+
+/// As [`root_count`], for an explicit characteristic function `f` (the claim's `component`
 /// field is not used).
-pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(), String> {
-    let q = |s: &str, what: &str| parse_exact(s).map_err(|e| format!("root count: {what}: {e}"));
+pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(), RootCountRejection> {
     let alpha = RatInterval {
-        lo: q(&claim.alpha[0], "alpha[0]")?,
-        hi: q(&claim.alpha[1], "alpha[1]")?,
+        lo: read(&claim.alpha[0], "alpha[0]")?,
+        hi: read(&claim.alpha[1], "alpha[1]")?,
     };
     if alpha.lo > alpha.hi {
-        return Err("root count: alpha: LO > HI".into());
+        return Err(RootCountRejection::AlphaReversed);
     }
-    let re_min = q(&claim.rect.re_min, "rect.re_min")?;
-    let re_max = q(&claim.rect.re_max, "rect.re_max")?;
-    let im_min = q(&claim.rect.im_min, "rect.im_min")?;
-    let im_max = q(&claim.rect.im_max, "rect.im_max")?;
-    if re_min >= re_max || im_min >= im_max {
-        return Err("root count: empty rectangle (need re_min < re_max, im_min < im_max)".into());
+    let rect = RectQ {
+        re_min: read(&claim.rect.re_min, "rect.re_min")?,
+        re_max: read(&claim.rect.re_max, "rect.re_max")?,
+        im_min: read(&claim.rect.im_min, "rect.im_min")?,
+        im_max: read(&claim.rect.im_max, "rect.im_max")?,
+    };
+    if rect.re_min >= rect.re_max || rect.im_min >= rect.im_max {
+        return Err(RootCountRejection::EmptyRect);
     }
+    let sym = claim.conjugate_symmetric;
+    if sym && Rational::from(-&rect.im_min) != rect.im_max {
+        return Err(RootCountRejection::NotSymmetric);
+    }
+    let pieces = read_contour(claim, &rect)?;
+    let alpha_iv = alpha_interval(&alpha);
+    if let Some(rs) = &claim.half_plane_radius {
+        check_half_plane(f, &alpha_iv, &rect, &read(rs, "half_plane_radius")?)?;
+    }
+    check_images(claim, &f.compile::<Interval>(53), &alpha_iv, &pieces)?;
+    check_winding(claim, &pieces)
+}
+
+/// The stored sides, checked to tile the boundary of `rect` (or its upper half) in order, each
+/// from its start to its end with strictly monotone points; every piece as a box.
+fn read_contour(
+    claim: &RootCountClaim,
+    rect: &RectQ,
+) -> Result<Vec<StoredPiece>, RootCountRejection> {
     let zero = Rational::new();
     let sym = claim.conjugate_symmetric;
-    if sym && Rational::from(-&im_min) != im_max {
-        return Err("root count: conjugate_symmetric needs im_min = -im_max".into());
-    }
     // (side, fixed coordinate, start, end) of each stored side, in the order of traversal.
-    let lower = if sym { &zero } else { &im_min };
+    let lower = if sym { &zero } else { &rect.im_min };
     let mut expected = Vec::new();
     if !sym {
-        expected.push((Side::Bottom, &im_min, &re_min, &re_max));
+        expected.push((Side::Bottom, &rect.im_min, &rect.re_min, &rect.re_max));
     }
-    expected.push((Side::Right, &re_max, lower, &im_max));
-    expected.push((Side::Top, &im_max, &re_max, &re_min));
-    expected.push((Side::Left, &re_min, &im_max, lower));
+    expected.push((Side::Right, &rect.re_max, lower, &rect.im_max));
+    expected.push((Side::Top, &rect.im_max, &rect.re_max, &rect.re_min));
+    expected.push((Side::Left, &rect.re_min, &rect.im_max, lower));
     if claim.edges.len() != expected.len() {
-        return Err(format!(
-            "root count: {} sides stored, expected {}",
-            claim.edges.len(),
-            expected.len()
-        ));
+        return Err(RootCountRejection::SideCount {
+            stored: claim.edges.len(),
+            expected: expected.len(),
+        });
     }
-
-    // Parse and check the structure; collect every piece as a box.
-    let mut pieces: Vec<(usize, usize, CInterval, Label)> = Vec::new();
+    let mut pieces = Vec::new();
     for (ei, (edge, (side, fixed, start, end))) in claim.edges.iter().zip(&expected).enumerate() {
-        let name = side.as_str();
         if edge.side != *side {
-            return Err(format!(
-                "root count: side {ei} is `{}`, expected `{name}`",
-                edge.side.as_str()
-            ));
+            return Err(RootCountRejection::Side {
+                index: ei,
+                found: edge.side.as_str(),
+                expected: side.as_str(),
+            });
         }
-        let fx = q(&edge.fixed, name)?;
+        let fx = read(&edge.fixed, side.as_str())?;
         if &fx != *fixed {
-            return Err(format!(
-                "root count: {name}: fixed coordinate {fx} is not {fixed}"
-            ));
+            return Err(RootCountRejection::Fixed {
+                side: side.as_str(),
+                found: fx,
+                expected: (*fixed).clone(),
+            });
         }
-        let pts = edge
-            .points
-            .iter()
-            .map(|s| q(s, name))
-            .collect::<Result<Vec<_>, _>>()?;
-        let labels = edge
-            .labels
-            .chars()
-            .map(|c| {
-                Label::from_char(c).ok_or_else(|| {
-                    format!("root count: {name}: bad label `{c}` (a hex digit 0-9, a-f)")
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        if pts.len() < 2 || labels.len() != pts.len() - 1 {
-            return Err(format!(
-                "root count: {name}: {} points and {} labels (need n+1 points for n >= 1 labels)",
-                pts.len(),
-                labels.len()
-            ));
-        }
-        if &pts[0] != *start || &pts[pts.len() - 1] != *end {
-            return Err(format!(
-                "root count: {name}: the pieces must run from {start} to {end}"
-            ));
-        }
-        let increasing = start < end;
-        for (k, w) in pts.windows(2).enumerate() {
-            let ok = if increasing { w[0] < w[1] } else { w[0] > w[1] };
-            if !ok {
-                return Err(format!(
-                    "root count: {name}: points {k} and {} are not strictly monotone",
-                    k + 1
-                ));
-            }
-        }
+        let (pts, labels) = read_side(edge, *side, start, end)?;
         let fixed_iv = rational_interval(&fx);
         let ivs: Vec<Interval> = pts.iter().map(rational_interval).collect();
         for (k, l) in labels.iter().enumerate() {
@@ -141,60 +225,119 @@ pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(),
             pieces.push((ei, k, bx, *l));
         }
     }
+    Ok(pieces)
+}
 
-    let alpha_iv = alpha_interval(&alpha);
-    let compiled = f.compile::<Interval>(53);
-    // The a-priori modulus bound that extends the count to the half-plane Re λ ≥ re_min.
-    if let Some(rs) = &claim.half_plane_radius {
-        let r = q(rs, "half_plane_radius")?;
-        if r <= 0 || re_max < r || im_max < r || Rational::from(-&im_min) < r {
-            return Err(format!(
-                "root count: half_plane_radius {r} is not covered by the rectangle"
-            ));
-        }
-        let m = modulus_margin(f, &alpha_iv, &re_min, rational_interval(&r))
-            .map_err(|e| format!("root count: half-plane bound: {e}"))?;
-        if m.is_nan() || m <= 0.0 {
-            return Err(format!(
-                "root count: half-plane bound: |λ| < {r} for roots with Re λ ≥ {re_min} is not proven"
-            ));
+/// One side's points (from `start` to `end`, strictly monotone) and labels (one per piece).
+fn read_side(
+    edge: &hopfcert_certificate::roots::EdgeRecord,
+    side: Side,
+    start: &Rational,
+    end: &Rational,
+) -> Result<(Vec<Rational>, Vec<Label>), RootCountRejection> {
+    let name = side.as_str();
+    let pts = edge
+        .points
+        .iter()
+        .map(|s| read(s, name))
+        .collect::<Result<Vec<_>, _>>()?;
+    let labels = edge
+        .labels
+        .chars()
+        .map(|c| Label::from_char(c).ok_or(RootCountRejection::Label { side: name, label: c }))
+        .collect::<Result<Vec<_>, _>>()?;
+    if pts.len() < 2 || labels.len() != pts.len() - 1 {
+        return Err(RootCountRejection::PieceCount {
+            side: name,
+            points: pts.len(),
+            labels: labels.len(),
+        });
+    }
+    if pts.first() != Some(start) || pts.last() != Some(end) {
+        return Err(RootCountRejection::Ends {
+            side: name,
+            start: start.clone(),
+            end: end.clone(),
+        });
+    }
+    let increasing = start < end;
+    for (k, w) in pts.windows(2).enumerate() {
+        let ok = if increasing { w[0] < w[1] } else { w[0] > w[1] };
+        if !ok {
+            return Err(RootCountRejection::NotMonotone {
+                side: name,
+                k,
+                next: k + 1,
+            });
         }
     }
+    Ok((pts, labels))
+}
 
-    // Every piece's image lies in its half-plane.
+/// The a-priori modulus bound that extends the count to the half-plane `Re λ ≥ re_min`: the
+/// radius lies inside the rectangle and every root there has `|λ| < radius` (proven).
+fn check_half_plane(
+    f: &CharFn,
+    alpha: &Interval,
+    rect: &RectQ,
+    r: &Rational,
+) -> Result<(), RootCountRejection> {
+    if *r <= 0 || rect.re_max < *r || rect.im_max < *r || Rational::from(-&rect.im_min) < *r {
+        return Err(RootCountRejection::RadiusNotCovered(r.clone()));
+    }
+    let m = modulus_margin(f, alpha, &rect.re_min, rational_interval(r))
+        .map_err(RootCountRejection::Bound)?;
+    if m.is_nan() || m <= 0.0 {
+        return Err(RootCountRejection::BoundNotProven {
+            radius: r.clone(),
+            re_min: rect.re_min.clone(),
+        });
+    }
+    Ok(())
+}
+
+/// Every piece's image lies in its labelled half-plane (the first failing piece otherwise).
+fn check_images(
+    claim: &RootCountClaim,
+    compiled: &Compiled<Interval>,
+    alpha: &Interval,
+    pieces: &[StoredPiece],
+) -> Result<(), RootCountRejection> {
     let bad = pieces
         .par_iter()
-        .find_first(|(_, _, bx, l)| !piece_image(&compiled, &alpha_iv, bx).proves(*l));
-    if let Some((ei, k, bx, l)) = bad {
-        return Err(format!(
-            "root count: {} piece {k} (Re λ in [{}, {}], Im λ in [{}, {}]): the image is not \
-             proven to lie in half-plane {}",
-            claim.edges[*ei].side.as_str(),
-            bx.re.inf(),
-            bx.re.sup(),
-            bx.im.inf(),
-            bx.im.sup(),
-            l.as_char()
-        ));
+        .find_first(|(_, _, bx, l)| !piece_image(compiled, alpha, bx).proves(*l));
+    match bad {
+        None => Ok(()),
+        Some((ei, k, bx, l)) => Err(RootCountRejection::Image {
+            side: claim.edges[*ei].side.as_str(),
+            k: *k,
+            re_lo: bx.re.inf(),
+            re_hi: bx.re.sup(),
+            im_lo: bx.im.inf(),
+            im_hi: bx.im.sup(),
+            label: l.as_char(),
+        }),
     }
+}
 
-    // The winding number from the labels alone. With conjugate symmetry the lower half is the
-    // mirror image of the stored upper half, traversed backwards: every function of the term
-    // language has real coefficients (rational intervals, real α, rational delays), so the image of
-    // the mirrored piece is the conjugate of the stored piece's image and lies in the conjugate
-    // half-plane.
+/// The winding number from the labels alone equals the claimed count. With conjugate symmetry
+/// the lower half is the mirror image of the stored upper half, traversed backwards: every
+/// function of the term language has real coefficients (rational intervals, real α, rational
+/// delays), so the image of the mirrored piece is the conjugate of the stored piece's image and
+/// lies in the conjugate half-plane.
+fn check_winding(claim: &RootCountClaim, pieces: &[StoredPiece]) -> Result<(), RootCountRejection> {
     let mut seq: Vec<Label> = pieces.iter().map(|p| p.3).collect();
-    if sym {
+    if claim.conjugate_symmetric {
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let steps = winding_steps(&seq)?;
-    let claimed = i64::try_from(claim.count).map_err(|_| "root count: count too large")?;
+    let steps = winding_steps(&seq).map_err(RootCountRejection::Winding)?;
+    let claimed = i64::try_from(claim.count).map_err(|_| RootCountRejection::CountTooLarge)?;
     if steps != i64::from(Label::N) * claimed {
-        return Err(format!(
-            "root count: the labels give winding number {steps}/16, the claim says {}",
-            claim.count
-        ));
+        return Err(RootCountRejection::Count {
+            steps,
+            claimed: claim.count,
+        });
     }
     Ok(())
 }
@@ -335,11 +478,48 @@ impl PieceImage {
     }
 }
 
+/// Why a sequence of labels does not close to a winding number.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum WindingError {
+    #[error("root count: no pieces")]
+    NoPieces,
+    #[error("root count: pieces {k} and {next} have opposite labels {a} and {b}")]
+    Opposite {
+        k: usize,
+        next: usize,
+        a: char,
+        b: char,
+    },
+    #[error("root count: index steps {0} not a multiple of 16")]
+    NotMultiple(i64),
+}
+
+/// Why the a-priori modulus bound cannot be formed or is not proven.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MarginError {
+    #[error("a negative delay {0} (advanced term)")]
+    NegativeDelay(Rational),
+    #[error("a negative window {0}")]
+    NegativeWindow(Rational),
+    #[error("the characteristic function has no terms")]
+    NoTerms,
+    #[error("no term of degree ≥ 0 in λ")]
+    NoNonNegativeDegree,
+    #[error("degree overflow")]
+    DegreeOverflow,
+    #[error(
+        "the top-degree part D(λ) of P = λ^{degree} D(λ) + … is not proven bounded away from 0 on \
+         Re λ ≥ {s} (lower bound {lower:.3e}; for the neutral kind this needs |γ| e^(-s·τ1) < 1: the \
+         difference operator must be stable)"
+    )]
+    TopNotBounded { degree: i64, s: Rational, lower: f64 },
+}
+
 /// The sum of the index steps between cyclically consecutive labels of a closed contour
 /// (16 × its winding number, see the module doc); an error if two consecutive labels are opposite.
-pub fn winding_steps(labels: &[Label]) -> Result<i64, String> {
+pub fn winding_steps(labels: &[Label]) -> Result<i64, WindingError> {
     if labels.is_empty() {
-        return Err("root count: no pieces".into());
+        return Err(WindingError::NoPieces);
     }
     let n = labels.len();
     let big = i64::from(Label::N);
@@ -349,19 +529,17 @@ pub fn winding_steps(labels: &[Label]) -> Result<i64, String> {
         let b = i64::from(labels[(k + 1) % n].index());
         let d = (b - a).rem_euclid(big);
         if d == big / 2 {
-            return Err(format!(
-                "root count: pieces {k} and {} have opposite labels {} and {}",
-                (k + 1) % n,
-                labels[k].as_char(),
-                labels[(k + 1) % n].as_char()
-            ));
+            return Err(WindingError::Opposite {
+                k,
+                next: (k + 1) % n,
+                a: labels[k].as_char(),
+                b: labels[(k + 1) % n].as_char(),
+            });
         }
         sum += if d > big / 2 { d - big } else { d };
     }
     if sum.rem_euclid(big) != 0 {
-        return Err(format!(
-            "root count: index steps {sum} not a multiple of 16"
-        ));
+        return Err(WindingError::NotMultiple(sum));
     }
     Ok(sum)
 }
@@ -380,7 +558,7 @@ pub fn modulus_margin(
     alpha: &Interval,
     s: &Rational,
     r: Interval,
-) -> Result<f64, String> {
+) -> Result<f64, MarginError> {
     use hopfcert_charfn::Kernel;
     use std::collections::BTreeMap;
     let s_iv = rational_interval(s);
@@ -415,7 +593,7 @@ pub fn modulus_margin(
             },
             Kernel::Exp { tau } => {
                 if *tau < 0 {
-                    return Err(format!("a negative delay {tau} (advanced term)"));
+                    return Err(MarginError::NegativeDelay(tau.clone()));
                 }
                 if *tau == 0 {
                     Part {
@@ -436,7 +614,7 @@ pub fn modulus_margin(
             }
             Kernel::Phi { tau } => {
                 if *tau < 0 {
-                    return Err(format!("a negative window {tau}"));
+                    return Err(MarginError::NegativeWindow(tau.clone()));
                 }
                 if *tau == 0 {
                     continue;
@@ -457,9 +635,9 @@ pub fn modulus_margin(
         .iter()
         .map(|p| p.deg)
         .max()
-        .ok_or("the characteristic function has no terms")?;
+        .ok_or(MarginError::NoTerms)?;
     if n < 0 {
-        return Err("no term of degree ≥ 0 in λ".into());
+        return Err(MarginError::NoNonNegativeDegree);
     }
     let mut konst = zero;
     let mut exps: BTreeMap<Rational, Interval> = BTreeMap::new();
@@ -473,7 +651,7 @@ pub fn modulus_margin(
             }
         } else {
             // B_d r^{d−n} = B_d / r^{n−d}
-            let pw = u32::try_from(n - p.deg).map_err(|_| "degree overflow")?;
+            let pw = u32::try_from(n - p.deg).map_err(|_| MarginError::DegreeOverflow)?;
             lower += p.bound / r.powi(pw as i32);
         }
     }
@@ -482,12 +660,11 @@ pub fn modulus_margin(
         kappa -= Interval::from_f64_bounds(0.0, c.mag(), 53) * exp_bound(tau);
     }
     if kappa.inf().is_nan() || kappa.inf() <= 0.0 {
-        return Err(format!(
-            "the top-degree part D(λ) of P = λ^{n} D(λ) + … is not proven bounded away from 0 on \
-             Re λ ≥ {s} (lower bound {:.3e}; for the neutral kind this needs |γ| e^(-s·τ1) < 1: the \
-             difference operator must be stable)",
-            kappa.inf()
-        ));
+        return Err(MarginError::TopNotBounded {
+            degree: n,
+            s: s.clone(),
+            lower: kappa.inf(),
+        });
     }
     Ok((kappa - lower).inf())
 }
