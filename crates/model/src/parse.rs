@@ -176,7 +176,8 @@ fn join(prefix: &str, k: &str) -> String {
     }
 }
 
-/// Parses and validates a model file.
+/// Parses and validates a model file: the document, its header (name, kind), each section,
+/// the components, and the checks that join them.
 pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     let cx = Ctx { text, origin };
     let root = tree::parse_document(text).map_err(|e| ModelError::Syntax {
@@ -191,7 +192,48 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     })?;
     let top = cx.table("", &root)?;
     cx.check_keys("", top, TOP_KEYS)?;
+    let (name, kind) = parse_header(&cx, top)?;
+    let params = parse_params(&cx, kind, top.get("parameters"))?;
+    let network = match top.get("network") {
+        Some(n) => Some(parse_network(&cx, n)?),
+        None => None,
+    };
+    let nonlinearity = parse_nonlinearity(&cx, top.get("nonlinearity"))?;
+    let history = parse_history(&cx, top.get("history"))?;
 
+    // Quasipolynomial terms, at the top level and per component.
+    let terms = match top.get("term") {
+        Some(t) if kind != Kind::Quasipolynomial => {
+            return Err(cx.err(
+                "term",
+                Some(t),
+                format!("[[term]] lists belong to kind = \"quasipolynomial\"; kind `{kind}` builds its terms from [parameters]"),
+            ))
+        }
+        Some(t) => parse_terms(&cx, "term", t, &params)?,
+        None => Vec::new(),
+    };
+    let (components, component_terms) =
+        parse_components(&cx, top, kind, &params, network.as_ref(), &terms)?;
+    let model = Model {
+        name,
+        kind,
+        params,
+        network,
+        components,
+        nonlinearity,
+        history,
+        source_toml: text.to_owned(),
+        origin: origin.to_owned(),
+        terms,
+        component_terms,
+    };
+    check_difference_operator(&cx, &model, top)?;
+    Ok(model)
+}
+
+/// The model's `name` and `kind` (both required).
+fn parse_header(cx: &Ctx, top: &BTreeMap<String, Node>) -> R<(String, Kind)> {
     let name = match top.get("name") {
         Some(n) => cx.string("name", n)?.to_owned(),
         None => {
@@ -223,28 +265,20 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     if let Some(d) = top.get("description") {
         cx.string("description", d)?;
     }
+    Ok((name, kind))
+}
 
-    let params = parse_params(&cx, kind, top.get("parameters"))?;
-    let network = match top.get("network") {
-        Some(n) => Some(parse_network(&cx, n)?),
-        None => None,
-    };
-    let nonlinearity = parse_nonlinearity(&cx, top.get("nonlinearity"))?;
-    let history = parse_history(&cx, top.get("history"))?;
-
-    // Quasipolynomial terms, at the top level and per component.
-    let terms = match top.get("term") {
-        Some(t) if kind != Kind::Quasipolynomial => {
-            return Err(cx.err(
-                "term",
-                Some(t),
-                format!("[[term]] lists belong to kind = \"quasipolynomial\"; kind `{kind}` builds its terms from [parameters]"),
-            ))
-        }
-        Some(t) => parse_terms(&cx, "term", t, &params)?,
-        None => Vec::new(),
-    };
-
+/// The components: the listed `[[component]]`s (unique names, their own terms), else those
+/// derived from `[network]` (or the single `P` of a quasipolynomial); then every check that
+/// ties them to the terms and the network.
+fn parse_components(
+    cx: &Ctx,
+    top: &BTreeMap<String, Node>,
+    kind: Kind,
+    params: &Params,
+    network: Option<&Network>,
+    terms: &[TermSpec],
+) -> R<(Vec<Component>, BTreeMap<String, Vec<TermSpec>>)> {
     let mut components = Vec::new();
     let mut component_terms = BTreeMap::new();
     let explicit = top.contains_key("component");
@@ -253,7 +287,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         let mut names = BTreeSet::new();
         for (i, node) in arr.iter().enumerate() {
             let key = format!("component[{}]", i + 1);
-            let (c, own_terms) = parse_component(&cx, &key, node, kind, &params)?;
+            let (c, own_terms) = parse_component(cx, &key, node, kind, params)?;
             if !names.insert(c.name.clone()) {
                 return Err(cx.err(
                     &format!("{key}.name"),
@@ -268,24 +302,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         }
     }
     if components.is_empty() {
-        if let Some(net) = &network {
-            components =
-                derive_components(net).map_err(|e| with_origin(e, &cx, top.get("network")))?;
-        } else if kind == Kind::Quasipolynomial {
-            components.push(Component {
-                name: "P".into(),
-                mu: RatInterval::point(Rational::new()),
-                dim: 1,
-                multiplicity: 1,
-            });
-        } else {
-            return Err(cx.err(
-                "component",
-                None,
-                "the model has neither a [network] nor [[component]]s: list its components \
-                 (name, mu, dim, multiplicity) as [[component]] tables",
-            ));
-        }
+        components = implicit_components(cx, top, kind, network)?;
     }
     if kind == Kind::Quasipolynomial {
         for c in &components {
@@ -301,31 +318,43 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
             }
         }
     }
-    if let (Some(net), true) = (&network, explicit) {
-        check_components_against_network(&cx, net, &components, top)?;
+    if let (Some(net), true) = (network, explicit) {
+        check_components_against_network(cx, net, &components, top)?;
         // Listed and derived components must agree (once the group stage derives them).
         match derive_components(net) {
-            Ok(derived) => check_agreement(&cx, &components, &derived, top)?,
+            Ok(derived) => check_agreement(cx, &components, &derived, top)?,
             Err(ModelError::Unsupported { .. }) => {}
-            Err(e) => return Err(with_origin(e, &cx, top.get("network"))),
+            Err(e) => return Err(with_origin(e, cx, top.get("network"))),
         }
     }
+    Ok((components, component_terms))
+}
 
-    let model = Model {
-        name,
-        kind,
-        params,
-        network,
-        components,
-        nonlinearity,
-        history,
-        source_toml: text.to_owned(),
-        origin: origin.to_owned(),
-        terms,
-        component_terms,
-    };
-    check_difference_operator(&cx, &model, top)?;
-    Ok(model)
+/// The components when none is listed: derived from `[network]`, or the single component `P`
+/// of a quasipolynomial.
+fn implicit_components(
+    cx: &Ctx,
+    top: &BTreeMap<String, Node>,
+    kind: Kind,
+    network: Option<&Network>,
+) -> R<Vec<Component>> {
+    if let Some(net) = network {
+        derive_components(net).map_err(|e| with_origin(e, cx, top.get("network")))
+    } else if kind == Kind::Quasipolynomial {
+        Ok(vec![Component {
+            name: "P".into(),
+            mu: RatInterval::point(Rational::new()),
+            dim: 1,
+            multiplicity: 1,
+        }])
+    } else {
+        Err(cx.err(
+            "component",
+            None,
+            "the model has neither a [network] nor [[component]]s: list its components \
+             (name, mu, dim, multiplicity) as [[component]] tables",
+        ))
+    }
 }
 
 fn with_origin(e: ModelError, cx: &Ctx, node: Option<&Node>) -> ModelError {
