@@ -547,7 +547,10 @@ impl Model {
 
     /// The principal part of component `c`'s characteristic function (see [`principal_part`]);
     /// for every parsed model it exists and is strongly stable (checked at parse time).
-    pub fn principal_part(&self, c: &Component) -> Result<PrincipalPart, principal::PrincipalError> {
+    pub fn principal_part(
+        &self,
+        c: &Component,
+    ) -> Result<PrincipalPart, principal::PrincipalError> {
         principal_part(&self.charfn(c))
     }
 

@@ -268,6 +268,9 @@ fn parse_header(cx: &Ctx, top: &BTreeMap<String, Node>) -> R<(String, Kind)> {
     Ok((name, kind))
 }
 
+/// The `[[component.term]]` lists by component name.
+type ComponentTerms = BTreeMap<String, Vec<TermSpec>>;
+
 /// The components: the listed `[[component]]`s (unique names, their own terms), else those
 /// derived from `[network]` (or the single `P` of a quasipolynomial); then every check that
 /// ties them to the terms and the network.
@@ -278,7 +281,7 @@ fn parse_components(
     params: &Params,
     network: Option<&Network>,
     terms: &[TermSpec],
-) -> R<(Vec<Component>, BTreeMap<String, Vec<TermSpec>>)> {
+) -> R<(Vec<Component>, ComponentTerms)> {
     let mut components = Vec::new();
     let mut component_terms = BTreeMap::new();
     let explicit = top.contains_key("component");

@@ -11,11 +11,23 @@ pub enum CycleError {
     #[error("`{text}`: unclosed `(`")]
     Unclosed { text: String },
     #[error("`{text}`: `{token}` is not a point (points are 1..{n})")]
-    NotAPoint { text: String, token: String, n: usize },
+    NotAPoint {
+        text: String,
+        token: String,
+        n: usize,
+    },
     #[error("`{text}`: point `{token}` is out of range 1..{n}")]
-    TooLarge { text: String, token: String, n: usize },
+    TooLarge {
+        text: String,
+        token: String,
+        n: usize,
+    },
     #[error("`{text}`: point {point} is out of range 1..{n}")]
-    OutOfRange { text: String, point: usize, n: usize },
+    OutOfRange {
+        text: String,
+        point: usize,
+        n: usize,
+    },
     #[error("`{text}`: point {point} appears twice, so this is not a permutation in disjoint-cycle notation")]
     Repeated { text: String, point: usize },
 }
@@ -50,7 +62,11 @@ pub fn parse_cycles(text: &str, n: usize) -> Result<Vec<usize>, CycleError> {
         for tok in inner.split(',') {
             if tok.is_empty() || !tok.bytes().all(|b| b.is_ascii_digit()) {
                 let token = tok.to_owned();
-                return Err(CycleError::NotAPoint { text: text(), token, n });
+                return Err(CycleError::NotAPoint {
+                    text: text(),
+                    token,
+                    n,
+                });
             }
             let p: usize = tok.parse().map_err(|_| CycleError::TooLarge {
                 text: text(),
@@ -58,10 +74,17 @@ pub fn parse_cycles(text: &str, n: usize) -> Result<Vec<usize>, CycleError> {
                 n,
             })?;
             if p == 0 || p > n {
-                return Err(CycleError::OutOfRange { text: text(), point: p, n });
+                return Err(CycleError::OutOfRange {
+                    text: text(),
+                    point: p,
+                    n,
+                });
             }
             if seen[p - 1] {
-                return Err(CycleError::Repeated { text: text(), point: p });
+                return Err(CycleError::Repeated {
+                    text: text(),
+                    point: p,
+                });
             }
             seen[p - 1] = true;
             cycle.push(p - 1);

@@ -215,9 +215,11 @@ fn mode_status(
             // `fresh` was just set when it did not reach k·β
             match fresh.as_ref() {
                 Some(r) => r.as_ref(),
-                None => return ModeStatus::NotCertified {
-                    reason: format!("critical set up to β = {need}: not computed"),
-                },
+                None => {
+                    return ModeStatus::NotCertified {
+                        reason: format!("critical set up to β = {need}: not computed"),
+                    }
+                }
             }
         }
     };

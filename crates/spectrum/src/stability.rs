@@ -70,7 +70,9 @@ pub enum StabilityError {
     NothingFound,
     #[error("not certified: no base α in (0, α̂)")]
     NoBaseAlpha,
-    #[error("not certified: component {component} has {count} root(s) with Re λ ≥ 0 at α = {alpha}")]
+    #[error(
+        "not certified: component {component} has {count} root(s) with Re λ ≥ 0 at α = {alpha}"
+    )]
     UnstableAtBase {
         component: String,
         count: u64,
@@ -100,9 +102,7 @@ fn rat_of(s: &str) -> Result<Rational, StabilityError> {
 /// `Some(enclosure)` of the steady-state α > 0 with `P_j(α, 0) = 0`; `None` if there is none
 /// with α > 0 (proven), and then the flag says whether λ = 0 may be a root at α = 0 itself;
 /// `Err` if undecided.
-fn steady_state(
-    p: &hopfcert_charfn::CharFn,
-) -> Result<(Option<Interval>, bool), SteadyStateError> {
+fn steady_state(p: &hopfcert_charfn::CharFn) -> Result<(Option<Interval>, bool), SteadyStateError> {
     let s = split_affine(p).ok_or(SteadyStateError::NotAffine)?;
     let z = CInterval::zero();
     let a0 = Interval::zero(53);
@@ -210,13 +210,12 @@ fn half_plane_counts(
     let mut claims = Vec::new();
     for comp in &model.components {
         let p = model.charfn(comp);
-        let hp = count_right_half_plane(&p, &ai, copts).map_err(|reason| {
-            StabilityError::RootCount {
+        let hp =
+            count_right_half_plane(&p, &ai, copts).map_err(|reason| StabilityError::RootCount {
                 component: comp.name.clone(),
                 alpha: written.to_owned(),
                 reason,
-            }
-        })?;
+            })?;
         if hp.count != 0 {
             return Err(if *alpha == 0 {
                 StabilityError::UnstableAtZero {

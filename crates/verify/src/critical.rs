@@ -762,12 +762,11 @@ impl Cover<'_> {
             });
         }
         self.next_n += 1;
-        let c = critical_claim(self.ctx, self.comp, n).ok_or_else(|| {
-            PieceRejection::NoPointClaim {
+        let c =
+            critical_claim(self.ctx, self.comp, n).ok_or_else(|| PieceRejection::NoPointClaim {
                 component: self.comp.to_owned(),
                 n,
-            }
-        })?;
+            })?;
         if !self.beta_inside(x, &c.beta)? {
             return Err(PieceRejection::PointOutside { n });
         }
@@ -894,7 +893,7 @@ impl StabilityFrame<'_> {
         Ok(cands)
     }
 
-    /// 1. A root count 0 on `Re λ ≥ 0` at the base α (a claim of the certificate).
+    /// Stage 1: a root count 0 on `Re λ ≥ 0` at the base α (a claim of the certificate).
     fn half_plane_count(&self, name: &str) -> Result<(), StabilityRejection> {
         let base = Some(&self.base);
         let has_count = self.ctx.cert.claims.iter().any(|c| match c {
@@ -918,7 +917,7 @@ impl StabilityFrame<'_> {
         }
     }
 
-    /// 2. The frequency bound `written`, re-proven here for α ∈ [0, α̂_hi]; its exact value.
+    /// Stage 2: the frequency bound `written`, re-proven here for α ∈ [0, α̂_hi]; its exact value.
     fn frequency_bound(
         &self,
         name: &str,
@@ -932,11 +931,12 @@ impl StabilityFrame<'_> {
             }
         })?;
         let bi = <Interval as RealScalar>::from_rational(&b, 53);
-        let margin = super::roots::modulus_margin(p, &self.alphas, &Rational::new(), bi)
-            .map_err(|reason| StabilityRejection::FrequencyBoundFails {
+        let margin = super::roots::modulus_margin(p, &self.alphas, &Rational::new(), bi).map_err(
+            |reason| StabilityRejection::FrequencyBoundFails {
                 component: name.to_owned(),
                 reason: reason.to_string(),
-            })?;
+            },
+        )?;
         if margin.is_nan() || margin <= 0.0 {
             return Err(StabilityRejection::FrequencyBoundNotProven {
                 component: name.to_owned(),
@@ -947,7 +947,7 @@ impl StabilityFrame<'_> {
         Ok(b)
     }
 
-    /// 3. A completeness claim reaching the bound; its critical points as candidates.
+    /// Stage 3: a completeness claim reaching the bound; its critical points as candidates.
     fn cover_points(
         &self,
         name: &str,
@@ -985,8 +985,8 @@ impl StabilityFrame<'_> {
         Ok(cands)
     }
 
-    /// 4. The steady state: the recorded α enclosing −Q(0)/R(0) (a candidate), or no root at
-    /// λ = 0 for α ∈ [0, α̂_hi].
+    /// Stage 4, the steady state: the recorded α enclosing −Q(0)/R(0) (a candidate), or no
+    /// root at λ = 0 for α ∈ [0, α̂_hi].
     fn steady_state(
         &self,
         name: &str,

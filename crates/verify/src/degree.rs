@@ -155,12 +155,13 @@ fn check_component(
         }
     })?;
     let bi = <Interval as RealScalar>::from_rational(&b, 53);
-    let margin = super::roots::modulus_margin(&p, &at.alpha, &Rational::new(), bi).map_err(
-        |reason| ResonanceRejection::BoundFails {
-            component: name.clone(),
-            reason,
-        },
-    )?;
+    let margin =
+        super::roots::modulus_margin(&p, &at.alpha, &Rational::new(), bi).map_err(|reason| {
+            ResonanceRejection::BoundFails {
+                component: name.clone(),
+                reason,
+            }
+        })?;
     if margin.is_nan() || margin <= 0.0 {
         return Err(ResonanceRejection::BoundNotProven {
             component: name.clone(),

@@ -147,7 +147,10 @@ type StoredPiece = (usize, usize, CInterval, Label);
 
 /// As [`root_count`], for an explicit characteristic function `f` (the claim's `component`
 /// field is not used).
-pub fn check_root_count_charfn(claim: &RootCountClaim, f: &CharFn) -> Result<(), RootCountRejection> {
+pub fn check_root_count_charfn(
+    claim: &RootCountClaim,
+    f: &CharFn,
+) -> Result<(), RootCountRejection> {
     let alpha = RatInterval {
         lo: read(&claim.alpha[0], "alpha[0]")?,
         hi: read(&claim.alpha[1], "alpha[1]")?,
@@ -244,7 +247,12 @@ fn read_side(
     let labels = edge
         .labels
         .chars()
-        .map(|c| Label::from_char(c).ok_or(RootCountRejection::Label { side: name, label: c }))
+        .map(|c| {
+            Label::from_char(c).ok_or(RootCountRejection::Label {
+                side: name,
+                label: c,
+            })
+        })
         .collect::<Result<Vec<_>, _>>()?;
     if pts.len() < 2 || labels.len() != pts.len() - 1 {
         return Err(RootCountRejection::PieceCount {
@@ -512,7 +520,11 @@ pub enum MarginError {
          Re λ ≥ {s} (lower bound {lower:.3e}; for the neutral kind this needs |γ| e^(-s·τ1) < 1: the \
          difference operator must be stable)"
     )]
-    TopNotBounded { degree: i64, s: Rational, lower: f64 },
+    TopNotBounded {
+        degree: i64,
+        s: Rational,
+        lower: f64,
+    },
 }
 
 /// The sum of the index steps between cyclically consecutive labels of a closed contour
