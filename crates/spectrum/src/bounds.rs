@@ -139,7 +139,7 @@ pub fn count_in_half_plane(
         Rational::from(s + 1u32)
     };
     let rect = Rect::new(s.clone(), re_max, Rational::from(-&outer), outer)
-        .map_err(CountError::Invalid)?;
+        .map_err(|e| CountError::Invalid(e.to_string()))?;
     let rect_count = count_in_rect(f, alpha, &rect, opts)?;
     Ok(HalfPlaneCount {
         count: rect_count.count,

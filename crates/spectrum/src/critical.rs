@@ -70,9 +70,26 @@ pub enum CriticalError {
     #[error("not certified: no α-dependence (R = 0), the critical set is not a discrete set")]
     NoAlpha,
     #[error("not certified: could not decide the piece β ∈ [{lo}, {hi}]: {reason}")]
-    Undecided { lo: f64, hi: f64, reason: String },
+    Undecided {
+        lo: f64,
+        hi: f64,
+        reason: UndecidedPiece,
+    },
     #[error("bad request: {0}")]
     BadRequest(String),
+}
+
+/// Why one piece of the cover could not be decided.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum UndecidedPiece {
+    #[error(
+        "the zero of g at β ≈ {beta0} has α ≈ 0 (a root on the imaginary axis at α = 0?); undecided"
+    )]
+    AlphaNearZero { beta0: f64 },
+    #[error(
+        "no test succeeded down to the minimal piece width (a multiple or tangential zero, or R and Q vanishing together?)"
+    )]
+    MinimalWidth,
 }
 
 /// The largest cover a request may ask for (in initial pieces).
@@ -143,7 +160,7 @@ impl Search {
     }
 
     /// Tests one piece; `Ok(None)` means: subdivide.
-    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, String> {
+    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, UndecidedPiece> {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
@@ -204,17 +221,14 @@ impl Search {
                 let (u, v) = (gav.mid(), gbv.mid());
                 let start = a - u * (b - a) / (v - u);
                 let beta0 = self.g_root_f64(a, b, x, start);
-                match self.krawczyk_box(beta0, bi)? {
+                match self.krawczyk_box(beta0, bi) {
                     Some(bx) => {
                         if bx.alpha.inf() > 0.0 && bx.beta.inf() > 0.0 {
                             Ok(Some((Proof::Critical(0), Some(bx))))
                         } else if bx.alpha.sup() < 0.0 {
                             Ok(Some((Proof::NegativeAlphaZero(bx.clone()), None)))
                         } else {
-                            Err(format!(
-                                "the zero of g at β ≈ {beta0} has α ≈ 0 (a root on the imaginary \
-                                 axis at α = 0?); undecided"
-                            ))
+                            Err(UndecidedPiece::AlphaNearZero { beta0 })
                         }
                     }
                     None => Ok(None),
@@ -288,11 +302,11 @@ impl Search {
     }
 
     /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β well inside `piece`.
-    fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Result<Option<Box2<Interval>>, String> {
+    fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Option<Box2<Interval>> {
         let j = self.jet(Interval::from_f64(beta0, 53));
         let alpha0 = j.alpha().mid();
         if !alpha0.is_finite() {
-            return Ok(None);
+            return None;
         }
         let (a, b) = (alpha0, beta0);
         // keep a few ulps between the box and the piece's ends (the record rounds outward)
@@ -303,7 +317,7 @@ impl Search {
                 hi = -next_up(-hi);
             }
             if lo >= hi {
-                return Ok(None);
+                return None;
             }
             Interval::from_f64_bounds(lo, hi, 53)
         };
@@ -318,10 +332,10 @@ impl Search {
                 break;
             }
             if self.krawczyk_fast(&x) {
-                return Ok(Some(x));
+                return Some(x);
             }
         }
-        Ok(None)
+        None
     }
 
     /// The Krawczyk test for `F = (Re, Im)(Q + αR)(iβ)` with the fast axis evaluation, required
@@ -427,10 +441,7 @@ impl Search {
                         return Err(CriticalError::Undecided {
                             lo: a,
                             hi: b,
-                            reason:
-                                "no test succeeded down to the minimal piece width (a multiple \
-                                     or tangential zero, or R and Q vanishing together?)"
-                                    .into(),
+                            reason: UndecidedPiece::MinimalWidth,
                         });
                     }
                 }

@@ -82,6 +82,19 @@ pub fn crossing<C: RigorousComplex>(
     })
 }
 
+/// Why the root-count cross-check of a crossing was not made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CrosscheckError {
+    #[error("dλ/dα vanishes")]
+    Vanishes,
+    #[error(transparent)]
+    Crossing(#[from] CrossingError),
+    #[error(transparent)]
+    Rect(#[from] super::roots::RectError),
+    #[error(transparent)]
+    Count(#[from] super::roots::CountError),
+}
+
 /// The root-count cross-check of a crossing at a critical point in `bx` with
 /// `dλ/dα ≈ dl` (re, im): rigorous counts of the roots of `P(α∓δ, ·)` in a small rectangle
 /// `[0, ε] × [β − ε, β + ε]`; returns the two counts (at α − δ, α + δ) and their claims, so that
@@ -96,7 +109,7 @@ pub fn root_count_crosscheck(
         hopfcert_certificate::critical::RootCountCheck,
         Vec<hopfcert_certificate::roots::RootCountClaim>,
     ),
-    String,
+    CrosscheckError,
 > {
     use super::roots::{count_in_rect, CountOptions, Rect};
     use hopfcert_charfn::RatInterval;
@@ -120,7 +133,7 @@ pub fn root_count_crosscheck(
     let bc = snap(beta, &pow10(ke - 3));
     let mag = (dl.0 * dl.0 + dl.1 * dl.1).sqrt();
     if mag.is_nan() || mag <= 0.0 || !mag.is_finite() {
-        return Err("dλ/dα vanishes".into());
+        return Err(CrosscheckError::Vanishes);
     }
     let kd = (eps.to_f64() / (100.0 * mag)).log10().floor() as i32;
     let delta = pow10(kd);
@@ -138,9 +151,7 @@ pub fn root_count_crosscheck(
         parallel: false,
         ..CountOptions::default()
     };
-    let count = |a: &Rational| {
-        count_in_rect(p, &RatInterval::point(a.clone()), &rect, &opts).map_err(|e| e.to_string())
-    };
+    let count = |a: &Rational| count_in_rect(p, &RatInterval::point(a.clone()), &rect, &opts);
     let cm = count(&am)?;
     let cp = count(&ap)?;
     let check = hopfcert_certificate::critical::RootCountCheck {

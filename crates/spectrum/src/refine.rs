@@ -25,9 +25,21 @@ pub fn record<R: RealScalar>(
     x: &R,
     sig: Option<u32>,
     prec: u32,
-) -> Result<(R, DecInterval), String> {
+) -> Result<(R, DecInterval), PolishError> {
     let s = dec_pair(x, sig);
-    Ok((parse_dec::<R>(&s, prec)?, s))
+    Ok((parse_dec::<R>(&s, prec).map_err(PolishError::Record)?, s))
+}
+
+/// Why a box was not polished to the requested digits.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PolishError {
+    /// The written record does not read back (the certificate reader's message).
+    #[error("{0}")]
+    Record(String),
+    #[error("the Jacobian is singular")]
+    Singular,
+    #[error("could not certify the box to {digits} digits at {prec} bits (Krawczyk failed)")]
+    NotCertified { digits: u32, prec: u32 },
 }
 
 /// A box as recorded: the sets and their decimal strings.
@@ -45,13 +57,13 @@ pub fn polish<C: RigorousComplex>(
     p: &CharFn,
     start: &Box2<Interval>,
     digits: u32,
-) -> Result<Recorded<C::Real>, String> {
+) -> Result<Recorded<C::Real>, PolishError> {
     let prec = precision_for_digits(digits);
     let mut a = C::Real::from_f64(start.alpha.mid(), prec);
     let mut b = C::Real::from_f64(start.beta.mid(), prec);
     let tol = 10f64.powi(-(digits as i32) - 12);
     for _ in 0..30 {
-        let (na, nb) = newton_step::<C>(p, &a, &b).ok_or("the Jacobian is singular")?;
+        let (na, nb) = newton_step::<C>(p, &a, &b).ok_or(PolishError::Singular)?;
         let da = (na.clone() - a.clone()).mag_f64();
         let db = (nb.clone() - b.clone()).mag_f64();
         a = na;
@@ -89,7 +101,5 @@ pub fn polish<C: RigorousComplex>(
             });
         }
     }
-    Err(format!(
-        "could not certify the box to {digits} digits at {prec} bits (Krawczyk failed)"
-    ))
+    Err(PolishError::NotCertified { digits, prec })
 }

@@ -5,7 +5,7 @@ use inari::Interval;
 use rayon::prelude::*;
 
 use super::critical::{critical_set, CriticalError, CriticalSet, Proof, Range};
-use super::crossing::crossing;
+use super::crossing::{crossing, CrossingError};
 use super::krawczyk::Box2;
 use super::refine::{polish, precision_for_digits};
 use hopfcert_certificate::critical::{
@@ -56,9 +56,9 @@ fn crossing_record<R: hopfcert_interval::RigorousReal>(
     bx: &Box2<R>,
     m: usize,
     sig: Option<u32>,
-) -> Result<CrossingRecord, String> {
+) -> Result<CrossingRecord, CrossingError> {
     // dispatch on the real type through its complex rectangle
-    let c = crossing_generic(p, bx, m).map_err(|e| e.to_string())?;
+    let c = crossing_generic(p, bx, m)?;
     Ok(CrossingRecord {
         re_dlambda_dalpha: dec_pair(&c.0, sig),
         sign: c.1,
@@ -66,6 +66,15 @@ fn crossing_record<R: hopfcert_interval::RigorousReal>(
         multiplicity: m,
         root_count_check: None,
     })
+}
+
+/// Why the crossing record of a double-precision claim was not written.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RecordError {
+    #[error("unreadable box")]
+    UnreadableBox,
+    #[error(transparent)]
+    Crossing(#[from] CrossingError),
 }
 
 /// The crossing record of a double-precision claim, evaluated on the box exactly as `verify`
@@ -76,8 +85,8 @@ fn crossing_record_f64(
     fast: Option<&super::axis::FastAxis>,
     claim: &CriticalPointClaim,
     m: usize,
-) -> Result<CrossingRecord, String> {
-    let bx = box_f64(claim).ok_or("unreadable box")?;
+) -> Result<CrossingRecord, RecordError> {
+    let bx = box_f64(claim).ok_or(RecordError::UnreadableBox)?;
     if let Some((re, im)) = fast.and_then(|f| super::crossing::dlambda_dalpha_fast(f, &bx)) {
         // widen by 10⁻⁹ |dλ/dα| so the generic evaluation of `verify` fits inside
         let w = 1e-9 * (re.mag() + im.mag()) + 1e-300;
@@ -92,7 +101,7 @@ fn crossing_record_f64(
             });
         }
     }
-    let c = crossing_generic(p, &bx, m).map_err(|e| e.to_string())?;
+    let c = crossing_generic(p, &bx, m)?;
     Ok(CrossingRecord {
         re_dlambda_dalpha: dec_pair_f64(c.0),
         sign: c.1,
@@ -127,46 +136,7 @@ pub fn certify_component(
     let results: Vec<(CriticalPointClaim, Option<String>)> = set
         .points
         .par_iter()
-        .map(|pt| {
-            let mut problem = None;
-            let mut claim = CriticalPointClaim {
-                component: name.clone(),
-                n: pt.n,
-                alpha: dec_pair_f64(pt.bx.alpha),
-                beta: dec_pair_f64(pt.bx.beta),
-                precision_bits: 53,
-                digits: None,
-                crossing: None,
-            };
-            let mut done = false;
-            if let Some(d) = opts.digits {
-                match polish::<MpCInterval>(&p, &pt.bx, d) {
-                    Ok(rec) => {
-                        let sig = Some(super::refine::written_digits(d));
-                        let bx = rec.bx;
-                        claim.alpha = rec.alpha;
-                        claim.beta = rec.beta;
-                        claim.precision_bits = precision_for_digits(d);
-                        claim.digits = Some(d);
-                        if opts.crossing {
-                            match crossing_record(&p, &bx, m, sig) {
-                                Ok(c) => claim.crossing = Some(c),
-                                Err(e) => problem = Some(e),
-                            }
-                        }
-                        done = true;
-                    }
-                    Err(e) => problem = Some(format!("--digits {d}: {e}")),
-                }
-            }
-            if !done && opts.crossing {
-                match crossing_record_f64(&p, fast.as_ref(), &claim, m) {
-                    Ok(c) => claim.crossing = Some(c),
-                    Err(e) => problem = problem.or(Some(e)),
-                }
-            }
-            (claim, problem)
-        })
+        .map(|pt| point_claim(&p, fast.as_ref(), pt, &name, m, opts))
         .collect();
     let mut points = Vec::with_capacity(results.len());
     let mut problems = Vec::new();
@@ -176,42 +146,120 @@ pub fn certify_component(
         }
         points.push(c);
     }
-    let mut root_claims = Vec::new();
-    if opts.crossing {
-        let checks: Vec<_> = set
-            .points
-            .par_iter()
-            .take(CROSSCHECK_POINTS)
-            .map(|pt| {
-                let dl =
-                    super::crossing::dlambda_dalpha::<hopfcert_interval::CInterval>(&p, &pt.bx)
-                        .map_err(|e| e.to_string())?;
-                super::crossing::root_count_crosscheck(&p, &pt.bx, (dl.0.mid(), dl.1.mid()), &name)
-            })
-            .collect();
-        for (i, r) in checks.into_iter().enumerate() {
-            let c = &mut points[i];
-            match (r, c.crossing.as_mut()) {
-                (Ok((check, claims)), Some(x)) => {
-                    let t = (check.t_minus as i64 - check.t_plus as i64) * m as i64;
-                    if t != x.crossing_number {
-                        problems.push((
-                            c.n,
-                            format!(
-                                "root counts give t₋ − t₊ = {t}, the crossing sign gives {}",
-                                x.crossing_number
-                            ),
-                        ));
-                    } else {
-                        x.root_count_check = Some(check);
-                        root_claims.extend(claims);
+    let root_claims = if opts.crossing {
+        crosscheck(&p, &set, &name, m, &mut points, &mut problems)
+    } else {
+        Vec::new()
+    };
+    let completeness = completeness_claim(&set, &name);
+    Ok(ComponentRun {
+        component: name,
+        multiplicity: m,
+        set,
+        points,
+        completeness,
+        problems,
+        root_claims,
+    })
+}
+
+/// The claim of one critical point: its double box, or with `--digits` the polished MPFR box;
+/// its crossing record when asked. The reason when digits or crossing are not certified.
+fn point_claim(
+    p: &CharFn,
+    fast: Option<&super::axis::FastAxis>,
+    pt: &super::critical::CriticalPoint,
+    name: &str,
+    m: usize,
+    opts: &Options,
+) -> (CriticalPointClaim, Option<String>) {
+    let mut problem = None;
+    let mut claim = CriticalPointClaim {
+        component: name.to_owned(),
+        n: pt.n,
+        alpha: dec_pair_f64(pt.bx.alpha),
+        beta: dec_pair_f64(pt.bx.beta),
+        precision_bits: 53,
+        digits: None,
+        crossing: None,
+    };
+    let mut done = false;
+    if let Some(d) = opts.digits {
+        match polish::<MpCInterval>(p, &pt.bx, d) {
+            Ok(rec) => {
+                let sig = Some(super::refine::written_digits(d));
+                let bx = rec.bx;
+                claim.alpha = rec.alpha;
+                claim.beta = rec.beta;
+                claim.precision_bits = precision_for_digits(d);
+                claim.digits = Some(d);
+                if opts.crossing {
+                    match crossing_record(p, &bx, m, sig) {
+                        Ok(c) => claim.crossing = Some(c),
+                        Err(e) => problem = Some(e.to_string()),
                     }
                 }
-                (Err(e), _) => problems.push((c.n, format!("root-count cross-check: {e}"))),
-                (Ok(_), None) => {}
+                done = true;
             }
+            Err(e) => problem = Some(format!("--digits {d}: {e}")),
         }
     }
+    if !done && opts.crossing {
+        match crossing_record_f64(p, fast, &claim, m) {
+            Ok(c) => claim.crossing = Some(c),
+            Err(e) => problem = problem.or(Some(e.to_string())),
+        }
+    }
+    (claim, problem)
+}
+
+/// The root-count cross-check of the first [`CROSSCHECK_POINTS`] crossings: recorded in each
+/// point's crossing when the counts agree with it (their claims returned), else a problem.
+fn crosscheck(
+    p: &CharFn,
+    set: &CriticalSet,
+    name: &str,
+    m: usize,
+    points: &mut [CriticalPointClaim],
+    problems: &mut Vec<(usize, String)>,
+) -> Vec<hopfcert_certificate::roots::RootCountClaim> {
+    let checks: Vec<_> = set
+        .points
+        .par_iter()
+        .take(CROSSCHECK_POINTS)
+        .map(|pt| {
+            let dl = super::crossing::dlambda_dalpha::<hopfcert_interval::CInterval>(p, &pt.bx)?;
+            super::crossing::root_count_crosscheck(p, &pt.bx, (dl.0.mid(), dl.1.mid()), name)
+        })
+        .collect();
+    let mut root_claims = Vec::new();
+    for (i, r) in checks.into_iter().enumerate() {
+        let c = &mut points[i];
+        match (r, c.crossing.as_mut()) {
+            (Ok((check, claims)), Some(x)) => {
+                let t = (check.t_minus as i64 - check.t_plus as i64) * m as i64;
+                if t != x.crossing_number {
+                    problems.push((
+                        c.n,
+                        format!(
+                            "root counts give t₋ − t₊ = {t}, the crossing sign gives {}",
+                            x.crossing_number
+                        ),
+                    ));
+                } else {
+                    x.root_count_check = Some(check);
+                    root_claims.extend(claims);
+                }
+            }
+            (Err(e), _) => problems.push((c.n, format!("root-count cross-check: {e}"))),
+            (Ok(_), None) => {}
+        }
+    }
+    root_claims
+}
+
+/// The completeness claim of the set: every piece of its cover with the proof's record.
+fn completeness_claim(set: &CriticalSet, name: &str) -> CompletenessClaim {
     let pieces = set
         .pieces
         .iter()
@@ -232,21 +280,12 @@ pub fn certify_component(
             },
         })
         .collect();
-    let completeness = CompletenessClaim {
-        component: name.clone(),
+    CompletenessClaim {
+        component: name.to_owned(),
         beta_max: f64_decimal_directed(set.complete_up_to, rug::float::Round::Down),
         count: set.points.len(),
         pieces,
-    };
-    Ok(ComponentRun {
-        component: name,
-        multiplicity: m,
-        set,
-        points,
-        completeness,
-        problems,
-        root_claims,
-    })
+    }
 }
 
 impl ComponentRun {

@@ -38,6 +38,27 @@ pub struct Rect {
     pub im_max: Rational,
 }
 
+/// Why a rectangle was refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RectError {
+    #[error("empty rectangle: RE_MIN = {} is not below RE_MAX = {}", exact_string(.0), exact_string(.1))]
+    EmptyRe(Rational, Rational),
+    #[error("empty rectangle: IM_MIN = {} is not below IM_MAX = {}", exact_string(.0), exact_string(.1))]
+    EmptyIm(Rational, Rational),
+    #[error("--rect `{text}`: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, got {count}")]
+    FieldCount { text: String, count: usize },
+    #[error("--rect {field}: {reason}")]
+    Field {
+        field: &'static str,
+        reason: hopfcert_model::number::NumberError,
+    },
+    #[error("--rect `{text}`: {reason}")]
+    Empty {
+        text: String,
+        reason: Box<RectError>,
+    },
+}
+
 impl Rect {
     /// The rectangle with these corners; an error unless `re_min < re_max` and `im_min < im_max`.
     pub fn new(
@@ -45,20 +66,12 @@ impl Rect {
         re_max: Rational,
         im_min: Rational,
         im_max: Rational,
-    ) -> Result<Rect, String> {
+    ) -> Result<Rect, RectError> {
         if re_min >= re_max {
-            return Err(format!(
-                "empty rectangle: RE_MIN = {} is not below RE_MAX = {}",
-                exact_string(&re_min),
-                exact_string(&re_max)
-            ));
+            return Err(RectError::EmptyRe(re_min, re_max));
         }
         if im_min >= im_max {
-            return Err(format!(
-                "empty rectangle: IM_MIN = {} is not below IM_MAX = {}",
-                exact_string(&im_min),
-                exact_string(&im_max)
-            ));
+            return Err(RectError::EmptyIm(im_min, im_max));
         }
         Ok(Rect {
             re_min,
@@ -69,27 +82,23 @@ impl Rect {
     }
 
     /// Parses `RE_MIN,RE_MAX,IM_MIN,IM_MAX` (four exact decimals or rationals).
-    pub fn parse(text: &str) -> Result<Rect, String> {
+    pub fn parse(text: &str) -> Result<Rect, RectError> {
         let fields: Vec<&str> = text.split(',').collect();
-        if fields.len() != 4 {
-            return Err(format!(
-                "--rect `{text}`: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, got {}",
-                fields.len()
-            ));
-        }
-        let names = ["RE_MIN", "RE_MAX", "IM_MIN", "IM_MAX"];
-        let mut v = Vec::with_capacity(4);
-        for (f, n) in fields.iter().zip(names) {
-            v.push(parse_exact(f).map_err(|e| format!("--rect {n}: {e}"))?);
-        }
-        let mut it = v.into_iter();
-        let (a, b, c, d) = (
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-        );
-        Rect::new(a, b, c, d).map_err(|e| format!("--rect `{text}`: {e}"))
+        let Ok::<[&str; 4], _>([a, b, c, d]) = fields.as_slice().try_into() else {
+            return Err(RectError::FieldCount {
+                text: text.to_owned(),
+                count: fields.len(),
+            });
+        };
+        let read = |f: &str, field: &'static str| {
+            parse_exact(f).map_err(|reason| RectError::Field { field, reason })
+        };
+        let (a, b) = (read(a, "RE_MIN")?, read(b, "RE_MAX")?);
+        let (c, d) = (read(c, "IM_MIN")?, read(d, "IM_MAX")?);
+        Rect::new(a, b, c, d).map_err(|e| RectError::Empty {
+            text: text.to_owned(),
+            reason: Box::new(e),
+        })
     }
 
     /// `true` if the rectangle is symmetric about the real axis (`im_min = −im_max`).
@@ -461,7 +470,7 @@ pub fn count_in_rect(
         rect.im_min.clone(),
         rect.im_max.clone(),
     )
-    .map_err(CountError::Invalid)?;
+    .map_err(|e| CountError::Invalid(e.to_string()))?;
     if alpha.lo > alpha.hi {
         return Err(CountError::Invalid("alpha: LO > HI".into()));
     }
