@@ -514,35 +514,29 @@ impl Model {
                 push_term(&mut terms, vec![aj], 0, Kernel::One);
                 memory(&mut terms, p.tau2());
             }
-            Kind::Quasipolynomial => {
-                let specs = self.component_terms.get(&c.name).unwrap_or(&self.terms);
-                for t in specs {
-                    let coeff = t
-                        .coeff
-                        .iter()
-                        .map(|s| match s {
-                            CoeffSpec::Value(v) => v.clone(),
-                            CoeffSpec::Mu { negate } => {
-                                if *negate {
-                                    neg(&c.mu)
-                                } else {
-                                    c.mu.clone()
-                                }
-                            }
-                            CoeffSpec::AJ { negate } => {
-                                if *negate {
-                                    neg(&aj)
-                                } else {
-                                    aj.clone()
-                                }
-                            }
-                        })
-                        .collect();
-                    push_term(&mut terms, coeff, t.power, t.kernel.clone());
-                }
-            }
+            Kind::Quasipolynomial => self.quasipolynomial_terms(c, &aj, &mut terms),
         }
         CharFn { terms }
+    }
+
+    /// The listed terms of a quasipolynomial component (its own, else the file's), with `mu`
+    /// and `a_j` placeholders replaced by the component's values.
+    fn quasipolynomial_terms(&self, c: &Component, aj: &RatInterval, terms: &mut Vec<Term>) {
+        let specs = self.component_terms.get(&c.name).unwrap_or(&self.terms);
+        for t in specs {
+            let coeff = t
+                .coeff
+                .iter()
+                .map(|s| match s {
+                    CoeffSpec::Value(v) => v.clone(),
+                    CoeffSpec::Mu { negate: true } => neg(&c.mu),
+                    CoeffSpec::Mu { negate: false } => c.mu.clone(),
+                    CoeffSpec::AJ { negate: true } => neg(aj),
+                    CoeffSpec::AJ { negate: false } => aj.clone(),
+                })
+                .collect();
+            push_term(terms, coeff, t.power, t.kernel.clone());
+        }
     }
 
     /// The principal part of component `c`'s characteristic function (see [`principal_part`]);

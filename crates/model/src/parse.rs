@@ -430,6 +430,13 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
             ));
         }
     }
+    check_param_ranges(cx, kind, &params, t)?;
+    Ok(params)
+}
+
+/// The kind's range conditions on its parameters: delays ≥ 0, memory windows > 0, and for the
+/// neutral kind a stable difference operator (|gamma| < 1).
+fn check_param_ranges(cx: &Ctx, kind: Kind, params: &Params, t: &BTreeMap<String, Node>) -> R<()> {
     let at = |k: &str| t.get(k);
     let nonneg = |k: &str, what: &str| -> R<()> {
         if let Some(v) = params.get(k) {
@@ -483,7 +490,7 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
         }
         Kind::Quasipolynomial => {}
     }
-    Ok(params)
+    Ok(())
 }
 
 fn is_identifier(s: &str) -> bool {
@@ -514,6 +521,48 @@ fn parse_network(cx: &Ctx, node: &Node) -> R<Network> {
         }
     }
 
+    let coupling = parse_coupling(cx, node, t, n)?;
+    // Gamma_0-equivariance: C[g(i)][g(k)] = C[i][k].
+    if let Some(sym) = t.get("symmetry") {
+        let gen_nodes = cx.array("network.symmetry", sym)?;
+        for (j, g) in generators.iter().enumerate() {
+            for i in 0..n {
+                for k in 0..n {
+                    if coupling[g[i]][g[k]] != coupling[i][k] {
+                        return Err(cx.err(
+                            &format!("network.symmetry[{}]", j + 1),
+                            gen_nodes.get(j),
+                            format!(
+                                "the coupling is not invariant under {}: C[{}][{}] = {} but C[{}][{}] = {} \
+                                 (a symmetry must satisfy C[g(i)][g(k)] = C[i][k]; indices from 1)",
+                                format_cycles(g),
+                                i + 1,
+                                k + 1,
+                                exact_string(&coupling[i][k]),
+                                g[i] + 1,
+                                g[k] + 1,
+                                exact_string(&coupling[g[i]][g[k]])
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    Ok(Network {
+        agents: n,
+        generators,
+        coupling,
+    })
+}
+
+/// `network.coupling`: an n × n matrix of exact numbers.
+fn parse_coupling(
+    cx: &Ctx,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    n: usize,
+) -> R<Vec<Vec<Rational>>> {
     let c_node = t.get("coupling").ok_or_else(|| {
         cx.err(
             "network.coupling",
@@ -553,38 +602,7 @@ fn parse_network(cx: &Ctx, node: &Node) -> R<Network> {
         }
         coupling.push(r);
     }
-    // Gamma_0-equivariance: C[g(i)][g(k)] = C[i][k].
-    if let Some(sym) = t.get("symmetry") {
-        let gen_nodes = cx.array("network.symmetry", sym)?;
-        for (j, g) in generators.iter().enumerate() {
-            for i in 0..n {
-                for k in 0..n {
-                    if coupling[g[i]][g[k]] != coupling[i][k] {
-                        return Err(cx.err(
-                            &format!("network.symmetry[{}]", j + 1),
-                            gen_nodes.get(j),
-                            format!(
-                                "the coupling is not invariant under {}: C[{}][{}] = {} but C[{}][{}] = {} \
-                                 (a symmetry must satisfy C[g(i)][g(k)] = C[i][k]; indices from 1)",
-                                format_cycles(g),
-                                i + 1,
-                                k + 1,
-                                exact_string(&coupling[i][k]),
-                                g[i] + 1,
-                                g[k] + 1,
-                                exact_string(&coupling[g[i]][g[k]])
-                            ),
-                        ));
-                    }
-                }
-            }
-        }
-    }
-    Ok(Network {
-        agents: n,
-        generators,
-        coupling,
-    })
+    Ok(coupling)
 }
 
 fn parse_nonlinearity(cx: &Ctx, node: Option<&Node>) -> R<Nonlinearity> {
@@ -772,6 +790,46 @@ fn coeff_entry(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<CoeffSpec
 fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> {
     let t = cx.table(key, node)?;
     cx.check_keys(key, t, TERM_KEYS)?;
+    let coeff = term_coeff(cx, key, node, t, params)?;
+    let power = match t.get("power") {
+        Some(p) => cx.integer(&join(key, "power"), p, 0, MAX_POWER)? as u32,
+        None => 0,
+    };
+    let tkey = join(key, "tau");
+    let tau = match t.get("tau") {
+        Some(tn) => Some(match &tn.value {
+            Value::Str(s) if reference(s).is_some() => {
+                let (neg, name) = reference(s).unwrap_or((false, ""));
+                if matches!(name, "mu" | "a_j") {
+                    return Err(cx.err(
+                        &tkey,
+                        Some(tn),
+                        "a delay must be a number or a parameter, not `mu`/`a_j`",
+                    ));
+                }
+                param_ref(cx, &tkey, tn, params, neg, name)?
+            }
+            _ => cx.exact(&tkey, tn)?,
+        }),
+        None => None,
+    };
+    let kernel = term_kernel(cx, key, node, t, tau)?;
+    Ok(TermSpec {
+        coeff,
+        power,
+        kernel,
+    })
+}
+
+/// A term's `coeff`: one number (or parameter reference), or the list `[c0, c1, ...]` of
+/// c0 + c1·α + ….
+fn term_coeff(
+    cx: &Ctx,
+    key: &str,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    params: &Params,
+) -> R<Vec<CoeffSpec>> {
     let ckey = join(key, "coeff");
     let cnode = t.get("coeff").ok_or_else(|| {
         cx.err(
@@ -797,28 +855,19 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
         }
         _ => vec![coeff_entry(cx, &ckey, cnode, params)?],
     };
-    let power = match t.get("power") {
-        Some(p) => cx.integer(&join(key, "power"), p, 0, MAX_POWER)? as u32,
-        None => 0,
-    };
+    Ok(coeff)
+}
+
+/// A term's kernel from `kernel` and the (already read) delay `tau`: "one" without a delay,
+/// "exp" with a delay ≥ 0, "phi" with a window > 0 ("exp" when only `tau` is given).
+fn term_kernel(
+    cx: &Ctx,
+    key: &str,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    tau: Option<Rational>,
+) -> R<Kernel> {
     let tkey = join(key, "tau");
-    let tau = match t.get("tau") {
-        Some(tn) => Some(match &tn.value {
-            Value::Str(s) if reference(s).is_some() => {
-                let (neg, name) = reference(s).unwrap_or((false, ""));
-                if matches!(name, "mu" | "a_j") {
-                    return Err(cx.err(
-                        &tkey,
-                        Some(tn),
-                        "a delay must be a number or a parameter, not `mu`/`a_j`",
-                    ));
-                }
-                param_ref(cx, &tkey, tn, params, neg, name)?
-            }
-            _ => cx.exact(&tkey, tn)?,
-        }),
-        None => None,
-    };
     let kernel_name = match t.get("kernel") {
         Some(k) => cx.string(&join(key, "kernel"), k)?.to_owned(),
         None if tau.is_some() => "exp".into(),
@@ -861,11 +910,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
             ))
         }
     };
-    Ok(TermSpec {
-        coeff,
-        power,
-        kernel,
-    })
+    Ok(kernel)
 }
 
 fn check_components_against_network(

@@ -556,6 +556,61 @@ pub fn winding_steps(labels: &[Label]) -> Result<i64, WindingError> {
     Ok(sum)
 }
 
+/// One term of P on `Re λ ≥ s`: its degree in λ, its constant and exponential parts (by τ), and
+/// a bound B with |term| ≤ B |λ|^deg.
+struct Part {
+    deg: i64,
+    konst: Interval,
+    exps: Vec<(Rational, Interval)>,
+    bound: Interval,
+}
+
+/// The [`Part`] of term `t` for α in `alpha` (`exp_bound(τ)` bounds |e^{−λτ}|); `None` for a
+/// term that vanishes (zero coefficient, or a window of length 0).
+fn term_part(
+    t: &hopfcert_charfn::Term,
+    alpha: &Interval,
+    exp_bound: &dyn Fn(&Rational) -> Interval,
+) -> Result<Option<Part>, MarginError> {
+    use hopfcert_charfn::Kernel;
+    let mut c = ZERO;
+    for a in t.coeff.iter().rev() {
+        c = c * *alpha + alpha_interval(a);
+    }
+    if c.inf() == 0.0 && c.sup() == 0.0 {
+        return Ok(None);
+    }
+    let k = i64::from(t.power);
+    let cmag = Interval::from_f64_bounds(0.0, c.mag(), 53);
+    let undelayed = Part {
+        deg: k,
+        konst: c,
+        exps: vec![],
+        bound: cmag,
+    };
+    let part = match &t.kernel {
+        Kernel::One => undelayed,
+        Kernel::Exp { tau } if *tau < 0 => return Err(MarginError::NegativeDelay(tau.clone())),
+        Kernel::Exp { tau } if *tau == 0 => undelayed,
+        Kernel::Exp { tau } => Part {
+            deg: k,
+            konst: ZERO,
+            exps: vec![(tau.clone(), c)],
+            bound: cmag * exp_bound(tau),
+        },
+        Kernel::Phi { tau } if *tau < 0 => return Err(MarginError::NegativeWindow(tau.clone())),
+        Kernel::Phi { tau } if *tau == 0 => return Ok(None),
+        // λ^k (1 − e^{−λτ})/λ: degree k − 1, |·| ≤ |c| (1 + e^{−sτ}) |λ|^{k−1}.
+        Kernel::Phi { tau } => Part {
+            deg: k - 1,
+            konst: c,
+            exps: vec![(tau.clone(), -c)],
+            bound: cmag * (ONE + exp_bound(tau)),
+        },
+    };
+    Ok(Some(part))
+}
+
 /// A lower bound of `g(r) = |D|_min − Σ_d B_d r^{d−n}` for the characteristic function `f` on the
 /// half-plane `Re λ ≥ s`, for every α in `alpha`, at every radius in `r` (r > 0).
 ///
@@ -571,77 +626,16 @@ pub fn modulus_margin(
     s: &Rational,
     r: Interval,
 ) -> Result<f64, MarginError> {
-    use hopfcert_charfn::Kernel;
     use std::collections::BTreeMap;
     let s_iv = rational_interval(s);
     let zero = ZERO;
-    let one = ONE;
     // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0.
     let exp_bound = |tau: &Rational| (-(s_iv * rational_interval(tau))).exp();
-    // (degree, constant part, exponential parts by τ, or a bound B for a lower-degree term)
-    struct Part {
-        deg: i64,
-        konst: Interval,
-        exps: Vec<(Rational, Interval)>,
-        bound: Interval,
-    }
     let mut parts = Vec::new();
     for t in &f.terms {
-        let mut c = zero;
-        for a in t.coeff.iter().rev() {
-            c = c * *alpha + alpha_interval(a);
+        if let Some(part) = term_part(t, alpha, &exp_bound)? {
+            parts.push(part);
         }
-        if c.inf() == 0.0 && c.sup() == 0.0 {
-            continue;
-        }
-        let k = i64::from(t.power);
-        let cmag = Interval::from_f64_bounds(0.0, c.mag(), 53);
-        let part = match &t.kernel {
-            Kernel::One => Part {
-                deg: k,
-                konst: c,
-                exps: vec![],
-                bound: cmag,
-            },
-            Kernel::Exp { tau } => {
-                if *tau < 0 {
-                    return Err(MarginError::NegativeDelay(tau.clone()));
-                }
-                if *tau == 0 {
-                    Part {
-                        deg: k,
-                        konst: c,
-                        exps: vec![],
-                        bound: cmag,
-                    }
-                } else {
-                    let b = cmag * exp_bound(tau);
-                    Part {
-                        deg: k,
-                        konst: zero,
-                        exps: vec![(tau.clone(), c)],
-                        bound: b,
-                    }
-                }
-            }
-            Kernel::Phi { tau } => {
-                if *tau < 0 {
-                    return Err(MarginError::NegativeWindow(tau.clone()));
-                }
-                if *tau == 0 {
-                    continue;
-                }
-                // λ^k (1 − e^{−λτ})/λ: degree k − 1, |·| ≤ |c| (1 + e^{−sτ}) |λ|^{k−1}.
-                let b = cmag * (one + exp_bound(tau));
-                Part {
-                    deg: k - 1,
-                    konst: c,
-                    exps: vec![(tau.clone(), -c)],
-                    bound: b,
-                }
-            }
-        };
-        parts.push(part);
     }
     let n = parts
         .iter()
