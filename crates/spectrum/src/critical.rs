@@ -476,75 +476,83 @@ impl Search {
         Ok(parts?.into_iter().flatten().collect())
     }
 
+    /// The cover of `(0, bmax]` (a request of at most [`MAX_PIECES`] initial pieces).
+    fn cover_to(&self, bmax: f64, chunk: f64) -> Result<Vec<PieceResult>, CriticalError> {
+        if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
+            return Err(CriticalError::BadRequest(format!(
+                "--beta-max must be a positive number, got {bmax}"
+            )));
+        }
+        if bmax / self.h0 > MAX_PIECES {
+            return Err(CriticalError::BadRequest(format!(
+                "--beta-max {bmax} is too large for this model: the cover would need more \
+                 than {MAX_PIECES:e} pieces of width {}",
+                self.h0
+            )));
+        }
+        self.cover_parallel(0.0, bmax, chunk)
+    }
+
+    /// The cover from 0 up to the `n`-th critical point (or to `cap`, whichever comes first),
+    /// grown in batches sized by the density of points found so far.
+    fn cover_count(
+        &self,
+        n: usize,
+        cap: f64,
+        chunk: f64,
+    ) -> Result<Vec<PieceResult>, CriticalError> {
+        if cap.is_nan() || cap <= 0.0 {
+            return Err(CriticalError::BadRequest(format!(
+                "β bound {cap} must be positive"
+            )));
+        }
+        if n == 0 {
+            return Err(CriticalError::BadRequest(
+                "--count must be at least 1".into(),
+            ));
+        }
+        let mut all = Vec::new();
+        let mut found = 0usize;
+        let mut lo = 0.0;
+        let mut batch = chunk * 4.0;
+        while found < n && lo < cap {
+            let hi = (lo + batch).min(cap);
+            let part = self.cover_parallel(lo, hi, chunk)?;
+            found += part.iter().filter(|(_, b)| b.is_some()).count();
+            all.extend(part);
+            // grow the batch towards the expected remaining range
+            let density = found as f64 / hi;
+            let want = if density > 0.0 {
+                (n.saturating_sub(found)) as f64 / density * 1.1
+            } else {
+                batch * 2.0
+            };
+            batch = want.clamp(chunk, batch * 8.0).max(chunk);
+            lo = hi;
+        }
+        // keep the pieces up to the n-th critical point
+        let mut cut = all.len();
+        let mut k = 0;
+        for (i, (_, b)) in all.iter().enumerate() {
+            if b.is_some() {
+                k += 1;
+                if k == n {
+                    cut = i + 1;
+                    break;
+                }
+            }
+        }
+        all.truncate(cut);
+        Ok(all)
+    }
+
     /// The certified critical set in `range`.
     pub fn run(&self, range: Range) -> Result<CriticalSet, CriticalError> {
         let chunk = self.h0 * 32.0;
         let raw = match range {
-            Range::BetaMax(bmax) => {
-                if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
-                    return Err(CriticalError::BadRequest(format!(
-                        "--beta-max must be a positive number, got {bmax}"
-                    )));
-                }
-                if bmax / self.h0 > MAX_PIECES {
-                    return Err(CriticalError::BadRequest(format!(
-                        "--beta-max {bmax} is too large for this model: the cover would need more \
-                         than {MAX_PIECES:e} pieces of width {}",
-                        self.h0
-                    )));
-                }
-                self.cover_parallel(0.0, bmax, chunk)?
-            }
-            Range::Count(_) | Range::CountWithin(..) => {
-                let (n, cap) = match range {
-                    Range::CountWithin(n, b) => (n, b.min(self.beta_cap)),
-                    Range::Count(n) => (n, self.beta_cap),
-                    Range::BetaMax(_) => unreachable!(),
-                };
-                if cap.is_nan() || cap <= 0.0 {
-                    return Err(CriticalError::BadRequest(format!(
-                        "β bound {cap} must be positive"
-                    )));
-                }
-                if n == 0 {
-                    return Err(CriticalError::BadRequest(
-                        "--count must be at least 1".into(),
-                    ));
-                }
-                let mut all = Vec::new();
-                let mut found = 0usize;
-                let mut lo = 0.0;
-                let mut batch = chunk * 4.0;
-                while found < n && lo < cap {
-                    let hi = (lo + batch).min(cap);
-                    let part = self.cover_parallel(lo, hi, chunk)?;
-                    found += part.iter().filter(|(_, b)| b.is_some()).count();
-                    all.extend(part);
-                    // grow the batch towards the expected remaining range
-                    let density = found as f64 / hi;
-                    let want = if density > 0.0 {
-                        (n.saturating_sub(found)) as f64 / density * 1.1
-                    } else {
-                        batch * 2.0
-                    };
-                    batch = want.clamp(chunk, batch * 8.0).max(chunk);
-                    lo = hi;
-                }
-                // keep the pieces up to the n-th critical point
-                let mut cut = all.len();
-                let mut k = 0;
-                for (i, (_, b)) in all.iter().enumerate() {
-                    if b.is_some() {
-                        k += 1;
-                        if k == n {
-                            cut = i + 1;
-                            break;
-                        }
-                    }
-                }
-                all.truncate(cut);
-                all
-            }
+            Range::BetaMax(bmax) => self.cover_to(bmax, chunk)?,
+            Range::Count(n) => self.cover_count(n, self.beta_cap, chunk)?,
+            Range::CountWithin(n, b) => self.cover_count(n, b.min(self.beta_cap), chunk)?,
         };
         let mut points = Vec::new();
         let mut pieces = Vec::with_capacity(raw.len());

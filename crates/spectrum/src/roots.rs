@@ -455,26 +455,9 @@ fn subdivide_edge(
     ))
 }
 
-/// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
-/// every α in `alpha`. `Ok` only if proven (none on the boundary); `Err(OnContour)` with the
-/// location if P may vanish on the boundary.
-pub fn count_in_rect(
-    f: &CharFn,
-    alpha: &RatInterval,
-    rect: &Rect,
-    opts: &CountOptions,
-) -> Result<CertifiedCount, CountError> {
-    let r = Rect::new(
-        rect.re_min.clone(),
-        rect.re_max.clone(),
-        rect.im_min.clone(),
-        rect.im_max.clone(),
-    )
-    .map_err(|e| CountError::Invalid(e.to_string()))?;
-    if alpha.lo > alpha.hi {
-        return Err(CountError::Invalid("alpha: LO > HI".into()));
-    }
-    let symmetric = opts.symmetry && r.is_conj_symmetric();
+/// The sides of `r` to subdivide, counterclockwise: all four, or with `symmetric` those of its
+/// upper half (the lower half is the mirror image).
+fn edge_jobs(r: &Rect, symmetric: bool) -> Vec<EdgeJob> {
     let zero = Rational::new();
     let lower = if symmetric {
         zero.clone()
@@ -508,6 +491,30 @@ pub fn count_in_rect(
         start: r.im_max.clone(),
         end: lower,
     });
+    jobs
+}
+
+/// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
+/// every α in `alpha`. `Ok` only if proven (none on the boundary); `Err(OnContour)` with the
+/// location if P may vanish on the boundary.
+pub fn count_in_rect(
+    f: &CharFn,
+    alpha: &RatInterval,
+    rect: &Rect,
+    opts: &CountOptions,
+) -> Result<CertifiedCount, CountError> {
+    let r = Rect::new(
+        rect.re_min.clone(),
+        rect.re_max.clone(),
+        rect.im_min.clone(),
+        rect.im_max.clone(),
+    )
+    .map_err(|e| CountError::Invalid(e.to_string()))?;
+    if alpha.lo > alpha.hi {
+        return Err(CountError::Invalid("alpha: LO > HI".into()));
+    }
+    let symmetric = opts.symmetry && r.is_conj_symmetric();
+    let jobs = edge_jobs(&r, symmetric);
     let alpha_iv = alpha_interval(alpha);
     let compiled = f.compile::<Interval>(53);
     let edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
