@@ -1,6 +1,6 @@
 //! The critical set of one component: every `(α, β)`, α > 0, β > 0, with `P(α, iβ) = 0`, each in a
 //! Krawczyk box, with a proof of completeness: a cover of `[0, B]` by β-pieces, each either holding
-//! one listed critical point or excluded by a recorded test (see [`PieceProof`]).
+//! one listed critical point or excluded by a recorded test (see [`PieceProof`](hopfcert_certificate::critical::PieceProof)).
 //!
 //! Route (affine dependence `P = Q + αR`): every critical point is a zero of
 //! `g(β) = Im(Q(iβ) conj R(iβ))` (see [`super::axis`]). The β-range is subdivided; each piece is

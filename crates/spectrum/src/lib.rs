@@ -2,9 +2,9 @@
 //!
 //! - [`axis`]: `P = Q + αR` and the real function `g(β) = Im(Q conj R)(iβ)` whose zeros carry
 //!   every critical point.
-//! - [`krawczyk`]: existence and uniqueness of a critical point in a box (2×2 real system).
+//! - [`krawczyk`](mod@krawczyk): existence and uniqueness of a critical point in a box (2×2 real system).
 //! - [`critical`]: the certified critical set of a component with its completeness cover.
-//! - [`crossing`]: sign of `Re dλ/dα` and the crossing number.
+//! - [`crossing`](mod@crossing): sign of `Re dλ/dα` and the crossing number.
 //! - [`refine`]: `--digits D` with the MPFR twin.
 //! - [`report`]: from a model component to certificate claims.
 //! - [`resonance`]: every mode k and component i with a root at i·k·β₀ at a critical point

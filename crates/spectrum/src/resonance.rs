@@ -18,7 +18,7 @@ use inari::Interval;
 use rug::Rational;
 
 use super::bounds::modulus_bound;
-use super::critical::Range;
+use super::critical::{CriticalError, Range};
 use super::report::{box_f64, certify_component, ComponentRun, Options};
 use hopfcert_certificate::critical::CriticalPointClaim;
 use hopfcert_charfn::RatInterval;
@@ -190,7 +190,7 @@ fn mode_status(
     model: &Model,
     comp: &hopfcert_model::Component,
     runs: &[ComponentRun],
-    fresh: &mut Option<Result<ComponentRun, String>>,
+    fresh: &mut Option<Result<ComponentRun, CriticalError>>,
     (alpha, beta): (Interval, Interval),
     k: u32,
 ) -> ModeStatus {
@@ -199,7 +199,7 @@ fn mode_status(
     let given = runs
         .iter()
         .find(|r| r.component == comp.name && r.set.complete_up_to >= need);
-    let run: Result<&ComponentRun, &String> = match given {
+    let run: Result<&ComponentRun, &CriticalError> = match given {
         Some(r) => Ok(r),
         None => {
             let ok = matches!(&fresh, Some(Ok(r)) if r.set.complete_up_to >= need);
@@ -208,9 +208,12 @@ fn mode_status(
                     digits: None,
                     crossing: true,
                 };
-                let run = certify_component(model, comp, Range::BetaMax(need * 1.25), &opts)
-                    .map_err(|e| e.to_string());
-                *fresh = Some(run);
+                *fresh = Some(certify_component(
+                    model,
+                    comp,
+                    Range::BetaMax(need * 1.25),
+                    &opts,
+                ));
             }
             // `fresh` was just set when it did not reach k·β
             match fresh.as_ref() {
