@@ -770,6 +770,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn one_decimal_grammar() {
+        let d = Decimal::parse("-1.25e+3").unwrap();
+        assert_eq!((d.exponent, d.exponent_digits, d.scale), (3, 1, 1));
+        assert_eq!(d.value(), Rational::from(-1250));
+        assert_eq!(Decimal::parse("5.").unwrap().value(), Rational::from(5));
+        for bad in [
+            "", "+", ".", "1e", "e5", "1e+", "--1", "1.2.3", " 1", "0x1", "1e5.0",
+        ] {
+            assert!(Decimal::parse(bad).is_none(), "{bad:?}");
+        }
+        // the scale is exponent − fraction digits, computed without overflow
+        assert!(Decimal::parse(".5e-9223372036854775808").is_none());
+        assert!(parse_decimal("1e100001").is_none());
+        assert_eq!(parse_decimal(" 1e100000 ").map(|q| q > 0), Some(true));
+    }
+
+    #[test]
     fn format_scaled_cases() {
         assert_eq!(format_scaled(&Integer::from(12345), 2), "123.45");
         assert_eq!(format_scaled(&Integer::from(-5), 3), "-0.005");
