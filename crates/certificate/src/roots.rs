@@ -4,7 +4,7 @@
 //! an open half-plane (one of sixteen, [`NORMALS`]) that contains the image of the piece under
 //! P(α, ·). The winding number is
 //! then an integer computed from the sequence of half-plane labels alone (see
-//! [`hopfcert_verify::roots`]); no floating-point sum enters the proof.
+//! `hopfcert_verify::roots`); no floating-point sum enters the proof.
 
 use serde::{Deserialize, Serialize};
 

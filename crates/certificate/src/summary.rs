@@ -15,6 +15,8 @@ use crate::degree::DegreeClaim;
 use crate::global::{CriticalAlpha, OrbitTypeVerdict, Window};
 
 /// The summary of a certificate: one shape per kind of command.
+// One summary per certificate: the size difference between the shapes does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Summary {

@@ -133,7 +133,6 @@ pub fn degree_claim_in(
     given: &[(String, u32, i64)],
     kappa: u32,
 ) -> Result<DegreeClaim, DegreeError> {
-    let sys = sys;
     let cp = crossings_of(model, sys, alpha, given)?;
     let omega = local_invariant(&sys.degrees, &cp)?;
     let reduced = reduced_invariant(&sys.degrees, &cp, kappa)?;
@@ -161,8 +160,8 @@ pub fn degree_claim_in(
             .collect(),
         kappa,
         invariant_known: omega.is_some(),
-        invariant: omega.as_ref().map(|w| records(&sys, w)).unwrap_or_default(),
-        reduced: records(&sys, &reduced),
+        invariant: omega.as_ref().map(|w| records(sys, w)).unwrap_or_default(),
+        reduced: records(sys, &reduced),
         resonance: None,
     })
 }
@@ -256,7 +255,7 @@ pub fn check_claim_in(
                 .map(move |(k, t)| (c.component.clone(), *k, *t))
         })
         .collect();
-    let cp = crossings_of(model, &sys, &claim.alpha, &given)?;
+    let cp = crossings_of(model, sys, &claim.alpha, &given)?;
     check_components(&cp, claim)?;
     let known = cp
         .components
@@ -272,11 +271,11 @@ pub fn check_claim_in(
         f
     };
     if known {
-        check_terms(&sys, &cp, &claim.invariant, &folds(&|_| true), true)?;
+        check_terms(sys, &cp, &claim.invariant, &folds(&|_| true), true)?;
     }
     let kappa = claim.kappa.max(1);
     check_terms(
-        &sys,
+        sys,
         &cp,
         &claim.reduced,
         &folds(&|k| k % kappa == 0 && (k / kappa) % 2 == 1),

@@ -49,10 +49,10 @@ impl Ctx<'_> {
             line_col: span.map(|s| line_col(self.text, s.start)),
         }
     }
-    fn err(&self, key: &str, node: Option<&Node>, message: impl Into<String>) -> ModelError {
+    fn err(&self, key: &str, node: Option<&Node>, message: impl fmt::Display) -> ModelError {
         ModelError::Invalid {
             at: self.at(key, node.and_then(|n| n.span.as_ref())),
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 
@@ -176,7 +176,8 @@ fn join(prefix: &str, k: &str) -> String {
     }
 }
 
-/// Parses and validates a model file.
+/// Parses and validates a model file: the document, its header (name, kind), each section,
+/// the components, and the checks that join them.
 pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     let cx = Ctx { text, origin };
     let root = tree::parse_document(text).map_err(|e| ModelError::Syntax {
@@ -191,7 +192,48 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     })?;
     let top = cx.table("", &root)?;
     cx.check_keys("", top, TOP_KEYS)?;
+    let (name, kind) = parse_header(&cx, top)?;
+    let params = parse_params(&cx, kind, top.get("parameters"))?;
+    let network = match top.get("network") {
+        Some(n) => Some(parse_network(&cx, n)?),
+        None => None,
+    };
+    let nonlinearity = parse_nonlinearity(&cx, top.get("nonlinearity"))?;
+    let history = parse_history(&cx, top.get("history"))?;
 
+    // Quasipolynomial terms, at the top level and per component.
+    let terms = match top.get("term") {
+        Some(t) if kind != Kind::Quasipolynomial => {
+            return Err(cx.err(
+                "term",
+                Some(t),
+                format!("[[term]] lists belong to kind = \"quasipolynomial\"; kind `{kind}` builds its terms from [parameters]"),
+            ))
+        }
+        Some(t) => parse_terms(&cx, "term", t, &params)?,
+        None => Vec::new(),
+    };
+    let (components, component_terms) =
+        parse_components(&cx, top, kind, &params, network.as_ref(), &terms)?;
+    let model = Model {
+        name,
+        kind,
+        params,
+        network,
+        components,
+        nonlinearity,
+        history,
+        source_toml: text.to_owned(),
+        origin: origin.to_owned(),
+        terms,
+        component_terms,
+    };
+    check_difference_operator(&cx, &model, top)?;
+    Ok(model)
+}
+
+/// The model's `name` and `kind` (both required).
+fn parse_header(cx: &Ctx, top: &BTreeMap<String, Node>) -> R<(String, Kind)> {
     let name = match top.get("name") {
         Some(n) => cx.string("name", n)?.to_owned(),
         None => {
@@ -223,28 +265,23 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
     if let Some(d) = top.get("description") {
         cx.string("description", d)?;
     }
+    Ok((name, kind))
+}
 
-    let params = parse_params(&cx, kind, top.get("parameters"))?;
-    let network = match top.get("network") {
-        Some(n) => Some(parse_network(&cx, n)?),
-        None => None,
-    };
-    let nonlinearity = parse_nonlinearity(&cx, top.get("nonlinearity"))?;
-    let history = parse_history(&cx, top.get("history"))?;
+/// The `[[component.term]]` lists by component name.
+type ComponentTerms = BTreeMap<String, Vec<TermSpec>>;
 
-    // Quasipolynomial terms, at the top level and per component.
-    let terms = match top.get("term") {
-        Some(t) if kind != Kind::Quasipolynomial => {
-            return Err(cx.err(
-                "term",
-                Some(t),
-                format!("[[term]] lists belong to kind = \"quasipolynomial\"; kind `{kind}` builds its terms from [parameters]"),
-            ))
-        }
-        Some(t) => parse_terms(&cx, "term", t, &params)?,
-        None => Vec::new(),
-    };
-
+/// The components: the listed `[[component]]`s (unique names, their own terms), else those
+/// derived from `[network]` (or the single `P` of a quasipolynomial); then every check that
+/// ties them to the terms and the network.
+fn parse_components(
+    cx: &Ctx,
+    top: &BTreeMap<String, Node>,
+    kind: Kind,
+    params: &Params,
+    network: Option<&Network>,
+    terms: &[TermSpec],
+) -> R<(Vec<Component>, ComponentTerms)> {
     let mut components = Vec::new();
     let mut component_terms = BTreeMap::new();
     let explicit = top.contains_key("component");
@@ -253,7 +290,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         let mut names = BTreeSet::new();
         for (i, node) in arr.iter().enumerate() {
             let key = format!("component[{}]", i + 1);
-            let (c, own_terms) = parse_component(&cx, &key, node, kind, &params)?;
+            let (c, own_terms) = parse_component(cx, &key, node, kind, params)?;
             if !names.insert(c.name.clone()) {
                 return Err(cx.err(
                     &format!("{key}.name"),
@@ -268,24 +305,7 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
         }
     }
     if components.is_empty() {
-        if let Some(net) = &network {
-            components =
-                derive_components(net).map_err(|e| with_origin(e, &cx, top.get("network")))?;
-        } else if kind == Kind::Quasipolynomial {
-            components.push(Component {
-                name: "P".into(),
-                mu: RatInterval::point(Rational::new()),
-                dim: 1,
-                multiplicity: 1,
-            });
-        } else {
-            return Err(cx.err(
-                "component",
-                None,
-                "the model has neither a [network] nor [[component]]s: list its components \
-                 (name, mu, dim, multiplicity) as [[component]] tables",
-            ));
-        }
+        components = implicit_components(cx, top, kind, network)?;
     }
     if kind == Kind::Quasipolynomial {
         for c in &components {
@@ -301,31 +321,43 @@ pub(super) fn parse_model(text: &str, origin: &str) -> R<Model> {
             }
         }
     }
-    if let (Some(net), true) = (&network, explicit) {
-        check_components_against_network(&cx, net, &components, top)?;
+    if let (Some(net), true) = (network, explicit) {
+        check_components_against_network(cx, net, &components, top)?;
         // Listed and derived components must agree (once the group stage derives them).
         match derive_components(net) {
-            Ok(derived) => check_agreement(&cx, &components, &derived, top)?,
+            Ok(derived) => check_agreement(cx, &components, &derived, top)?,
             Err(ModelError::Unsupported { .. }) => {}
-            Err(e) => return Err(with_origin(e, &cx, top.get("network"))),
+            Err(e) => return Err(with_origin(e, cx, top.get("network"))),
         }
     }
+    Ok((components, component_terms))
+}
 
-    let model = Model {
-        name,
-        kind,
-        params,
-        network,
-        components,
-        nonlinearity,
-        history,
-        source_toml: text.to_owned(),
-        origin: origin.to_owned(),
-        terms,
-        component_terms,
-    };
-    check_difference_operator(&cx, &model, top)?;
-    Ok(model)
+/// The components when none is listed: derived from `[network]`, or the single component `P`
+/// of a quasipolynomial.
+fn implicit_components(
+    cx: &Ctx,
+    top: &BTreeMap<String, Node>,
+    kind: Kind,
+    network: Option<&Network>,
+) -> R<Vec<Component>> {
+    if let Some(net) = network {
+        derive_components(net).map_err(|e| with_origin(e, cx, top.get("network")))
+    } else if kind == Kind::Quasipolynomial {
+        Ok(vec![Component {
+            name: "P".into(),
+            mu: RatInterval::point(Rational::new()),
+            dim: 1,
+            multiplicity: 1,
+        }])
+    } else {
+        Err(cx.err(
+            "component",
+            None,
+            "the model has neither a [network] nor [[component]]s: list its components \
+             (name, mu, dim, multiplicity) as [[component]] tables",
+        ))
+    }
 }
 
 fn with_origin(e: ModelError, cx: &Ctx, node: Option<&Node>) -> ModelError {
@@ -398,6 +430,13 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
             ));
         }
     }
+    check_param_ranges(cx, kind, &params, t)?;
+    Ok(params)
+}
+
+/// The kind's range conditions on its parameters: delays ≥ 0, memory windows > 0, and for the
+/// neutral kind a stable difference operator (|gamma| < 1).
+fn check_param_ranges(cx: &Ctx, kind: Kind, params: &Params, t: &BTreeMap<String, Node>) -> R<()> {
     let at = |k: &str| t.get(k);
     let nonneg = |k: &str, what: &str| -> R<()> {
         if let Some(v) = params.get(k) {
@@ -451,7 +490,7 @@ fn parse_params(cx: &Ctx, kind: Kind, node: Option<&Node>) -> R<Params> {
         }
         Kind::Quasipolynomial => {}
     }
-    Ok(params)
+    Ok(())
 }
 
 fn is_identifier(s: &str) -> bool {
@@ -482,6 +521,48 @@ fn parse_network(cx: &Ctx, node: &Node) -> R<Network> {
         }
     }
 
+    let coupling = parse_coupling(cx, node, t, n)?;
+    // Gamma_0-equivariance: C[g(i)][g(k)] = C[i][k].
+    if let Some(sym) = t.get("symmetry") {
+        let gen_nodes = cx.array("network.symmetry", sym)?;
+        for (j, g) in generators.iter().enumerate() {
+            for i in 0..n {
+                for k in 0..n {
+                    if coupling[g[i]][g[k]] != coupling[i][k] {
+                        return Err(cx.err(
+                            &format!("network.symmetry[{}]", j + 1),
+                            gen_nodes.get(j),
+                            format!(
+                                "the coupling is not invariant under {}: C[{}][{}] = {} but C[{}][{}] = {} \
+                                 (a symmetry must satisfy C[g(i)][g(k)] = C[i][k]; indices from 1)",
+                                format_cycles(g),
+                                i + 1,
+                                k + 1,
+                                exact_string(&coupling[i][k]),
+                                g[i] + 1,
+                                g[k] + 1,
+                                exact_string(&coupling[g[i]][g[k]])
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    Ok(Network {
+        agents: n,
+        generators,
+        coupling,
+    })
+}
+
+/// `network.coupling`: an n × n matrix of exact numbers.
+fn parse_coupling(
+    cx: &Ctx,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    n: usize,
+) -> R<Vec<Vec<Rational>>> {
     let c_node = t.get("coupling").ok_or_else(|| {
         cx.err(
             "network.coupling",
@@ -521,38 +602,7 @@ fn parse_network(cx: &Ctx, node: &Node) -> R<Network> {
         }
         coupling.push(r);
     }
-    // Gamma_0-equivariance: C[g(i)][g(k)] = C[i][k].
-    if let Some(sym) = t.get("symmetry") {
-        let gen_nodes = cx.array("network.symmetry", sym)?;
-        for (j, g) in generators.iter().enumerate() {
-            for i in 0..n {
-                for k in 0..n {
-                    if coupling[g[i]][g[k]] != coupling[i][k] {
-                        return Err(cx.err(
-                            &format!("network.symmetry[{}]", j + 1),
-                            gen_nodes.get(j),
-                            format!(
-                                "the coupling is not invariant under {}: C[{}][{}] = {} but C[{}][{}] = {} \
-                                 (a symmetry must satisfy C[g(i)][g(k)] = C[i][k]; indices from 1)",
-                                format_cycles(g),
-                                i + 1,
-                                k + 1,
-                                exact_string(&coupling[i][k]),
-                                g[i] + 1,
-                                g[k] + 1,
-                                exact_string(&coupling[g[i]][g[k]])
-                            ),
-                        ));
-                    }
-                }
-            }
-        }
-    }
-    Ok(Network {
-        agents: n,
-        generators,
-        coupling,
-    })
+    Ok(coupling)
 }
 
 fn parse_nonlinearity(cx: &Ctx, node: Option<&Node>) -> R<Nonlinearity> {
@@ -740,6 +790,46 @@ fn coeff_entry(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<CoeffSpec
 fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> {
     let t = cx.table(key, node)?;
     cx.check_keys(key, t, TERM_KEYS)?;
+    let coeff = term_coeff(cx, key, node, t, params)?;
+    let power = match t.get("power") {
+        Some(p) => cx.integer(&join(key, "power"), p, 0, MAX_POWER)? as u32,
+        None => 0,
+    };
+    let tkey = join(key, "tau");
+    let tau = match t.get("tau") {
+        Some(tn) => Some(match &tn.value {
+            Value::Str(s) if reference(s).is_some() => {
+                let (neg, name) = reference(s).unwrap_or((false, ""));
+                if matches!(name, "mu" | "a_j") {
+                    return Err(cx.err(
+                        &tkey,
+                        Some(tn),
+                        "a delay must be a number or a parameter, not `mu`/`a_j`",
+                    ));
+                }
+                param_ref(cx, &tkey, tn, params, neg, name)?
+            }
+            _ => cx.exact(&tkey, tn)?,
+        }),
+        None => None,
+    };
+    let kernel = term_kernel(cx, key, node, t, tau)?;
+    Ok(TermSpec {
+        coeff,
+        power,
+        kernel,
+    })
+}
+
+/// A term's `coeff`: one number (or parameter reference), or the list `[c0, c1, ...]` of
+/// c0 + c1·α + ….
+fn term_coeff(
+    cx: &Ctx,
+    key: &str,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    params: &Params,
+) -> R<Vec<CoeffSpec>> {
     let ckey = join(key, "coeff");
     let cnode = t.get("coeff").ok_or_else(|| {
         cx.err(
@@ -765,28 +855,19 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
         }
         _ => vec![coeff_entry(cx, &ckey, cnode, params)?],
     };
-    let power = match t.get("power") {
-        Some(p) => cx.integer(&join(key, "power"), p, 0, MAX_POWER)? as u32,
-        None => 0,
-    };
+    Ok(coeff)
+}
+
+/// A term's kernel from `kernel` and the (already read) delay `tau`: "one" without a delay,
+/// "exp" with a delay ≥ 0, "phi" with a window > 0 ("exp" when only `tau` is given).
+fn term_kernel(
+    cx: &Ctx,
+    key: &str,
+    node: &Node,
+    t: &BTreeMap<String, Node>,
+    tau: Option<Rational>,
+) -> R<Kernel> {
     let tkey = join(key, "tau");
-    let tau = match t.get("tau") {
-        Some(tn) => Some(match &tn.value {
-            Value::Str(s) if reference(s).is_some() => {
-                let (neg, name) = reference(s).unwrap_or((false, ""));
-                if matches!(name, "mu" | "a_j") {
-                    return Err(cx.err(
-                        &tkey,
-                        Some(tn),
-                        "a delay must be a number or a parameter, not `mu`/`a_j`",
-                    ));
-                }
-                param_ref(cx, &tkey, tn, params, neg, name)?
-            }
-            _ => cx.exact(&tkey, tn)?,
-        }),
-        None => None,
-    };
     let kernel_name = match t.get("kernel") {
         Some(k) => cx.string(&join(key, "kernel"), k)?.to_owned(),
         None if tau.is_some() => "exp".into(),
@@ -829,11 +910,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
             ))
         }
     };
-    Ok(TermSpec {
-        coeff,
-        power,
-        kernel,
-    })
+    Ok(kernel)
 }
 
 fn check_components_against_network(

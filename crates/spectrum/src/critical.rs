@@ -1,6 +1,6 @@
 //! The critical set of one component: every `(α, β)`, α > 0, β > 0, with `P(α, iβ) = 0`, each in a
 //! Krawczyk box, with a proof of completeness: a cover of `[0, B]` by β-pieces, each either holding
-//! one listed critical point or excluded by a recorded test (see [`PieceProof`]).
+//! one listed critical point or excluded by a recorded test (see [`PieceProof`](hopfcert_certificate::critical::PieceProof)).
 //!
 //! Route (affine dependence `P = Q + αR`): every critical point is a zero of
 //! `g(β) = Im(Q(iβ) conj R(iβ))` (see [`super::axis`]). The β-range is subdivided; each piece is
@@ -70,9 +70,30 @@ pub enum CriticalError {
     #[error("not certified: no α-dependence (R = 0), the critical set is not a discrete set")]
     NoAlpha,
     #[error("not certified: could not decide the piece β ∈ [{lo}, {hi}]: {reason}")]
-    Undecided { lo: f64, hi: f64, reason: String },
+    Undecided {
+        lo: f64,
+        hi: f64,
+        reason: UndecidedPiece,
+    },
     #[error("bad request: {0}")]
     BadRequest(String),
+}
+
+/// Why one piece of the cover could not be decided.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum UndecidedPiece {
+    #[error(
+        "the zero of g at β ≈ {beta0} has α ≈ 0 (a root on the imaginary axis at α = 0?); undecided"
+    )]
+    AlphaNearZero { beta0: f64 },
+    #[error(
+        "no test succeeded down to the double-precision piece-width floor (≈ 1e-13·β): a multiple or tangential zero of g, or R and Q vanishing together"
+    )]
+    MinimalWidth,
+    #[error(
+        "g changes sign on the piece, but no Krawczyk box for its zero could be proven in double precision down to the piece-width floor {floor:.1e} (≈ 1e-13·β)"
+    )]
+    UnboxedSignChange { floor: f64 },
 }
 
 /// The largest cover a request may ask for (in initial pieces).
@@ -143,7 +164,7 @@ impl Search {
     }
 
     /// Tests one piece; `Ok(None)` means: subdivide.
-    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, String> {
+    fn test_piece(&self, a: f64, b: f64) -> Result<TestOutcome, UndecidedPiece> {
         let bi = Interval::from_f64_bounds(a, b, 53);
         let m = 0.5 * (a + b);
         let mi = Interval::from_f64(m, 53);
@@ -204,17 +225,14 @@ impl Search {
                 let (u, v) = (gav.mid(), gbv.mid());
                 let start = a - u * (b - a) / (v - u);
                 let beta0 = self.g_root_f64(a, b, x, start);
-                match self.krawczyk_box(beta0, bi)? {
+                match self.krawczyk_box(beta0, bi) {
                     Some(bx) => {
                         if bx.alpha.inf() > 0.0 && bx.beta.inf() > 0.0 {
                             Ok(Some((Proof::Critical(0), Some(bx))))
                         } else if bx.alpha.sup() < 0.0 {
                             Ok(Some((Proof::NegativeAlphaZero(bx.clone()), None)))
                         } else {
-                            Err(format!(
-                                "the zero of g at β ≈ {beta0} has α ≈ 0 (a root on the imaginary \
-                                 axis at α = 0?); undecided"
-                            ))
+                            Err(UndecidedPiece::AlphaNearZero { beta0 })
                         }
                     }
                     None => Ok(None),
@@ -288,11 +306,11 @@ impl Search {
     }
 
     /// A Krawczyk box around the zero of P near `(α(β0), β0)`, with β well inside `piece`.
-    fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Result<Option<Box2<Interval>>, String> {
+    fn krawczyk_box(&self, beta0: f64, piece: Interval) -> Option<Box2<Interval>> {
         let j = self.jet(Interval::from_f64(beta0, 53));
         let alpha0 = j.alpha().mid();
         if !alpha0.is_finite() {
-            return Ok(None);
+            return None;
         }
         let (a, b) = (alpha0, beta0);
         // keep a few ulps between the box and the piece's ends (the record rounds outward)
@@ -303,7 +321,7 @@ impl Search {
                 hi = -next_up(-hi);
             }
             if lo >= hi {
-                return Ok(None);
+                return None;
             }
             Interval::from_f64_bounds(lo, hi, 53)
         };
@@ -325,10 +343,10 @@ impl Search {
                 break;
             }
             if self.krawczyk_fast(&x) {
-                return Ok(Some(x));
+                return Some(x);
             }
         }
-        Ok(None)
+        None
     }
 
     /// The Krawczyk test for `F = (Re, Im)(Q + αR)(iβ)` with the fast axis evaluation, required
@@ -438,16 +456,10 @@ impl Search {
                             RealScalar::sign(&self.g_point(b)),
                         );
                         let reason = match (ga, gb) {
-                            (Some(x), Some(y)) if x == -y => format!(
-                                "g changes sign on the piece, but no Krawczyk box for its zero \
-                                 could be proven in double precision down to the piece-width \
-                                 floor {:.1e} (≈ 1e-13·β)",
-                                1e-13 * b.abs().max(1.0)
-                            ),
-                            _ => "no test succeeded down to the double-precision piece-width \
-                                  floor (≈ 1e-13·β): a multiple or tangential zero of g, or R \
-                                  and Q vanishing together"
-                                .into(),
+                            (Some(x), Some(y)) if x == -y => UndecidedPiece::UnboxedSignChange {
+                                floor: 1e-13 * b.abs().max(1.0),
+                            },
+                            _ => UndecidedPiece::MinimalWidth,
                         };
                         return Err(CriticalError::Undecided {
                             lo: a,
@@ -487,75 +499,83 @@ impl Search {
         Ok(parts?.into_iter().flatten().collect())
     }
 
+    /// The cover of `(0, bmax]` (a request of at most [`MAX_PIECES`] initial pieces).
+    fn cover_to(&self, bmax: f64, chunk: f64) -> Result<Vec<PieceResult>, CriticalError> {
+        if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
+            return Err(CriticalError::BadRequest(format!(
+                "--beta-max must be a positive number, got {bmax}"
+            )));
+        }
+        if bmax / self.h0 > MAX_PIECES {
+            return Err(CriticalError::BadRequest(format!(
+                "--beta-max {bmax} is too large for this model: the cover would need more \
+                 than {MAX_PIECES:e} pieces of width {}",
+                self.h0
+            )));
+        }
+        self.cover_parallel(0.0, bmax, chunk)
+    }
+
+    /// The cover from 0 up to the `n`-th critical point (or to `cap`, whichever comes first),
+    /// grown in batches sized by the density of points found so far.
+    fn cover_count(
+        &self,
+        n: usize,
+        cap: f64,
+        chunk: f64,
+    ) -> Result<Vec<PieceResult>, CriticalError> {
+        if cap.is_nan() || cap <= 0.0 {
+            return Err(CriticalError::BadRequest(format!(
+                "β bound {cap} must be positive"
+            )));
+        }
+        if n == 0 {
+            return Err(CriticalError::BadRequest(
+                "--count must be at least 1".into(),
+            ));
+        }
+        let mut all = Vec::new();
+        let mut found = 0usize;
+        let mut lo = 0.0;
+        let mut batch = chunk * 4.0;
+        while found < n && lo < cap {
+            let hi = (lo + batch).min(cap);
+            let part = self.cover_parallel(lo, hi, chunk)?;
+            found += part.iter().filter(|(_, b)| b.is_some()).count();
+            all.extend(part);
+            // grow the batch towards the expected remaining range
+            let density = found as f64 / hi;
+            let want = if density > 0.0 {
+                (n.saturating_sub(found)) as f64 / density * 1.1
+            } else {
+                batch * 2.0
+            };
+            batch = want.clamp(chunk, batch * 8.0).max(chunk);
+            lo = hi;
+        }
+        // keep the pieces up to the n-th critical point
+        let mut cut = all.len();
+        let mut k = 0;
+        for (i, (_, b)) in all.iter().enumerate() {
+            if b.is_some() {
+                k += 1;
+                if k == n {
+                    cut = i + 1;
+                    break;
+                }
+            }
+        }
+        all.truncate(cut);
+        Ok(all)
+    }
+
     /// The certified critical set in `range`.
     pub fn run(&self, range: Range) -> Result<CriticalSet, CriticalError> {
         let chunk = self.h0 * 32.0;
         let raw = match range {
-            Range::BetaMax(bmax) => {
-                if bmax.is_nan() || bmax <= 0.0 || !bmax.is_finite() {
-                    return Err(CriticalError::BadRequest(format!(
-                        "--beta-max must be a positive number, got {bmax}"
-                    )));
-                }
-                if bmax / self.h0 > MAX_PIECES {
-                    return Err(CriticalError::BadRequest(format!(
-                        "--beta-max {bmax} is too large for this model: the cover would need more \
-                         than {MAX_PIECES:e} pieces of width {}",
-                        self.h0
-                    )));
-                }
-                self.cover_parallel(0.0, bmax, chunk)?
-            }
-            Range::Count(_) | Range::CountWithin(..) => {
-                let (n, cap) = match range {
-                    Range::CountWithin(n, b) => (n, b.min(self.beta_cap)),
-                    Range::Count(n) => (n, self.beta_cap),
-                    Range::BetaMax(_) => unreachable!(),
-                };
-                if cap.is_nan() || cap <= 0.0 {
-                    return Err(CriticalError::BadRequest(format!(
-                        "β bound {cap} must be positive"
-                    )));
-                }
-                if n == 0 {
-                    return Err(CriticalError::BadRequest(
-                        "--count must be at least 1".into(),
-                    ));
-                }
-                let mut all = Vec::new();
-                let mut found = 0usize;
-                let mut lo = 0.0;
-                let mut batch = chunk * 4.0;
-                while found < n && lo < cap {
-                    let hi = (lo + batch).min(cap);
-                    let part = self.cover_parallel(lo, hi, chunk)?;
-                    found += part.iter().filter(|(_, b)| b.is_some()).count();
-                    all.extend(part);
-                    // grow the batch towards the expected remaining range
-                    let density = found as f64 / hi;
-                    let want = if density > 0.0 {
-                        (n.saturating_sub(found)) as f64 / density * 1.1
-                    } else {
-                        batch * 2.0
-                    };
-                    batch = want.clamp(chunk, batch * 8.0).max(chunk);
-                    lo = hi;
-                }
-                // keep the pieces up to the n-th critical point
-                let mut cut = all.len();
-                let mut k = 0;
-                for (i, (_, b)) in all.iter().enumerate() {
-                    if b.is_some() {
-                        k += 1;
-                        if k == n {
-                            cut = i + 1;
-                            break;
-                        }
-                    }
-                }
-                all.truncate(cut);
-                all
-            }
+            Range::BetaMax(bmax) => self.cover_to(bmax, chunk)?,
+            Range::Count(n) => self.cover_count(n, self.beta_cap, chunk)?,
+            Range::CountWithin(n, b) => self.cover_count(n, b.min(self.beta_cap), chunk)?,
         };
         let mut points = Vec::new();
         let mut pieces = Vec::with_capacity(raw.len());

@@ -6,7 +6,7 @@
 
 use super::krawczyk::Box2;
 use hopfcert_charfn::CharFn;
-use hopfcert_interval::{ComplexScalar, RealScalar};
+use hopfcert_interval::{RealScalar, RigorousComplex};
 use rug::ops::Pow;
 
 /// A certified crossing.
@@ -33,7 +33,7 @@ pub enum CrossingError {
 
 /// Encloses `dλ/dα = −P_α/P_λ` on the box (real and imaginary parts); `Err` if `P_λ` may
 /// vanish there.
-pub fn dlambda_dalpha<C: ComplexScalar>(
+pub fn dlambda_dalpha<C: RigorousComplex>(
     p: &CharFn,
     bx: &Box2<C::Real>,
 ) -> Result<(C::Real, C::Real), CrossingError> {
@@ -67,7 +67,7 @@ pub fn dlambda_dalpha_fast(
 /// The crossing at a critical point in `bx` (the box must hold it; see
 /// [`super::krawczyk::krawczyk`]): certified sign of `Re dλ/dα` and `t = −sign·m_j`, or the
 /// reason it could not be decided (never a guess).
-pub fn crossing<C: ComplexScalar>(
+pub fn crossing<C: RigorousComplex>(
     p: &CharFn,
     bx: &Box2<C::Real>,
     multiplicity: usize,
@@ -80,6 +80,19 @@ pub fn crossing<C: ComplexScalar>(
         sign,
         crossing_number: -(sign as i64) * multiplicity as i64,
     })
+}
+
+/// Why the root-count cross-check of a crossing was not made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CrosscheckError {
+    #[error("dλ/dα vanishes")]
+    Vanishes,
+    #[error(transparent)]
+    Crossing(#[from] CrossingError),
+    #[error(transparent)]
+    Rect(#[from] super::roots::RectError),
+    #[error(transparent)]
+    Count(#[from] super::roots::CountError),
 }
 
 /// The root-count cross-check of a crossing at a critical point in `bx` with
@@ -96,7 +109,7 @@ pub fn root_count_crosscheck(
         hopfcert_certificate::critical::RootCountCheck,
         Vec<hopfcert_certificate::roots::RootCountClaim>,
     ),
-    String,
+    CrosscheckError,
 > {
     use super::roots::{count_in_rect, CountOptions, Rect};
     use hopfcert_charfn::RatInterval;
@@ -120,7 +133,7 @@ pub fn root_count_crosscheck(
     let bc = snap(beta, &pow10(ke - 3));
     let mag = (dl.0 * dl.0 + dl.1 * dl.1).sqrt();
     if mag.is_nan() || mag <= 0.0 || !mag.is_finite() {
-        return Err("dλ/dα vanishes".into());
+        return Err(CrosscheckError::Vanishes);
     }
     let kd = (eps.to_f64() / (100.0 * mag)).log10().floor() as i32;
     let delta = pow10(kd);
@@ -138,9 +151,7 @@ pub fn root_count_crosscheck(
         parallel: false,
         ..CountOptions::default()
     };
-    let count = |a: &Rational| {
-        count_in_rect(p, &RatInterval::point(a.clone()), &rect, &opts).map_err(|e| e.to_string())
-    };
+    let count = |a: &Rational| count_in_rect(p, &RatInterval::point(a.clone()), &rect, &opts);
     let cm = count(&am)?;
     let cp = count(&ap)?;
     let check = hopfcert_certificate::critical::RootCountCheck {

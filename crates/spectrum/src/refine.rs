@@ -7,7 +7,7 @@ use super::krawczyk::{krawczyk, newton_step, Box2};
 use hopfcert_certificate::critical::DecInterval;
 use hopfcert_certificate::{dec_pair, parse_dec};
 use hopfcert_charfn::CharFn;
-use hopfcert_interval::{bits_for_digits, ComplexScalar, RealScalar};
+use hopfcert_interval::{bits_for_digits, RealScalar, RigorousComplex};
 
 /// The working precision (bits) used for `--digits D`: `bits_for_digits(D)` plus 32 more guard bits.
 pub fn precision_for_digits(digits: u32) -> u32 {
@@ -25,9 +25,21 @@ pub fn record<R: RealScalar>(
     x: &R,
     sig: Option<u32>,
     prec: u32,
-) -> Result<(R, DecInterval), String> {
+) -> Result<(R, DecInterval), PolishError> {
     let s = dec_pair(x, sig);
-    Ok((parse_dec::<R>(&s, prec)?, s))
+    Ok((parse_dec::<R>(&s, prec).map_err(PolishError::Record)?, s))
+}
+
+/// Why a box was not polished to the requested digits.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PolishError {
+    /// The written record does not read back (the certificate reader's message).
+    #[error("{0}")]
+    Record(String),
+    #[error("the Jacobian is singular")]
+    Singular,
+    #[error("could not certify the box to {digits} digits at {prec} bits (Krawczyk failed)")]
+    NotCertified { digits: u32, prec: u32 },
 }
 
 /// A box as recorded: the sets and their decimal strings.
@@ -41,17 +53,17 @@ pub struct Recorded<R> {
 /// A box inside `start` (which must hold exactly one zero, e.g. a Krawczyk box), proven by
 /// Krawczyk at `precision_for_digits(digits)` bits to hold that zero, with both α and β certified
 /// to `digits` significant digits, as recorded (decimal endpoints). `Err` says why not.
-pub fn polish<C: ComplexScalar>(
+pub fn polish<C: RigorousComplex>(
     p: &CharFn,
     start: &Box2<Interval>,
     digits: u32,
-) -> Result<Recorded<C::Real>, String> {
+) -> Result<Recorded<C::Real>, PolishError> {
     let prec = precision_for_digits(digits);
     let mut a = C::Real::from_f64(start.alpha.mid(), prec);
     let mut b = C::Real::from_f64(start.beta.mid(), prec);
     let tol = 10f64.powi(-(digits as i32) - 12);
     for _ in 0..30 {
-        let (na, nb) = newton_step::<C>(p, &a, &b).ok_or("the Jacobian is singular")?;
+        let (na, nb) = newton_step::<C>(p, &a, &b).ok_or(PolishError::Singular)?;
         let da = (na.clone() - a.clone()).mag_f64();
         let db = (nb.clone() - b.clone()).mag_f64();
         a = na;
@@ -89,7 +101,5 @@ pub fn polish<C: ComplexScalar>(
             });
         }
     }
-    Err(format!(
-        "could not certify the box to {digits} digits at {prec} bits (Krawczyk failed)"
-    ))
+    Err(PolishError::NotCertified { digits, prec })
 }

@@ -13,6 +13,8 @@
 //! Piece endpoints are dyadic fractions of each side, `start + (end − start)·k/2^max_depth`,
 //! exact rationals; the corners are the exact rationals the caller gave.
 
+use hopfcert_interval::consts::HALF;
+use hopfcert_interval::point;
 use inari::Interval;
 use rayon::prelude::*;
 use rug::Rational;
@@ -36,6 +38,27 @@ pub struct Rect {
     pub im_max: Rational,
 }
 
+/// Why a rectangle was refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RectError {
+    #[error("empty rectangle: RE_MIN = {} is not below RE_MAX = {}", exact_string(.0), exact_string(.1))]
+    EmptyRe(Rational, Rational),
+    #[error("empty rectangle: IM_MIN = {} is not below IM_MAX = {}", exact_string(.0), exact_string(.1))]
+    EmptyIm(Rational, Rational),
+    #[error("--rect `{text}`: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, got {count}")]
+    FieldCount { text: String, count: usize },
+    #[error("--rect {field}: {reason}")]
+    Field {
+        field: &'static str,
+        reason: hopfcert_model::number::NumberError,
+    },
+    #[error("--rect `{text}`: {reason}")]
+    Empty {
+        text: String,
+        reason: Box<RectError>,
+    },
+}
+
 impl Rect {
     /// The rectangle with these corners; an error unless `re_min < re_max` and `im_min < im_max`.
     pub fn new(
@@ -43,20 +66,12 @@ impl Rect {
         re_max: Rational,
         im_min: Rational,
         im_max: Rational,
-    ) -> Result<Rect, String> {
+    ) -> Result<Rect, RectError> {
         if re_min >= re_max {
-            return Err(format!(
-                "empty rectangle: RE_MIN = {} is not below RE_MAX = {}",
-                exact_string(&re_min),
-                exact_string(&re_max)
-            ));
+            return Err(RectError::EmptyRe(re_min, re_max));
         }
         if im_min >= im_max {
-            return Err(format!(
-                "empty rectangle: IM_MIN = {} is not below IM_MAX = {}",
-                exact_string(&im_min),
-                exact_string(&im_max)
-            ));
+            return Err(RectError::EmptyIm(im_min, im_max));
         }
         Ok(Rect {
             re_min,
@@ -67,27 +82,23 @@ impl Rect {
     }
 
     /// Parses `RE_MIN,RE_MAX,IM_MIN,IM_MAX` (four exact decimals or rationals).
-    pub fn parse(text: &str) -> Result<Rect, String> {
+    pub fn parse(text: &str) -> Result<Rect, RectError> {
         let fields: Vec<&str> = text.split(',').collect();
-        if fields.len() != 4 {
-            return Err(format!(
-                "--rect `{text}`: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, got {}",
-                fields.len()
-            ));
-        }
-        let names = ["RE_MIN", "RE_MAX", "IM_MIN", "IM_MAX"];
-        let mut v = Vec::with_capacity(4);
-        for (f, n) in fields.iter().zip(names) {
-            v.push(parse_exact(f).map_err(|e| format!("--rect {n}: {e}"))?);
-        }
-        let mut it = v.into_iter();
-        let (a, b, c, d) = (
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-            it.next().unwrap_or_default(),
-        );
-        Rect::new(a, b, c, d).map_err(|e| format!("--rect `{text}`: {e}"))
+        let Ok::<[&str; 4], _>([a, b, c, d]) = fields.as_slice().try_into() else {
+            return Err(RectError::FieldCount {
+                text: text.to_owned(),
+                count: fields.len(),
+            });
+        };
+        let read = |f: &str, field: &'static str| {
+            parse_exact(f).map_err(|reason| RectError::Field { field, reason })
+        };
+        let (a, b) = (read(a, "RE_MIN")?, read(b, "RE_MAX")?);
+        let (c, d) = (read(c, "IM_MIN")?, read(d, "IM_MAX")?);
+        Rect::new(a, b, c, d).map_err(|e| RectError::Empty {
+            text: text.to_owned(),
+            reason: Box::new(e),
+        })
     }
 
     /// `true` if the rectangle is symmetric about the real axis (`im_min = −im_max`).
@@ -283,9 +294,9 @@ impl Positions {
             // u = k/2^62 is a double exactly (k has at most max_depth + 1 significant bits).
             let u = k as f64 / (1u64 << POS_BITS) as f64;
             if (u * (1u64 << POS_BITS) as f64) as u64 == k {
-                let ai = Interval::try_from((a, a)).expect("finite");
-                let bi = Interval::try_from((b, b)).expect("finite");
-                let ui = Interval::try_from((u, u)).expect("finite");
+                let ai = point(a);
+                let bi = point(b);
+                let ui = point(u);
                 let t = ai + (bi - ai) * ui;
                 if t.inf() == t.sup() {
                     // A point interval is exact: it is the checker's interval of the exact rational.
@@ -306,7 +317,7 @@ const PREDICT: f64 = 0.8;
 fn step_scale(img: &PieceImage) -> Option<f64> {
     let l = Label::new(img.nearest_label()?)?;
     let u = l.normal();
-    let half = Interval::try_from((0.5, 0.5)).expect("0.5");
+    let half = HALF;
     let v = along(u, &img.v_m).mid();
     let a = along_product(u, &img.d_m, &img.s).mag();
     let b = along_product(u, &img.dd_b.scale(&half), &img.s2).mag();
@@ -444,26 +455,9 @@ fn subdivide_edge(
     ))
 }
 
-/// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
-/// every α in `alpha`. `Ok` only if proven (none on the boundary); `Err(OnContour)` with the
-/// location if P may vanish on the boundary.
-pub fn count_in_rect(
-    f: &CharFn,
-    alpha: &RatInterval,
-    rect: &Rect,
-    opts: &CountOptions,
-) -> Result<CertifiedCount, CountError> {
-    let r = Rect::new(
-        rect.re_min.clone(),
-        rect.re_max.clone(),
-        rect.im_min.clone(),
-        rect.im_max.clone(),
-    )
-    .map_err(CountError::Invalid)?;
-    if alpha.lo > alpha.hi {
-        return Err(CountError::Invalid("alpha: LO > HI".into()));
-    }
-    let symmetric = opts.symmetry && r.is_conj_symmetric();
+/// The sides of `r` to subdivide, counterclockwise: all four, or with `symmetric` those of its
+/// upper half (the lower half is the mirror image).
+fn edge_jobs(r: &Rect, symmetric: bool) -> Vec<EdgeJob> {
     let zero = Rational::new();
     let lower = if symmetric {
         zero.clone()
@@ -497,6 +491,30 @@ pub fn count_in_rect(
         start: r.im_max.clone(),
         end: lower,
     });
+    jobs
+}
+
+/// Counts the roots, with multiplicity, of P(α, ·) = `f` in the closed rectangle `rect`, valid for
+/// every α in `alpha`. `Ok` only if proven (none on the boundary); `Err(OnContour)` with the
+/// location if P may vanish on the boundary.
+pub fn count_in_rect(
+    f: &CharFn,
+    alpha: &RatInterval,
+    rect: &Rect,
+    opts: &CountOptions,
+) -> Result<CertifiedCount, CountError> {
+    let r = Rect::new(
+        rect.re_min.clone(),
+        rect.re_max.clone(),
+        rect.im_min.clone(),
+        rect.im_max.clone(),
+    )
+    .map_err(|e| CountError::Invalid(e.to_string()))?;
+    if alpha.lo > alpha.hi {
+        return Err(CountError::Invalid("alpha: LO > HI".into()));
+    }
+    let symmetric = opts.symmetry && r.is_conj_symmetric();
+    let jobs = edge_jobs(&r, symmetric);
     let alpha_iv = alpha_interval(alpha);
     let compiled = f.compile::<Interval>(53);
     let edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
@@ -519,7 +537,7 @@ pub fn count_in_rect(
         let mirror: Vec<Label> = seq.iter().rev().map(|l| l.conj()).collect();
         seq.extend(mirror);
     }
-    let steps = winding_steps(&seq).map_err(CountError::Invalid)?;
+    let steps = winding_steps(&seq).map_err(|e| CountError::Invalid(e.to_string()))?;
     let count = u64::try_from(steps / i64::from(Label::N))
         .map_err(|_| CountError::Invalid("negative winding number (inconsistent)".into()))?;
     Ok(CertifiedCount {
