@@ -17,7 +17,13 @@ fn ring(n: usize) -> String {
     let rows: Vec<String> = (0..n)
         .map(|i| {
             let r: Vec<&str> = (0..n)
-                .map(|j| if j == (i + 1) % n || j == (i + n - 1) % n { "\"1/4\"" } else { "\"0\"" })
+                .map(|j| {
+                    if j == (i + 1) % n || j == (i + n - 1) % n {
+                        "\"1/4\""
+                    } else {
+                        "\"0\""
+                    }
+                })
                 .collect();
             format!("  [{}],", r.join(", "))
         })

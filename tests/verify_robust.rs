@@ -96,3 +96,87 @@ fn random_edits_never_panic() {
     }
     assert!(failed > 100, "only {failed} of 300 edits were rejected");
 }
+
+/// Every kind of integer leaf of the committed UAV certificate set to extreme values (sampled
+/// deterministically over the leaves): `verify` never panics, it rejects (issue 13: a root count
+/// of 2^60 and an overflowing crossing-number sum used to panic).
+#[test]
+fn extreme_integers_never_panic_verify() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/certificates/uav_octahedron.json"
+    ))
+    .unwrap();
+    let base: Value = serde_json::from_str(&text).unwrap();
+    let mut paths = Vec::new();
+    int_leaves(&base, &mut Vec::new(), &mut paths);
+    assert!(paths.len() > 200, "{} integer leaves", paths.len());
+    // the leaves that once panicked, plus a deterministic sample of the rest
+    let risky = |p: &Vec<String>| {
+        p.iter().any(|k| k == "crossings")
+            || [
+                "count",
+                "fold",
+                "kappa",
+                "crossing_number",
+                "t_minus",
+                "t_plus",
+            ]
+            .contains(&p.last().map(String::as_str).unwrap_or(""))
+    };
+    let step = (paths.len() / 80).max(1);
+    let chosen: Vec<&Vec<String>> = paths
+        .iter()
+        .enumerate()
+        .filter(|(i, p)| risky(p) || i % step == 0)
+        .map(|(_, p)| p)
+        .collect();
+    let extremes = [
+        serde_json::json!(1u64 << 60),
+        serde_json::json!(i64::MIN),
+        serde_json::json!(u32::MAX),
+        serde_json::json!(1u64 << 31),
+    ];
+    let mut tried = 0;
+    for path in chosen {
+        for x in &extremes {
+            let mut v = base.clone();
+            *leaf_mut(&mut v, path) = x.clone();
+            let Ok(cert) = serde_json::from_value::<hopfcert::certificate::Certificate>(v) else {
+                continue; // out of the field's range: refused on reading, as it must be
+            };
+            let r = std::panic::catch_unwind(|| verify_certificate(&cert).ok());
+            assert!(r.is_ok(), "verify panicked with {x} at {path:?}");
+            tried += 1;
+        }
+    }
+    assert!(tried > 100, "only {tried} mutants read back");
+}
+
+fn int_leaves(v: &Value, at: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+    match v {
+        Value::Number(n) if n.is_i64() || n.is_u64() => out.push(at.clone()),
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                at.push(i.to_string());
+                int_leaves(x, at, out);
+                at.pop();
+            }
+        }
+        Value::Object(m) => {
+            for (k, x) in m {
+                at.push(k.clone());
+                int_leaves(x, at, out);
+                at.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+fn leaf_mut<'a>(v: &'a mut Value, path: &[String]) -> &'a mut Value {
+    path.iter().fold(v, |v, k| match v {
+        Value::Array(a) => &mut a[k.parse::<usize>().unwrap()],
+        other => &mut other[k.as_str()],
+    })
+}

@@ -412,17 +412,23 @@ fn required_mark(
     let tl = eng.module.lattice();
     let mut want: i64 = 0;
     for comp in &cp.components {
+        // recorded crossing numbers are untrusted input: overflow is an error, not a panic
+        let overflow = || DegreeError::Input("crossing numbers too large".into());
         let tk: i64 = comp
             .crossings
             .iter()
             .filter(|(k, _)| *k == fold)
-            .map(|(_, x)| *x)
-            .sum();
+            .try_fold(0i64, |s, (_, x)| s.checked_add(*x))
+            .ok_or_else(overflow)?;
         if tk != 0 {
             for psi in super::invariant::constituents(g, comp.irrep) {
                 let chi = eng.character(&g.characters, psi)?;
                 let d = twisted_fixed_dim(tl, &eng.lattice, l, fold, &chi, fold)?;
-                want += tk * d as i64;
+                let term = i64::try_from(d)
+                    .ok()
+                    .and_then(|d| tk.checked_mul(d))
+                    .ok_or_else(overflow)?;
+                want = want.checked_add(term).ok_or_else(overflow)?;
             }
         }
     }

@@ -125,8 +125,8 @@ fn check_degree_against_points(
             .filter(|r| r.component == c.component)
             .flat_map(|r| r.crossings.iter())
             .filter(|(k, _)| *k == 1)
-            .map(|(_, t)| *t)
-            .sum();
+            .try_fold(0i64, |s, (_, t)| s.checked_add(*t))
+            .ok_or("the mode-1 crossing numbers overflow")?;
         if t != x.crossing_number {
             return Err(format!(
                 "mode-1 crossing number {t} on {} differs from the critical point's {}",

@@ -341,7 +341,7 @@ fn check_winding(claim: &RootCountClaim, pieces: &[StoredPiece]) -> Result<(), R
     }
     let steps = winding_steps(&seq).map_err(RootCountRejection::Winding)?;
     let claimed = i64::try_from(claim.count).map_err(|_| RootCountRejection::CountTooLarge)?;
-    if steps != i64::from(Label::N) * claimed {
+    if i64::from(Label::N).checked_mul(claimed) != Some(steps) {
         return Err(RootCountRejection::Count {
             steps,
             claimed: claim.count,
