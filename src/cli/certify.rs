@@ -210,8 +210,16 @@ fn stability_text(st: &Stability) -> String {
                 .and_then(|r| r.points.iter().find(|p| p.n == n))
                 .map(|p| certain_digits(&p.beta))
                 .unwrap_or_default();
+            let period = st
+                .runs
+                .iter()
+                .find(|r| r.component == c.first_component)
+                .and_then(|r| r.points.iter().find(|p| p.n == n))
+                .and_then(|p| p.beta[1].parse::<f64>().ok())
+                .map(|b| format!("{:.6}", 2.0 * std::f64::consts::PI / b))
+                .unwrap_or_else(|| "?".into());
             out.push_str(&format!(
-                "first loss of stability: Hopf bifurcation on {} (critical point n = {n}, β = {beta}, period 2π/β)\n",
+                "first loss of stability: Hopf bifurcation on {} (critical point n = {n}, β = {beta}, period 2π/β ≈ {period})\n",
                 c.first_component
             ));
         }
@@ -349,12 +357,18 @@ fn point_degree_text(
 ) -> String {
     let omega =
         crate::cli::degree::format_sum(d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())));
+    let crossings: Vec<String> = d
+        .resonances
+        .crossings()
+        .iter()
+        .map(|(c, k, t)| format!("{c} t = {t:+} (k = {k})"))
+        .collect();
     let mut text = format!(
-        "  {} n = {}{}: crossings {:?}; ω_G = {}\n",
+        "  {} n = {}{}: crossings {}; ω_G = {}\n",
         component,
         n,
         if is_hopf { " (first Hopf point)" } else { "" },
-        d.resonances.crossings(),
+        crossings.join(", "),
         if d.claim.invariant_known {
             omega
         } else {

@@ -211,8 +211,10 @@ pub fn classification_text(
     );
     for c in &cp.components {
         out.push_str(&format!(
-            "  {}: zero mode P(α₀, 0) {:?}, crossings {:?}\n",
-            c.component, c.zero_mode, c.crossings
+            "  {}: {}; {}\n",
+            c.component,
+            zero_mode_text(c.zero_mode),
+            crossings_text(&c.crossings)
         ));
     }
     if !cl.invariant_known {
@@ -437,4 +439,26 @@ pub fn format_sum(terms: impl Iterator<Item = (i64, String)>) -> String {
         s.push('0');
     }
     s
+}
+
+/// The zero-mode sign in words.
+pub fn zero_mode_text(z: hopfcert::degree::invariant::ZeroModeSign) -> &'static str {
+    use hopfcert::degree::invariant::ZeroModeSign;
+    match z {
+        ZeroModeSign::Positive => "P(α₀, 0) > 0 (zero-mode factor 1)",
+        ZeroModeSign::Negative => "P(α₀, 0) < 0 (zero-mode factor deg_V)",
+        ZeroModeSign::Unknown => "sign of P(α₀, 0) not decided",
+    }
+}
+
+/// Crossing numbers as `t = −1 at mode k = 1, …`, or `no crossing`.
+pub fn crossings_text(c: &[(u32, i64)]) -> String {
+    if c.is_empty() {
+        return "no crossing".into();
+    }
+    let parts: Vec<String> = c
+        .iter()
+        .map(|(k, t)| format!("crossing number t = {t:+} at mode k = {k}"))
+        .collect();
+    parts.join(", ")
 }
