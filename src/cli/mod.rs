@@ -153,6 +153,7 @@ pub struct CompareArgs {
 
 #[derive(Args, Debug)]
 pub struct GlobalArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
     /// Upper end of the α range (exact decimal or rational); default: 1.25 × the largest α among
     /// the first 4 critical points of every component.
@@ -168,18 +169,24 @@ pub struct GlobalArgs {
 
 #[derive(Args, Debug)]
 pub struct TailArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// The isotypic component, as `model show` names it (V0, V1, …).
     #[arg(long)]
     pub component: String,
+    /// Write the JSON certificate to FILE (`-` for standard output).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Print the JSON document on standard output instead of the text.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct CriticalArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// The isotypic component, as `model show` names it (V0, V1, …).
     #[arg(long)]
     pub component: String,
     /// The first N critical points by increasing β.
@@ -191,38 +198,49 @@ pub struct CriticalArgs {
     /// Certify every interval to at least D significant digits.
     #[arg(long)]
     pub digits: Option<u32>,
+    /// Write the JSON certificate to FILE (`-` for standard output).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Print the JSON document on standard output instead of the text.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct StabilityArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// Write the JSON certificate to FILE (`-` for standard output).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Print the JSON document on standard output instead of the text.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct RootsArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// The isotypic component, as `model show` names it (V0, V1, …).
     #[arg(long)]
     pub component: String,
+    /// The parameter α (exact decimal or rational, e.g. 6 or 1/3).
     #[arg(long)]
     pub alpha: String,
     /// RE_MIN,RE_MAX,IM_MIN,IM_MAX
     #[arg(long, allow_hyphen_values = true)]
     pub rect: String,
+    /// Print the JSON document on standard output instead of the text.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct AllArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// Write the certificate to FILE (`-` for standard output; default hopfcert-certificate.json unless --json).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
     /// Print the certificate JSON on standard output instead of the summary.
@@ -235,6 +253,7 @@ pub struct VerifyArgs {
     /// Certificate files.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
+    /// Print the verification report as JSON.
     #[arg(long)]
     pub json: bool,
 }
@@ -252,6 +271,7 @@ pub struct GroupArgs {
     /// Z<n>, D<n>, S<n>, A<n>, Q8, products joined by x, or gens:(1,2,3);(1,2)
     #[arg(long)]
     pub group: String,
+    /// Print the result as JSON (contract §3).
     #[arg(long)]
     pub json: bool,
 }
@@ -297,12 +317,14 @@ pub struct ClassifyArgs {
     /// κ of the fixed-point reduction ⟨(e, −1, e^{iπ/κ})⟩.
     #[arg(long, default_value_t = 1)]
     pub kappa: u32,
+    /// Print the classification as JSON.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct DegreeArgs {
+    /// The group: Z<n>, D<n>, S<n>, A<n>, Q8, products joined by x (S4xZ2), or gens:(1,2,3);(1,2).
     #[arg(long)]
     pub group: String,
     /// Index of the irreducible character, in the order `group characters` prints.
@@ -311,6 +333,7 @@ pub struct DegreeArgs {
     /// Fold l ≥ 1 (twisted only).
     #[arg(long, default_value_t = 1)]
     pub fold: u32,
+    /// Print the result as JSON (contract §3).
     #[arg(long)]
     pub json: bool,
 }
