@@ -38,6 +38,15 @@ fn write_stdout(text: &str) -> i32 {
 /// each component's characteristic function.
 pub fn show_text(m: &Model) -> String {
     let mut out = String::new();
+    push_header(&mut out, m);
+    out.push('\n');
+    push_component_table(&mut out, m);
+    push_charfns(&mut out, m);
+    out
+}
+
+/// Appends the header lines: name, kind, source, parameters, network and nonlinearity.
+fn push_header(out: &mut String, m: &Model) {
     out.push_str(&format!("model       {}\n", m.name));
     out.push_str(&format!("kind        {}\n", m.kind));
     out.push_str(&format!("source      {}\n", m.origin));
@@ -74,7 +83,10 @@ pub fn show_text(m: &Model) -> String {
             nl.g.as_str()
         ));
     }
-    out.push('\n');
+}
+
+/// Appends the component table (name, dim, multiplicity, mu, a_j) with aligned columns.
+fn push_component_table(out: &mut String, m: &Model) {
     let rows: Vec<[String; 5]> = m
         .components
         .iter()
@@ -108,6 +120,10 @@ pub fn show_text(m: &Model) -> String {
     for r in &rows {
         out.push_str(&line(r));
     }
+}
+
+/// Appends each component's characteristic function and its type (retarded or neutral).
+fn push_charfns(out: &mut String, m: &Model) {
     out.push_str("\ncharacteristic functions (entire in λ)\n");
     for c in &m.components {
         out.push_str(&format!(
@@ -117,7 +133,6 @@ pub fn show_text(m: &Model) -> String {
         ));
         out.push_str(&format!("      {}\n", type_text(m, c)));
     }
-    out
 }
 
 /// "retarded", or "neutral" with the (approximate, display-only) line of its essential spectrum

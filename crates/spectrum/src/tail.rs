@@ -297,6 +297,7 @@ struct Failure {
     intrinsic: bool,
 }
 
+/// One attempt at ε₀: the limit stage, one box per zero curve, the gaps, and the last box.
 fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Failure> {
     let t = period.mid();
     let w0 = t / (8.0 * ev.frequency_index.max(1.0)).ceil();
@@ -305,17 +306,8 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
         e: ivb(0.0, eps0),
         min_width: t * 1e-10,
     };
-    // θ_s: a point left of 0 with Ĝ ≠ 0 on [θ_s − h, θ_s + h] for every ε
     let h = w0 / 4.0;
-    let mut theta_start = None;
-    for k in 1..200 {
-        let th = -(w0 * 0.37 * k as f64);
-        if !ev.g_range(ivb(th - h, th + h), ctx.e).contains_zero() {
-            theta_start = Some(th);
-            break;
-        }
-    }
-    let Some(ts) = theta_start else {
+    let Some(ts) = find_theta_start(&ctx, w0, h) else {
         return Err(Failure {
             lo: -w0,
             hi: 0.0,
@@ -324,42 +316,80 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
     };
     let tm = ts + t - 0.5 * h;
     let te = ts + t + 0.5 * h;
-    let grid = |a: f64, b: f64| -> Vec<f64> {
-        let n = ((b - a) / w0).ceil().max(1.0) as usize;
-        (0..=n)
-            .map(|i| {
-                if i == n {
-                    b
-                } else {
-                    a + (b - a) * (i as f64 / n as f64)
-                }
-            })
-            .collect()
-    };
-    let cover_all = |c: &Ctx, a: f64, b: f64| -> Result<Boxes, (f64, f64)> {
-        let ends = grid(a, b);
-        let parts: Vec<_> = (0..ends.len() - 1)
-            .into_par_iter()
-            .map(|i| c.cover(ends[i], ends[i + 1]))
-            .collect();
-        let mut out = Vec::new();
-        for p in parts {
-            out.extend(p?);
-        }
-        Ok(out)
-    };
     // stage 1: the limit equation alone (ε = 0) locates the zero curves' starting points
     let lim = Ctx {
         ev,
         e: iv(0.0),
         min_width: ctx.min_width,
     };
-    let lim_boxes = cover_all(&lim, ts, tm).map_err(|(lo, hi)| Failure {
+    let lim_boxes = cover_all(&lim, w0, ts, tm).map_err(|(lo, hi)| Failure {
         lo,
         hi,
         intrinsic: true,
     })?;
-    let centres: Vec<(f64, f64, f64)> = lim_boxes
+    let centres = limit_centres(&lim_boxes);
+    // stage 2: one box per zero curve, centred on its limit root, as wide as its neighbours
+    // allow (a zero curve sweeping across a fixed grid point would defeat every bisection)
+    let roots = root_boxes(&ctx, &centres, ts, tm, w0)?;
+    let mut boxes = fill_gaps(&ctx, roots, ts, tm, w0)?;
+    // the last box around θ_s + T
+    let last = ivb(tm, te);
+    if ev.g_range(last, ctx.e).contains_zero() {
+        return Err(Failure {
+            lo: tm,
+            hi: te,
+            intrinsic: false,
+        });
+    }
+    boxes.push((tm, te, TailBoxProof::Exclude));
+    Ok(Partition {
+        theta_start: ts,
+        boxes,
+    })
+}
+
+/// θ_s: a point left of 0 with Ĝ ≠ 0 on `[θ_s − h, θ_s + h]` for every ε (`None` if none found).
+fn find_theta_start(ctx: &Ctx, w0: f64, h: f64) -> Option<f64> {
+    for k in 1..200 {
+        let th = -(w0 * 0.37 * k as f64);
+        if !ctx.ev.g_range(ivb(th - h, th + h), ctx.e).contains_zero() {
+            return Some(th);
+        }
+    }
+    None
+}
+
+/// The end points of a grid on `[a, b]` with steps of at most `w0` (at least one step).
+fn grid(w0: f64, a: f64, b: f64) -> Vec<f64> {
+    let n = ((b - a) / w0).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|i| {
+            if i == n {
+                b
+            } else {
+                a + (b - a) * (i as f64 / n as f64)
+            }
+        })
+        .collect()
+}
+
+/// Covers `[a, b]` by proven boxes, grid cell by grid cell in parallel; `Err` at the first failure.
+fn cover_all(c: &Ctx, w0: f64, a: f64, b: f64) -> Result<Boxes, (f64, f64)> {
+    let ends = grid(w0, a, b);
+    let parts: Vec<_> = (0..ends.len() - 1)
+        .into_par_iter()
+        .map(|i| c.cover(ends[i], ends[i + 1]))
+        .collect();
+    let mut out = Vec::new();
+    for p in parts {
+        out.extend(p?);
+    }
+    Ok(out)
+}
+
+/// The limit roots' centres `(centre, lo, hi)` of the root boxes of the limit stage.
+fn limit_centres(lim_boxes: &[(f64, f64, TailBoxProof)]) -> Vec<(f64, f64, f64)> {
+    lim_boxes
         .iter()
         .filter_map(|(a, b, p)| match p {
             TailBoxProof::Root { limit_root, .. } => {
@@ -369,9 +399,17 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
             }
             _ => None,
         })
-        .collect();
-    // stage 2: one box per zero curve, centred on its limit root, as wide as its neighbours
-    // allow (a zero curve sweeping across a fixed grid point would defeat every bisection)
+        .collect()
+}
+
+/// One proven root box per centre, as wide as its neighbours allow, halving until it is proven.
+fn root_boxes(
+    ctx: &Ctx,
+    centres: &[(f64, f64, f64)],
+    ts: f64,
+    tm: f64,
+    w0: f64,
+) -> Result<Boxes, Failure> {
     let mut roots: Vec<(f64, f64, TailBoxProof)> = Vec::new();
     for (i, (c, _, _)) in centres.iter().enumerate() {
         let left = if i == 0 { ts } else { centres[i - 1].0 };
@@ -400,7 +438,11 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
             }
         }
     }
-    // the gaps between the root boxes
+    Ok(roots)
+}
+
+/// Covers the gaps between the root boxes on `[ts, tm]` and interleaves them with the root boxes.
+fn fill_gaps(ctx: &Ctx, roots: Boxes, ts: f64, tm: f64, w0: f64) -> Result<Boxes, Failure> {
     let mut boxes = Vec::new();
     let mut at = ts;
     for r in roots
@@ -408,7 +450,7 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
         .chain(std::iter::once((tm, tm, TailBoxProof::Exclude)))
     {
         if r.0 > at {
-            boxes.extend(cover_all(&ctx, at, r.0).map_err(|(lo, hi)| Failure {
+            boxes.extend(cover_all(ctx, w0, at, r.0).map_err(|(lo, hi)| Failure {
                 lo,
                 hi,
                 intrinsic: false,
@@ -419,20 +461,7 @@ fn attempt(ev: &TailEval, period: Interval, eps0: f64) -> Result<Partition, Fail
             boxes.push(r);
         }
     }
-    // the last box around θ_s + T
-    let last = ivb(tm, te);
-    if ev.g_range(last, ctx.e).contains_zero() {
-        return Err(Failure {
-            lo: tm,
-            hi: te,
-            intrinsic: false,
-        });
-    }
-    boxes.push((tm, te, TailBoxProof::Exclude));
-    Ok(Partition {
-        theta_start: ts,
-        boxes,
-    })
+    Ok(boxes)
 }
 
 /// A proven tail with its head.
@@ -488,6 +517,7 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
     finish(model, comp, &ev, &g, period, part, eps0)
 }
 
+/// Places the junction and the head bound B, certifies the head up to B, and assembles the claim.
 fn finish(
     model: &Model,
     comp: &Component,
@@ -497,103 +527,17 @@ fn finish(
     part: Partition,
     eps0: f64,
 ) -> Result<TailRun, TailError> {
-    let t = period.mid();
-    let b0 = 1.0 / eps0;
-    // the junction: the widest box that is not a root box, B = kT + its middle ≥ 1/ε₀
-    let (jlo, jhi) = part
-        .boxes
-        .iter()
-        .filter(|b| !matches!(b.2, TailBoxProof::Root { .. }))
-        .map(|b| (b.0, b.1))
-        .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
-        .ok_or_else(|| nc("no box without a critical point"))?;
-    let c = 0.5 * (jlo + jhi);
+    let (jlo, jhi) = junction_box(&part)?;
     let eps_s = f64_decimal_directed(eps0, rug::float::Round::Down);
     let eps_q = parse_dec_point(&eps_s).map_err(nc)?;
-    let mut k = ((b0 - c) / t).ceil().max(1.0);
-    let from = loop {
-        let bh = c + k * t;
-        let s = f64_decimal_directed(bh, rug::float::Round::Down);
-        let q = parse_dec_point(&s).map_err(nc)?;
-        let qi = <Interval as RealScalar>::from_rational(&q, 53);
-        let th = qi - period * iv(k);
-        let ok_eps = Rational::from(&q * &eps_q) >= 1;
-        if ok_eps && RealScalar::interior(&th, &ivb(jlo, jhi)) {
-            break (bh, s);
-        }
-        k += 1.0;
-        if k > 1e9 {
-            return Err(nc("could not place the head bound"));
-        }
-    };
-    let head = certify_component(
-        model,
-        comp,
-        Range::BetaMax(from.0),
-        &Options {
-            digits: None,
-            crossing: true,
-        },
-    )
-    .map_err(|e| match e {
-        CriticalError::BadRequest(s) => nc(format!("the head up to B = {}: {s}", from.1)),
-        e => nc(format!("the head up to B = {}: {e}", from.1)),
-    })?;
-    if head.completeness.beta_max != from.1 {
-        return Err(nc(format!(
-            "the head cover ends at {}, not at B = {}",
-            head.completeness.beta_max, from.1
-        )));
-    }
-    // limit roots reduced to [0, T), increasing
-    let mut roots: Vec<(usize, Interval)> = Vec::new();
-    for (i, b) in part.boxes.iter().enumerate() {
-        if let TailBoxProof::Root { limit_root, .. } = &b.2 {
-            let lo: f64 = limit_root[0].parse().unwrap_or(f64::NAN);
-            let hi: f64 = limit_root[1].parse().unwrap_or(f64::NAN);
-            let r = if lo >= 0.0 {
-                ivb(lo, hi)
-            } else if hi < 0.0 {
-                ivb(lo, hi) + period
-            } else {
-                return Err(nc("a limit root sits at θ = 0 (ambiguous reduction)"));
-            };
-            roots.push((i, r));
-        }
-    }
-    roots.sort_by(|x, y| x.1.inf().total_cmp(&y.1.inf()));
+    let from = place_head_bound(period, eps0, &eps_q, jlo, jhi)?;
+    let head = certify_head(model, comp, &from)?;
+    let roots = reduced_roots(&part.boxes, period)?;
     let mut boxes = part.boxes;
-    let mut limit_roots = Vec::new();
-    let mut signs = Vec::new();
-    let mut upsilon = Vec::new();
-    for (l, (i, r)) in roots.iter().enumerate() {
-        if let TailBoxProof::Root {
-            l: ref mut ll,
-            sign,
-            ref limit_root,
-        } = boxes[*i].2
-        {
-            *ll = l;
-            signs.push(sign);
-            let lr = ivb(
-                limit_root[0].parse().unwrap_or(0.0),
-                limit_root[1].parse().unwrap_or(0.0),
-            );
-            upsilon.push(ev.d.eval(&lr, &iv(0.0)).re);
-        }
-        limit_roots.push(dec_pair_f64(*r));
-    }
+    let (limit_roots, signs, upsilon) = number_roots(ev, &mut boxes, &roots);
     let m = comp.multiplicity;
     let crossing_numbers: Vec<i64> = signs.iter().map(|s| -(*s as i64) * m as i64).collect();
-    let mut counts = [0usize; 4];
-    for b in &boxes {
-        counts[match b.2 {
-            TailBoxProof::Exclude => 0,
-            TailBoxProof::AlphaNegative => 1,
-            TailBoxProof::RZero { .. } => 2,
-            TailBoxProof::Root { .. } => 3,
-        }] += 1;
-    }
+    let counts = box_counts(&boxes);
     let claim = TailClaim {
         component: comp.name.clone(),
         delay_unit: hopfcert_model::exact_string(g),
@@ -624,6 +568,141 @@ fn finish(
         upsilon,
         box_counts: counts,
     })
+}
+
+/// The junction: the widest box that is not a root box.
+fn junction_box(part: &Partition) -> Result<(f64, f64), TailError> {
+    part.boxes
+        .iter()
+        .filter(|b| !matches!(b.2, TailBoxProof::Root { .. }))
+        .map(|b| (b.0, b.1))
+        .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
+        .ok_or_else(|| nc("no box without a critical point"))
+}
+
+/// B = kT + the junction's middle (rounded down to a decimal) with B·ε₀ ≥ 1 and B mod T inside
+/// the junction box; returns B and its decimal.
+fn place_head_bound(
+    period: Interval,
+    eps0: f64,
+    eps_q: &Rational,
+    jlo: f64,
+    jhi: f64,
+) -> Result<(f64, String), TailError> {
+    let t = period.mid();
+    let b0 = 1.0 / eps0;
+    let c = 0.5 * (jlo + jhi);
+    let mut k = ((b0 - c) / t).ceil().max(1.0);
+    loop {
+        let bh = c + k * t;
+        let s = f64_decimal_directed(bh, rug::float::Round::Down);
+        let q = parse_dec_point(&s).map_err(nc)?;
+        let qi = <Interval as RealScalar>::from_rational(&q, 53);
+        let th = qi - period * iv(k);
+        let ok_eps = Rational::from(&q * eps_q) >= 1;
+        if ok_eps && RealScalar::interior(&th, &ivb(jlo, jhi)) {
+            return Ok((bh, s));
+        }
+        k += 1.0;
+        if k > 1e9 {
+            return Err(nc("could not place the head bound"));
+        }
+    }
+}
+
+/// Certifies the head (critical set with crossings) up to `from` and checks its cover ends there.
+fn certify_head(
+    model: &Model,
+    comp: &Component,
+    from: &(f64, String),
+) -> Result<ComponentRun, TailError> {
+    let head = certify_component(
+        model,
+        comp,
+        Range::BetaMax(from.0),
+        &Options {
+            digits: None,
+            crossing: true,
+        },
+    )
+    .map_err(|e| match e {
+        CriticalError::BadRequest(s) => nc(format!("the head up to B = {}: {s}", from.1)),
+        e => nc(format!("the head up to B = {}: {e}", from.1)),
+    })?;
+    if head.completeness.beta_max != from.1 {
+        return Err(nc(format!(
+            "the head cover ends at {}, not at B = {}",
+            head.completeness.beta_max, from.1
+        )));
+    }
+    Ok(head)
+}
+
+/// The root boxes' limit roots reduced to `[0, T)`, sorted increasing, with their box indices.
+fn reduced_roots(
+    boxes: &[(f64, f64, TailBoxProof)],
+    period: Interval,
+) -> Result<Vec<(usize, Interval)>, TailError> {
+    let mut roots: Vec<(usize, Interval)> = Vec::new();
+    for (i, b) in boxes.iter().enumerate() {
+        if let TailBoxProof::Root { limit_root, .. } = &b.2 {
+            let lo: f64 = limit_root[0].parse().unwrap_or(f64::NAN);
+            let hi: f64 = limit_root[1].parse().unwrap_or(f64::NAN);
+            let r = if lo >= 0.0 {
+                ivb(lo, hi)
+            } else if hi < 0.0 {
+                ivb(lo, hi) + period
+            } else {
+                return Err(nc("a limit root sits at θ = 0 (ambiguous reduction)"));
+            };
+            roots.push((i, r));
+        }
+    }
+    roots.sort_by(|x, y| x.1.inf().total_cmp(&y.1.inf()));
+    Ok(roots)
+}
+
+/// Numbers the root boxes in the order of `roots`; returns the limit roots, signs and Υ values.
+fn number_roots(
+    ev: &TailEval,
+    boxes: &mut Boxes,
+    roots: &[(usize, Interval)],
+) -> (Vec<[String; 2]>, Vec<i8>, Vec<Interval>) {
+    let mut limit_roots = Vec::new();
+    let mut signs = Vec::new();
+    let mut upsilon = Vec::new();
+    for (l, (i, r)) in roots.iter().enumerate() {
+        if let TailBoxProof::Root {
+            l: ref mut ll,
+            sign,
+            ref limit_root,
+        } = boxes[*i].2
+        {
+            *ll = l;
+            signs.push(sign);
+            let lr = ivb(
+                limit_root[0].parse().unwrap_or(0.0),
+                limit_root[1].parse().unwrap_or(0.0),
+            );
+            upsilon.push(ev.d.eval(&lr, &iv(0.0)).re);
+        }
+        limit_roots.push(dec_pair_f64(*r));
+    }
+    (limit_roots, signs, upsilon)
+}
+
+/// How many boxes of each kind (exclude, alpha_negative, r_zero, root).
+fn box_counts(boxes: &[(f64, f64, TailBoxProof)]) -> [usize; 4] {
+    let mut counts = [0usize; 4];
+    for b in boxes {
+        counts[match b.2 {
+            TailBoxProof::Exclude => 0,
+            TailBoxProof::AlphaNegative => 1,
+            TailBoxProof::RZero { .. } => 2,
+            TailBoxProof::Root { .. } => 3,
+        }] += 1;
+    }
+    counts
 }
 
 impl TailRun {

@@ -108,21 +108,48 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
         .map_err(|e| e.to_string())?;
     let p = ctx.model.charfn(comp);
     let (f, unit) = build(&p)?;
+    let period = check_unit_period(claim, &unit)?;
+    let (eps_q, from_q) = check_eps_from(claim)?;
+    let bc = BoxCheck {
+        f: &f,
+        e: ivb(0.0, hopfcert_interval::rat_up(&eps_q)),
+        z: iv(0.0),
+    };
+    let ts = parse_f64_endpoint(&claim.theta_start)?;
+    let (roots, bounds) = bc.check_boxes(claim, ts)?;
+    check_last_box(claim, &bounds, ts, period)?;
+    check_counts(claim, roots.len())?;
+    bc.check_roots(claim, &roots, period)?;
+    check_crossings(claim, comp, roots.len())?;
+    check_junction(claim, ctx, &from_q, ts, period, &bounds)
+}
+
+/// A root box's `(l, sign, limit root)`.
+type RootBox = (usize, i8, Interval);
+/// A box's `(lo, hi, is a root box)`.
+type Bound = (f64, f64, bool);
+
+/// Checks `delay_unit` is the delays' unit and `period` encloses 2π/delay_unit; returns the period.
+fn check_unit_period(claim: &TailClaim, unit: &Rational) -> Result<Interval, String> {
     let rec_unit = hopfcert_model::number::parse_exact(&claim.delay_unit)
         .map_err(|e| format!("delay_unit: {e}"))?;
-    if rec_unit != unit {
+    if rec_unit != *unit {
         return Err(format!(
             "delay_unit {} is not the delays' unit {}",
             claim.delay_unit,
-            hopfcert_model::exact_string(&unit)
+            hopfcert_model::exact_string(unit)
         ));
     }
-    let period = Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(&unit, 53);
+    let period = Interval::PI * iv(2.0) / <Interval as RealScalar>::from_rational(unit, 53);
     let prec_period: Interval = parse_dec(&claim.period, 53).map_err(|e| format!("period: {e}"))?;
     if !period.subset(prec_period) {
         return Err("period does not enclose 2π/delay_unit".into());
     }
-    // ε₀ and B
+    Ok(period)
+}
+
+/// Checks ε₀ > 0 and `from_beta · ε₀ ≥ 1`; returns `(ε₀, from_beta)` exactly.
+fn check_eps_from(claim: &TailClaim) -> Result<(Rational, Rational), String> {
     let eps_q = parse_dec_point(&claim.eps_max).map_err(|e| format!("eps_max: {e}"))?;
     if eps_q <= 0 {
         return Err("eps_max must be positive".into());
@@ -131,39 +158,69 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
     if Rational::from(&from_q * &eps_q) < 1 {
         return Err("from_beta · eps_max < 1: the tail proof does not reach from_beta".into());
     }
-    let e = ivb(0.0, hopfcert_interval::rat_up(&eps_q));
-    let z = iv(0.0);
-    // the boxes
-    let ts = parse_f64_endpoint(&claim.theta_start)?;
-    if claim.boxes.is_empty() {
-        return Err("no boxes".into());
+    Ok((eps_q, from_q))
+}
+
+/// The functions and the ε-ranges (`[0, ε₀]` and `{0}`) the boxes' proofs are re-run on.
+struct BoxCheck<'a> {
+    f: &'a Fns,
+    e: Interval,
+    z: Interval,
+}
+
+impl BoxCheck<'_> {
+    /// Checks the boxes are contiguous from θ_start and re-runs each proof; returns the root
+    /// boxes and every box's bounds.
+    fn check_boxes(
+        &self,
+        claim: &TailClaim,
+        ts: f64,
+    ) -> Result<(Vec<RootBox>, Vec<Bound>), String> {
+        if claim.boxes.is_empty() {
+            return Err("no boxes".into());
+        }
+        let mut prev = ts;
+        let mut roots: Vec<RootBox> = Vec::new();
+        let mut bounds: Vec<Bound> = Vec::with_capacity(claim.boxes.len());
+        for (i, b) in claim.boxes.iter().enumerate() {
+            let where_ = || format!("box {} [{}, {}]", i + 1, b.lo, b.hi);
+            let lo = parse_f64_endpoint(&b.lo).map_err(|e| format!("{}: {e}", where_()))?;
+            let hi = parse_f64_endpoint(&b.hi).map_err(|e| format!("{}: {e}", where_()))?;
+            if lo != prev {
+                return Err(format!("{}: gap or overlap", where_()));
+            }
+            if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
+                return Err(format!("{}: empty or reversed", where_()));
+            }
+            prev = hi;
+            let fail = |s: &str| format!("{}: {s}", where_());
+            if let Some(r) = self.check_box(&b.proof, lo, hi, &fail)? {
+                roots.push(r);
+            }
+            bounds.push((lo, hi, matches!(b.proof, TailBoxProof::Root { .. })));
+        }
+        Ok((roots, bounds))
     }
-    let mut prev = ts;
-    let mut roots: Vec<(usize, i8, Interval)> = Vec::new();
-    let n_boxes = claim.boxes.len();
-    let mut bounds: Vec<(f64, f64, bool)> = Vec::with_capacity(n_boxes);
-    for (i, b) in claim.boxes.iter().enumerate() {
-        let where_ = || format!("box {} [{}, {}]", i + 1, b.lo, b.hi);
-        let lo = parse_f64_endpoint(&b.lo).map_err(|e| format!("{}: {e}", where_()))?;
-        let hi = parse_f64_endpoint(&b.hi).map_err(|e| format!("{}: {e}", where_()))?;
-        if lo != prev {
-            return Err(format!("{}: gap or overlap", where_()));
-        }
-        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
-            return Err(format!("{}: empty or reversed", where_()));
-        }
-        prev = hi;
+
+    /// Re-runs one box's proof on `[lo, hi] × [0, ε₀]`; `Some` with the root for a root box.
+    fn check_box(
+        &self,
+        proof: &TailBoxProof,
+        lo: f64,
+        hi: f64,
+        fail: &dyn Fn(&str) -> String,
+    ) -> Result<Option<RootBox>, String> {
+        let (f, e) = (self.f, self.e);
         let th = ivb(lo, hi);
-        let fail = |s: &str| Err(format!("{}: {s}", where_()));
-        match &b.proof {
+        match proof {
             TailBoxProof::Exclude => {
                 if !on_box(lo, hi, DEPTH, &|t| !f.g_range(t, e).contains_zero()) {
-                    return fail("Ĝ may vanish");
+                    return Err(fail("Ĝ may vanish"));
                 }
             }
             TailBoxProof::AlphaNegative => {
                 if !on_box(lo, hi, DEPTH, &|t| sign(&f.a.eval(&t, &e).re) == Some(1)) {
-                    return fail("Â > 0 is not proven");
+                    return Err(fail("Â > 0 is not proven"));
                 }
             }
             TailBoxProof::RZero { j } => {
@@ -172,18 +229,18 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
                     .as_ref()
                     .ok_or("R is not of the form Σ c λ^m (1 − e^{−λτ})/λ with one τ")?;
                 if j.unsigned_abs() > (1u64 << 40) {
-                    return fail("j out of range");
+                    return Err(fail("j out of range"));
                 }
                 let t0 = Interval::PI * iv(2.0) * iv(*j as f64)
                     / <Interval as RealScalar>::from_rational(tau, 53);
                 if !RealScalar::interior(&t0, &th) {
-                    return fail("2πj/τ is not inside the box");
+                    return Err(fail("2πj/τ is not inside the box"));
                 }
                 if !on_box(lo, hi, DEPTH, &|t| sign(&f.line.eval(&t, &e).re).is_some()) {
-                    return fail("L may vanish");
+                    return Err(fail("L may vanish"));
                 }
                 if f.q.eval(&t0, &e).contains_zero() {
-                    return fail("Q̂ may vanish at the zero of R");
+                    return Err(fail("Q̂ may vanish at the zero of R"));
                 }
             }
             TailBoxProof::Root {
@@ -191,49 +248,119 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
                 sign: s,
                 limit_root,
             } => {
-                let sl = sign(&f.line.eval(&th, &e).re);
-                if sl.is_none() || !on_box(lo, hi, DEPTH, &|t| sign(&f.line.eval(&t, &e).re) == sl)
-                {
-                    return fail("L may vanish");
-                }
-                let sg = sign(&f.g_theta.eval(&th, &e).re);
-                if sg.is_none()
-                    || !on_box(lo, hi, DEPTH, &|t| sign(&f.g_theta.eval(&t, &e).re) == sg)
-                {
-                    return fail("∂θĜ may vanish");
-                }
-                let (sa, sb) = (
-                    sign(&f.g.eval(&iv(lo), &e).re),
-                    sign(&f.g.eval(&iv(hi), &e).re),
-                );
-                if sa.is_none() || sb.is_none() || sa != sb.map(|x| -x) {
-                    return fail("Ĝ has no strict sign change across the box");
-                }
-                if !on_box(lo, hi, DEPTH, &|t| sign(&f.a.eval(&t, &e).re) == Some(-1)) {
-                    return fail("Â < 0 (α > 0) is not proven");
-                }
-                if !on_box(lo, hi, DEPTH, &|t| sign(&f.d.eval(&t, &e).re) == Some(*s)) {
-                    return fail("the crossing expression D̂ does not have the recorded sign");
-                }
-                let rl = parse_f64_endpoint(&limit_root[0])?;
-                let rh = parse_f64_endpoint(&limit_root[1])?;
-                if !(lo <= rl && rl < rh && rh <= hi) {
-                    return fail("limit_root is not inside the box");
-                }
-                let (ga, gb) = (
-                    sign(&f.g.eval(&iv(rl), &z).re),
-                    sign(&f.g.eval(&iv(rh), &z).re),
-                );
-                if ga.is_none() || gb.is_none() || ga != gb.map(|x| -x) {
-                    return fail("Ĝ(·, 0) has no strict sign change across limit_root");
-                }
-                roots.push((*l, *s, ivb(rl, rh)));
+                let r = self.check_root_box(lo, hi, *s, limit_root, fail)?;
+                return Ok(Some((*l, *s, r)));
             }
         }
-        bounds.push((lo, hi, matches!(b.proof, TailBoxProof::Root { .. })));
+        Ok(None)
     }
-    // the last box holds θ_s + T in its interior and has no critical point
+
+    /// Re-runs a root box's proof (L and ∂θĜ of one sign, Ĝ changes sign, α > 0, D̂ of the
+    /// recorded sign, a limit root inside); returns the limit root's enclosure.
+    fn check_root_box(
+        &self,
+        lo: f64,
+        hi: f64,
+        s: i8,
+        limit_root: &[String; 2],
+        fail: &dyn Fn(&str) -> String,
+    ) -> Result<Interval, String> {
+        let (f, e, z) = (self.f, self.e, self.z);
+        let th = ivb(lo, hi);
+        let sl = sign(&f.line.eval(&th, &e).re);
+        if sl.is_none() || !on_box(lo, hi, DEPTH, &|t| sign(&f.line.eval(&t, &e).re) == sl) {
+            return Err(fail("L may vanish"));
+        }
+        let sg = sign(&f.g_theta.eval(&th, &e).re);
+        if sg.is_none() || !on_box(lo, hi, DEPTH, &|t| sign(&f.g_theta.eval(&t, &e).re) == sg) {
+            return Err(fail("∂θĜ may vanish"));
+        }
+        let (sa, sb) = (
+            sign(&f.g.eval(&iv(lo), &e).re),
+            sign(&f.g.eval(&iv(hi), &e).re),
+        );
+        if sa.is_none() || sb.is_none() || sa != sb.map(|x| -x) {
+            return Err(fail("Ĝ has no strict sign change across the box"));
+        }
+        if !on_box(lo, hi, DEPTH, &|t| sign(&f.a.eval(&t, &e).re) == Some(-1)) {
+            return Err(fail("Â < 0 (α > 0) is not proven"));
+        }
+        if !on_box(lo, hi, DEPTH, &|t| sign(&f.d.eval(&t, &e).re) == Some(s)) {
+            return Err(fail(
+                "the crossing expression D̂ does not have the recorded sign",
+            ));
+        }
+        let rl = parse_f64_endpoint(&limit_root[0])?;
+        let rh = parse_f64_endpoint(&limit_root[1])?;
+        if !(lo <= rl && rl < rh && rh <= hi) {
+            return Err(fail("limit_root is not inside the box"));
+        }
+        let (ga, gb) = (
+            sign(&f.g.eval(&iv(rl), &z).re),
+            sign(&f.g.eval(&iv(rh), &z).re),
+        );
+        if ga.is_none() || gb.is_none() || ga != gb.map(|x| -x) {
+            return Err(fail("Ĝ(·, 0) has no strict sign change across limit_root"));
+        }
+        Ok(ivb(rl, rh))
+    }
+
+    /// Checks each root box against `limit_roots`, `signs` and `upsilon` at its index l.
+    fn check_roots(
+        &self,
+        claim: &TailClaim,
+        roots: &[RootBox],
+        period: Interval,
+    ) -> Result<(), String> {
+        let pcount = roots.len();
+        let mut seen = vec![false; pcount];
+        for (l, s, r) in roots {
+            if *l >= pcount || seen[*l] {
+                return Err(format!("root index l = {l} is out of range or repeated"));
+            }
+            seen[*l] = true;
+            let rec: Interval =
+                parse_dec(&claim.limit_roots[*l], 53).map_err(|e| format!("limit_roots: {e}"))?;
+            let reduced = if r.inf() >= 0.0 {
+                *r
+            } else if r.sup() < 0.0 {
+                *r + period
+            } else {
+                return Err("a limit root straddles θ = 0".into());
+            };
+            if !reduced.subset(rec) {
+                return Err(format!(
+                    "limit_roots[{l}] does not enclose the box's limit root"
+                ));
+            }
+            if rec.inf() < 0.0 || rec.sup() >= period.inf() || rec.sup().is_nan() {
+                return Err(format!("limit_roots[{l}] is not in [0, T)"));
+            }
+            if claim.signs[*l] != *s {
+                return Err(format!("signs[{l}] differs from its box"));
+            }
+            let ups: Interval = parse_dec(claim.upsilon.get(*l).ok_or("upsilon is too short")?, 53)
+                .map_err(|e| format!("upsilon: {e}"))?;
+            let own = self.f.d.eval(r, &self.z).re;
+            if !own.subset(ups) || sign(&ups) != Some(*s) {
+                return Err(format!(
+                    "upsilon[{l}] does not enclose D̂(θ̃_l, 0) with the sign signs[{l}]"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks the last box holds θ_start + T in its interior and has no critical point.
+fn check_last_box(
+    claim: &TailClaim,
+    bounds: &[Bound],
+    ts: f64,
+    period: Interval,
+) -> Result<(), String> {
     let end = iv(ts) + period;
+    let n_boxes = claim.boxes.len();
     let (llo, lhi, _) = bounds[n_boxes - 1];
     if !RealScalar::interior(&end, &ivb(llo, lhi)) {
         return Err("the last box does not hold θ_start + T in its interior".into());
@@ -244,8 +371,11 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
     ) {
         return Err("the last box must be exclude or alpha_negative".into());
     }
-    // counts, order, signs, crossing numbers
-    let pcount = roots.len();
+    Ok(())
+}
+
+/// Checks the per-root lists all have one entry per root box.
+fn check_counts(claim: &TailClaim, pcount: usize) -> Result<(), String> {
     if claim.points_per_period != pcount
         || claim.limit_roots.len() != pcount
         || claim.signs.len() != pcount
@@ -257,41 +387,15 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
              crossing_numbers disagree"
         ));
     }
-    let mut seen = vec![false; pcount];
-    for (l, s, r) in &roots {
-        if *l >= pcount || seen[*l] {
-            return Err(format!("root index l = {l} is out of range or repeated"));
-        }
-        seen[*l] = true;
-        let rec: Interval =
-            parse_dec(&claim.limit_roots[*l], 53).map_err(|e| format!("limit_roots: {e}"))?;
-        let reduced = if r.inf() >= 0.0 {
-            *r
-        } else if r.sup() < 0.0 {
-            *r + period
-        } else {
-            return Err("a limit root straddles θ = 0".into());
-        };
-        if !reduced.subset(rec) {
-            return Err(format!(
-                "limit_roots[{l}] does not enclose the box's limit root"
-            ));
-        }
-        if rec.inf() < 0.0 || rec.sup() >= period.inf() || rec.sup().is_nan() {
-            return Err(format!("limit_roots[{l}] is not in [0, T)"));
-        }
-        if claim.signs[*l] != *s {
-            return Err(format!("signs[{l}] differs from its box"));
-        }
-        let ups: Interval = parse_dec(claim.upsilon.get(*l).ok_or("upsilon is too short")?, 53)
-            .map_err(|e| format!("upsilon: {e}"))?;
-        let own = f.d.eval(r, &z).re;
-        if !own.subset(ups) || sign(&ups) != Some(*s) {
-            return Err(format!(
-                "upsilon[{l}] does not enclose D̂(θ̃_l, 0) with the sign signs[{l}]"
-            ));
-        }
-    }
+    Ok(())
+}
+
+/// Checks the limit roots increase, the multiplicity, the crossing numbers and their sum.
+fn check_crossings(
+    claim: &TailClaim,
+    comp: &hopfcert_model::Component,
+    pcount: usize,
+) -> Result<(), String> {
     for l in 1..pcount {
         let a: Interval = parse_dec(&claim.limit_roots[l - 1], 53)?;
         let b: Interval = parse_dec(&claim.limit_roots[l], 53)?;
@@ -310,7 +414,19 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
     if claim.sum_per_period != claim.crossing_numbers.iter().sum::<i64>() {
         return Err("sum_per_period is not the sum of crossing_numbers".into());
     }
-    // the junction with the head
+    Ok(())
+}
+
+/// Checks the junction with the head: its completeness claim ends at from_beta with head_count
+/// points, and from_beta mod T lies inside a box without critical points.
+fn check_junction(
+    claim: &TailClaim,
+    ctx: &Context,
+    from_q: &Rational,
+    ts: f64,
+    period: Interval,
+    bounds: &[Bound],
+) -> Result<(), String> {
     let head = ctx
         .cert
         .claims
@@ -327,7 +443,7 @@ pub fn check_tail(claim: &TailClaim, ctx: &Context) -> Result<(), String> {
             head.beta_max, head.count, claim.from_beta, claim.head_count
         ));
     }
-    let bq = <Interval as RealScalar>::from_rational(&from_q, 53);
+    let bq = <Interval as RealScalar>::from_rational(from_q, 53);
     let kk = ((bq - iv(ts)) / period).floor();
     if kk.inf() != kk.sup() || !kk.inf().is_finite() {
         return Err("the period index of from_beta is not determined".into());
