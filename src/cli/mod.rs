@@ -370,6 +370,15 @@ pub struct SimulateArgs {
     /// default: grid when the delays are commensurate, adaptive otherwise.
     #[arg(long, value_enum)]
     pub method: Option<simulate::MethodArg>,
+    /// Cap on the integration steps (default 1e7): a run whose estimate (t-end / step) is
+    /// above it fails before starting; adaptive and rk runs stop when they reach it.
+    #[arg(long, value_parser = simulate::max_steps_arg)]
+    pub max_steps: Option<u64>,
+    /// Cap on the estimated memory (default 2GiB; bytes or 512MiB, 2GiB, ...): the stored past
+    /// (the longest delay in steps × agents × Taylor coefficients) plus the output rows
+    /// (t-end / dt).
+    #[arg(long, value_parser = simulate::max_memory_arg)]
+    pub max_memory: Option<u64>,
 }
 
 /// Runs the command line and returns the process exit code (0 ok, 1 not certified, 2 bad input).

@@ -54,6 +54,44 @@ pub fn symbols_arg(s: &str) -> Result<usize, String> {
         .map_err(|_| format!("--symbols '{s}': expected an integer number of noise symbols"))
 }
 
+/// clap parser of `--max-steps`: a positive whole number of steps (`10000000`, `1e7`).
+pub fn max_steps_arg(s: &str) -> Result<u64, String> {
+    let bad = || format!("--max-steps '{s}': expected a whole number of steps >= 1 (e.g. 1e7)");
+    let x = number_arg(s).map_err(|_| bad())?;
+    if (1.0..=1e18).contains(&x) && x.fract() == 0.0 {
+        Ok(x as u64)
+    } else {
+        Err(bad())
+    }
+}
+
+/// clap parser of `--max-memory`: bytes, or a number with a unit `KiB`, `MiB`, `GiB`, `TiB`
+/// (also `K`, `M`, `G`, `T`; powers of 1024), e.g. `2GiB`, `512M`.
+pub fn max_memory_arg(s: &str) -> Result<u64, String> {
+    let bad = || format!("--max-memory '{s}': expected bytes or a size such as 512MiB, 2GiB");
+    let t = s.trim();
+    let units: [(&str, f64); 8] = [
+        ("KiB", 1024.0),
+        ("MiB", 1048576.0),
+        ("GiB", 1073741824.0),
+        ("TiB", 1099511627776.0),
+        ("K", 1024.0),
+        ("M", 1048576.0),
+        ("G", 1073741824.0),
+        ("T", 1099511627776.0),
+    ];
+    let (num, scale) = units
+        .iter()
+        .find_map(|&(u, f)| t.strip_suffix(u).map(|r| (r.trim(), f)))
+        .unwrap_or((t, 1.0));
+    let x = number_arg(num).map_err(|_| bad())? * scale;
+    if (1.0..=1e18).contains(&x) {
+        Ok(x as u64)
+    } else {
+        Err(bad())
+    }
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(args: SimulateArgs) -> i32 {
     match run_inner(args) {
@@ -79,6 +117,8 @@ fn options(a: &SimulateArgs) -> SimulateOptions {
         order: a.order,
         max_order: a.max_order,
         symbols: a.symbols,
+        max_steps: a.max_steps,
+        max_memory: a.max_memory,
     }
 }
 

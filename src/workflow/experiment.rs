@@ -523,6 +523,19 @@ pub fn run_branches(
         tol: Some(1e-12),
     };
     let dt = (2.0 * std::f64::consts::PI / s.beta0) / 40.0;
+    // the caps of `simulate` (default --max-steps, --max-memory) on each run, before any
+    // allocation
+    crate::simulate::plan(
+        &dde,
+        &crate::simulate::SimulateOptions {
+            method: crate::simulate::Method::Grid,
+            t_end: s.t_end,
+            dt: Some(dt),
+            step: Some(s.step),
+            tol: Some(1e-12),
+            ..Default::default()
+        },
+    )?;
     let mut out = vec![];
     for p in patterns {
         let amp: Vec<f64> = p.z.iter().map(|&(a, b)| (a * a + b * b).sqrt()).collect();

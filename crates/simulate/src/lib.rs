@@ -40,7 +40,10 @@ pub mod taylor;
 pub mod verified;
 
 pub use history::{History, Perturbation};
-pub use run::{plan, run, Diagnostics, Method, Plan, SimulateOptions, SimulationRun};
+pub use run::{
+    plan, run, Diagnostics, Estimate, Method, Plan, SimulateOptions, SimulationRun,
+    DEFAULT_MAX_MEMORY, DEFAULT_MAX_STEPS,
+};
 pub use series::{Konst, Shape};
 pub use system::{Dde, Kind, System};
 pub use taylor::{integrate, sample, FastOptions, Trajectory};
@@ -65,6 +68,10 @@ pub enum SimError {
     /// An option that must be a positive number is not.
     #[error("--{what} {value} must be positive")]
     NotPositive { what: &'static str, value: f64 },
+    /// A run above a cap (`--max-steps`, `--max-memory`) or beyond what the integrator can
+    /// count; the message names the option and the limit.
+    #[error("{0}")]
+    Limit(String),
     /// No default step for the verified mode.
     #[error("no power-of-two step divides every delay exactly: give --step H with H dividing each delay in double precision")]
     NoVerifiedStep,

@@ -48,6 +48,125 @@ pub struct SimulateOptions {
     pub max_order: Option<usize>,
     /// Verified: bound on the live noise symbols, ≥ the number of agents (default 24 per agent).
     pub symbols: Option<usize>,
+    /// Cap on the number of integration steps (default [`DEFAULT_MAX_STEPS`]): checked up
+    /// front from t_end and the step (grid, verified, and adaptive/RK with a given step), and
+    /// while running (adaptive, RK).
+    pub max_steps: Option<u64>,
+    /// Cap on the estimated memory in bytes (default [`DEFAULT_MAX_MEMORY`]): the stored past
+    /// (the longest delay in steps × agents × Taylor coefficients) plus the output rows.
+    pub max_memory: Option<u64>,
+}
+
+/// Default of [`SimulateOptions::max_steps`]: 10⁷ steps.
+pub const DEFAULT_MAX_STEPS: u64 = 10_000_000;
+/// Default of [`SimulateOptions::max_memory`]: 2 GiB.
+pub const DEFAULT_MAX_MEMORY: u64 = 2 << 30;
+
+/// The up-front cost of a run (floating-point estimates; `steps` is None when the step count
+/// is only known while running: adaptive and RK without `--step`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Estimate {
+    pub steps: Option<f64>,
+    /// Bytes: the stored past plus the output.
+    pub bytes: f64,
+    pub max_steps: u64,
+    pub max_memory: u64,
+}
+
+/// Where a run's step comes from (for the messages of the limits).
+#[derive(Clone, Copy, Debug)]
+enum StepSource {
+    Given,
+    Default,
+    VerifiedDefault,
+}
+
+fn step_source_text(src: StepSource, dde: &Dde) -> String {
+    match src {
+        StepSource::Given => "from --step".into(),
+        StepSource::VerifiedDefault => {
+            "the verified default step (a power of two dividing every delay); give --step to choose it".into()
+        }
+        StepSource::Default => format!(
+            "the default step: 0.5/L with L a bound on the right-hand side's Lipschitz constant (it grows with --alpha), at most the shortest delay tau/8 = {:e}; give --step to choose it",
+            dde.delays
+                .iter()
+                .map(|d| d.mid)
+                .fold(f64::INFINITY, f64::min)
+                / 8.0
+        ),
+    }
+}
+
+fn gib(bytes: f64) -> String {
+    let g = bytes / (1u64 << 30) as f64;
+    if g < 1e6 {
+        format!("{g:.3} GiB")
+    } else {
+        format!("{g:.3e} GiB")
+    }
+}
+
+/// Checks an up-front step count `t_end / h` against the cap.
+fn check_steps(
+    dde: &Dde,
+    t_end: f64,
+    h: f64,
+    src: StepSource,
+    max_steps: u64,
+) -> Result<f64, SimError> {
+    let steps = (t_end / h).ceil();
+    if steps.is_nan() || steps > max_steps as f64 {
+        return Err(SimError::Limit(format!(
+            "the run needs about {steps:.3e} steps (--t-end {t_end} / step h = {h:e}, {}), above the cap --max-steps {max_steps}: shorten --t-end, use a larger --step, or raise --max-steps",
+            step_source_text(src, dde)
+        )));
+    }
+    Ok(steps)
+}
+
+/// Checks the memory estimate: `past_slots` stored steps of `per_slot` bytes (the longest
+/// delay in steps) plus `rows` output rows of `per_row` bytes.
+fn check_memory(
+    dde: &Dde,
+    (past_slots, per_slot, h): (f64, f64, f64),
+    (rows, per_row, dt): (f64, f64, f64),
+    max_memory: u64,
+) -> Result<f64, SimError> {
+    let past = past_slots * per_slot;
+    let out = rows * per_row;
+    let bytes = past + out;
+    if bytes.is_nan() || bytes > max_memory as f64 {
+        return Err(SimError::Limit(format!(
+            "the run needs about {} of memory (stored past: the longest delay tau = {:e} spans {past_slots:.3e} steps of h = {h:e}, {}; output: {rows:.3e} rows at --dt {dt}, {}), above the cap --max-memory {}: {}",
+            gib(bytes),
+            dde.tau_max(),
+            gib(past),
+            gib(out),
+            gib(max_memory as f64),
+            if out >= past {
+                "use a larger --dt or a shorter --t-end, or raise --max-memory"
+            } else {
+                "use a larger --step (or a smaller --alpha, or a shorter delay tau in the model), or raise --max-memory"
+            }
+        )));
+    }
+    Ok(bytes)
+}
+
+/// Bytes of one output row of `n` agents (time, the row vector; verified: the bounds too).
+fn row_bytes(n: usize, verified: bool) -> f64 {
+    let base = 8.0 + 24.0 + 8.0 * n as f64 + 8.0;
+    if verified {
+        base + 24.0 + 16.0 * n as f64
+    } else {
+        base
+    }
+}
+
+/// Rough bytes of one stored affine coefficient of a verified step with `pool` symbols.
+fn aff_bytes(pool: usize, n: usize) -> f64 {
+    48.0 + 16.0 * (pool as f64 / n.max(1) as f64)
 }
 
 /// A resolved run: the integrator with all its options, the end time and output spacing.
@@ -56,6 +175,8 @@ pub struct Plan {
     pub integrator: Integrator,
     pub t_end: f64,
     pub dt: f64,
+    /// The cost estimated up front, within the caps.
+    pub estimate: Estimate,
 }
 
 /// An integrator with its options.
@@ -117,41 +238,90 @@ pub fn plan(dde: &Dde, opts: &SimulateOptions) -> Result<Plan, SimError> {
     let t_end = positive("t-end", opts.t_end)?;
     let tol = opts.tol.map(|t| positive("tol", t)).transpose()?;
     let dt = positive("dt", opts.dt.unwrap_or((t_end / 1000.0).max(1e-3)))?;
+    if let Some(h) = opts.step {
+        positive("step", h)?;
+    }
+    let max_steps = opts.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
+    let max_memory = opts.max_memory.unwrap_or(DEFAULT_MAX_MEMORY);
     let step = opts.step;
-    let integrator = match opts.method {
-        Method::Verified => Integrator::Verified(verified_options(dde, opts)?),
+    let src = if step.is_some() {
+        StepSource::Given
+    } else {
+        StepSource::Default
+    };
+    let (n, tau) = (dde.n, dde.tau_max());
+    let rows = (t_end / dt).floor() + 2.0;
+    let verified = opts.method == Method::Verified;
+    let out = (rows, row_bytes(n, verified), dt);
+    // the stored past of a fixed step h with `per` bytes per step
+    let past = |h: f64, per: f64| ((tau / h).ceil() + 1.0, per, h);
+    let (integrator, steps, bytes) = match opts.method {
+        Method::Verified => {
+            let v = verified_options(dde, opts)?;
+            let src = match src {
+                StepSource::Default => StepSource::VerifiedDefault,
+                s => s,
+            };
+            let steps = check_steps(dde, t_end, v.step, src, max_steps)?;
+            let per = n as f64 * (v.max_order.max(v.order) + 1) as f64 * aff_bytes(v.pool, n);
+            let bytes = check_memory(dde, past(v.step, per), out, max_memory)?;
+            (Integrator::Verified(v), Some(steps), bytes)
+        }
         Method::Rk => {
             let tol = tol.unwrap_or(1e-10);
-            Integrator::Rk(RkOptions {
+            let steps = step
+                .map(|h| check_steps(dde, t_end, h, src, max_steps))
+                .transpose()?;
+            let bytes = check_memory(dde, (0.0, 0.0, step.unwrap_or(f64::NAN)), out, max_memory)?;
+            let rk = RkOptions {
                 rtol: tol,
                 atol: tol * 1e-2,
                 h_max: step,
-            })
+            };
+            (Integrator::Rk(rk), steps, bytes)
         }
         method => {
-            let grid = Grid::new(
-                &dde.delays,
-                step.unwrap_or_else(|| taylor::default_step(dde)),
-            );
+            let target = step.unwrap_or_else(|| taylor::default_step(dde));
+            let per = n as f64 * (17.0 * 8.0 + 24.0 + 8.0) + 24.0;
+            // before building the grid (whose lags are step counts): the stored past at the
+            // target step (the grid step is at most the target)
+            if method != Method::Adaptive {
+                check_memory(dde, past(target, per), out, max_memory)?;
+            }
+            let grid = Grid::new(&dde.delays, target);
             match (method, grid) {
                 (Method::Grid, Err(e)) => return Err(e),
-                (Method::Grid | Method::Auto, Ok(grid)) => Integrator::Grid {
-                    opts: FastOptions {
+                (Method::Grid | Method::Auto, Ok(grid)) => {
+                    let steps = check_steps(dde, t_end, grid.h, src, max_steps)?;
+                    let bytes = check_memory(dde, past(grid.h, per), out, max_memory)?;
+                    let fast = FastOptions {
                         order: 16,
                         step,
                         tol: tol.or(Some(1e-13)),
-                    },
-                    grid,
-                },
+                    };
+                    (Integrator::Grid { opts: fast, grid }, Some(steps), bytes)
+                }
                 // incommensurate delays (or asked for): the adaptive path
-                _ => Integrator::Adaptive {
-                    opts: AdaptiveOptions {
+                _ => {
+                    let steps = step
+                        .map(|h| check_steps(dde, t_end, h, src, max_steps))
+                        .transpose()?;
+                    let bytes = check_memory(dde, (0.0, 0.0, target), out, max_memory)?;
+                    let adaptive = AdaptiveOptions {
                         order: 20,
                         tol: tol.unwrap_or(1e-13),
                         h_max: step,
-                    },
-                    fallback: method == Method::Auto,
-                },
+                    };
+                    let fallback = method == Method::Auto;
+                    (
+                        Integrator::Adaptive {
+                            opts: adaptive,
+                            fallback,
+                        },
+                        steps,
+                        bytes,
+                    )
+                }
             }
         }
     };
@@ -159,6 +329,12 @@ pub fn plan(dde: &Dde, opts: &SimulateOptions) -> Result<Plan, SimError> {
         integrator,
         t_end,
         dt,
+        estimate: Estimate {
+            steps,
+            bytes,
+            max_steps,
+            max_memory,
+        },
     })
 }
 
@@ -223,13 +399,13 @@ impl Plan {
                 Ok(floating(tr, Diagnostics::Grid))
             }
             Integrator::Adaptive { opts, .. } => {
-                let tr = sample_steps(dde.n, hist, t_end, dt, &mut |_| {}, &mut |obs| {
+                let tr = self.capped(dde.n, hist, &mut |obs| {
                     integrate_adaptive(dde, hist, t_end, opts, obs)
                 })?;
                 Ok(floating(tr, Diagnostics::Adaptive))
             }
             Integrator::Rk(opts) => {
-                let tr = sample_steps(dde.n, hist, t_end, dt, &mut |_| {}, &mut |obs| {
+                let tr = self.capped(dde.n, hist, &mut |obs| {
                     integrate_rk(dde, hist, t_end, opts, obs)
                 })?;
                 Ok(floating(tr, Diagnostics::Rk))
@@ -256,6 +432,38 @@ impl Plan {
                 })
             }
         }
+    }
+}
+
+impl Plan {
+    /// Samples a variable-step run, stopping it with [`SimError::Limit`] once it takes more
+    /// than `--max-steps` steps (their number is not known up front).
+    fn capped(
+        &self,
+        n: usize,
+        hist: &History,
+        run: &mut taylor::Runner,
+    ) -> Result<taylor::Trajectory, SimError> {
+        let cap = self.estimate.max_steps;
+        let mut over: Option<f64> = None;
+        let tr = sample_steps(n, hist, self.t_end, self.dt, &mut |_| {}, &mut |obs| {
+            let mut count = 0u64;
+            run(&mut |jet| {
+                count += 1;
+                if count > cap {
+                    over = Some(jet.t0);
+                    return false;
+                }
+                obs(jet)
+            })
+        });
+        if let Some(t) = over {
+            return Err(SimError::Limit(format!(
+                "the run took more than --max-steps {cap} steps and was stopped at t = {t:e} of --t-end {}: shorten --t-end, loosen --tol, or raise --max-steps",
+                self.t_end
+            )));
+        }
+        tr
     }
 }
 

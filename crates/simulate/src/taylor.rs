@@ -87,7 +87,10 @@ impl Grid {
         let unit = d0 / lcm_q as f64;
         let s = (unit / h_target * (1.0 - 1e-12)).ceil().max(1.0);
         let h = unit / s;
-        let lags = d.iter().map(|&di| (di / h).round() as usize).collect();
+        let lags = d
+            .iter()
+            .map(|&di| step_count("the delay's length in steps", (di / h).round()))
+            .collect::<Result<_, _>>()?;
         Ok(Grid { h, lags })
     }
 }
@@ -221,6 +224,22 @@ fn seg_integral(c: &[f64], h: f64) -> f64 {
         .enumerate()
         .map(|(k, ck)| ck / (k as f64 + 1.0))
         .sum::<f64>()
+}
+
+/// The largest step count an integrator accepts (2³²): beyond it the counts of steps and of
+/// stored steps are not representable exactly enough, and the run could not finish anyway.
+pub const MAX_COUNT: f64 = 4_294_967_296.0;
+
+/// `x` (a whole number of steps, ≥ 0) as a usize; [`SimError::Limit`] when it is not finite
+/// or above [`MAX_COUNT`] (never a saturating or overflowing conversion).
+pub(crate) fn step_count(what: &str, x: f64) -> Result<usize, SimError> {
+    if (0.0..=MAX_COUNT).contains(&x) {
+        usize::try_from(x as u64).map_err(|_| SimError::Limit(format!("{what} {x:e} does not fit")))
+    } else {
+        Err(SimError::Limit(format!(
+            "{what} ({x:e}) is above the integrator's limit of {MAX_COUNT:e} steps: use a larger --step or a shorter --t-end (or delay tau)"
+        )))
+    }
 }
 
 /// Ok when `t_end` is a finite time ≥ 0.
@@ -379,7 +398,7 @@ pub fn integrate(
     let nsteps = if t_end == 0.0 {
         0
     } else {
-        (t_end / h * (1.0 - 1e-13)).ceil() as usize
+        step_count("the number of steps", (t_end / h * (1.0 - 1e-13)).ceil())?
     };
     let mut degree_sum = 0usize;
     let stats = |steps: usize, degree_sum: usize| RunStats {
@@ -487,6 +506,7 @@ pub fn sample_steps(
         )));
     }
     hist.check_agents(n)?;
+    step_count("the number of output rows (t-end/dt)", (t_end / dt).floor())?;
     let times = output_times(t_end, dt);
     let mut tr = Trajectory::default();
     let mut next = 0;

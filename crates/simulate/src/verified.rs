@@ -309,7 +309,7 @@ fn check_options(dde: &Dde, opts: &VerifiedOptions, dt: f64) -> Result<Vec<usize
                 d.mid
             )));
         }
-        lags.push(p as usize);
+        lags.push(super::taylor::step_count("the delay's length in steps", p)?);
     }
     if dt.is_nan() || dt <= 0.0 {
         return Err(SimError::BadOption(format!(
@@ -895,7 +895,10 @@ pub fn enclose(
     let nsteps = if t_end == 0.0 {
         0
     } else {
-        (t_end / opts.step * (1.0 - 1e-13)).ceil() as usize
+        super::taylor::step_count(
+            "the number of steps",
+            (t_end / opts.step * (1.0 - 1e-13)).ceil(),
+        )?
     };
     for k in 0..nsteps {
         let enc = st.step(k)?;
