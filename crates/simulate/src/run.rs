@@ -243,87 +243,19 @@ pub fn plan(dde: &Dde, opts: &SimulateOptions) -> Result<Plan, SimError> {
     }
     let max_steps = opts.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
     let max_memory = opts.max_memory.unwrap_or(DEFAULT_MAX_MEMORY);
-    let step = opts.step;
-    let src = if step.is_some() {
-        StepSource::Given
-    } else {
-        StepSource::Default
-    };
-    let (n, tau) = (dde.n, dde.tau_max());
     let rows = (t_end / dt).floor() + 2.0;
     let verified = opts.method == Method::Verified;
-    let out = (rows, row_bytes(n, verified), dt);
-    // the stored past of a fixed step h with `per` bytes per step
-    let past = |h: f64, per: f64| ((tau / h).ceil() + 1.0, per, h);
+    let ctx = Budget {
+        t_end,
+        tol,
+        out: (rows, row_bytes(dde.n, verified), dt),
+        max_steps,
+        max_memory,
+    };
     let (integrator, steps, bytes) = match opts.method {
-        Method::Verified => {
-            let v = verified_options(dde, opts)?;
-            let src = match src {
-                StepSource::Default => StepSource::VerifiedDefault,
-                s => s,
-            };
-            let steps = check_steps(dde, t_end, v.step, src, max_steps)?;
-            let per = n as f64 * (v.max_order.max(v.order) + 1) as f64 * aff_bytes(v.pool, n);
-            let bytes = check_memory(dde, past(v.step, per), out, max_memory)?;
-            (Integrator::Verified(v), Some(steps), bytes)
-        }
-        Method::Rk => {
-            let tol = tol.unwrap_or(1e-10);
-            let steps = step
-                .map(|h| check_steps(dde, t_end, h, src, max_steps))
-                .transpose()?;
-            let bytes = check_memory(dde, (0.0, 0.0, step.unwrap_or(f64::NAN)), out, max_memory)?;
-            let rk = RkOptions {
-                rtol: tol,
-                atol: tol * 1e-2,
-                h_max: step,
-            };
-            (Integrator::Rk(rk), steps, bytes)
-        }
-        method => {
-            let target = step.unwrap_or_else(|| taylor::default_step(dde));
-            let per = n as f64 * (17.0 * 8.0 + 24.0 + 8.0) + 24.0;
-            // before building the grid (whose lags are step counts): the stored past at the
-            // target step (the grid step is at most the target)
-            if method != Method::Adaptive {
-                check_memory(dde, past(target, per), out, max_memory)?;
-            }
-            let grid = Grid::new(&dde.delays, target);
-            match (method, grid) {
-                (Method::Grid, Err(e)) => return Err(e),
-                (Method::Grid | Method::Auto, Ok(grid)) => {
-                    let steps = check_steps(dde, t_end, grid.h, src, max_steps)?;
-                    let bytes = check_memory(dde, past(grid.h, per), out, max_memory)?;
-                    let fast = FastOptions {
-                        order: 16,
-                        step,
-                        tol: tol.or(Some(1e-13)),
-                    };
-                    (Integrator::Grid { opts: fast, grid }, Some(steps), bytes)
-                }
-                // incommensurate delays (or asked for): the adaptive path
-                _ => {
-                    let steps = step
-                        .map(|h| check_steps(dde, t_end, h, src, max_steps))
-                        .transpose()?;
-                    let bytes = check_memory(dde, (0.0, 0.0, target), out, max_memory)?;
-                    let adaptive = AdaptiveOptions {
-                        order: 20,
-                        tol: tol.unwrap_or(1e-13),
-                        h_max: step,
-                    };
-                    let fallback = method == Method::Auto;
-                    (
-                        Integrator::Adaptive {
-                            opts: adaptive,
-                            fallback,
-                        },
-                        steps,
-                        bytes,
-                    )
-                }
-            }
-        }
+        Method::Verified => plan_verified(dde, opts, &ctx)?,
+        Method::Rk => plan_rk(dde, opts, &ctx)?,
+        method => plan_taylor(dde, opts, method, &ctx)?,
     };
     Ok(Plan {
         integrator,
@@ -336,6 +268,120 @@ pub fn plan(dde: &Dde, opts: &SimulateOptions) -> Result<Plan, SimError> {
             max_memory,
         },
     })
+}
+
+/// What every integrator's plan is checked against: the horizon, the tolerance, the output rows
+/// (count, bytes per row, spacing) and the caps.
+struct Budget {
+    t_end: f64,
+    tol: Option<f64>,
+    out: (f64, f64, f64),
+    max_steps: u64,
+    max_memory: u64,
+}
+
+/// An integrator with its estimated step count (when known up front) and memory.
+type Planned = (Integrator, Option<f64>, f64);
+
+/// Where a fixed step `opts.step` came from (for the messages).
+fn step_source(opts: &SimulateOptions) -> StepSource {
+    if opts.step.is_some() {
+        StepSource::Given
+    } else {
+        StepSource::Default
+    }
+}
+
+/// The stored past of a fixed step `h` with `per` bytes per step.
+fn past(dde: &Dde, h: f64, per: f64) -> (f64, f64, f64) {
+    ((dde.tau_max() / h).ceil() + 1.0, per, h)
+}
+
+/// The verified integrator: its options, the step count and the memory of its affine forms.
+fn plan_verified(dde: &Dde, opts: &SimulateOptions, b: &Budget) -> Result<Planned, SimError> {
+    let v = verified_options(dde, opts)?;
+    let src = match step_source(opts) {
+        StepSource::Default => StepSource::VerifiedDefault,
+        s => s,
+    };
+    let steps = check_steps(dde, b.t_end, v.step, src, b.max_steps)?;
+    let per = dde.n as f64 * (v.max_order.max(v.order) + 1) as f64 * aff_bytes(v.pool, dde.n);
+    let bytes = check_memory(dde, past(dde, v.step, per), b.out, b.max_memory)?;
+    Ok((Integrator::Verified(v), Some(steps), bytes))
+}
+
+/// Dormand–Prince: the step count only when a step is fixed.
+fn plan_rk(dde: &Dde, opts: &SimulateOptions, b: &Budget) -> Result<Planned, SimError> {
+    let (step, src) = (opts.step, step_source(opts));
+    let tol = b.tol.unwrap_or(1e-10);
+    let steps = step
+        .map(|h| check_steps(dde, b.t_end, h, src, b.max_steps))
+        .transpose()?;
+    let bytes = check_memory(
+        dde,
+        (0.0, 0.0, step.unwrap_or(f64::NAN)),
+        b.out,
+        b.max_memory,
+    )?;
+    let rk = RkOptions {
+        rtol: tol,
+        atol: tol * 1e-2,
+        h_max: step,
+    };
+    Ok((Integrator::Rk(rk), steps, bytes))
+}
+
+/// The Taylor integrators: the delay-aligned grid when the delays allow it (or it is asked for),
+/// the adaptive path otherwise.
+fn plan_taylor(
+    dde: &Dde,
+    opts: &SimulateOptions,
+    method: Method,
+    b: &Budget,
+) -> Result<Planned, SimError> {
+    let (step, src) = (opts.step, step_source(opts));
+    let target = step.unwrap_or_else(|| taylor::default_step(dde));
+    let per = dde.n as f64 * (17.0 * 8.0 + 24.0 + 8.0) + 24.0;
+    // before building the grid (whose lags are step counts): the stored past at the
+    // target step (the grid step is at most the target)
+    if method != Method::Adaptive {
+        check_memory(dde, past(dde, target, per), b.out, b.max_memory)?;
+    }
+    let grid = Grid::new(&dde.delays, target);
+    match (method, grid) {
+        (Method::Grid, Err(e)) => Err(e),
+        (Method::Grid | Method::Auto, Ok(grid)) => {
+            let steps = check_steps(dde, b.t_end, grid.h, src, b.max_steps)?;
+            let bytes = check_memory(dde, past(dde, grid.h, per), b.out, b.max_memory)?;
+            let fast = FastOptions {
+                order: 16,
+                step,
+                tol: b.tol.or(Some(1e-13)),
+            };
+            Ok((Integrator::Grid { opts: fast, grid }, Some(steps), bytes))
+        }
+        // incommensurate delays (or asked for): the adaptive path
+        _ => {
+            let steps = step
+                .map(|h| check_steps(dde, b.t_end, h, src, b.max_steps))
+                .transpose()?;
+            let bytes = check_memory(dde, (0.0, 0.0, target), b.out, b.max_memory)?;
+            let adaptive = AdaptiveOptions {
+                order: 20,
+                tol: b.tol.unwrap_or(1e-13),
+                h_max: step,
+            };
+            let fallback = method == Method::Auto;
+            Ok((
+                Integrator::Adaptive {
+                    opts: adaptive,
+                    fallback,
+                },
+                steps,
+                bytes,
+            ))
+        }
+    }
 }
 
 fn verified_options(dde: &Dde, opts: &SimulateOptions) -> Result<VerifiedOptions, SimError> {
