@@ -317,7 +317,26 @@ fn uav_verdicts_per_orbit_type() {
     for h in &a4.head {
         assert_eq!(h.coeff, if h.component == "V2" { -1 } else { 0 }, "{h:?}");
     }
-    assert_eq!(a4.verdict, "windows-only");
+    // with proven tails the verdict covers every critical point: V2's tail has one sign and
+    // its head points are all of that sign
+    assert_eq!(a4.verdict, "every-branch-unbounded");
+    let g = a4
+        .global
+        .as_ref()
+        .expect("a verdict over all critical points");
+    assert_eq!(g.verdict, "every-branch-unbounded");
+    assert_eq!(g.head_positive, 0);
+    assert!(g.head_negative >= 2, "{g:?}");
+    assert!(
+        g.tail.iter().any(|t| t.component == "V2" && t.coeff == -1),
+        "{g:?}"
+    );
+    assert!(
+        g.tail
+            .iter()
+            .all(|t| (t.component == "V2") == (t.coeff != 0)),
+        "{g:?}"
+    );
     // windows after V2 n=1 (window 1) sum −1, after V2 n=2 (window 4) −2
     assert_eq!(a4.windows.first().map(|x| (x.window, x.sum)), Some((1, -1)));
     assert_eq!(a4.windows.last().map(|x| x.sum), Some(-2));
@@ -333,8 +352,23 @@ fn uav_verdicts_per_orbit_type() {
     verdicts_of(&mut c).orbit_types[0].head[0].coeff += 1;
     assert!(!verifies(&c), "a coefficient was accepted");
     let mut c = cert.clone();
-    verdicts_of(&mut c).orbit_types[0].verdict = "every-branch-unbounded".into();
-    assert!(!verifies(&c), "an over-claiming verdict was accepted");
+    verdicts_of(&mut c).orbit_types[0].verdict = "windows-only".into();
+    assert!(!verifies(&c), "an altered verdict was accepted");
+    let mut c = cert.clone();
+    let o = &mut verdicts_of(&mut c).orbit_types[0];
+    o.global.as_mut().unwrap().head_positive += 1;
+    assert!(!verifies(&c), "an altered head weight was accepted");
+    let mut c = cert.clone();
+    let o = &mut verdicts_of(&mut c).orbit_types[0];
+    o.global.as_mut().unwrap().verdict = "no-global-claim".into();
+    assert!(!verifies(&c), "an altered global verdict was accepted");
+    let mut c = cert.clone();
+    let tails = verdicts_of(&mut c).tails.as_mut().unwrap();
+    tails[0].alpha_floor = "100000".into();
+    assert!(!verifies(&c), "a false α floor of the tail was accepted");
+    let mut c = cert.clone();
+    verdicts_of(&mut c).tails.as_mut().unwrap().pop();
+    assert!(!verifies(&c), "a missing tail was accepted");
     let mut c = cert.clone();
     let k = c
         .claims

@@ -411,7 +411,11 @@ fn global(a: GlobalArgs) -> i32 {
         Ok(w) => {
             if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
                 println!("model {}", m.name);
+                print!("{}", tails_text(&out.tails));
                 print!("{}", windows_text(&w.claim));
+                if let Some(r) = &out.global_reason {
+                    println!("verdicts over all critical points: not certified: {r}");
+                }
                 match &out.verdicts {
                     Some(Ok(v)) => print!("{}", verdicts_text(v, &out.patterns)),
                     Some(Err(e)) => println!("orbit-type verdicts: not certified: {e}"),
@@ -477,56 +481,221 @@ fn windows_text(c: &hopfcert::certificate::global::WindowsClaim) -> String {
     out
 }
 
+/// Each component's tail: the period, points per period, head bound, signs and their sum.
+fn tails_text(tails: &[(String, Result<hopfcert::spectrum::tail::TailRun, String>)]) -> String {
+    let mut out =
+        String::from("tails (every critical point beyond the head bound B, per component):\n");
+    for (c, t) in tails {
+        match t {
+            Ok(t) => {
+                let c = &t.claim;
+                let signs: Vec<String> = c.signs.iter().map(|s| format!("{s:+}")).collect();
+                out.push_str(&format!(
+                    "  {}: T = 2π/{}, {} point(s) per period for β > {} (head: {} points); \
+                     signs per period [{}], Σ t = {:+}\n",
+                    c.component,
+                    c.delay_unit,
+                    c.points_per_period,
+                    certain_digits(&[c.from_beta.clone(), c.from_beta.clone()]),
+                    c.head_count,
+                    signs.join(", "),
+                    c.sum_per_period
+                ));
+            }
+            Err(e) => out.push_str(&format!("  {c}: not proven: {e}\n")),
+        }
+    }
+    out
+}
+
 /// The verdict table a paper can quote: orbit type, pattern, components, head coefficients,
-/// verdict, and the windows over which a branch must leave.
+/// tail pattern, the verdict over all critical points, and the windows over which a branch must
+/// leave.
 fn verdicts_text(
     v: &hopfcert::certificate::global::VerdictsClaim,
     patterns: &[(String, String)],
 ) -> String {
+    let scope = if v.tails.is_some() {
+        "over all critical points (heads and proven tails, every component)"
+    } else {
+        "over the critical points with α ≤ alpha_max only (no proven tails)"
+    };
     let mut out = format!(
-        "global verdicts per orbit type (Rabinowitz alternative over the critical points with α ≤ {}; \
-         crossing tails not yet used, so nothing over all α follows):\n",
+        "global verdicts per orbit type (Rabinowitz alternative {scope}; windows up to α = {}):\n",
         v.alpha_max
     );
     for o in &v.orbit_types {
-        let coeffs: Vec<String> = o
-            .head
+        out.push_str(&orbit_type_text(o, patterns));
+    }
+    out.push_str(&verdict_table(v));
+    out
+}
+
+fn orbit_type_text(
+    o: &hopfcert::certificate::global::OrbitTypeVerdict,
+    patterns: &[(String, String)],
+) -> String {
+    let coeffs: Vec<String> = o
+        .head
+        .iter()
+        .filter(|h| h.coeff != 0)
+        .map(|h| format!("{} n={}: {:+}", h.component, h.n, h.coeff))
+        .collect();
+    let mut out = format!(
+        "  ({}){}\n    pattern: {}\n    occurs on: {}; coefficients (α ≤ alpha_max): {}\n",
+        o.name,
+        if o.reduced {
+            " [fixed-point reduced]"
+        } else {
+            ""
+        },
+        patterns
             .iter()
-            .filter(|h| h.coeff != 0)
-            .map(|h| format!("{} n={}: {:+}", h.component, h.n, h.coeff))
-            .collect();
+            .find(|(k, _)| *k == o.name)
+            .map(|(_, t)| t.as_str())
+            .unwrap_or("—"),
+        if o.components.is_empty() {
+            "—".to_string()
+        } else {
+            o.components.join(", ")
+        },
+        if coeffs.is_empty() {
+            "all 0".to_string()
+        } else {
+            coeffs.join(", ")
+        },
+    );
+    if let Some(g) = &o.global {
         out.push_str(&format!(
-            "  ({}){}\n    pattern: {}\n    occurs on: {}; coefficients: {}\n    verdict: {}",
-            o.name,
-            if o.reduced {
-                " [fixed-point reduced]"
-            } else {
-                ""
-            },
-            patterns
-                .iter()
-                .find(|(k, _)| *k == o.name)
-                .map(|(_, t)| t.as_str())
-                .unwrap_or("—"),
-            if o.components.is_empty() {
-                "—".to_string()
-            } else {
-                o.components.join(", ")
-            },
-            if coeffs.is_empty() {
-                "all 0".to_string()
-            } else {
-                coeffs.join(", ")
-            },
-            o.verdict
+            "    all points: head Σ(c > 0) = {}, Σ|c < 0| = {}; tail per period: {}\n    verdict over all α: {}\n",
+            g.head_positive,
+            g.head_negative,
+            tail_pattern(g),
+            global_words(g, &o.name)
         ));
-        if let Some(first) = o.windows.first() {
-            out.push_str(&format!(
-                " — from window {} on (Σ = {:+} there), some branch of type ≥ ({}) from a point below α leaves (0, α) or is unbounded",
-                first.window, first.sum, o.name
-            ));
+    }
+    out.push_str(&format!("    windows: {}", o.verdict));
+    if let Some(first) = o.windows.first() {
+        out.push_str(&format!(
+            " — from window {} on (Σ = {:+} there), some branch of type ≥ ({}) from a point below α leaves (0, α) or is unbounded",
+            first.window, first.sum, o.name
+        ));
+    }
+    out.push('\n');
+    out
+}
+
+/// The tail coefficients per component, e.g. `V0 [-1], V2 [0]`.
+fn tail_pattern(g: &hopfcert::certificate::global::GlobalVerdict) -> String {
+    let mut by: Vec<(String, Vec<i64>)> = Vec::new();
+    for t in &g.tail {
+        match by.iter_mut().find(|(c, _)| *c == t.component) {
+            Some((_, v)) => v.push(t.coeff),
+            None => by.push((t.component.clone(), vec![t.coeff])),
         }
-        out.push('\n');
+    }
+    let signed = |c: &i64| {
+        if *c == 0 {
+            "0".to_string()
+        } else {
+            format!("{c:+}")
+        }
+    };
+    let shown: Vec<String> = by
+        .iter()
+        .filter(|(_, v)| v.iter().any(|c| *c != 0))
+        .map(|(c, v)| {
+            let v: Vec<String> = v.iter().map(signed).collect();
+            format!("{c} [{}]", v.join(", "))
+        })
+        .collect();
+    if shown.is_empty() {
+        "0 on every tail".into()
+    } else {
+        shown.join(", ")
+    }
+}
+
+/// The verdict over all critical points in words (erratum 13: only what follows).
+fn global_words(g: &hopfcert::certificate::global::GlobalVerdict, name: &str) -> String {
+    match g.verdict.as_str() {
+        "every-branch-unbounded" => format!(
+            "every-branch-unbounded — every c_n ≠ 0 has one sign: every branch of type ≥ ({name}) \
+             from a point with c_n ≠ 0 is unbounded"
+        ),
+        "all-but-finitely-many-unbounded" => format!(
+            "all-but-finitely-many-unbounded — the tail has one sign, the head's opposite-sign \
+             weight is W = {}: at most W of the same-sign points lie on bounded branches, \
+             infinitely many branches of type ≥ ({name}) are unbounded",
+            g.weight.unwrap_or(0)
+        ),
+        _ => {
+            let pos = g.tail.iter().any(|t| t.coeff > 0);
+            let neg = g.tail.iter().any(|t| t.coeff < 0);
+            let why = match (pos, neg) {
+                (true, true) => "the tail coefficients have both signs in every period",
+                (false, false) => "the tail coefficients are 0 and the head has both signs",
+                _ => "the head and the tail together give no one-signed weight",
+            };
+            format!(
+                "no-global-claim — {why}: nothing over all α follows from the degree alone; \
+                 see the window statements"
+            )
+        }
+    }
+}
+
+/// One line per orbit type: name, components, head weights, tail pattern, verdict.
+fn verdict_table(v: &hopfcert::certificate::global::VerdictsClaim) -> String {
+    let rows: Vec<[String; 5]> = v
+        .orbit_types
+        .iter()
+        .map(|o| {
+            let (head, tail) = match &o.global {
+                Some(g) => (
+                    format!("{}/{}", g.head_positive, g.head_negative),
+                    tail_pattern(g),
+                ),
+                None => ("—".into(), "—".into()),
+            };
+            let verdict = o.global.as_ref().map_or(&o.verdict, |g| &g.verdict);
+            let reduced = if o.reduced { "yes" } else { "no" };
+            [
+                format!("({})", o.name),
+                reduced.into(),
+                head,
+                tail,
+                verdict.clone(),
+            ]
+        })
+        .collect();
+    let header = [
+        "orbit type",
+        "reduced",
+        "head +/−",
+        "tail per period",
+        "verdict",
+    ]
+    .map(String::from);
+    let width = |k: usize| {
+        std::iter::once(&header)
+            .chain(&rows)
+            .map(|r| r[k].chars().count())
+            .max()
+            .unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..4).map(width).collect();
+    let line = |r: &[String; 5]| {
+        let mut l = String::from(" ");
+        for (k, w) in widths.iter().enumerate() {
+            let pad = w - r[k].chars().count();
+            l.push_str(&format!(" {}{}", r[k], " ".repeat(pad)));
+        }
+        format!("{l} {}\n", r[4])
+    };
+    let mut out = format!("summary:\n{}", line(&header));
+    for r in &rows {
+        out.push_str(&line(r));
     }
     out
 }

@@ -30,6 +30,25 @@ pub fn degree_at_point(
     runs: &[ComponentRun],
     kappa: u32,
 ) -> Result<PointDegree, String> {
+    let (resonances, crossings, claim) = degree_claim_at_point(model, sys, point, runs, kappa)?;
+    let classification = sys.classify(&crossings, kappa).map_err(|e| e.to_string())?;
+    Ok(PointDegree {
+        resonances,
+        crossings,
+        claim,
+        classification,
+    })
+}
+
+/// As [`degree_at_point`] without the classification (patterns in words): the resonances, the
+/// crossing input and the degree claim, with the same guarantees.
+pub fn degree_claim_at_point(
+    model: &Model,
+    sys: &SymmetricSystem,
+    point: &CriticalPointClaim,
+    runs: &[ComponentRun],
+    kappa: u32,
+) -> Result<(Resonances, CriticalPointCrossings, DegreeClaim), String> {
     if point.crossing.is_none() {
         return Err(format!(
             "{} n = {}: the crossing is not certified",
@@ -53,13 +72,7 @@ pub fn degree_at_point(
     )
     .map_err(|e| e.to_string())?;
     claim.resonance = Some(resonance_record(point, &res));
-    let classification = sys.classify(&cp, kappa).map_err(|e| e.to_string())?;
-    Ok(PointDegree {
-        resonances: res,
-        crossings: cp,
-        claim,
-        classification,
-    })
+    Ok((res, cp, claim))
 }
 
 /// The certificate record of a certified resonance analysis (only excluded and matched modes).

@@ -90,6 +90,36 @@ pub struct WindowCheck {
 pub struct VerdictsClaim {
     pub alpha_max: String,
     pub orbit_types: Vec<OrbitTypeVerdict>,
+    /// Present when every component has a proven tail (a `tail` claim in the certificate): the
+    /// degree along each tail, on which the verdicts over *all* critical points rest (each
+    /// orbit type's `global`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tails: Option<Vec<TailDegrees>>,
+}
+
+/// The degree at the tail points of one component (every critical point with β above its tail
+/// claim's `from_beta`).
+///
+/// Proof (each part re-checked by `verify`): on every root box of the tail claim, uniformly in
+/// ε ∈ [0, eps_max], `α = s(θ, ε)·β^k` with `s` enclosed, so every tail point has α in
+/// [`alpha_floor`, `alpha_ceiling`]; every component's zero-mode sign P_i(α, 0) is constant
+/// there; no other component has a root at iβ at the same α (`Q_i R_j − Q_j R_i ≠ 0` on the
+/// root boxes); so the degree at a tail point with crossing sign s is the recorded one for s.
+///
+/// [`alpha_floor`]: TailDegrees::alpha_floor
+/// [`alpha_ceiling`]: TailDegrees::alpha_ceiling
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TailDegrees {
+    pub component: String,
+    /// Exact decimal: every tail point has α ≥ it.
+    pub alpha_floor: String,
+    /// Exact decimal: every tail point has α ≤ it; absent when α is unbounded along the tail.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_ceiling: Option<String>,
+    /// One degree claim per crossing sign s that occurs in the tail: `n = 0`, `alpha` =
+    /// [floor, ceiling] (or [floor, floor] when unbounded), mode-1 crossing −s·m on this
+    /// component and no other crossing, no resonance record.
+    pub degrees: Vec<crate::degree::DegreeClaim>,
 }
 
 /// What the degree says about branches of orbit type ≥ (H).
@@ -103,13 +133,53 @@ pub struct OrbitTypeVerdict {
     pub components: Vec<String>,
     /// c_n = coeff^H at every Hopf point with α ≤ alpha_max, in increasing α.
     pub head: Vec<PointCoefficient>,
-    /// `"windows-only"` (window statements below; nothing over all α follows without proven
-    /// tails) or `"none"` (no window sum is non-zero).
+    /// `global.verdict` when that is `"every-branch-unbounded"` or
+    /// `"all-but-finitely-many-unbounded"`; otherwise `"windows-only"` (only the window
+    /// statements below hold) or `"none"` (no window sum is non-zero).
     pub verdict: String,
     /// The windows (0, x), x in window `window` of the windows claim, over which Σ c_n ≠ 0:
     /// some branch of type ≥ (H) from a point in (0, x) reaches x or is unbounded (in amplitude
     /// or period).
     pub windows: Vec<WindowSum>,
+    /// The verdict over every critical point of every component (head and tail), when the
+    /// claim has `tails`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub global: Option<GlobalVerdict>,
+}
+
+/// What the Rabinowitz alternative gives over all critical points (erratum 13: no more).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct GlobalVerdict {
+    /// Σ c_n over the head points (β ≤ their tail's `from_beta`, every component) with c_n > 0.
+    pub head_positive: i64,
+    /// Σ |c_n| over the head points with c_n < 0.
+    pub head_negative: i64,
+    /// The coefficient at every tail point of root `l` of `component` (in every period).
+    pub tail: Vec<TailCoefficient>,
+    /// `"every-branch-unbounded"`: every non-zero c_n has one sign, so every branch of type
+    /// ≥ (H) from a point with c_n ≠ 0 is unbounded; `"all-but-finitely-many-unbounded"`: the
+    /// tail has one sign and the head's opposite-sign weight is `weight` = W, so at most W of
+    /// the same-sign points lie on bounded branches and infinitely many branches are unbounded;
+    /// `"no-global-claim"`: the tail has both signs (or only finitely many non-zero c_n of both
+    /// signs) — nothing over all α follows from the degree alone; see the window statements.
+    pub verdict: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weight: Option<i64>,
+}
+
+/// The coefficient of an orbit type at the tail points of one limit root.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TailCoefficient {
+    pub component: String,
+    pub l: usize,
+    pub coeff: i64,
+}
+
+/// The tail facts [`derive_verdicts`] needs for verdicts over all critical points: per
+/// component, its tail claim's `head_count` and `signs`, and the claim's [`TailDegrees`].
+pub struct GlobalInput<'a> {
+    pub components: Vec<(&'a str, usize, &'a [i8])>,
+    pub tails: &'a [TailDegrees],
 }
 
 /// The coefficient of one orbit type at one critical point.
@@ -135,6 +205,7 @@ pub struct WindowSum {
 pub fn derive_verdicts<'a>(
     crit: &[CriticalAlpha],
     degree: impl Fn(&str, usize) -> Option<&'a crate::degree::DegreeClaim>,
+    global: Option<&GlobalInput<'a>>,
     reduced: bool,
 ) -> Result<Vec<OrbitTypeVerdict>, String> {
     let mut terms = Vec::new();
@@ -155,12 +226,142 @@ pub fn derive_verdicts<'a>(
         .filter(|t| t.fold == 1 && t.maximal)
         .map(|t| t.name.as_str())
         .collect();
+    let all = match global {
+        Some(g) => Some(all_point_terms(g, &degree, reduced)?),
+        None => None,
+    };
+    if let Some(a) = &all {
+        names.extend(
+            a.head
+                .iter()
+                .chain(a.tail.iter().map(|(_, _, t)| t))
+                .flat_map(|t| t.iter())
+                .filter(|t| t.fold == 1 && t.maximal)
+                .map(|t| t.name.as_str()),
+        );
+    }
     names.sort_unstable();
     names.dedup();
     Ok(names
         .into_iter()
-        .map(|name| verdict_for(name, crit, &terms, reduced))
+        .map(|name| {
+            let mut v = verdict_for(name, crit, &terms, reduced);
+            v.global = all.as_ref().map(|a| global_verdict(name, a));
+            if let Some(g) = &v.global {
+                if g.verdict != "no-global-claim" {
+                    v.verdict = g.verdict.clone();
+                }
+            }
+            v
+        })
         .collect())
+}
+
+type Terms = Vec<crate::degree::DegreeTermRecord>;
+
+/// The terms at every head point and at the tail points of every limit root.
+struct AllTerms<'a> {
+    head: Vec<&'a Terms>,
+    /// (component, l, terms)
+    tail: Vec<(&'a str, usize, &'a Terms)>,
+}
+
+fn all_point_terms<'a>(
+    g: &GlobalInput<'a>,
+    degree: &impl Fn(&str, usize) -> Option<&'a crate::degree::DegreeClaim>,
+    reduced: bool,
+) -> Result<AllTerms<'a>, String> {
+    let pick = |d: &'a crate::degree::DegreeClaim, what: &str| -> Result<&'a Terms, String> {
+        if !reduced && !d.invariant_known {
+            return Err(format!("{what}: ω_G is not determined"));
+        }
+        Ok(if reduced { &d.reduced } else { &d.invariant })
+    };
+    let mut head = Vec::new();
+    let mut tail = Vec::new();
+    for &(comp, head_count, signs) in &g.components {
+        for n in 1..=head_count {
+            let d = degree(comp, n)
+                .ok_or(format!("{comp} n={n}: no degree claim at this head point"))?;
+            if d.resonance.is_none() {
+                return Err(format!(
+                    "{comp} n={n}: the degree claim has no resonance record"
+                ));
+            }
+            head.push(pick(d, &format!("{comp} n={n}"))?);
+        }
+        let td = g
+            .tails
+            .iter()
+            .find(|t| t.component == comp)
+            .ok_or(format!("{comp}: no tail degrees"))?;
+        for (l, &s) in signs.iter().enumerate() {
+            let d = td
+                .degrees
+                .iter()
+                .find(|d| tail_crossing(d).is_some_and(|t| t.signum() == -i64::from(s)))
+                .ok_or(format!(
+                    "{comp}: no tail degree claim for crossing sign {s}"
+                ))?;
+            tail.push((comp, l, pick(d, &format!("{comp} tail l={l}"))?));
+        }
+    }
+    Ok(AllTerms { head, tail })
+}
+
+/// The mode-1 crossing number of a tail degree claim on its own component.
+pub fn tail_crossing(d: &crate::degree::DegreeClaim) -> Option<i64> {
+    d.components
+        .iter()
+        .find(|c| c.component == d.component)?
+        .crossings
+        .iter()
+        .find(|(k, _)| *k == 1)
+        .map(|(_, t)| *t)
+}
+
+fn global_verdict(name: &str, a: &AllTerms) -> GlobalVerdict {
+    let coeff = |t: &Terms| {
+        t.iter()
+            .find(|x| x.fold == 1 && x.name == name)
+            .map_or(0, |x| x.coeff)
+    };
+    let (mut pos, mut neg) = (0i64, 0i64);
+    for t in &a.head {
+        let c = coeff(t);
+        if c > 0 {
+            pos = pos.saturating_add(c);
+        } else {
+            neg = neg.saturating_add(c.saturating_abs());
+        }
+    }
+    let tail: Vec<TailCoefficient> = a
+        .tail
+        .iter()
+        .map(|(comp, l, t)| TailCoefficient {
+            component: comp.to_string(),
+            l: *l,
+            coeff: coeff(t),
+        })
+        .collect();
+    let tpos = tail.iter().any(|t| t.coeff > 0);
+    let tneg = tail.iter().any(|t| t.coeff < 0);
+    let (verdict, weight) = match (tpos, tneg) {
+        (true, true) => ("no-global-claim", None),
+        (true, false) if neg == 0 => ("every-branch-unbounded", None),
+        (false, true) if pos == 0 => ("every-branch-unbounded", None),
+        (true, false) => ("all-but-finitely-many-unbounded", Some(neg)),
+        (false, true) => ("all-but-finitely-many-unbounded", Some(pos)),
+        (false, false) if pos == 0 || neg == 0 => ("every-branch-unbounded", None),
+        (false, false) => ("no-global-claim", None),
+    };
+    GlobalVerdict {
+        head_positive: pos,
+        head_negative: neg,
+        tail,
+        verdict: verdict.into(),
+        weight,
+    }
 }
 
 type PointTerms<'a> = (&'a CriticalAlpha, &'a Vec<crate::degree::DegreeTermRecord>);
@@ -215,5 +416,6 @@ fn verdict_for(
         }
         .into(),
         windows,
+        global: None,
     }
 }

@@ -56,6 +56,9 @@ pub struct SpectrumSummary {
     /// `certify tail`: the proven tail (or why not).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tail: Option<crate::tail::TailEntry>,
+    /// `certify global`: every component's tail (proven, or why not), in model order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tails: Option<Vec<crate::tail::TailEntry>>,
     /// `certify global`: every critical α up to `alpha_max`, by increasing α.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub critical_alphas: Option<Vec<CriticalAlpha>>,
@@ -296,7 +299,7 @@ impl Summary {
 /// which `deny_unknown_fields` cannot check through the flattened part, so it is done here).
 fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_json::Error> {
     use serde::de::Error;
-    const KNOWN: [&str; 14] = [
+    const KNOWN: [&str; 15] = [
         "critical_points",
         "complete_up_to_beta",
         "complete_up_to_beta_by_component",
@@ -308,6 +311,7 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         "first_n",
         "degree",
         "tail",
+        "tails",
         "critical_alphas",
         "windows",
         "orbit_types",
@@ -339,6 +343,8 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         #[serde(default)]
         tail: Option<crate::tail::TailEntry>,
         #[serde(default)]
+        tails: Option<Vec<crate::tail::TailEntry>>,
+        #[serde(default)]
         critical_alphas: Option<Vec<CriticalAlpha>>,
         #[serde(default)]
         windows: Option<Vec<Window>>,
@@ -353,6 +359,7 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         stability: r.stability,
         degree: r.degree,
         tail: r.tail,
+        tails: r.tails,
         critical_alphas: r.critical_alphas,
         windows: r.windows,
         orbit_types: r.orbit_types,

@@ -251,6 +251,55 @@ pub fn zero_mode_sign(
     }
 }
 
+/// The sign of P(α, 0) on the whole ray α ∈ [`alpha_lo`, ∞), exactly: P(α, 0) = c₀ + c₁α must be
+/// affine in α (else `Unknown`), with c₀ + c₁·alpha_lo of strict sign σ and c₁ = 0 or of sign σ.
+pub fn zero_mode_sign_beyond(
+    f: &hopfcert_charfn::CharFn,
+    alpha_lo: &rug::Rational,
+) -> ZeroModeSign {
+    use hopfcert_charfn::Kernel;
+    use rug::Rational;
+    if *alpha_lo < 0 {
+        return ZeroModeSign::Unknown;
+    }
+    // [lo, hi] enclosures of c0 and c1
+    let mut c = [
+        (Rational::new(), Rational::new()),
+        (Rational::new(), Rational::new()),
+    ];
+    for t in f.terms.iter().filter(|t| t.power == 0) {
+        let k0 = match &t.kernel {
+            Kernel::One | Kernel::Exp { .. } => Rational::from(1),
+            Kernel::Phi { tau } => tau.clone(),
+        };
+        if k0 < 0 {
+            return ZeroModeSign::Unknown;
+        }
+        for (m, x) in t.coeff.iter().enumerate() {
+            if m > 1 {
+                if x.lo != 0 || x.hi != 0 {
+                    return ZeroModeSign::Unknown;
+                }
+                continue;
+            }
+            c[m].0 += Rational::from(&x.lo * &k0);
+            c[m].1 += Rational::from(&x.hi * &k0);
+        }
+    }
+    let at_lo = (
+        Rational::from(&c[1].0 * alpha_lo) + &c[0].0,
+        Rational::from(&c[1].1 * alpha_lo) + &c[0].1,
+    );
+    let slope_zero = c[1].0 == 0 && c[1].1 == 0;
+    if at_lo.0 > 0 && (slope_zero || c[1].0 >= 0) {
+        ZeroModeSign::Positive
+    } else if at_lo.1 < 0 && (slope_zero || c[1].1 <= 0) {
+        ZeroModeSign::Negative
+    } else {
+        ZeroModeSign::Unknown
+    }
+}
+
 /// Whether the twisted class `s` at fold `a` is contained, up to conjugacy, in a different class
 /// `t` at fold `b`: K^{θ,a} ≤ L^{ψ,b} iff a | b and ψ|_K = θ^{b/a} (up to conjugacy), i.e.
 /// n((K, θ^{b/a}), (L, ψ)) ≠ 0 (exact).

@@ -235,8 +235,15 @@ fn mode_status(
 }
 
 fn match_point(run: &ComponentRun, alpha: Interval, kb: Interval) -> ModeStatus {
-    let hits: Vec<&CriticalPointClaim> = run
-        .points
+    // the points are numbered by increasing β (disjoint boxes): skip those wholly below k·β₀
+    // by bisection, then scan while they can still meet it (verify re-checks any match)
+    // (a margin of 1e-9 relative absorbs the rounding of the decimal to a double)
+    let num = |s: &str, dflt: f64| s.trim().parse::<f64>().unwrap_or(dflt);
+    let beta_hi = |c: &CriticalPointClaim| num(&c.beta[1], f64::INFINITY) * (1.0 + 1e-9);
+    let beta_lo = |c: &CriticalPointClaim| num(&c.beta[0], f64::NEG_INFINITY) * (1.0 - 1e-9);
+    let start = run.points.partition_point(|c| beta_hi(c) < kb.inf());
+    let end = start + run.points[start..].partition_point(|c| beta_lo(c) <= kb.sup());
+    let hits: Vec<&CriticalPointClaim> = run.points[start..end]
         .iter()
         .filter(|c| {
             box_f64(c).is_some_and(|b| {

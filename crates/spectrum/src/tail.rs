@@ -480,6 +480,16 @@ pub struct TailRun {
 /// Proves the tail of component `comp` of `model` (see [`TailClaim`] for what is guaranteed),
 /// with B chosen automatically, and certifies the head up to B; `Err` with the reason otherwise.
 pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailError> {
+    certify_tail_from(model, comp, 0.0)
+}
+
+/// As [`certify_tail`], with the head bound B at least `min_beta` (so one completeness claim up
+/// to B also serves a frequency bound below it, e.g. the stability windows').
+pub fn certify_tail_from(
+    model: &Model,
+    comp: &Component,
+    min_beta: f64,
+) -> Result<TailRun, TailError> {
     let p = model.charfn(comp);
     let (ev, g) = TailEval::new(&p)?;
     let period = period_enclosure(&g);
@@ -514,7 +524,7 @@ pub fn certify_tail(model: &Model, comp: &Component) -> Result<TailRun, TailErro
         }
     };
     let eps0 = 1.0 / b0;
-    finish(model, comp, &ev, &g, period, part, eps0)
+    finish(model, comp, &ev, &g, period, part, (eps0, min_beta))
 }
 
 /// Places the junction and the head bound B, certifies the head up to B, and assembles the claim.
@@ -525,12 +535,12 @@ fn finish(
     g: &Rational,
     period: Interval,
     part: Partition,
-    eps0: f64,
+    (eps0, min_beta): (f64, f64),
 ) -> Result<TailRun, TailError> {
     let (jlo, jhi) = junction_box(&part)?;
     let eps_s = f64_decimal_directed(eps0, rug::float::Round::Down);
     let eps_q = parse_dec_point(&eps_s).map_err(nc)?;
-    let from = place_head_bound(period, eps0, &eps_q, jlo, jhi)?;
+    let from = place_head_bound(period, (eps0, min_beta), &eps_q, jlo, jhi)?;
     let head = certify_head(model, comp, &from)?;
     let roots = reduced_roots(&part.boxes, period)?;
     let mut boxes = part.boxes;
@@ -580,17 +590,17 @@ fn junction_box(part: &Partition) -> Result<(f64, f64), TailError> {
         .ok_or_else(|| nc("no box without a critical point"))
 }
 
-/// B = kT + the junction's middle (rounded down to a decimal) with B·ε₀ ≥ 1 and B mod T inside
-/// the junction box; returns B and its decimal.
+/// B = kT + the junction's middle (rounded down to a decimal) with B·ε₀ ≥ 1, B ≥ `min_beta`
+/// and B mod T inside the junction box; returns B and its decimal.
 fn place_head_bound(
     period: Interval,
-    eps0: f64,
+    (eps0, min_beta): (f64, f64),
     eps_q: &Rational,
     jlo: f64,
     jhi: f64,
 ) -> Result<(f64, String), TailError> {
     let t = period.mid();
-    let b0 = 1.0 / eps0;
+    let b0 = (1.0 / eps0).max(min_beta);
     let c = 0.5 * (jlo + jhi);
     let mut k = ((b0 - c) / t).ceil().max(1.0);
     loop {
@@ -600,7 +610,8 @@ fn place_head_bound(
         let qi = <Interval as RealScalar>::from_rational(&q, 53);
         let th = qi - period * iv(k);
         let ok_eps = Rational::from(&q * eps_q) >= 1;
-        if ok_eps && RealScalar::interior(&th, &ivb(jlo, jhi)) {
+        let ok_min = Rational::from_f64(min_beta).is_none_or(|m| q >= m);
+        if ok_eps && ok_min && RealScalar::interior(&th, &ivb(jlo, jhi)) {
             return Ok((bh, s));
         }
         k += 1.0;

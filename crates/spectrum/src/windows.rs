@@ -65,6 +65,20 @@ pub const CHECKED_WINDOWS: usize = 3;
 /// by root counts and cross-checked by direct counts. `Err` (never a guess) when a step cannot
 /// be proven: a crossing undecided, two critical α not separated, alpha_max inside an enclosure.
 pub fn certify_windows(model: &Model, alpha_max: &Rational) -> Result<Windows, WindowsError> {
+    let bounds = frequency_bounds(model, alpha_max)?;
+    let mut runs = Vec::new();
+    for (comp, b) in model.components.iter().zip(&bounds) {
+        runs.push(component_run(model, comp, b)?);
+    }
+    certify_windows_on(model, alpha_max, &bounds, runs)
+}
+
+/// Per component (model order), an exact bound: every root with `Re λ ≥ 0` of `P_j(α, ·)`, for
+/// any α ∈ [0, alpha_max], has `|λ|` below it. `Err` for `alpha_max ≤ 0` or a failed bound.
+pub fn frequency_bounds(
+    model: &Model,
+    alpha_max: &Rational,
+) -> Result<Vec<Rational>, WindowsError> {
     if *alpha_max <= 0 {
         return Err(WindowsError::BadRequest(format!(
             "--alpha-max must be positive, got {}",
@@ -72,25 +86,48 @@ pub fn certify_windows(model: &Model, alpha_max: &Rational) -> Result<Windows, W
         )));
     }
     let range = RatInterval::new(Rational::new(), alpha_max.clone());
+    model
+        .components
+        .iter()
+        .map(|comp| {
+            modulus_bound(&model.charfn(comp), &range, &Rational::new())
+                .map_err(|e| nc(&comp.name, format!("frequency bound: {e}")))
+        })
+        .collect()
+}
+
+/// As [`certify_windows`], on given critical sets: `runs[j]` (with crossings) must be complete up
+/// to at least `bounds[j]` (from [`frequency_bounds`]) — e.g. the heads of proven tails.
+pub fn certify_windows_on(
+    model: &Model,
+    alpha_max: &Rational,
+    bounds: &[Rational],
+    runs: Vec<ComponentRun>,
+) -> Result<Windows, WindowsError> {
     let mut comps = Vec::new();
-    let mut runs = Vec::new();
     let mut crit: Vec<(Rational, CriticalAlpha)> = Vec::new();
-    for comp in &model.components {
+    for ((comp, b), run) in model.components.iter().zip(bounds).zip(&runs) {
+        if rat(&run.completeness.beta_max)? < *b {
+            return Err(nc(
+                &comp.name,
+                format!(
+                    "the critical set ends at β = {}, below the frequency bound {}",
+                    run.completeness.beta_max,
+                    exact_string(b)
+                ),
+            ));
+        }
         let p = model.charfn(comp);
-        let b = modulus_bound(&p, &range, &Rational::new())
-            .map_err(|e| nc(&comp.name, format!("frequency bound: {e}")))?;
-        let run = component_run(model, comp, &b)?;
-        crit.extend(hopf_alphas(comp, &run, alpha_max)?);
+        crit.extend(hopf_alphas(comp, run, alpha_max)?);
         if let Some(ss) = steady_alpha(comp, &p, alpha_max)? {
             crit.push(ss);
         }
         comps.push(WindowComponent {
             component: comp.name.clone(),
             weight: weight(comp),
-            frequency_bound: exact_string(&b),
+            frequency_bound: exact_string(b),
             base_count: 0,
         });
-        runs.push(run);
     }
     crit.sort_by(|a, b| a.0.cmp(&b.0));
     let crit: Vec<CriticalAlpha> = crit.into_iter().map(|(_, c)| c).collect();
@@ -120,7 +157,7 @@ pub fn weight(c: &Component) -> u64 {
 }
 
 /// The component's critical set with crossings, complete up to (at least) the bound `b`.
-fn component_run(
+pub fn component_run(
     model: &Model,
     comp: &Component,
     b: &Rational,

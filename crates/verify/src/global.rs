@@ -334,12 +334,14 @@ fn check_direct_counts(ctx: &Context, claim: &WindowsClaim) -> Result<(), String
 }
 
 /// Re-derives a verdicts claim from the windows claim and the degree claims of the certificate
-/// (each re-checked on its own, and tied to its critical point).
+/// (each re-checked on its own, and tied to its critical point); with `tails`, also every
+/// component's tail degrees (see [`crate::tail_degrees`]) and the verdicts over all points.
 pub fn check_verdicts(
     claim: &hopfcert_certificate::global::VerdictsClaim,
     ctx: &Context,
+    sys: &hopfcert_degree::classify::SymmetricSystem,
 ) -> Result<(), String> {
-    use hopfcert_certificate::global::derive_verdicts;
+    use hopfcert_certificate::global::{derive_verdicts, GlobalInput};
     let windows = ctx
         .cert
         .claims
@@ -349,16 +351,55 @@ pub fn check_verdicts(
             _ => None,
         })
         .ok_or("no windows claim with the same alpha_max")?;
-    let degree = |comp: &str, n: usize| {
-        ctx.cert.claims.iter().find_map(|c| match c {
-            Claim::Degree(d) if d.component == comp && d.n == n => Some(d),
-            _ => None,
-        })
+    let mut index = std::collections::HashMap::new();
+    for c in &ctx.cert.claims {
+        if let Claim::Degree(d) = c {
+            index.entry((d.component.as_str(), d.n)).or_insert(d);
+        }
+    }
+    let degree = |comp: &str, n: usize| index.get(&(comp, n)).copied();
+    let global = match &claim.tails {
+        None => None,
+        Some(tails) => Some(global_input(tails, ctx, sys)?),
     };
-    let mut want = derive_verdicts(&windows.critical_alphas, degree, false)?;
-    want.extend(derive_verdicts(&windows.critical_alphas, degree, true)?);
+    let global: Option<GlobalInput> = global;
+    let mut want = derive_verdicts(&windows.critical_alphas, degree, global.as_ref(), false)?;
+    want.extend(derive_verdicts(
+        &windows.critical_alphas,
+        degree,
+        global.as_ref(),
+        true,
+    )?);
     if want != claim.orbit_types {
         return Err("the orbit-type verdicts do not follow from the degree claims".into());
     }
     Ok(())
+}
+
+/// Checks every component's tail degrees (one entry per model component, in model order) and
+/// returns the tail facts the verdicts over all points are derived from.
+fn global_input<'a>(
+    tails: &'a [hopfcert_certificate::global::TailDegrees],
+    ctx: &Context<'a>,
+    sys: &hopfcert_degree::classify::SymmetricSystem,
+) -> Result<hopfcert_certificate::global::GlobalInput<'a>, String> {
+    let names: Vec<&str> = ctx
+        .model
+        .components
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    let got: Vec<&str> = tails.iter().map(|t| t.component.as_str()).collect();
+    if names != got {
+        return Err(format!(
+            "tails are recorded for {got:?}; the model's components are {names:?}"
+        ));
+    }
+    let mut components = Vec::new();
+    for td in tails {
+        crate::tail_degrees::check_tail_degrees(td, ctx, sys)?;
+        let t = crate::tail_degrees::tail_claim(ctx, &td.component)?;
+        components.push((td.component.as_str(), t.head_count, t.signs.as_slice()));
+    }
+    Ok(hopfcert_certificate::global::GlobalInput { components, tails })
 }

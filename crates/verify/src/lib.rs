@@ -17,6 +17,7 @@ pub mod global;
 pub mod roots;
 pub mod summary;
 pub mod tail;
+pub mod tail_degrees;
 
 use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
 use hopfcert_model::Model;
@@ -188,7 +189,11 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
             Claim::Stability(c) => critical::check_stability(c, &ctx),
             Claim::RootCount(c) => roots::check_root_count(c, &model),
             Claim::Windows(c) => global::check_windows(c, &ctx),
-            Claim::Verdicts(c) => global::check_verdicts(c, &ctx),
+            Claim::Verdicts(c) => system
+                .get_or_init(|| hopfcert_degree::claim::system_of(&model))
+                .as_ref()
+                .map_err(|e| e.to_string())
+                .and_then(|sys| global::check_verdicts(c, &ctx, sys)),
             Claim::Degree(c) => system
                 .get_or_init(|| hopfcert_degree::claim::system_of(&model))
                 .as_ref()

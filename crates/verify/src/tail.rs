@@ -461,10 +461,31 @@ fn check_junction(
 /// The summary's `tail` entry against the tail claim: a certified entry must be the claim's own
 /// entry with the head's signs from the critical-point claims.
 pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
-    use hopfcert_certificate::tail::{head_signs, TailEntry};
-    let Some(e) = ctx.cert.summary.spectrum().and_then(|s| s.tail.as_ref()) else {
+    let Some(s) = ctx.cert.summary.spectrum() else {
         return Vec::new();
     };
+    let mut errs: Vec<String> = s.tail.iter().flat_map(|e| check_entry(e, ctx)).collect();
+    if let Some(list) = &s.tails {
+        let names: Vec<&str> = ctx
+            .model
+            .components
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect();
+        let got: Vec<&str> = list.iter().map(|e| e.component.as_str()).collect();
+        if names != got {
+            errs.push(format!(
+                "tails lists {got:?}, the model's components are {names:?}"
+            ));
+        }
+        errs.extend(list.iter().flat_map(|e| check_entry(e, ctx)));
+    }
+    errs
+}
+
+/// One summary tail entry against the certificate's tail claim of its component.
+fn check_entry(e: &hopfcert_certificate::tail::TailEntry, ctx: &Context) -> Vec<String> {
+    use hopfcert_certificate::tail::{head_signs, TailEntry};
     let comp = &e.component;
     let claim = ctx.cert.claims.iter().find_map(|c| match c {
         Claim::Tail(t) if t.component == *comp => Some(t),
