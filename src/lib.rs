@@ -16,4 +16,5 @@ pub use hopfcert_simulate as simulate;
 pub use hopfcert_spectrum as spectrum;
 pub use hopfcert_verify as verify;
 
+pub mod report;
 pub mod workflow;

@@ -12,6 +12,7 @@ pub mod compare_cmd;
 pub mod degree;
 pub mod group;
 pub mod model_cmd;
+pub mod report_cmd;
 pub mod roots_cmd;
 pub mod simulate;
 pub mod tail_cmd;
@@ -53,6 +54,8 @@ pub enum Command {
     Degree(DegreeCommand),
     /// Compare named constants (JSON or CSV) with a certificate's enclosures (regression CI).
     Compare(CompareArgs),
+    /// The tables a paper quotes (Markdown, LaTeX or HTML) from a verified certificate.
+    Report(ReportArgs),
     /// Integrate the model's delay system.
     Simulate(SimulateArgs),
     /// Numerical experiments built on `simulate` (floating point, not certified).
@@ -149,6 +152,24 @@ pub struct CompareArgs {
     /// Print the comparison as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// The certificate (`-` for standard input); it is verified first.
+    pub certificate: PathBuf,
+    /// Output format: md (Markdown), latex (a standalone LaTeX document) or html (a page).
+    #[arg(long, default_value = "md", value_parser = ["md", "latex", "html"])]
+    pub format: String,
+    /// Write the report to FILE instead of standard output.
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Report a certificate that fails verification (marked NOT VERIFIED) instead of refusing.
+    #[arg(long)]
+    pub unverified: bool,
+    /// At most N rows per long table (critical points, root counts, tail roots); 0 lists all.
+    #[arg(long, default_value_t = 40)]
+    pub max_rows: usize,
 }
 
 #[derive(Args, Debug)]
@@ -430,6 +451,7 @@ pub fn run(command: Command) -> i32 {
         Command::Group(g) => group::run(g),
         Command::Degree(d) => degree::run(d),
         Command::Compare(a) => compare_cmd::run(a),
+        Command::Report(a) => report_cmd::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Experiment(ExperimentCommand::Branches(a)) => simulate::branches(a),
     }
