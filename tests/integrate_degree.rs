@@ -248,9 +248,16 @@ fn certify_all_has_degrees_and_verify_rechecks_them() {
     let o = run_out(&["certify", "all", "-o", f.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0));
     let s = stdout(&o);
-    assert!(s.contains("degree (Γ = Γ0 × Z2 of order 48"), "{s}");
+    assert!(
+        s.contains("Symmetric Hopf branches (equivariant degree)"),
+        "{s}"
+    );
     assert!(s.contains("V2 n = 1 (first Hopf point)"), "{s}");
-    assert!(s.contains("maximal (Z6^{Z1} ×^{V4} A4^p)"), "{s}");
+    assert!(
+        s.lines()
+            .any(|l| l.contains("(Z6^{Z1} ×^{V4} A4^p)") && l.contains("maximal")),
+        "{s}"
+    );
     assert!(s.contains("phase shift 1/3 period"), "{s}");
     let o = run_out(&["verify", f.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));

@@ -99,9 +99,7 @@ fn latex_sets_orbit_types_in_math_and_escapes_text() {
 /// A small XML well-formedness check: every tag closes in order, `&` starts an entity, and
 /// no `<` or `>` stands in text. Returns the first problem.
 fn well_formed(html: &str) -> Result<(), String> {
-    let body = html
-        .strip_prefix("<!DOCTYPE html>\n")
-        .ok_or("no doctype")?;
+    let body = html.strip_prefix("<!DOCTYPE html>\n").ok_or("no doctype")?;
     let mut stack: Vec<String> = Vec::new();
     let mut rest = body;
     while let Some(open) = rest.find('<') {
@@ -169,7 +167,10 @@ fn an_unverified_certificate_is_refused_or_marked() {
     let (code, out, err) = run(&["report", &bad]);
     assert_eq!(code, 1);
     assert!(out.is_empty(), "no report without --unverified");
-    assert!(err.contains("NOT VERIFIED") && err.contains("--unverified"), "{err}");
+    assert!(
+        err.contains("NOT VERIFIED") && err.contains("--unverified"),
+        "{err}"
+    );
     let (code, out, _) = run(&["report", &bad, "--unverified", "--format", "html"]);
     assert_eq!(code, 1);
     let first_section = out.find("<h2>").unwrap();
@@ -178,6 +179,19 @@ fn an_unverified_certificate_is_refused_or_marked() {
     assert!(out.contains("NOT VERIFIED"));
     well_formed(&out).unwrap();
     assert!(out.contains("&lt;script&gt;alert(&#39;&amp;&#39;)&lt;/script&gt;"));
+}
+
+#[test]
+fn a_not_certified_result_is_stated() {
+    let path = tmp("hayes.json").display().to_string();
+    let (code, _, _) = run(&["certify", "all", "examples/hayes.toml", "-o", &path]);
+    assert_eq!(code, 1);
+    let (code, md, _) = run(&["report", &path, "--unverified"]);
+    assert_eq!(code, 1);
+    assert!(
+        md.contains("> **⚠** **NOT CERTIFIED:** component P: not certified: no α-dependence"),
+        "{md}"
+    );
 }
 
 #[test]
@@ -206,7 +220,10 @@ fn every_certificate_kind_has_its_section() {
                 "--component",
                 "V1",
             ],
-            &["## Crossing tail", "120 simple critical point(s) per period"],
+            &[
+                "## Crossing tail",
+                "120 simple critical point(s) per period",
+            ],
         ),
         (
             "global.json",
@@ -272,17 +289,21 @@ fn every_certificate_kind_has_its_section() {
 /// enclosure of the report and begin with its certified digits.
 #[test]
 fn enclosures_agree_with_the_reference_constants() {
-    let consts: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(root("examples/constants-uav.json")).unwrap())
-            .unwrap();
+    let consts: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root("examples/constants-uav.json")).unwrap(),
+    )
+    .unwrap();
     let cert: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(root(UAV)).unwrap()).unwrap();
     let mut checked = 0;
     for c in consts["constants"].as_array().unwrap() {
         let q = c["quantity"].as_str().unwrap();
-        let Some(p) = cert["critical_points"].as_array().unwrap().iter().find(|p| {
-            p["component"] == c["component"] && p["n"] == c["n"]
-        }) else {
+        let Some(p) = cert["critical_points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["component"] == c["component"] && p["n"] == c["n"])
+        else {
             continue;
         };
         let iv = match q {
@@ -297,7 +318,10 @@ fn enclosures_agree_with_the_reference_constants() {
         assert!(d >= 6, "{q} {}: only {d} digits", c["n"]);
         let exact = |s: &str| hopfcert::interval::parse_decimal(s).unwrap();
         let (lo, hi) = (iv[0].as_str().unwrap(), iv[1].as_str().unwrap());
-        assert!(exact(lo) <= exact(value) && exact(value) <= exact(hi), "{q}: {value}");
+        assert!(
+            exact(lo) <= exact(value) && exact(value) <= exact(hi),
+            "{q}: {value}"
+        );
         let (want, first, shown) = (
             significant(value),
             significant(lo),

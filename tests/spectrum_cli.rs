@@ -88,10 +88,10 @@ fn certify_all_writes_a_verifiable_certificate() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s = stdout(&o);
     assert!(
-        s.contains("first loss of stability: Hopf bifurcation on V2"),
+        s.contains("Stability is lost in a Hopf bifurcation on V2"),
         "{s}"
     );
-    assert!(s.contains("component V0") && s.contains("component V3"));
+    assert!(s.contains("Component V0") && s.contains("Component V3"));
     assert!(s.contains("time:"));
     let o = run_out(&["verify", f.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));

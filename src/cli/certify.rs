@@ -73,50 +73,24 @@ pub fn certain_digits(iv: &[String; 2]) -> String {
     }
 }
 
-/// The human table of one component's run.
-pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
-    let mut out = String::new();
-    out.push_str(&format!(
-        "component {} (m_j = {}): {} critical point(s), complete for 0 < β ≤ {}\n",
-        run.component,
-        run.multiplicity,
-        run.points.len(),
-        run.completeness.beta_max
-    ));
-    if with_crossing {
-        out.push_str(&format!(
-            "  {:>4}  {:<26} {:<26} {:<20} {:>4} {:>4}\n",
-            "n", "beta", "alpha", "Re dλ/dα", "sign", "t"
-        ));
-    } else {
-        out.push_str(&format!("  {:>4}  {:<26} {:<26}\n", "n", "beta", "alpha"));
-    }
-    for c in &run.points {
-        let (b, a) = (certain_digits(&c.beta), certain_digits(&c.alpha));
-        if with_crossing {
-            match &c.crossing {
-                Some(x) => out.push_str(&format!(
-                    "  {:>4}  {:<26} {:<26} {:<20} {:>+4} {:>+4}\n",
-                    c.n,
-                    b,
-                    a,
-                    certain_digits(&x.re_dlambda_dalpha),
-                    x.sign,
-                    x.crossing_number
-                )),
-                None => out.push_str(&format!(
-                    "  {:>4}  {:<26} {:<26} not certified\n",
-                    c.n, b, a
-                )),
-            }
-        } else {
-            out.push_str(&format!("  {:>4}  {b:<26} {a:<26}\n", c.n));
-        }
-    }
-    for (n, why) in &run.problems {
-        out.push_str(&format!("  point {n}: {why}\n"));
-    }
-    out
+/// The summary a `certify` command prints about its certificate, through the report's
+/// plain-text renderer (every row, no truncation).
+fn summary_text(cert: &Certificate) -> String {
+    use hopfcert::report::{summary, Format, ReportOptions};
+    Format::Text.render(&summary(cert, &ReportOptions { max_rows: 0 }))
+}
+
+/// The points of a run whose crossing could not be certified, with the reason.
+fn problems_text(run: &ComponentRun) -> String {
+    run.problems
+        .iter()
+        .map(|(n, why)| {
+            format!(
+                "component {} point {n}: not certified: {why}\n",
+                run.component
+            )
+        })
+        .collect()
 }
 
 /// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
@@ -167,8 +141,8 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
         return code;
     }
     if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
-        println!("model {}", m.name);
-        print!("{}", component_table(&out.run, with_crossing));
+        print!("{}", summary_text(&out.certificate));
+        print!("{}", problems_text(&out.run));
     }
     if out.short {
         eprintln!(
@@ -281,7 +255,7 @@ fn all(a: AllArgs) -> i32 {
         return c;
     }
     if !a.json && !to_stdout {
-        print!("{}", all_text(&m, &out));
+        print!("{}", all_text(&out));
         if let Some(path) = &path {
             println!(
                 "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
@@ -295,98 +269,45 @@ fn all(a: AllArgs) -> i32 {
     exit_code(out.certified())
 }
 
-/// The human text of `certify all`.
-fn all_text(m: &Model, out: &AllOutcome) -> String {
-    let mut text = format!("model {}\n", m.name);
-    match &out.stability {
-        Ok(st) => text.push_str(&stability_text(st)),
-        Err(e) => text.push_str(&format!("stability: {e}\n")),
+/// The human text of `certify all`: the certificate's summary (the report's renderer), then
+/// what could not be certified and is not in the certificate's summary.
+fn all_text(out: &AllOutcome) -> String {
+    let mut text = summary_text(&out.certificate);
+    let mut notes = String::new();
+    if let Err(e) = &out.stability {
+        notes.push_str(&format!("stability: not certified: {e}\n"));
     }
     for (c, e) in &out.run_errors {
-        text.push_str(&format!("component {c}: {e}\n"));
+        notes.push_str(&format!("component {c}: {e}\n"));
     }
-    text.push('\n');
     for run in &out.runs {
-        text.push_str(&component_table(run, true));
+        notes.push_str(&problems_text(run));
     }
-    text.push_str(&degrees_text(&out.degrees));
+    notes.push_str(&degree_notes(&out.degrees));
+    if !notes.is_empty() {
+        text.push_str(&format!("\nNotes\n-----\n{notes}"));
+    }
     text
 }
 
-/// The human text of the degree part of `certify all`.
-fn degrees_text(d: &Degrees) -> String {
-    let (group_order, with_first_hopf, points) = match d {
+/// The degree stage's failures (and a model without a network), one line each.
+fn degree_notes(d: &Degrees) -> String {
+    match d {
         Degrees::NoNetwork => {
-            return "\ndegree: the model has no [network]; no symmetry classification\n".into()
+            "degree: the model has no [network]; no symmetry classification\n".into()
         }
-        Degrees::Failed(e) => return format!("degree: not certified: {e}\n"),
-        Degrees::Points {
-            group_order,
-            with_first_hopf,
-            points,
-        } => (group_order, with_first_hopf, points),
-    };
-    let mut text = format!(
-        "\ndegree (Γ = Γ0 × Z2 of order {group_order}; ω_G at the first critical point of each component{}):\n",
-        if *with_first_hopf {
-            " and at the first Hopf point"
-        } else {
-            ""
-        }
-    );
-    for p in points {
-        match &p.result {
-            Ok(d) => text.push_str(&point_degree_text(p.first_hopf, &p.component, p.n, d)),
-            Err(e) => text.push_str(&format!(
-                "  {} n = {}: not certified: {e}\n",
-                p.component, p.n
-            )),
-        }
+        Degrees::Failed(e) => format!("degree: not certified: {e}\n"),
+        Degrees::Points { points, .. } => points
+            .iter()
+            .filter_map(|p| p.result.as_ref().err().map(|e| (p, e)))
+            .map(|(p, e)| {
+                format!(
+                    "degree at {} n = {}: not certified: {e}\n",
+                    p.component, p.n
+                )
+            })
+            .collect(),
     }
-    if let Some(e) = d.failure() {
-        text.push_str(&format!("degree: not certified: {e}\n"));
-    }
-    text
-}
-
-fn point_degree_text(
-    is_hopf: bool,
-    component: &str,
-    n: usize,
-    d: &hopfcert::workflow::at_point::PointDegree,
-) -> String {
-    let omega =
-        crate::cli::degree::format_sum(d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())));
-    let crossings: Vec<String> = d
-        .resonances
-        .crossings()
-        .iter()
-        .map(|(c, k, t)| format!("{c} t = {t:+} (k = {k})"))
-        .collect();
-    let mut text = format!(
-        "  {} n = {}{}: crossings {}; ω_G = {}\n",
-        component,
-        n,
-        if is_hopf { " (first Hopf point)" } else { "" },
-        crossings.join(", "),
-        if d.claim.invariant_known {
-            omega
-        } else {
-            "not determined (a zero-mode sign is unknown)".into()
-        }
-    );
-    if is_hopf {
-        for o in d.classification.orbit_types.iter().filter(|o| o.maximal) {
-            text.push_str(&format!(
-                "      maximal ({}), coefficient {}\n",
-                o.name, o.coeff
-            ));
-            if let Some(pat) = &o.pattern {
-                text.push_str(&format!("        pattern: {}\n", pat.text));
-            }
-        }
-    }
-    text
 }
 
 fn global(a: GlobalArgs) -> i32 {

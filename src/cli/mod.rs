@@ -158,8 +158,9 @@ pub struct CompareArgs {
 pub struct ReportArgs {
     /// The certificate (`-` for standard input); it is verified first.
     pub certificate: PathBuf,
-    /// Output format: md (Markdown), latex (a standalone LaTeX document) or html (a page).
-    #[arg(long, default_value = "md", value_parser = ["md", "latex", "html"])]
+    /// Output format: md (Markdown), latex (a standalone LaTeX document), html (a page) or
+    /// text (plain, for a terminal).
+    #[arg(long, default_value = "md", value_parser = ["md", "latex", "html", "text"])]
     pub format: String,
     /// Write the report to FILE instead of standard output.
     #[arg(short = 'o', long = "output")]

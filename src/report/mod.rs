@@ -13,8 +13,9 @@ pub mod latex;
 pub mod markdown;
 pub mod orbit;
 mod sections;
+pub mod text;
 
-pub use build::{document, ReportOptions};
+pub use build::{document, summary, ReportOptions};
 
 /// A piece of text with its role; each renderer escapes and styles it for its format.
 #[derive(Clone, Debug, PartialEq)]
@@ -76,15 +77,19 @@ pub enum Format {
     Markdown,
     Latex,
     Html,
+    /// Plain text for a terminal (the `certify` summaries).
+    Text,
 }
 
 impl Format {
-    /// The format named `md`, `latex` or `html` (also `markdown`, `tex`); `None` otherwise.
+    /// The format named `md`, `latex`, `html` or `text` (also `markdown`, `tex`); `None`
+    /// otherwise.
     pub fn from_name(s: &str) -> Option<Format> {
         match s {
             "md" | "markdown" => Some(Format::Markdown),
             "latex" | "tex" => Some(Format::Latex),
             "html" => Some(Format::Html),
+            "text" => Some(Format::Text),
             _ => None,
         }
     }
@@ -95,6 +100,7 @@ impl Format {
             Format::Markdown => markdown::Markdown.render(doc),
             Format::Latex => latex::Latex.render(doc),
             Format::Html => html::Html.render(doc),
+            Format::Text => text::Text.render(doc),
         }
     }
 }

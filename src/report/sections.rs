@@ -209,8 +209,13 @@ pub fn result(cert: &Certificate) -> Option<Section> {
     Some(section(
         "Result",
         vec![Block::Alert(vec![
-            strong("NOT CERTIFIED: "),
-            text(s.reason.clone()),
+            strong("NOT CERTIFIED:"),
+            text(format!(
+                " {}",
+                s.reason
+                    .strip_prefix("not certified: ")
+                    .unwrap_or(&s.reason)
+            )),
         ])],
     ))
 }
@@ -287,7 +292,7 @@ fn crossing_cells(p: &CriticalPointEntry) -> Vec<Line> {
     }
 }
 
-fn point_row(p: &CriticalPointEntry) -> Vec<Line> {
+fn point_row(p: &CriticalPointEntry, crossing: bool) -> Vec<Line> {
     let mut row = vec![
         num_cell(p.n.to_string()),
         enc_cell(&p.alpha),
@@ -298,28 +303,36 @@ fn point_row(p: &CriticalPointEntry) -> Vec<Line> {
             .map(|t| num_cell(t.text))
             .unwrap_or_else(|| cell("—")),
     ];
-    row.extend(crossing_cells(p));
+    if crossing {
+        row.extend(crossing_cells(p));
+    }
     row
 }
 
-fn point_head() -> Vec<Line> {
-    head(&[
+fn point_head(crossing: bool) -> Vec<Line> {
+    let mut h = head(&[
         cell("n"),
         vec![math("α", "\\alpha")],
         cell("digits"),
         vec![math("β", "\\beta")],
         cell("digits"),
         vec![math("T = 2π/β", "T = 2\\pi/\\beta")],
-        vec![math("Re dλ/dα", "\\operatorname{Re} d\\lambda/d\\alpha")],
-        cell("sign"),
-        vec![math("t", "t")],
-    ])
+    ]);
+    if crossing {
+        h.extend([
+            vec![math("Re dλ/dα", "\\operatorname{Re} d\\lambda/d\\alpha")],
+            cell("sign"),
+            vec![math("t", "t")],
+        ]);
+    }
+    h
 }
 
 /// The critical points of every component, with crossing numbers and completeness.
 pub fn critical_points(cert: &Certificate, opts: &super::ReportOptions) -> Option<Section> {
     let points = cert.summary.critical_points()?;
-    let (_, by_comp) = cert.summary.completeness();
+    let (all, by_comp) = cert.summary.completeness();
+    let crossing = points.iter().any(|p| p.crossing.is_some());
     let mut comps: Vec<&str> = Vec::new();
     for p in points {
         if !comps.contains(&p.component.as_str()) {
@@ -336,17 +349,18 @@ pub fn critical_points(cert: &Certificate, opts: &super::ReportOptions) -> Optio
         let rows: Vec<Vec<Line>> = points
             .iter()
             .filter(|p| p.component == c)
-            .map(point_row)
+            .map(|p| point_row(p, crossing))
             .collect();
         let complete = by_comp
             .and_then(|m| m.get(c))
+            .or(all.filter(|_| by_comp.is_none()))
             .map(|b| format!(", complete for 0 < β ≤ {b}"))
             .unwrap_or_default();
         blocks.push(Block::Paragraph(vec![strong(format!(
             "Component {c}: {} critical point(s){complete}.",
             rows.len()
         ))]));
-        blocks.extend(table(point_head(), rows, opts.max_rows));
+        blocks.extend(table(point_head(crossing), rows, opts.max_rows));
     }
     Some(section("Critical points and crossing numbers", blocks))
 }
@@ -440,8 +454,8 @@ pub fn tail(cert: &Certificate, opts: &super::ReportOptions) -> Option<Section> 
         return Some(section(
             "Crossing tail",
             vec![Block::Alert(vec![
-                strong(format!("Tail of {} not certified: ", t.component)),
-                text(why),
+                strong(format!("Tail of {} not certified:", t.component)),
+                text(format!(" {why}")),
             ])],
         ));
     }
@@ -729,10 +743,12 @@ pub fn verification(v: &Verification) -> Section {
         .iter()
         .map(|(k, n)| vec![vec![Inline::Code(k.clone())], num_cell(n.to_string())])
         .collect();
-    blocks.push(Block::Table {
-        head: head(&[cell("claim type"), cell("claims")]),
-        rows,
-    });
+    if !v.by_type.is_empty() {
+        blocks.push(Block::Table {
+            head: head(&[cell("claim type"), cell("claims")]),
+            rows,
+        });
+    }
     if !v.failures.is_empty() {
         blocks.push(Block::Alert(vec![strong("Failures:")]));
         blocks.push(Block::List(
