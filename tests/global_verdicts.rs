@@ -201,3 +201,128 @@ fn cli_json_names_the_verdicts() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The UAV formation with a = 1/4: a_2 = a + μ_2 = −1/4 < 0, so V2's zero mode P_2(α, 0) =
+/// a_2 + αbτ is negative for α < 1/4 (two real unstable roots, the steady-state crossing at
+/// α = 1/4 removes them) and positive along the whole tail. The tail degree claims must carry
+/// the tail's zero-mode signs (all positive), not those at α = 0.
+#[test]
+fn negative_a_j_zero_mode_changes_before_the_tail() {
+    use hopfcert::certificate::degree::ZeroModeSign;
+    let text = include_str!("../examples/uav_octahedron.toml").replace("a = \"1\"", "a = \"1/4\"");
+    let m = hopfcert::model::parse_str(&text, "uav a=1/4").unwrap();
+    let alpha_max = hopfcert::model::number::parse_exact("20").unwrap();
+    let out = certify_global(
+        &m,
+        &GlobalOptions {
+            alpha_max: Some(alpha_max),
+        },
+    )
+    .unwrap();
+    assert!(out.certified());
+    let w = &out.result.as_ref().unwrap().claim;
+    assert_eq!(
+        w.windows[0].unstable_roots, 2,
+        "V2's real root pair at α < 1/4"
+    );
+    assert_eq!(
+        w.windows[1].unstable_roots, 0,
+        "stable after the steady-state crossing"
+    );
+    let steady = &w.critical_alphas[0];
+    assert_eq!(
+        (steady.component.as_str(), steady.n, steady.change),
+        ("V2", None, -2)
+    );
+    let mut cert = out.certificate.clone();
+    assert!(verifies(&cert));
+    let v = verdicts(&mut cert).clone();
+    let tails = v.tails.as_ref().expect("verdicts over all critical points");
+    for t in tails {
+        let floor: f64 = t.alpha_floor.parse().unwrap();
+        assert!(floor > 0.25, "{}: tail floor {floor}", t.component);
+        for d in &t.degrees {
+            assert!(
+                d.components
+                    .iter()
+                    .all(|c| c.zero_mode == ZeroModeSign::Positive),
+                "{}: {:?}",
+                t.component,
+                d.components
+            );
+        }
+    }
+    // a tail degree that keeps V2's zero mode at α = 0 is false there
+    let mut c = cert.clone();
+    let d = &mut verdicts(&mut c).tails.as_mut().unwrap()[0].degrees[0];
+    let k = d
+        .components
+        .iter()
+        .position(|x| x.component == "V2")
+        .unwrap();
+    d.components[k].zero_mode = ZeroModeSign::Negative;
+    assert!(
+        !verifies(&c),
+        "a wrong zero-mode sign along the tail was accepted"
+    );
+}
+
+/// `certify all --global` carries the global layer: the tails, windows and verdicts claims and
+/// summary fields next to stability and the degrees, verified as one certificate, and the text
+/// has their sections.
+#[test]
+fn certify_all_global_holds_the_global_layer() {
+    let dir = std::env::temp_dir().join(format!("hopfcert-ag-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("m.toml");
+    std::fs::write(&model, MODEL).unwrap();
+    let cert = dir.join("c.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+        .args(["certify", "all"])
+        .arg(&model)
+        .args(["--alpha-max", "60", "-o"])
+        .arg(&cert)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for title in [
+        "Stability\n",
+        "Crossing tails",
+        "Stability windows",
+        "Global verdicts",
+    ] {
+        assert!(text.contains(title), "no {title:?} in\n{text}");
+    }
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&cert).unwrap()).unwrap();
+    for field in [
+        "stable_for_alpha_below",
+        "tails",
+        "windows",
+        "critical_alphas",
+        "orbit_types",
+        "degree",
+    ] {
+        assert!(!v[field].is_null(), "no summary field {field}");
+    }
+    let kinds: Vec<&str> = v["claims"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|c| c["type"].as_str())
+        .collect();
+    for k in ["stability", "tail", "windows", "verdicts", "degree"] {
+        assert!(kinds.contains(&k), "no {k} claim: {kinds:?}");
+    }
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
+        .arg("verify")
+        .arg(&cert)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -243,7 +243,20 @@ fn all(a: AllArgs) -> i32 {
         Ok(m) => m,
         Err(code) => return code,
     };
-    let out = certify_all(&m, &AllOptions::default());
+    let alpha_max = match a.alpha_max.as_deref().map(model::number::parse_exact) {
+        None => None,
+        Some(Ok(x)) => Some(x),
+        Some(Err(e)) => return bad_input(format!("--alpha-max: {e}")),
+    };
+    let global = (a.global || alpha_max.is_some())
+        .then_some(hopfcert::workflow::global::GlobalOptions { alpha_max });
+    let out = certify_all(
+        &m,
+        &AllOptions {
+            global,
+            ..AllOptions::default()
+        },
+    );
     // the default file only when the certificate goes nowhere else (`--json` prints it)
     let path = match (&a.output, a.json) {
         (Some(p), _) => Some(p.clone()),
@@ -284,10 +297,38 @@ fn all_text(out: &AllOutcome) -> String {
         notes.push_str(&problems_text(run));
     }
     notes.push_str(&degree_notes(&out.degrees));
+    notes.push_str(&global_notes(out.global.as_ref()));
     if !notes.is_empty() {
         text.push_str(&format!("\nNotes\n-----\n{notes}"));
     }
     text
+}
+
+/// The global layer's failures (`certify all --global`), one line each.
+fn global_notes(g: Option<&Result<hopfcert::workflow::global::GlobalOutcome, String>>) -> String {
+    let g = match g {
+        None => return String::new(),
+        Some(Err(e)) => return format!("global layer: not certified: {e}\n"),
+        Some(Ok(g)) => g,
+    };
+    let mut out = String::new();
+    if let Err(e) = &g.result {
+        out.push_str(&format!("windows: not certified: {e}\n"));
+    }
+    for (c, t) in &g.tails {
+        if let Err(e) = t {
+            out.push_str(&format!("tail of {c}: not certified: {e}\n"));
+        }
+    }
+    if let Some(r) = &g.global_reason {
+        out.push_str(&format!(
+            "verdicts over all critical points: not certified: {r}\n"
+        ));
+    }
+    if let Some(Err(e)) = &g.verdicts {
+        out.push_str(&format!("orbit-type verdicts: not certified: {e}\n"));
+    }
+    out
 }
 
 /// The degree stage's failures (and a model without a network), one line each.

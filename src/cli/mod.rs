@@ -262,6 +262,14 @@ pub struct RootsArgs {
 pub struct AllArgs {
     /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// Add the global layer of `certify global`: every component's proven tail, the stability
+    /// windows up to --alpha-max and the verdicts per orbit type over all critical points.
+    #[arg(long)]
+    pub global: bool,
+    /// With --global: the windows' upper end α (exact decimal or rational; implies --global);
+    /// default as for `certify global`.
+    #[arg(long)]
+    pub alpha_max: Option<String>,
     /// Write the certificate to FILE (`-` for standard output; default hopfcert-certificate.json unless --json).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,

@@ -113,7 +113,8 @@ pub fn document(cert: &Certificate, v: &Verification, opts: &ReportOptions) -> D
 
 /// The summary a `certify` command prints about the certificate it wrote (no verification, no
 /// provenance, no legend): the model's components, a not-certified reason, stability, the
-/// critical points and the degrees with their patterns.
+/// critical points, the tails, windows and verdicts (`certify all --global`) and the degrees
+/// with their patterns.
 pub fn summary(cert: &Certificate, opts: &ReportOptions) -> Document {
     let model = crate::model::parse_str(&cert.model.source_toml, "certificate model");
     let mut out = Vec::new();
@@ -123,10 +124,13 @@ pub fn summary(cert: &Certificate, opts: &ReportOptions) -> Document {
     out.extend(sections::result(cert));
     out.extend(sections::stability(cert));
     out.extend(sections::critical_points(cert, opts));
+    out.extend(sections::tail(cert, opts));
+    out.extend(sections::windows(cert, opts));
     let patterns = model
         .as_ref()
         .map(|m| sections::patterns(m, cert))
         .unwrap_or_default();
+    out.extend(sections::verdicts(cert, &patterns));
     out.extend(sections::degrees(cert, &patterns));
     Document {
         title: format!("model {}", cert.model.name),

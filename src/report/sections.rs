@@ -446,18 +446,32 @@ fn tail_row(t: &crate::certificate::tail::TailEntry, l: usize) -> Vec<Line> {
     ]
 }
 
-/// The proven tail: the periodic critical points beyond the frequency bound.
+/// The crossing tail of `certify tail`, or every component's tail (`certify global`): the
+/// periodic critical points beyond the frequency bound.
 pub fn tail(cert: &Certificate, opts: &super::ReportOptions) -> Option<Section> {
-    let t = cert.summary.spectrum()?.tail.as_ref()?;
+    let s = cert.summary.spectrum()?;
+    let entries: Vec<&crate::certificate::tail::TailEntry> =
+        s.tail.iter().chain(s.tails.iter().flatten()).collect();
+    if entries.is_empty() {
+        return None;
+    }
+    let title = if entries.len() == 1 {
+        "Crossing tail"
+    } else {
+        "Crossing tails"
+    };
+    let blocks = entries.iter().flat_map(|t| tail_blocks(t, opts)).collect();
+    Some(section(title, blocks))
+}
+
+/// One proven tail (or why not) as a paragraph and a table of its limit roots.
+fn tail_blocks(t: &crate::certificate::tail::TailEntry, opts: &super::ReportOptions) -> Vec<Block> {
     if !t.certified {
         let why = t.reason.clone().unwrap_or_default();
-        return Some(section(
-            "Crossing tail",
-            vec![Block::Alert(vec![
-                strong(format!("Tail of {} not certified:", t.component)),
-                text(format!(" {why}")),
-            ])],
-        ));
+        return vec![Block::Alert(vec![
+            strong(format!("Tail of {} not certified:", t.component)),
+            text(format!(" {why}")),
+        ])];
     }
     let opt = |s: &Option<String>| s.clone().unwrap_or_default();
     let mut line = vec![text(format!(
@@ -490,7 +504,7 @@ pub fn tail(cert: &Certificate, opts: &super::ReportOptions) -> Option<Section> 
     ]);
     let mut blocks = vec![Block::Paragraph(line)];
     blocks.extend(table(h, rows, opts.max_rows));
-    Some(section("Crossing tail", blocks))
+    blocks
 }
 
 fn point_label(c: &crate::certificate::global::CriticalAlpha) -> String {
@@ -577,9 +591,37 @@ fn pattern_of(patterns: &Patterns, name: &str) -> Line {
     }
 }
 
+/// The tail coefficients of a global verdict per component with a non-zero one, in words:
+/// `V1 [−1, +1, −1]` (one entry per limit root of the period).
+fn tail_pattern(g: &crate::certificate::global::GlobalVerdict) -> String {
+    let mut by: Vec<(&str, Vec<String>)> = Vec::new();
+    for t in &g.tail {
+        let c = if t.coeff == 0 {
+            "0".to_string()
+        } else {
+            format!("{:+}", t.coeff)
+        };
+        match by.iter_mut().find(|(k, _)| *k == t.component) {
+            Some((_, v)) => v.push(c),
+            None => by.push((t.component.as_str(), vec![c])),
+        }
+    }
+    let shown: Vec<String> = by
+        .iter()
+        .filter(|(_, v)| v.iter().any(|c| c != "0"))
+        .map(|(k, v)| format!("{k} [{}]", v.join(", ")))
+        .collect();
+    if shown.is_empty() {
+        "0 on every tail".into()
+    } else {
+        shown.join(", ")
+    }
+}
+
 /// The global verdicts per orbit type (`certify global` on a network model).
 pub fn verdicts(cert: &Certificate, patterns: &Patterns) -> Option<Section> {
     let list = cert.summary.spectrum()?.orbit_types.as_ref()?;
+    let any_global = list.iter().any(|o| o.global.is_some());
     let rows = list
         .iter()
         .map(|o| {
@@ -588,7 +630,7 @@ pub fn verdicts(cert: &Certificate, patterns: &Patterns) -> Option<Section> {
                 .first()
                 .map(|w| format!("window {} (Σ = {:+})", w.window, w.sum))
                 .unwrap_or_else(|| "—".into());
-            vec![
+            let mut row = vec![
                 vec![Inline::Orbit(o.name.clone())],
                 cell(if o.reduced { "reduced" } else { "ω_G" }),
                 pattern_of(patterns, &o.name),
@@ -597,30 +639,52 @@ pub fn verdicts(cert: &Certificate, patterns: &Patterns) -> Option<Section> {
                 } else {
                     o.components.join(", ")
                 }),
-                vec![strong(o.verdict.clone())],
-                cell(from),
-            ]
+            ];
+            if any_global {
+                let (h, t) = match &o.global {
+                    Some(g) => (
+                        format!("{}/{}", g.head_positive, g.head_negative),
+                        tail_pattern(g),
+                    ),
+                    None => ("—".into(), "—".into()),
+                };
+                row.extend([num_cell(h), cell(t)]);
+            }
+            row.extend([vec![strong(o.verdict.clone())], cell(from)]);
+            row
         })
         .collect();
-    let h = head(&[
+    let mut names = vec![
         cell("orbit type"),
         cell("invariant"),
         cell("pattern"),
         cell("occurs on"),
-        cell("verdict"),
-        cell("from"),
-    ]);
-    let intro = "Rabinowitz alternative over the certified critical points: from the window \
-                 named on, the degree coefficients of the orbit type sum to Σ ≠ 0, so some \
-                 branch of that type (or larger) from a point below leaves the α-range or is \
-                 unbounded (windows-only); none: every sum vanishes.";
-    Some(section(
-        "Global verdicts per orbit type",
-        vec![
-            Block::Paragraph(vec![text(intro)]),
-            Block::Table { head: h, rows },
-        ],
-    ))
+    ];
+    if any_global {
+        names.extend([cell("head +/−"), cell("tail per period")]);
+    }
+    names.extend([cell("verdict"), cell("windows from")]);
+    let h = head(&names);
+    let windows = "Window statements (Rabinowitz alternative over the certified windows): from \
+                   the window named on, the degree coefficients c_n of the orbit type summed \
+                   over the points below sum to Σ ≠ 0, so some branch of that type (or larger) \
+                   from a point below leaves the α-range or is unbounded (windows-only); none: \
+                   every sum vanishes.";
+    let global = "Over all critical points (heads and proven tails of every component): \
+                  every-branch-unbounded — every non-zero c_n has one sign, so every branch of \
+                  type ≥ (H) from a point with c_n ≠ 0 is unbounded; \
+                  all-but-finitely-many-unbounded — the tail has one sign and the head carries \
+                  opposite-sign weight W, so at most W same-sign points lie on bounded branches; \
+                  otherwise (both signs along the tail) nothing over all α follows from the \
+                  degree alone (erratum 13) and only the window statements hold. head +/− is \
+                  Σ c_n over the head's points with c_n > 0 / Σ |c_n| with c_n < 0; the tail \
+                  column lists c at each limit root of the period.";
+    let mut blocks = vec![Block::Paragraph(vec![text(windows)])];
+    if any_global {
+        blocks.push(Block::Paragraph(vec![text(global)]));
+    }
+    blocks.push(Block::Table { head: h, rows });
+    Some(section("Global verdicts per orbit type", blocks))
 }
 
 fn degree_block(d: &DegreeEntry, patterns: &Patterns) -> Vec<Block> {
@@ -769,8 +833,18 @@ pub fn patterns(m: &Model, cert: &Certificate) -> Patterns {
         return Vec::new();
     };
     let mut out: Patterns = Vec::new();
+    let mut seen = std::collections::HashSet::new();
     for c in &cert.claims {
         let Claim::Degree(d) = c else { continue };
+        // the patterns depend on the orbit types only: classify a claim only when one of its
+        // terms names an orbit type not seen yet
+        let mut new = false;
+        for t in d.invariant.iter().chain(&d.reduced) {
+            new |= seen.insert(t.name.as_str());
+        }
+        if !new {
+            continue;
+        }
         let cp = CriticalPointCrossings {
             components: d
                 .components

@@ -14,6 +14,7 @@ use crate::spectrum::roots::{count_in_rect, CertifiedCount, CountError, CountOpt
 use crate::spectrum::stability::{certify_stability as prove_stability, Stability};
 use crate::spectrum::{CriticalError, Range};
 use crate::workflow::at_point::{degree_at_point, PointDegree};
+use crate::workflow::global::{certify_global, GlobalOptions, GlobalOutcome};
 use crate::workflow::WorkflowError;
 use indexmap::IndexMap;
 
@@ -81,7 +82,7 @@ pub fn certify_stability(model: &Model) -> StabilityOutcome {
     let mut certificate = Certificate::new(model);
     match prove_stability(model, DEFAULT_COUNT) {
         Ok(st) => {
-            add_stability(&mut certificate, &st);
+            add_stability(&mut certificate, &st, &st.runs);
             StabilityOutcome {
                 result: Ok(st),
                 certificate,
@@ -170,12 +171,16 @@ pub fn rect_strings(rect: &Rect) -> [String; 4] {
 pub struct AllOptions {
     /// Critical points per component.
     pub count: usize,
+    /// Also the global layer of `certify global` (tails, windows, verdicts over all critical
+    /// points) with these options; the critical sets are then the tails' heads.
+    pub global: Option<GlobalOptions>,
 }
 
 impl Default for AllOptions {
     fn default() -> Self {
         AllOptions {
             count: DEFAULT_COUNT,
+            global: None,
         }
     }
 }
@@ -189,6 +194,8 @@ pub struct AllOutcome {
     /// Components whose critical set could not be certified (only when stability failed).
     pub run_errors: Vec<(String, String)>,
     pub degrees: Degrees,
+    /// The global layer, when asked for (its claims are in `certificate`), or why it failed.
+    pub global: Option<Result<GlobalOutcome, String>>,
 }
 
 impl AllOutcome {
@@ -198,6 +205,10 @@ impl AllOutcome {
             && self.run_errors.is_empty()
             && self.runs.iter().all(|r| r.problems.is_empty())
             && self.degrees.certified()
+            && self
+                .global
+                .as_ref()
+                .is_none_or(|g| g.as_ref().is_ok_and(|g| g.certified()))
     }
 }
 
@@ -252,17 +263,27 @@ pub struct DegreeAt {
 /// set on its own), then the degree claims. Everything certified lands in the certificate; what
 /// is not is reported in the outcome, never guessed.
 pub fn certify_all(model: &Model, opts: &AllOptions) -> AllOutcome {
+    let global = opts
+        .global
+        .as_ref()
+        .map(|g| certify_global(model, g).map_err(|e| e.to_string()));
+    // with the global layer, the critical sets are its heads (they reach past every tail's B)
+    let heads: Option<Vec<ComponentRun>> = global
+        .as_ref()
+        .and_then(|g| g.as_ref().ok())
+        .and_then(|g| g.result.as_ref().ok())
+        .map(|w| w.runs.clone());
     let mut certificate = Certificate::new(model);
     let mut run_errors = Vec::new();
     let (stability, runs) = match prove_stability(model, opts.count) {
         Ok(st) => {
-            add_stability(&mut certificate, &st);
-            let runs = st.runs.clone();
+            let runs = heads.unwrap_or_else(|| st.runs.clone());
+            add_stability(&mut certificate, &st, &runs);
             (Ok(st), runs)
         }
         Err(e) => {
             certificate.summary = not_certified(e.to_string());
-            let runs = component_runs(model, opts.count, &mut run_errors);
+            let runs = heads.unwrap_or_else(|| component_runs(model, opts.count, &mut run_errors));
             add_runs(&mut certificate, &runs);
             (Err(e.to_string()), runs)
         }
@@ -273,12 +294,45 @@ pub fn certify_all(model: &Model, opts: &AllOptions) -> AllOutcome {
             .map(|n| (st.claim.first_component.clone(), n))
     });
     let degrees = add_degrees(model, &runs, first_hopf.as_ref(), &mut certificate);
+    if let Some(Ok(g)) = &global {
+        add_global(&mut certificate, g);
+    }
     AllOutcome {
         certificate,
         stability,
         runs,
         run_errors,
         degrees,
+        global,
+    }
+}
+
+/// Adds the global layer's claims that `cert` does not hold yet (its critical sets are already
+/// there: they are `cert`'s runs) and its summary fields.
+fn add_global(cert: &mut Certificate, g: &GlobalOutcome) {
+    let degree_at = |claims: &[Claim], c: &str, n: usize| {
+        claims
+            .iter()
+            .any(|x| matches!(x, Claim::Degree(d) if d.component == c && d.n == n))
+    };
+    for claim in &g.certificate.claims {
+        let skip = match claim {
+            Claim::CriticalPoint(_) | Claim::CriticalSetComplete(_) => true,
+            Claim::Degree(d) => degree_at(&cert.claims, &d.component, d.n),
+            other => cert.claims.contains(other),
+        };
+        if !skip {
+            cert.claims.push(claim.clone());
+        }
+    }
+    let Some(from) = g.certificate.summary.spectrum() else {
+        return;
+    };
+    if let Some(s) = cert.summary.spectrum_mut() {
+        s.tails = from.tails.clone();
+        s.critical_alphas = from.critical_alphas.clone();
+        s.windows = from.windows.clone();
+        s.orbit_types = from.orbit_types.clone();
     }
 }
 
@@ -380,12 +434,13 @@ fn add_runs(cert: &mut Certificate, runs: &[ComponentRun]) {
     }
 }
 
-/// Adds the stability proof (root counts, critical sets, the stability claim) and its summary.
-fn add_stability(cert: &mut Certificate, st: &Stability) {
+/// Adds the stability proof (root counts, the critical sets `runs` — the proof's own or ones
+/// reaching further —, the stability claim) and its summary.
+fn add_stability(cert: &mut Certificate, st: &Stability, runs: &[ComponentRun]) {
     for r in &st.root_claims {
         cert.claims.push(Claim::RootCount(r.clone()));
     }
-    add_runs(cert, &st.runs);
+    add_runs(cert, runs);
     cert.claims.push(Claim::Stability(st.claim.clone()));
     let c = &st.claim;
     if let Some(s) = cert.summary.spectrum_mut() {
