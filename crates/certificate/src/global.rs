@@ -419,3 +419,63 @@ fn verdict_for(
         global: None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::degree::DegreeTermRecord;
+
+    fn terms(coeff: i64) -> Terms {
+        vec![DegreeTermRecord {
+            fold: 1,
+            coeff,
+            name: "H".into(),
+            order: 2,
+            generators: Vec::new(),
+            kernel_generators: Vec::new(),
+            image_order: 1,
+            theta: Vec::new(),
+            weyl_order_over_s1: 1,
+            maximal: true,
+        }]
+    }
+
+    /// The verdict of `H` for head coefficients `head` and tail coefficients `tail` (one limit
+    /// root each on component V).
+    fn verdict(head: &[i64], tail: &[i64]) -> GlobalVerdict {
+        let h: Vec<Terms> = head.iter().map(|c| terms(*c)).collect();
+        let t: Vec<Terms> = tail.iter().map(|c| terms(*c)).collect();
+        let a = AllTerms {
+            head: h.iter().collect(),
+            tail: t.iter().enumerate().map(|(l, x)| ("V", l, x)).collect(),
+        };
+        global_verdict("H", &a)
+    }
+
+    /// The three cases of the Rabinowitz alternative over all points: one sign everywhere,
+    /// a one-signed tail with opposite-sign head weight W, and a tail with both signs.
+    #[test]
+    fn verdict_cases() {
+        let v = verdict(&[-1, 0, -2], &[-1]);
+        assert_eq!(
+            (v.verdict.as_str(), v.weight),
+            ("every-branch-unbounded", None)
+        );
+        assert_eq!((v.head_positive, v.head_negative), (0, 3));
+        let v = verdict(&[1, -1, 2], &[-1, 0]);
+        assert_eq!(
+            (v.verdict.as_str(), v.weight),
+            ("all-but-finitely-many-unbounded", Some(3))
+        );
+        let v = verdict(&[-1, -1], &[1]);
+        assert_eq!(
+            (v.verdict.as_str(), v.weight),
+            ("all-but-finitely-many-unbounded", Some(2))
+        );
+        let v = verdict(&[-1], &[1, -1]);
+        assert_eq!(v.verdict, "no-global-claim");
+        // a zero tail: only the finitely many head points carry the type
+        assert_eq!(verdict(&[-1, -1], &[0]).verdict, "every-branch-unbounded");
+        assert_eq!(verdict(&[1, -1], &[0]).verdict, "no-global-claim");
+    }
+}
