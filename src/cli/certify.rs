@@ -250,10 +250,18 @@ fn all(a: AllArgs) -> i32 {
     };
     let global = (a.global || alpha_max.is_some())
         .then_some(hopfcert::workflow::global::GlobalOptions { alpha_max });
+    if global.is_some() && a.digits.is_some() {
+        return bad_input(
+            "--digits with --global: the global layer's critical sets are certified at double \
+             precision (use certify critical --digits for digits of single points)"
+                .to_string(),
+        );
+    }
     let out = certify_all(
         &m,
         &AllOptions {
             global,
+            digits: a.digits,
             ..AllOptions::default()
         },
     );

@@ -270,6 +270,9 @@ pub struct AllArgs {
     /// default as for `certify global`.
     #[arg(long)]
     pub alpha_max: Option<String>,
+    /// Certify every critical point to D significant digits (MPFR; not with --global).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
+    pub digits: Option<u32>,
     /// Write the certificate to FILE (`-` for standard output; default hopfcert-certificate.json unless --json).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,

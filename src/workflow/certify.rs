@@ -11,7 +11,9 @@ use crate::degree::classify::SymmetricSystem;
 use crate::model::{exact_string, Component, Model};
 use crate::spectrum::report::{certify_component, ComponentRun, Options};
 use crate::spectrum::roots::{count_in_rect, CertifiedCount, CountError, CountOptions, Rect};
-use crate::spectrum::stability::{certify_stability as prove_stability, Stability};
+use crate::spectrum::stability::{
+    certify_stability as prove_stability, certify_stability_with, Stability,
+};
 use crate::spectrum::{CriticalError, Range};
 use crate::workflow::at_point::{degree_at_point, PointDegree};
 use crate::workflow::global::{certify_global, GlobalOptions, GlobalOutcome};
@@ -171,6 +173,8 @@ pub fn rect_strings(rect: &Rect) -> [String; 4] {
 pub struct AllOptions {
     /// Critical points per component.
     pub count: usize,
+    /// Certify every critical point to this many significant digits (MPFR); not with `global`.
+    pub digits: Option<u32>,
     /// Also the global layer of `certify global` (tails, windows, verdicts over all critical
     /// points) with these options; the critical sets are then the tails' heads.
     pub global: Option<GlobalOptions>,
@@ -180,6 +184,7 @@ impl Default for AllOptions {
     fn default() -> Self {
         AllOptions {
             count: DEFAULT_COUNT,
+            digits: None,
             global: None,
         }
     }
@@ -275,7 +280,7 @@ pub fn certify_all(model: &Model, opts: &AllOptions) -> AllOutcome {
         .map(|w| w.runs.clone());
     let mut certificate = Certificate::new(model);
     let mut run_errors = Vec::new();
-    let (stability, runs) = match prove_stability(model, opts.count) {
+    let (stability, runs) = match certify_stability_with(model, opts.count, opts.digits) {
         Ok(st) => {
             let runs = heads.unwrap_or_else(|| st.runs.clone());
             add_stability(&mut certificate, &st, &runs);
@@ -283,7 +288,8 @@ pub fn certify_all(model: &Model, opts: &AllOptions) -> AllOutcome {
         }
         Err(e) => {
             certificate.summary = not_certified(e.to_string());
-            let runs = heads.unwrap_or_else(|| component_runs(model, opts.count, &mut run_errors));
+            let runs = heads
+                .unwrap_or_else(|| component_runs(model, opts.count, opts.digits, &mut run_errors));
             add_runs(&mut certificate, &runs);
             (Err(e.to_string()), runs)
         }
@@ -340,10 +346,11 @@ fn add_global(cert: &mut Certificate, g: &GlobalOutcome) {
 fn component_runs(
     model: &Model,
     count: usize,
+    digits: Option<u32>,
     errors: &mut Vec<(String, String)>,
 ) -> Vec<ComponentRun> {
     let opts = Options {
-        digits: None,
+        digits,
         crossing: true,
     };
     let mut runs = Vec::new();

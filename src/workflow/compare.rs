@@ -213,7 +213,10 @@ fn check(value: &str, enc: &[String; 2], digits: Option<u32>) -> Result<(u32, u3
     let lo = crate::certificate::parse_dec_point(&enc[0])?;
     let hi = crate::certificate::parse_dec_point(&enc[1])?;
     let d = digits.unwrap_or(carried).max(1);
-    let (vr, u) = round_sig(&v, d);
+    // the constant ± half a unit of its D-th digit (not the constant rounded to D digits: a
+    // constant on a rounding boundary would then exclude the value it was rounded from)
+    let (_, u) = round_sig(&v, d);
+    let vr = v.clone();
     let half = Rational::from(&u / 2u32);
     let (a, b) = (Rational::from(&vr - &half), Rational::from(&vr + &half));
     let ok = a <= hi && lo <= b;

@@ -163,8 +163,8 @@ pub fn certify_component(
     })
 }
 
-/// The claim of one critical point: its double box, or with `--digits` the polished MPFR box;
-/// its crossing record when asked. The reason when digits or crossing are not certified.
+/// The claim of one critical point: its double box, or with `--digits D` the polished MPFR box
+/// (the double box when it already certifies D digits); its crossing record when asked. The reason when digits or crossing are not certified.
 fn point_claim(
     p: &CharFn,
     fast: Option<&super::axis::FastAxis>,
@@ -184,7 +184,12 @@ fn point_claim(
         crossing: None,
     };
     let mut done = false;
-    if let Some(d) = opts.digits {
+    // the double box may already carry the digits asked for (small D): keep it
+    let in_double =
+        |d: u32| pt.bx.alpha.certified_to_digits(d) && pt.bx.beta.certified_to_digits(d);
+    if let Some(d) = opts.digits.filter(|d| in_double(*d)) {
+        claim.digits = Some(d);
+    } else if let Some(d) = opts.digits {
         match polish::<MpCInterval>(p, &pt.bx, d) {
             Ok(rec) => {
                 let sig = Some(super::refine::written_digits(d));

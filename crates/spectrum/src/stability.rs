@@ -136,6 +136,18 @@ const OPTS: Options = Options {
 /// Certifies consensus stability on `[0, α̂)` for every component of `model`, with the critical
 /// sets (first `count` points per component, with crossings, extended to the frequency bound).
 pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, StabilityError> {
+    certify_stability_with(model, count, None)
+}
+
+/// [`certify_stability`] with every critical point certified to `digits` significant digits
+/// (MPFR polish, as `certify critical --digits`) before α̂ is taken from the boxes; a point
+/// that cannot be polished is in its run's `problems` (and keeps its double box).
+pub fn certify_stability_with(
+    model: &Model,
+    count: usize,
+    digits: Option<u32>,
+) -> Result<Stability, StabilityError> {
+    let opts = Options { digits, ..OPTS };
     let copts = CountOptions::default();
     let (steady, origin) = steady_states(model)?;
     // λ = 0 may be a root at α = 0: count at a base α in (0, α̂) instead (stability on (0, α̂))
@@ -144,9 +156,9 @@ pub fn certify_stability(model: &Model, count: usize) -> Result<Stability, Stabi
     } else {
         half_plane_counts(model, &Rational::new(), "0", &copts)?
     };
-    let mut runs = initial_runs(model, count, &steady)?;
+    let mut runs = initial_runs(model, count, &steady, &opts)?;
     let cand = alpha_hat_candidate(&runs, &steady)?;
-    let components = extend_to_frequency_bounds(model, &cand, &mut runs, &steady)?;
+    let components = extend_to_frequency_bounds(model, &cand, &mut runs, &steady, &opts)?;
     let hat = alpha_hat(&runs, &components)?;
     let mut base_alpha = None;
     if origin {
@@ -254,8 +266,9 @@ fn run(
     model: &Model,
     comp: &hopfcert_model::Component,
     range: Range,
+    opts: &Options,
 ) -> Result<ComponentRun, StabilityError> {
-    certify_component(model, comp, range, &OPTS).map_err(|reason| StabilityError::CriticalSet {
+    certify_component(model, comp, range, opts).map_err(|reason| StabilityError::CriticalSet {
         component: comp.name.clone(),
         reason,
     })
@@ -267,6 +280,7 @@ fn initial_runs(
     model: &Model,
     count: usize,
     steady: &[Option<Interval>],
+    opts: &Options,
 ) -> Result<Vec<ComponentRun>, StabilityError> {
     let ss_hi = steady
         .iter()
@@ -285,7 +299,7 @@ fn initial_runs(
         } else {
             Range::Count(count)
         };
-        runs.push(run(model, comp, range)?);
+        runs.push(run(model, comp, range, opts)?);
     }
     Ok(runs)
 }
@@ -320,6 +334,7 @@ fn extend_to_frequency_bounds(
     cand: &Rational,
     runs: &mut [ComponentRun],
     steady: &[Option<Interval>],
+    opts: &Options,
 ) -> Result<Vec<StabilityComponent>, StabilityError> {
     let arange = RatInterval::new(Rational::new(), cand.clone());
     let mut components = Vec::new();
@@ -327,7 +342,7 @@ fn extend_to_frequency_bounds(
         let b = frequency_bound(model, comp, &arange)?;
         let bf = hopfcert_interval::rat_up(&b);
         if bf > run_i.set.complete_up_to {
-            *run_i = run(model, comp, Range::BetaMax(bf))?;
+            *run_i = run(model, comp, Range::BetaMax(bf), opts)?;
         }
         components.push(StabilityComponent {
             component: comp.name.clone(),

@@ -1,0 +1,42 @@
+//! `certify all --digits D` (issue 13 item 6): every critical point of the certificate to D
+//! significant digits — small D from the double boxes, large D by MPFR polish — verified, and
+//! at D = 40 matching the reference constants (Arb/mpmath, tests/data via
+//! examples/constants-uav.json) through `compare`.
+
+mod common;
+
+use common::{run, tmp};
+
+#[test]
+fn every_digit_count_certifies_and_verifies() {
+    for d in ["1", "5", "10", "15", "40"] {
+        let path = tmp(&format!("all-digits-{d}.json"));
+        let p = path.to_str().unwrap();
+        let (code, out, err) = run(&["certify", "all", "--digits", d, "-o", p]);
+        assert_eq!(code, 0, "--digits {d}: {out}{err}");
+        let (code, out, _) = run(&["verify", p]);
+        assert_eq!(code, 0, "--digits {d}: {out}");
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+        let digits: Vec<u64> = v["claims"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|c| c["type"] == "critical_point")
+            .map(|c| c["digits"].as_u64().expect("a digits record"))
+            .collect();
+        assert!(!digits.is_empty());
+        assert!(digits.iter().all(|x| x.to_string() == d), "{digits:?}");
+        if d == "40" {
+            let constants = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/constants-uav.json");
+            let (code, out, err) = run(&["compare", p, "--constants", constants, "--digits", "38"]);
+            assert_eq!(code, 0, "{out}{err}");
+        }
+    }
+}
+
+#[test]
+fn digits_with_global_is_refused() {
+    let (code, _, err) = run(&["certify", "all", "--global", "--digits", "20"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--digits with --global"), "{err}");
+}
