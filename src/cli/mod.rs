@@ -32,8 +32,50 @@ pub const EXIT_BAD_INPUT: i32 = 2;
     about = "Certified symmetric Hopf bifurcation in delay-differential multi-agent systems"
 )]
 pub struct Cli {
+    /// Print nothing on standard output except machine output asked for (`--json`, `-o -`);
+    /// errors still go to standard error, the exit code says the result; no progress bars.
+    #[arg(short, long, global = true)]
+    pub quiet: bool,
     #[command(subcommand)]
     pub command: Command,
+}
+
+/// `true` once `-q/--quiet` was given.
+static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether `-q/--quiet` is in force (progress bars check it).
+pub fn quiet() -> bool {
+    QUIET.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Whether the command line asks for machine output on standard output (`--json`, or an
+/// output file `-`).
+fn machine_stdout(args: &[String]) -> bool {
+    args.iter().enumerate().any(|(i, a)| {
+        a == "--json"
+            || a == "-o-"
+            || a == "--output=-"
+            || a == "-o=-"
+            || ((a == "-o" || a == "--output") && args.get(i + 1).is_some_and(|x| x == "-"))
+    })
+}
+
+/// With `-q`, standard output goes to /dev/null unless machine output was asked for there.
+fn apply_quiet(quiet: bool) {
+    QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
+    let args: Vec<String> = std::env::args().collect();
+    if !quiet || machine_stdout(&args) {
+        return;
+    }
+    #[cfg(unix)]
+    if let Ok(null) = std::fs::OpenOptions::new().write(true).open("/dev/null") {
+        use std::os::fd::AsRawFd;
+        // SAFETY: dup2 onto fd 1 before anything is written; `null` stays open until then
+        // and fd 1 keeps its own reference afterwards.
+        unsafe {
+            libc::dup2(null.as_raw_fd(), 1);
+        }
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -451,6 +493,7 @@ pub fn main() -> i32 {
             return code;
         }
     };
+    apply_quiet(cli.quiet);
     run(cli.command)
 }
 

@@ -169,7 +169,7 @@ fn run_with_progress(
     hist: &History,
 ) -> Result<SimulationRun, SimError> {
     let long = plan.grid_steps().is_some_and(|s| s > 20_000.0);
-    let pb = if long && std::io::stderr().is_terminal() {
+    let pb = if long && std::io::stderr().is_terminal() && !crate::cli::quiet() {
         let pb = indicatif::ProgressBar::new(1000);
         pb.set_style(
             indicatif::ProgressStyle::with_template("{bar:40} {percent}% t = {msg} ({eta})")
