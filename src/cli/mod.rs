@@ -36,6 +36,10 @@ pub struct Cli {
     /// errors still go to standard error, the exit code says the result; no progress bars.
     #[arg(short, long, global = true)]
     pub quiet: bool,
+    /// Time budget of the searches in seconds (critical-set covers, contour walks): past it a
+    /// search stops with "not certified: budget exhausted" and where it stopped; 0 = none.
+    #[arg(long, global = true, value_name = "SECONDS", default_value_t = 600.0)]
+    pub max_time: f64,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -494,6 +498,14 @@ pub fn main() -> i32 {
         }
     };
     apply_quiet(cli.quiet);
+    if !(cli.max_time >= 0.0 && cli.max_time.is_finite()) {
+        return bad_input(format!(
+            "--max-time {}: give a number of seconds ≥ 0",
+            cli.max_time
+        ));
+    }
+    let budget = (cli.max_time > 0.0).then(|| std::time::Duration::from_secs_f64(cli.max_time));
+    hopfcert::spectrum::budget::set_max_time(budget);
     run(cli.command)
 }
 

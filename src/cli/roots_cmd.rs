@@ -61,6 +61,22 @@ pub fn run(args: RootsArgs) -> i32 {
             eprintln!("hopfcert: not certified: {reason}");
             EXIT_NOT_CERTIFIED
         }
+        Err(e @ CountError::Budget(_)) => {
+            if args.json {
+                let v: Value = json!({
+                    "certified": false,
+                    "component": out.component,
+                    "alpha": exact_string(&alpha),
+                    "rect": rect_strings(&rect),
+                    "reason": e.to_string(),
+                });
+                println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+            } else {
+                println!("{}: {e}", out.component);
+            }
+            eprintln!("hopfcert: {e}");
+            EXIT_NOT_CERTIFIED
+        }
     }
 }
 

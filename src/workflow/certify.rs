@@ -536,7 +536,14 @@ fn add_degrees(
     let mut out = Vec::new();
     for p in degree_points(runs, first_hopf) {
         let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
-        let result = degree_in_certificate(model, &sys, p, runs, cert);
+        let result = if crate::spectrum::budget::exhausted() {
+            Err(format!(
+                "budget exhausted ({}) before this point's degree",
+                crate::spectrum::budget::budget_text()
+            ))
+        } else {
+            degree_in_certificate(model, &sys, p, runs, cert)
+        };
         if let Ok(d) = &result {
             entries.push(DegreeEntry::of(&d.claim, is_hopf));
             cert.claims.push(Claim::Degree(d.claim.clone()));

@@ -85,6 +85,14 @@ fn point_degrees(
     let mut claims: Vec<DegreeClaim> = Vec::new();
     let mut seen: std::collections::HashSet<String> = std::collections::HashSet::new();
     for point in points {
+        if crate::spectrum::budget::exhausted() {
+            return Err(format!(
+                "budget exhausted ({}) at the degree of {} n={} (the verdicts need every point)",
+                crate::spectrum::budget::budget_text(),
+                point.component,
+                point.n
+            ));
+        }
         let (_, cp, claim) = degree_claim_at_point(model, sys, point, &w.runs, 1)
             .map_err(|e| format!("{} n={}: {e}", point.component, point.n))?;
         // the patterns in words depend on the orbit types only: classify a point only when its

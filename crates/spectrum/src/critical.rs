@@ -77,6 +77,11 @@ pub enum CriticalError {
     },
     #[error("bad request: {0}")]
     BadRequest(String),
+    #[error(
+        "not certified: budget exhausted ({budget}) while covering β ∈ [{lo}, {hi}]; the cover \
+         below β = {lo} was complete (raise --max-time)"
+    )]
+    Budget { lo: f64, hi: f64, budget: String },
 }
 
 /// Why one piece of the cover could not be decided.
@@ -418,6 +423,13 @@ impl Search {
         let mut a = lo;
         let mut streak = 0u32;
         while a < hi {
+            if super::budget::exhausted() {
+                return Err(CriticalError::Budget {
+                    lo: a,
+                    hi,
+                    budget: super::budget::budget_text(),
+                });
+            }
             let mut b = a + w;
             if b >= hi || hi - b < 0.25 * w {
                 b = hi;

@@ -14,6 +14,7 @@
 
 pub mod axis;
 pub mod bounds;
+pub mod budget;
 pub mod critical;
 pub mod crossing;
 pub mod krawczyk;

@@ -213,6 +213,8 @@ pub enum CountError {
     OnContour(Unresolved),
     /// The question itself is invalid (empty rectangle, unbounded half-plane, …).
     Invalid(String),
+    /// The time budget (`--max-time`) ran out during the contour walk.
+    Budget(String),
 }
 
 impl std::fmt::Display for CountError {
@@ -239,6 +241,10 @@ impl std::fmt::Display for CountError {
                 u.im[1]
             ),
             CountError::Invalid(s) => write!(f, "{s}"),
+            CountError::Budget(b) => write!(
+                f,
+                "not certified: budget exhausted ({b}) during the contour walk (raise --max-time)"
+            ),
         }
     }
 }
@@ -350,7 +356,7 @@ fn walk(
     grid: u64,
     out: &mut Vec<(u64, Label)>,
     evals: &mut usize,
-) -> Result<(), Unresolved> {
+) -> Result<(), CountError> {
     let snap = |h: f64| -> u64 {
         let g = (h / grid as f64).floor();
         if g.is_nan() || g < 1.0 {
@@ -365,6 +371,9 @@ fn walk(
     let mut a = pos.interval(k0);
     let mut h = k1 - k0;
     while p < k1 {
+        if crate::budget::exhausted() {
+            return Err(CountError::Budget(crate::budget::budget_text()));
+        }
         // End the piece on a multiple of a power of two ≥ grid near h/32, so that the endpoints
         // have few significant bits (short exact decimals in the certificate).
         let mut q = p + h.min(k1 - p);
@@ -388,12 +397,12 @@ fn walk(
         } else {
             if h_now <= grid {
                 let finite = |x: Interval| x.inf().is_finite() && x.sup().is_finite();
-                return Err(Unresolved {
+                return Err(CountError::OnContour(Unresolved {
                     side,
                     re: [bx.re.inf(), bx.re.sup()],
                     im: [bx.im.inf(), bx.im.sup()],
                     overflow: !(finite(img.v_m.re) && finite(img.v_m.im)),
-                });
+                }));
             }
             let t = step_scale(&img).map_or(0.5, |t| (PREDICT * t).clamp(0.0, 0.5));
             h = snap(h_now as f64 * t).min(snap(h_now as f64 / 2.0));
@@ -410,7 +419,7 @@ fn subdivide_edge(
     alpha: &Interval,
     job: &EdgeJob,
     opts: &CountOptions,
-) -> Result<(EdgeSubdivision, usize), Unresolved> {
+) -> Result<(EdgeSubdivision, usize), CountError> {
     let pos = Positions::new(&job.start, &job.end);
     let fixed = rational_interval(&job.fixed);
     let max_depth = opts.max_depth.min(POS_BITS - 2);
@@ -420,7 +429,7 @@ fn subdivide_edge(
     let chunks: Vec<(u64, u64)> = (0..(1u64 << init))
         .map(|i| (i * step, (i + 1) * step))
         .collect();
-    let run = |&(k0, k1): &(u64, u64)| -> Result<(Vec<(u64, Label)>, usize), Unresolved> {
+    let run = |&(k0, k1): &(u64, u64)| -> Result<(Vec<(u64, Label)>, usize), CountError> {
         let mut out = Vec::new();
         let mut evals = 0;
         walk(
@@ -525,8 +534,7 @@ pub fn count_in_rect(
         jobs.iter()
             .map(|j| subdivide_edge(&compiled, &alpha_iv, j, opts))
             .collect::<Result<_, _>>()
-    }
-    .map_err(CountError::OnContour)?;
+    }?;
     let evaluations = edges.iter().map(|e| e.1).sum();
     let edges: Vec<EdgeSubdivision> = edges.into_iter().map(|e| e.0).collect();
     let mut seq: Vec<Label> = edges
