@@ -18,7 +18,7 @@
 use super::characters::{CharType, CharacterTable, RealIrrep};
 use super::cyclotomic::{CycField, Cyclotomic};
 use super::{GroupError, Perm, PermGroup};
-use hopfcert_interval::RatInterval;
+use hopfcert_interval::{MpInterval, RatInterval, RealScalar};
 use inari::Interval;
 use rug::{Integer, Rational};
 
@@ -319,14 +319,40 @@ fn eigenvalue(tr: &Cyclotomic, denom: Integer) -> Result<(RatInterval, String), 
         let s = r.to_string();
         return Ok((RatInterval::point(r), s));
     }
-    let q = enclose_real(tr)? / point(denom.to_f64())?;
-    let finite = |x: f64| {
-        Rational::from_f64(x).ok_or_else(|| {
+    // a double enclosure decides that the value is real; MPFR at MU_BITS then encloses it
+    // narrowly enough for `--digits` (up to ~70 digits of an irrational μ_j)
+    enclose_real(tr)?;
+    let q = enclose_real_mp(tr, MU_BITS)?
+        / MpInterval::from_rational(&Rational::from(denom.clone()), MU_BITS);
+    let rat = |x: &rug::Float| {
+        x.to_rational().ok_or_else(|| {
             GroupError::Internal("coupling eigenvalue enclosure is not finite".into())
         })
     };
     let s = format!("({})/{}", tr.to_gap_string(), denom);
-    Ok((RatInterval::new(finite(q.inf())?, finite(q.sup())?), s))
+    Ok((RatInterval::new(rat(q.lo())?, rat(q.hi())?), s))
+}
+
+/// The working precision (bits) of an irrational coupling eigenvalue's enclosure: its width is
+/// about 2^−MU_BITS relative, so it limits `--digits` of the critical points to about 70.
+pub const MU_BITS: u32 = 256;
+
+/// The real part of the cyclotomic number `z` enclosed with MPFR at `prec` bits (directed
+/// rounding throughout): Σ c_k cos(2πk/n).
+fn enclose_real_mp(z: &Cyclotomic, prec: u32) -> Result<MpInterval, GroupError> {
+    let two_pi = MpInterval::pi(prec) * MpInterval::from_i64(2, prec);
+    let n = MpInterval::from_i64(z.n as i64, prec);
+    let mut re = MpInterval::zero(prec);
+    for &(k, c) in z.terms() {
+        let ang = two_pi.clone() * MpInterval::from_i64(k as i64, prec) / n.clone();
+        re = re + MpInterval::from_i64(c, prec) * ang.cos();
+    }
+    if !re.is_bounded() {
+        return Err(GroupError::Internal(
+            "coupling eigenvalue enclosure is not finite".into(),
+        ));
+    }
+    Ok(re)
 }
 
 /// The point interval [x, x]; `Err` unless x is a finite double.

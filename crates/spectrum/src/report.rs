@@ -206,7 +206,7 @@ fn point_claim(
                 }
                 done = true;
             }
-            Err(e) => problem = Some(format!("--digits {d}: {e}")),
+            Err(e) => problem = Some(digits_problem(p, d, &e.to_string())),
         }
     }
     if !done && opts.crossing {
@@ -291,4 +291,31 @@ fn completeness_claim(set: &CriticalSet, name: &str) -> CompletenessClaim {
         count: set.points.len(),
         pieces,
     }
+}
+
+/// The `--digits d` failure message, naming the coefficients' own width when it is the limit
+/// (an irrational μ_j is an enclosure, see `hopfcert_groups::decompose::MU_BITS`).
+fn digits_problem(p: &CharFn, d: u32, e: &str) -> String {
+    let widest = p
+        .terms
+        .iter()
+        .flat_map(|t| t.coeff.iter())
+        .filter(|c| c.lo != c.hi)
+        .map(|c| {
+            let w = rug::Float::with_val(64, rug::Rational::from(&c.hi - &c.lo));
+            let m = rug::Float::with_val(64, c.lo.clone().abs().max(c.hi.clone().abs()));
+            (w / m).to_f64()
+        })
+        .fold(0f64, f64::max);
+    if widest > 0.0 {
+        let reach = (-widest.log10()).floor() as i64 - 2;
+        if i64::from(d) > reach {
+            return format!(
+                "--digits {d}: precision is the limit: a coefficient of P is itself an enclosure \
+                 of relative width {widest:.1e} (an irrational coupling eigenvalue μ_j), so about \
+                 {reach} digits are reachable ({e})"
+            );
+        }
+    }
+    format!("--digits {d}: {e}")
 }
