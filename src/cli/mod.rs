@@ -8,6 +8,8 @@ use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
 pub mod certify;
+pub mod chart_cmd;
+pub mod chart_plot;
 pub mod compare_cmd;
 pub mod degree;
 pub mod group;
@@ -53,6 +55,9 @@ pub enum Command {
     Degree(DegreeCommand),
     /// Compare named constants (JSON or CSV) with a certificate's enclosures (regression CI).
     Compare(CompareArgs),
+    /// A certified chart over a parameter plane: every cell's unstable root count, proven on the
+    /// whole cell, or "boundary".
+    Chart(ChartArgs),
     /// Integrate the model's delay system.
     Simulate(SimulateArgs),
     /// Numerical experiments built on `simulate` (floating point, not certified).
@@ -249,6 +254,40 @@ pub struct AllArgs {
 }
 
 #[derive(Args, Debug)]
+pub struct ChartArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
+    pub model: Option<PathBuf>,
+    /// The horizontal axis, NAME=LO:HI:N: `alpha` or a model parameter (not a delay), N cells.
+    #[arg(long, allow_hyphen_values = true)]
+    pub x: String,
+    /// The vertical axis, NAME=LO:HI:N.
+    #[arg(long, allow_hyphen_values = true)]
+    pub y: String,
+    /// The component to count (as `model show` names it), or `all` (the default: the unstable
+    /// dimension sums every component with dim × multiplicity).
+    #[arg(long, default_value = "all")]
+    pub component: String,
+    /// What to chart; only `stability` is implemented (`first-hopf`, `double-hopf`: issue 11).
+    #[arg(long, default_value = "stability")]
+    pub what: String,
+    /// Quadtree depth of the refinement of a cell that is not certified at once.
+    #[arg(long, default_value_t = 3)]
+    pub depth: u32,
+    /// α (exact) when no axis is `alpha` (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub alpha: Option<String>,
+    /// Write the chart certificate to FILE (`-` for standard output).
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Write the cells as CSV to FILE.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Draw the chart to FILE (.svg with axes, labels and a legend; .png without text).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
 pub struct VerifyArgs {
     /// Certificate files.
     #[arg(required = true)]
@@ -430,6 +469,7 @@ pub fn run(command: Command) -> i32 {
         Command::Group(g) => group::run(g),
         Command::Degree(d) => degree::run(d),
         Command::Compare(a) => compare_cmd::run(a),
+        Command::Chart(a) => chart_cmd::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Experiment(ExperimentCommand::Branches(a)) => simulate::branches(a),
     }

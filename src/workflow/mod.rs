@@ -22,6 +22,7 @@
 
 pub mod at_point;
 pub mod certify;
+pub mod chart;
 pub mod classify;
 pub mod compare;
 pub mod experiment;

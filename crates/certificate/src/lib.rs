@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod chart;
 pub mod critical;
 pub mod degree;
 pub mod global;
@@ -53,6 +54,8 @@ pub enum Claim {
     Verdicts(global::VerdictsClaim),
     /// Every critical point beyond a frequency bound (periodic tail) plus the head count.
     Tail(tail::TailClaim),
+    /// A chart: certified unstable counts over the cells of a parameter plane.
+    Chart(chart::ChartClaim),
 }
 
 /// Who wrote a certificate, from what: the tool and its version, the git revision it was built

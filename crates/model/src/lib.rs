@@ -244,6 +244,12 @@ impl Default for Nonlinearity {
 #[derive(Clone, Debug, PartialEq)]
 pub enum CoeffSpec {
     Value(RatInterval),
+    /// `±name` of a parameter (resolved when the characteristic function is built, so a chart
+    /// can give the parameter an interval, see [`Model::charfn_over`]).
+    Param {
+        name: String,
+        negate: bool,
+    },
     /// `±mu` of the component.
     Mu {
         negate: bool,
@@ -260,6 +266,8 @@ pub struct TermSpec {
     pub coeff: Vec<CoeffSpec>,
     pub power: u32,
     pub kernel: Kernel,
+    /// The parameter the delay was given by (`tau = "tau1"`), if any.
+    pub tau_param: Option<String>,
 }
 
 /// A parsed model. Every number is exact, as written in [`Model::source_toml`].
@@ -389,6 +397,16 @@ pub fn load_or_default(path: Option<&Path>) -> Result<Model, ModelError> {
     }
 }
 
+/// Parameters given as exact intervals (a chart cell), by name; the others keep the file's values.
+pub type ParamBox = BTreeMap<String, RatInterval>;
+
+/// The parameter `name` as an interval: from `pbox` if it names it, else the file's value.
+fn param_over(params: &Params, pbox: &ParamBox, name: &str) -> Option<RatInterval> {
+    pbox.get(name)
+        .cloned()
+        .or_else(|| params.get(name).map(point))
+}
+
 fn add(x: &RatInterval, y: &RatInterval) -> RatInterval {
     RatInterval::new(Rational::from(&x.lo + &y.lo), Rational::from(&x.hi + &y.hi))
 }
@@ -448,8 +466,13 @@ impl Model {
     /// `a_j = a + mu_j`, exactly (an enclosure when `mu_j` is one). For the quasipolynomial kind
     /// without a parameter `a`, `a` is taken as 0.
     pub fn a_j(&self, c: &Component) -> RatInterval {
-        match self.params.a() {
-            Some(a) => add(&point(a), &c.mu),
+        self.a_j_over(c, &ParamBox::new())
+    }
+
+    /// `a_j = a + mu_j` with `a` from `pbox` when it names `a`: an enclosure over the box.
+    fn a_j_over(&self, c: &Component, pbox: &ParamBox) -> RatInterval {
+        match param_over(&self.params, pbox, "a") {
+            Some(a) => add(&a, &c.mu),
             None => c.mu.clone(),
         }
     }
@@ -458,15 +481,74 @@ impl Model {
     /// exact coefficients from the file's parameters and `a_j` = [`Model::a_j`]. Exactly-zero terms
     /// are left out.
     pub fn charfn(&self, c: &Component) -> CharFn {
-        let aj = self.a_j(c);
+        self.charfn_in(c, &ParamBox::new())
+    }
+
+    /// The characteristic function of component `c` with the parameters named in `pbox` ranging
+    /// over their intervals: every coefficient encloses its value for every point of the box
+    /// (each is affine in the parameters, so its exact range). An error names a parameter the
+    /// model lacks, a delay (delays as intervals are not supported), or an empty interval.
+    pub fn charfn_over(&self, c: &Component, pbox: &ParamBox) -> Result<CharFn, ModelError> {
+        self.check_box(pbox)?;
+        Ok(self.charfn_in(c, pbox))
+    }
+
+    /// Every name of `pbox` is a parameter of the model, not a delay, with `lo ≤ hi`.
+    pub fn check_box(&self, pbox: &ParamBox) -> Result<(), ModelError> {
+        let delays = self.delay_parameters();
+        for (name, iv) in pbox {
+            let at = Location::key(&self.origin, format!("parameters.{name}"));
+            if self.params.get(name).is_none() {
+                let known: Vec<&str> = self.params.iter().map(|(k, _)| k).collect();
+                return Err(ModelError::Invalid {
+                    at,
+                    message: format!(
+                        "`{name}` is not a parameter of this model (its parameters: {})",
+                        known.join(", ")
+                    ),
+                });
+            }
+            if delays.iter().any(|d| d == name) {
+                return Err(ModelError::Unsupported {
+                    at,
+                    message: format!(
+                        "`{name}` is a delay; a delay as an interval is not supported yet"
+                    ),
+                });
+            }
+            if iv.lo > iv.hi {
+                return Err(ModelError::Invalid {
+                    at,
+                    message: format!("`{name}`: the interval is empty (LO > HI)"),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The parameters that enter as delays or windows of a kernel.
+    fn delay_parameters(&self) -> Vec<String> {
+        match self.kind {
+            Kind::Quasipolynomial => self
+                .terms
+                .iter()
+                .chain(self.component_terms.values().flatten())
+                .filter_map(|t| t.tau_param.clone())
+                .collect(),
+            _ => ["tau", "tau1", "tau2"].map(String::from).to_vec(),
+        }
+    }
+
+    fn charfn_in(&self, c: &Component, pbox: &ParamBox) -> CharFn {
+        let aj = self.a_j_over(c, pbox);
         let mut terms = Vec::new();
         let p = &self.params;
-        let b = p.b().cloned().unwrap_or_else(zero);
+        let b = param_over(p, pbox, "b").unwrap_or_else(|| point(&zero()));
         let memory = |out: &mut Vec<Term>, window: Option<&Rational>| {
             // α b (1 − e^{−λ window})/λ
             push_term(
                 out,
-                vec![point(&zero()), point(&b)],
+                vec![point(&zero()), b.clone()],
                 0,
                 Kernel::Phi {
                     tau: window.cloned().unwrap_or_else(zero),
@@ -481,31 +563,26 @@ impl Model {
             }
             Kind::Pseudoneutral => {
                 // λ + γ e^{−λτ1} + (a_j − γ) + α b φ(τ2)
-                let gamma = p.gamma().cloned().unwrap_or_else(zero);
+                let gamma = param_over(p, pbox, "gamma").unwrap_or_else(|| point(&zero()));
                 push_term(&mut terms, vec![one()], 1, Kernel::One);
                 push_term(
                     &mut terms,
-                    vec![point(&gamma)],
+                    vec![gamma.clone()],
                     0,
                     Kernel::Exp {
                         tau: p.tau1().cloned().unwrap_or_else(zero),
                     },
                 );
-                push_term(
-                    &mut terms,
-                    vec![add(&aj, &neg(&point(&gamma)))],
-                    0,
-                    Kernel::One,
-                );
+                push_term(&mut terms, vec![add(&aj, &neg(&gamma))], 0, Kernel::One);
                 memory(&mut terms, p.tau2());
             }
             Kind::Neutral => {
                 // λ − γ λ e^{−λτ1} + a_j + α b φ(τ2)
-                let gamma = p.gamma().cloned().unwrap_or_else(zero);
+                let gamma = param_over(p, pbox, "gamma").unwrap_or_else(|| point(&zero()));
                 push_term(&mut terms, vec![one()], 1, Kernel::One);
                 push_term(
                     &mut terms,
-                    vec![point(&Rational::from(-&gamma))],
+                    vec![neg(&gamma)],
                     1,
                     Kernel::Exp {
                         tau: p.tau1().cloned().unwrap_or_else(zero),
@@ -514,14 +591,20 @@ impl Model {
                 push_term(&mut terms, vec![aj], 0, Kernel::One);
                 memory(&mut terms, p.tau2());
             }
-            Kind::Quasipolynomial => self.quasipolynomial_terms(c, &aj, &mut terms),
+            Kind::Quasipolynomial => self.quasipolynomial_terms(c, &aj, pbox, &mut terms),
         }
         CharFn { terms }
     }
 
     /// The listed terms of a quasipolynomial component (its own, else the file's), with `mu`
     /// and `a_j` placeholders replaced by the component's values.
-    fn quasipolynomial_terms(&self, c: &Component, aj: &RatInterval, terms: &mut Vec<Term>) {
+    fn quasipolynomial_terms(
+        &self,
+        c: &Component,
+        aj: &RatInterval,
+        pbox: &ParamBox,
+        terms: &mut Vec<Term>,
+    ) {
         let specs = self.component_terms.get(&c.name).unwrap_or(&self.terms);
         for t in specs {
             let coeff = t
@@ -529,6 +612,15 @@ impl Model {
                 .iter()
                 .map(|s| match s {
                     CoeffSpec::Value(v) => v.clone(),
+                    CoeffSpec::Param { name, negate } => {
+                        let v =
+                            param_over(&self.params, pbox, name).unwrap_or_else(|| point(&zero()));
+                        if *negate {
+                            neg(&v)
+                        } else {
+                            v
+                        }
+                    }
                     CoeffSpec::Mu { negate: true } => neg(&c.mu),
                     CoeffSpec::Mu { negate: false } => c.mu.clone(),
                     CoeffSpec::AJ { negate: true } => neg(aj),

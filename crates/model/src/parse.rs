@@ -778,9 +778,13 @@ fn coeff_entry(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<CoeffSpec
             return Ok(match name {
                 "mu" => CoeffSpec::Mu { negate: neg },
                 "a_j" => CoeffSpec::AJ { negate: neg },
-                _ => CoeffSpec::Value(RatInterval::point(param_ref(
-                    cx, key, node, params, neg, name,
-                )?)),
+                _ => {
+                    param_ref(cx, key, node, params, neg, name)?;
+                    CoeffSpec::Param {
+                        name: name.to_owned(),
+                        negate: neg,
+                    }
+                }
             });
         }
     }
@@ -796,6 +800,10 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
         None => 0,
     };
     let tkey = join(key, "tau");
+    let tau_param = t.get("tau").and_then(|tn| match &tn.value {
+        Value::Str(s) => reference(s).map(|(_, name)| name.to_owned()),
+        _ => None,
+    });
     let tau = match t.get("tau") {
         Some(tn) => Some(match &tn.value {
             Value::Str(s) if reference(s).is_some() => {
@@ -818,6 +826,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
         coeff,
         power,
         kernel,
+        tau_param,
     })
 }
 

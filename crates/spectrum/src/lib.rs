@@ -14,6 +14,7 @@
 
 pub mod axis;
 pub mod bounds;
+pub mod chart;
 pub mod critical;
 pub mod crossing;
 pub mod krawczyk;

@@ -11,6 +11,7 @@
 //! its resonance record (every mode k below the a-priori frequency bound excluded by interval
 //! evaluation or matched to a critical point of the certificate) by [`degree`].
 
+pub mod chart;
 pub mod critical;
 pub mod degree;
 pub mod global;
@@ -95,6 +96,7 @@ fn describe(c: &Claim) -> String {
         Claim::Degree(d) => format!("degree {} n={}", d.component, d.n),
         Claim::Windows(w) => format!("stability windows for α ≤ {}", w.alpha_max),
         Claim::Verdicts(v) => format!("global verdicts for α ≤ {}", v.alpha_max),
+        Claim::Chart(c) => format!("chart {} × {}, {} cells", c.x.name, c.y.name, c.cells.len()),
         Claim::Tail(t) => format!("tail {} from β = {}", t.component, t.from_beta),
     }
 }
@@ -200,6 +202,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
                 .and_then(|()| check_degree_against_points(c, &ctx))
                 .and_then(|()| degree::check_resonance(c, &ctx)),
             Claim::Tail(c) => tail::check_tail(c, &ctx),
+            Claim::Chart(c) => chart::check_chart(c, &model),
         };
         report.outcomes.push(ClaimOutcome {
             index,

@@ -1,0 +1,205 @@
+//! Certified stability charts over a parameter plane (issue 11, the `stability` chart).
+//!
+//! Every cell of the plane is a box of parameters (α and/or model coefficients). A cell is
+//! counted when, for every listed component, the half-plane count on `Re λ ≥ 0`
+//! ([`count_right_half_plane`]) succeeds with the characteristic function built over the whole
+//! box ([`Model::charfn_over`]) and the cell's α-interval: the contour proof is uniform in the
+//! parameters, so no root lies on the imaginary axis anywhere in the cell and the count is the
+//! same at every point. A cell that fails is cut into four (quadtree) down to `max_depth`; the
+//! leaves that still fail are "boundary" (not certified): they shrink around the crossing curves.
+
+use rayon::prelude::*;
+use rug::Rational;
+
+use hopfcert_certificate::chart::{ChartAxis, ChartCell, ChartClaim};
+use hopfcert_certificate::roots::RootCountClaim;
+use hopfcert_charfn::RatInterval;
+use hopfcert_model::{exact_string, Component, Model, ModelError};
+use hopfcert_verify::chart::{leaf_box, parameter_box, Axis, ALPHA, MAX_DEPTH};
+
+use super::bounds::count_right_half_plane;
+use super::roots::CountOptions;
+
+/// What to chart: the two axes, α when it is no axis, the components counted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartSpec {
+    pub x: Axis,
+    pub y: Axis,
+    /// α when no axis is `alpha` (0 if `None`).
+    pub alpha: Option<Rational>,
+    /// Component names; empty means every component of the model.
+    pub components: Vec<String>,
+}
+
+/// How hard to try: the quadtree depth and the contour options of each count.
+#[derive(Clone, Debug)]
+pub struct ChartOptions {
+    /// Refinement depth of a grid cell (0: grid cells only); at most [`MAX_DEPTH`].
+    pub max_depth: u32,
+    /// Options of each half-plane count (a low contour depth fails fast on boundary cells).
+    pub count: CountOptions,
+    /// Grid cells in parallel (rayon).
+    pub parallel: bool,
+}
+
+impl Default for ChartOptions {
+    fn default() -> Self {
+        ChartOptions {
+            max_depth: 3,
+            count: CountOptions {
+                max_depth: 18,
+                symmetry: true,
+                parallel: false,
+            },
+            parallel: true,
+        }
+    }
+}
+
+/// Bad chart input, naming what is wrong.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ChartError {
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// The chart claim of `spec`: every leaf counted (proven for its whole box) or "boundary".
+/// Deterministic: the same input gives the same claim whatever the thread count.
+pub fn stability_chart(
+    model: &Model,
+    spec: &ChartSpec,
+    opts: &ChartOptions,
+) -> Result<ChartClaim, ChartError> {
+    let comps = check_spec(model, spec, opts)?;
+    let grid: Vec<[u32; 2]> = (0..spec.y.cells)
+        .flat_map(|iy| (0..spec.x.cells).map(move |ix| [ix, iy]))
+        .collect();
+    let run = |g: &[u32; 2]| -> Vec<ChartCell> {
+        let mut out = Vec::new();
+        refine(model, spec, &comps, opts, *g, &mut String::new(), &mut out);
+        out
+    };
+    let leaves: Vec<Vec<ChartCell>> = if opts.parallel {
+        grid.par_iter().map(run).collect()
+    } else {
+        grid.iter().map(run).collect()
+    };
+    Ok(ChartClaim {
+        x: axis_record(&spec.x),
+        y: axis_record(&spec.y),
+        alpha: alpha_record(spec),
+        components: comps.iter().map(|c| c.name.clone()).collect(),
+        max_depth: opts.max_depth,
+        cells: leaves.into_iter().flatten().collect(),
+    })
+}
+
+/// The components to count, after checking the axes name α or non-delay parameters.
+fn check_spec<'m>(
+    model: &'m Model,
+    spec: &ChartSpec,
+    opts: &ChartOptions,
+) -> Result<Vec<&'m Component>, ChartError> {
+    if spec.x.name == spec.y.name {
+        return Err(ChartError::Invalid(format!(
+            "--x and --y both name `{}`",
+            spec.x.name
+        )));
+    }
+    if opts.max_depth > MAX_DEPTH {
+        return Err(ChartError::Invalid(format!(
+            "--depth {} is above {MAX_DEPTH}",
+            opts.max_depth
+        )));
+    }
+    let probe = parameter_box(
+        &spec.x,
+        &spec.y,
+        &RatInterval::point(spec.x.lo.clone()),
+        &RatInterval::point(spec.y.lo.clone()),
+        &None,
+    );
+    model.check_box(&probe.0)?;
+    if spec.components.is_empty() {
+        return Ok(model.components.iter().collect());
+    }
+    spec.components
+        .iter()
+        .map(|n| model.component(n).map_err(ChartError::from))
+        .collect()
+}
+
+fn axis_record(a: &Axis) -> ChartAxis {
+    ChartAxis {
+        name: a.name.clone(),
+        lo: exact_string(&a.lo),
+        hi: exact_string(&a.hi),
+        cells: a.cells,
+    }
+}
+
+fn alpha_record(spec: &ChartSpec) -> Option<String> {
+    let on_axis = spec.x.name == ALPHA || spec.y.name == ALPHA;
+    (!on_axis).then(|| exact_string(&spec.alpha.clone().unwrap_or_default()))
+}
+
+/// Certifies the leaf at `path` or splits it into its four quadrants (depth first).
+fn refine(
+    model: &Model,
+    spec: &ChartSpec,
+    comps: &[&Component],
+    opts: &ChartOptions,
+    grid: [u32; 2],
+    path: &mut String,
+    out: &mut Vec<ChartCell>,
+) {
+    let Some([bx, by]) = leaf_box(&spec.x, &spec.y, grid, path) else {
+        return;
+    };
+    let counts = count_leaf(model, spec, comps, opts, &bx, &by);
+    if counts.is_none() && (path.len() as u32) < opts.max_depth {
+        for q in ['0', '1', '2', '3'] {
+            path.push(q);
+            refine(model, spec, comps, opts, grid, path, out);
+            path.pop();
+        }
+        return;
+    }
+    let unstable = counts.as_ref().map(|cs| {
+        cs.iter()
+            .zip(comps)
+            .map(|(c, comp)| c.count * (comp.dim * comp.multiplicity) as u64)
+            .sum()
+    });
+    out.push(ChartCell {
+        grid,
+        path: path.clone(),
+        x: [exact_string(&bx.lo), exact_string(&bx.hi)],
+        y: [exact_string(&by.lo), exact_string(&by.hi)],
+        unstable,
+        counts: counts.unwrap_or_default(),
+    });
+}
+
+/// One half-plane count per component over the leaf's box, or `None` if one fails.
+fn count_leaf(
+    model: &Model,
+    spec: &ChartSpec,
+    comps: &[&Component],
+    opts: &ChartOptions,
+    bx: &RatInterval,
+    by: &RatInterval,
+) -> Option<Vec<RootCountClaim>> {
+    let alpha = spec.alpha.clone().or(Some(Rational::new()));
+    let (pbox, alpha_iv) = parameter_box(&spec.x, &spec.y, bx, by, &alpha);
+    comps
+        .iter()
+        .map(|c| {
+            let f = model.charfn_over(c, &pbox).ok()?;
+            let hp = count_right_half_plane(&f, &alpha_iv, &opts.count).ok()?;
+            Some(hp.to_claim(&c.name))
+        })
+        .collect()
+}

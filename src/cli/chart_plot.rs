@@ -1,0 +1,108 @@
+//! The chart as a picture (plotters): cells coloured by the unstable number k, boundary cells
+//! grey, axes with the parameter names, a legend. SVG carries text; the PNG backend is built
+//! without a font renderer, so PNG charts have no labels.
+
+use std::path::Path;
+
+use hopfcert::certificate::chart::ChartClaim;
+use hopfcert::model::number::parse_exact;
+use plotters::prelude::*;
+
+type PlotResult = Result<(), Box<dyn std::error::Error>>;
+
+/// Colours of k = 0, 1, 2, … (k beyond the list reuses the last).
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(69, 160, 90),
+    RGBColor(240, 200, 80),
+    RGBColor(235, 140, 60),
+    RGBColor(215, 80, 60),
+    RGBColor(170, 50, 110),
+    RGBColor(110, 60, 160),
+    RGBColor(60, 80, 170),
+    RGBColor(30, 30, 90),
+];
+const BOUNDARY: RGBColor = RGBColor(170, 170, 170);
+
+/// Draws `claim` to `path` (`.svg` or `.png`).
+pub fn plot_chart(path: &Path, title: &str, claim: &ChartClaim) -> PlotResult {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    match ext.as_str() {
+        "svg" => {
+            let root = SVGBackend::new(path, (900, 720)).into_drawing_area();
+            draw(&root, title, claim, true)?;
+            root.present()?;
+        }
+        "png" => {
+            let root = BitMapBackend::new(path, (900, 720)).into_drawing_area();
+            draw(&root, title, claim, false)?;
+            root.present()?;
+        }
+        _ => return Err(format!("{}: use a .svg or .png file", path.display()).into()),
+    }
+    Ok(())
+}
+
+fn num(s: &str) -> f64 {
+    parse_exact(s).map_or(f64::NAN, |q| q.to_f64())
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    claim: &ChartClaim,
+    text: bool,
+) -> PlotResult
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let xr = num(&claim.x.lo)..num(&claim.x.hi);
+    let yr = num(&claim.y.lo)..num(&claim.y.hi);
+    let mut b = ChartBuilder::on(root);
+    b.margin(15);
+    if text {
+        b.caption(format!("{title}: unstable dimension k"), ("sans-serif", 20))
+            .x_label_area_size(40)
+            .y_label_area_size(60);
+    }
+    let mut chart = b.build_cartesian_2d(xr, yr)?;
+    if text {
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(claim.x.name.as_str())
+            .y_desc(claim.y.name.as_str())
+            .draw()?;
+    }
+    let mut ks: Vec<Option<u64>> = claim.cells.iter().map(|c| c.unstable).collect();
+    ks.sort();
+    ks.dedup();
+    for k in ks {
+        let colour = k.map_or(BOUNDARY, |k| PALETTE[(k as usize).min(PALETTE.len() - 1)]);
+        let rects = claim.cells.iter().filter(|c| c.unstable == k).map(|c| {
+            Rectangle::new(
+                [(num(&c.x[0]), num(&c.y[0])), (num(&c.x[1]), num(&c.y[1]))],
+                colour.filled(),
+            )
+        });
+        let label = k.map_or("boundary (not certified)".to_string(), |k| {
+            format!("k = {k}")
+        });
+        chart
+            .draw_series(rects)?
+            .label(label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], colour.filled()));
+    }
+    if text {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    Ok(())
+}
