@@ -65,7 +65,11 @@ where
     let mut b = ChartBuilder::on(root);
     b.margin(15);
     if text {
-        b.caption(format!("{title}: unstable dimension k"), ("sans-serif", 20))
+        let caption = format!(
+            "{title} — unstable dimension k over ({}, {}), the rest as in the file",
+            claim.x.name, claim.y.name
+        );
+        b.caption(caption, ("sans-serif", 18))
             .x_label_area_size(40)
             .y_label_area_size(60);
     }
