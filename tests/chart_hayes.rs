@@ -247,7 +247,7 @@ fn bad_axes_are_bad_input() {
             .unwrap_err()
             .to_string()
     };
-    assert!(err("tau=0:1:2").contains("delay"), "{}", err("tau=0:1:2"));
+    assert!(err("tau=-1:1:2").contains("delay"), "{}", err("tau=-1:1:2"));
     assert!(err("c=0:1:2").contains("not a parameter"));
     assert!(err("b=0:1:2").contains("both"));
     for bad in ["a=1:0:2", "a=0:1:0", "a=0:1", "a0:1:2", "a=x:1:2"] {

@@ -621,7 +621,7 @@ fn axis_series_equal_the_direct_evaluation() {
         };
         let p = m.charfn(comp);
         let split = hopfcert::spectrum::axis::split_affine(&p).unwrap();
-        let tf = tail_functions(&split.q, &split.r);
+        let tf = tail_functions(&split.q, &split.r).unwrap();
         let unit = delay_gcd(&p).unwrap();
         let t = Interval::PI * Interval::try_from((2.0, 2.0)).unwrap()
             / <Interval as RealScalar>::from_rational(&unit, 53);

@@ -380,8 +380,9 @@ impl<R: RealScalar> CompiledScaled<R> {
     }
 }
 
-/// The value of one term's kernel factor and its λ-derivative on the axis.
-fn kernel_on_axis(k: &Kernel) -> (AxisSeries, AxisSeries) {
+/// The value of one term's kernel factor and its λ-derivative on the axis; `None` for a delay
+/// ranging over a proper interval (no exact series).
+fn kernel_on_axis(k: &Kernel) -> Option<(AxisSeries, AxisSeries)> {
     let one = AxisSeries::constant(CRat::new(Rational::from(1), Rational::new()));
     // 1/λ = −i β^{−1}
     let inv_lam = AxisSeries::mono(
@@ -389,7 +390,13 @@ fn kernel_on_axis(k: &Kernel) -> (AxisSeries, AxisSeries) {
         -1,
         Rational::new(),
     );
-    match k {
+    let point = |t: &RatInterval| (t.lo == t.hi).then(|| t.lo.clone());
+    let k = match k {
+        Kernel::ExpOver { tau } => Kernel::Exp { tau: point(tau)? },
+        Kernel::PhiOver { tau } => Kernel::Phi { tau: point(tau)? },
+        other => other.clone(),
+    };
+    Some(match &k {
         Kernel::One => (one, AxisSeries::default()),
         Kernel::Exp { tau } => {
             let e = AxisSeries::mono(
@@ -411,7 +418,8 @@ fn kernel_on_axis(k: &Kernel) -> (AxisSeries, AxisSeries) {
             let d = e.scale(tau).sub(&phi).mul(&inv_lam);
             (phi, d)
         }
-    }
+        Kernel::ExpOver { .. } | Kernel::PhiOver { .. } => return None,
+    })
 }
 
 /// `(λ^k, k λ^{k−1})` on the axis.
@@ -435,19 +443,19 @@ fn power_on_axis(k: u32) -> (AxisSeries, AxisSeries) {
 /// `(F(iβ), F_λ(iβ))` as exact series for a function `f` free of α (each term's coefficient
 /// polynomial is read at its constant part `coeff[0]`; use it on the parts Q and R of
 /// `P = Q + αR`). Exact identities for every β > 0 with `θ ≡ β (mod T)`, provided every delay
-/// divides T.
-pub fn on_axis(f: &CharFn) -> (AxisSeries, AxisSeries) {
+/// divides T. `None` if a delay ranges over a proper interval.
+pub fn on_axis(f: &CharFn) -> Option<(AxisSeries, AxisSeries)> {
     let mut v = AxisSeries::default();
     let mut d = AxisSeries::default();
     for t in &f.terms {
         let Some(c) = t.coeff.first() else { continue };
         let c = AxisSeries::constant(CRat::real(c.clone()));
         let (pk, dpk) = power_on_axis(t.power);
-        let (kv, dk) = kernel_on_axis(&t.kernel);
+        let (kv, dk) = kernel_on_axis(&t.kernel)?;
         v = v.add(&c.mul(&pk).mul(&kv));
         d = d.add(&c.mul(&dpk.mul(&kv).add(&pk.mul(&dk))));
     }
-    (v, d)
+    Some((v, d))
 }
 
 /// The functions of the tail proof for `P = Q + αR` on `λ = iβ`, as exact series:
@@ -462,22 +470,27 @@ pub struct TailFunctions {
     pub d: AxisSeries,
 }
 
-/// Builds [`TailFunctions`] from the parts Q and R (exact).
-pub fn tail_functions(q: &CharFn, r: &CharFn) -> TailFunctions {
-    let (qv, q1) = on_axis(q);
-    let (rv, r1) = on_axis(r);
+/// Builds [`TailFunctions`] from the parts Q and R (exact); `None` if a delay ranges over a
+/// proper interval.
+pub fn tail_functions(q: &CharFn, r: &CharFn) -> Option<TailFunctions> {
+    let (qv, q1) = on_axis(q)?;
+    let (rv, r1) = on_axis(r)?;
     let qr = qv.mul(&rv.conj());
     let g = qr.im_part();
     let a = qr.re_part();
     let n = rv.mul(&rv.conj()).re_part();
     let pl = q1.mul(&n).sub(&a.mul(&r1));
     let d = rv.mul(&pl.conj()).re_part().neg();
-    TailFunctions { g, a, q: qv, d }
+    Some(TailFunctions { g, a, q: qv, d })
 }
 
 /// The largest `g > 0` of which every delay (τ of an `Exp` or `Phi` kernel, τ > 0) is an integer
-/// multiple, exactly (`None` without a positive delay). The common period is `T = 2π/g`.
+/// multiple, exactly (`None` without a positive delay, or if a delay ranges over an interval).
+/// The common period is `T = 2π/g`.
 pub fn delay_gcd(f: &CharFn) -> Option<Rational> {
+    if f.has_interval_delays() {
+        return None;
+    }
     let mut g: Option<Rational> = None;
     for t in &f.terms {
         let tau = match &t.kernel {

@@ -72,6 +72,10 @@ impl CharFn {
             kernels.push(match k {
                 Kernel::Exp { tau } => CKernel::Exp(R::from_rational(tau, prec)),
                 Kernel::Phi { tau } => CKernel::Phi(R::from_rational(tau, prec)),
+                // an interval delay: every kernel formula below is a product of enclosures,
+                // so it holds for every τ of the interval
+                Kernel::ExpOver { tau } => CKernel::Exp(R::from_rat(tau, prec)),
+                Kernel::PhiOver { tau } => CKernel::Phi(R::from_rat(tau, prec)),
                 Kernel::One => CKernel::One,
             });
             Some(exact.len() - 1)
@@ -387,23 +391,30 @@ impl CharFn {
             }
             let slot = match t.kernel {
                 Kernel::One => &mut d.one,
-                Kernel::Exp { .. } => &mut d.exp,
-                Kernel::Phi { .. } => &mut d.phi,
+                Kernel::Exp { .. } | Kernel::ExpOver { .. } => &mut d.exp,
+                Kernel::Phi { .. } | Kernel::PhiOver { .. } => &mut d.phi,
             };
             *slot = Some(slot.map_or(t.power, |x: u32| x.max(t.power)));
         }
         d
     }
 
-    /// The largest delay τ among `Exp` and `Phi` kernels (0 if there is none).
+    /// The largest delay τ among the kernels (0 if there is none; an interval delay counts
+    /// with its upper end).
     pub fn max_delay(&self) -> Rational {
         let mut m = Rational::new();
         for t in &self.terms {
-            match &t.kernel {
-                Kernel::Exp { tau } | Kernel::Phi { tau } if *tau > m => m = tau.clone(),
-                _ => {}
+            let tau = t.kernel.tau_sup();
+            if tau > m {
+                m = tau;
             }
         }
         m
+    }
+
+    /// `true` iff some kernel's delay ranges over an interval (built for a chart cell): the
+    /// point-only stages (critical sets, tails) refuse such functions.
+    pub fn has_interval_delays(&self) -> bool {
+        self.terms.iter().any(|t| t.kernel.is_over())
     }
 }

@@ -18,6 +18,27 @@ pub enum Kernel {
     Exp { tau: Rational },
     /// `(1 − e^{−λτ})/λ`, τ > 0 exact; entire, equal to τ at λ = 0.
     Phi { tau: Rational },
+    /// `e^{−λτ}` for a delay τ ranging over an exact interval (`0 ≤ lo ≤ hi`): a chart cell's
+    /// delay axis. Evaluations enclose the kernel for every τ of the interval.
+    ExpOver { tau: RatInterval },
+    /// `(1 − e^{−λτ})/λ` for a window τ ranging over an exact interval (`0 ≤ lo ≤ hi`).
+    PhiOver { tau: RatInterval },
+}
+
+impl Kernel {
+    /// The largest delay or window the kernel may have (0 for `One`): for an interval, its `hi`.
+    pub fn tau_sup(&self) -> Rational {
+        match self {
+            Kernel::One => Rational::new(),
+            Kernel::Exp { tau } | Kernel::Phi { tau } => tau.clone(),
+            Kernel::ExpOver { tau } | Kernel::PhiOver { tau } => tau.hi.clone(),
+        }
+    }
+
+    /// `true` for the kernels whose delay ranges over an interval (`ExpOver`, `PhiOver`).
+    pub fn is_over(&self) -> bool {
+        matches!(self, Kernel::ExpOver { .. } | Kernel::PhiOver { .. })
+    }
 }
 
 /// One term `c(α) · λ^power · kernel(λ)` with `c(α) = Σ_m coeff[m] α^m`.

@@ -217,8 +217,10 @@ pub fn zero_mode_sign(
             continue;
         }
         let k0 = match &t.kernel {
-            Kernel::One | Kernel::Exp { .. } => Rational::from(1),
+            Kernel::One | Kernel::Exp { .. } | Kernel::ExpOver { .. } => Rational::from(1),
             Kernel::Phi { tau } => tau.clone(),
+            // a window over an interval: not decided here (point functions only)
+            Kernel::PhiOver { .. } => return ZeroModeSign::Unknown,
         };
         for (m, c) in t.coeff.iter().enumerate() {
             // α^m ∈ [alpha_lo^m, alpha_hi^m] for α ≥ 0; times [c.lo, c.hi] · k0 (k0 ≥ 0)

@@ -266,8 +266,8 @@ pub struct TermSpec {
     pub coeff: Vec<CoeffSpec>,
     pub power: u32,
     pub kernel: Kernel,
-    /// The parameter the delay was given by (`tau = "tau1"`), if any.
-    pub tau_param: Option<String>,
+    /// The parameter the delay was given by (`tau = "tau1"`, or `"-tau1"` with `true`), if any.
+    pub tau_param: Option<(bool, String)>,
 }
 
 /// A parsed model. Every number is exact, as written in [`Model::source_toml`].
@@ -486,14 +486,19 @@ impl Model {
 
     /// The characteristic function of component `c` with the parameters named in `pbox` ranging
     /// over their intervals: every coefficient encloses its value for every point of the box
-    /// (each is affine in the parameters, so its exact range). An error names a parameter the
-    /// model lacks, a delay (delays as intervals are not supported), or an empty interval.
+    /// (each is affine in the parameters, so its exact range), and a delay or window named in
+    /// `pbox` becomes a kernel over its interval ([`Kernel::ExpOver`], [`Kernel::PhiOver`]), whose
+    /// evaluations enclose the kernel for every delay of the interval. So every evaluation of
+    /// the result encloses P for every parameter point of the box. An error names a parameter
+    /// the model lacks, an empty interval, or a delay interval reaching below 0 (a window: not
+    /// above 0).
     pub fn charfn_over(&self, c: &Component, pbox: &ParamBox) -> Result<CharFn, ModelError> {
         self.check_box(pbox)?;
         Ok(self.charfn_in(c, pbox))
     }
 
-    /// Every name of `pbox` is a parameter of the model, not a delay, with `lo ≤ hi`.
+    /// Every name of `pbox` is a parameter of the model with `lo ≤ hi`; a delay with `lo ≥ 0`, a
+    /// window (of a `(1 − e^{−λτ})/λ` kernel) with `lo > 0`.
     pub fn check_box(&self, pbox: &ParamBox) -> Result<(), ModelError> {
         let delays = self.delay_parameters();
         for (name, iv) in pbox {
@@ -508,34 +513,49 @@ impl Model {
                     ),
                 });
             }
-            if delays.iter().any(|d| d == name) {
-                return Err(ModelError::Unsupported {
-                    at,
-                    message: format!(
-                        "`{name}` is a delay; a delay as an interval is not supported yet"
-                    ),
-                });
-            }
             if iv.lo > iv.hi {
                 return Err(ModelError::Invalid {
                     at,
                     message: format!("`{name}`: the interval is empty (LO > HI)"),
                 });
             }
+            if delays.iter().any(|(d, _, negated)| d == name && *negated) {
+                return Err(ModelError::Unsupported {
+                    at,
+                    message: format!("`{name}` enters a delay negated (`-{name}`); such a delay cannot be an interval"),
+                });
+            }
+            let window = delays.iter().any(|(d, w, _)| d == name && *w);
+            let delay = delays.iter().any(|(d, _, _)| d == name);
+            if (window && iv.lo <= 0) || (delay && iv.lo < 0) {
+                let what = if window {
+                    "a window, must be > 0"
+                } else {
+                    "a delay, must be ≥ 0"
+                };
+                return Err(ModelError::Invalid {
+                    at,
+                    message: format!("`{name}` is {what} over the whole interval"),
+                });
+            }
         }
         Ok(())
     }
 
-    /// The parameters that enter as delays or windows of a kernel.
-    fn delay_parameters(&self) -> Vec<String> {
+    /// The parameters that enter as delays or windows of a kernel: (name, a window?, negated?).
+    fn delay_parameters(&self) -> Vec<(String, bool, bool)> {
         match self.kind {
             Kind::Quasipolynomial => self
                 .terms
                 .iter()
                 .chain(self.component_terms.values().flatten())
-                .filter_map(|t| t.tau_param.clone())
+                .filter_map(|t| {
+                    let window = matches!(t.kernel, Kernel::Phi { .. });
+                    t.tau_param.as_ref().map(|(ng, n)| (n.clone(), window, *ng))
+                })
                 .collect(),
-            _ => ["tau", "tau1", "tau2"].map(String::from).to_vec(),
+            Kind::Distributed => vec![("tau".into(), true, false)],
+            _ => vec![("tau1".into(), false, false), ("tau2".into(), true, false)],
         }
     }
 
@@ -544,22 +564,20 @@ impl Model {
         let mut terms = Vec::new();
         let p = &self.params;
         let b = param_over(p, pbox, "b").unwrap_or_else(|| point(&zero()));
-        let memory = |out: &mut Vec<Term>, window: Option<&Rational>| {
+        let memory = |out: &mut Vec<Term>, window: &str| {
             // α b (1 − e^{−λ window})/λ
             push_term(
                 out,
                 vec![point(&zero()), b.clone()],
                 0,
-                Kernel::Phi {
-                    tau: window.cloned().unwrap_or_else(zero),
-                },
+                Self::delay_kernel(p, pbox, window, true),
             );
         };
         match self.kind {
             Kind::Distributed => {
                 push_term(&mut terms, vec![one()], 1, Kernel::One);
                 push_term(&mut terms, vec![aj], 0, Kernel::One);
-                memory(&mut terms, p.tau());
+                memory(&mut terms, "tau");
             }
             Kind::Pseudoneutral => {
                 // λ + γ e^{−λτ1} + (a_j − γ) + α b φ(τ2)
@@ -569,12 +587,10 @@ impl Model {
                     &mut terms,
                     vec![gamma.clone()],
                     0,
-                    Kernel::Exp {
-                        tau: p.tau1().cloned().unwrap_or_else(zero),
-                    },
+                    Self::delay_kernel(p, pbox, "tau1", false),
                 );
                 push_term(&mut terms, vec![add(&aj, &neg(&gamma))], 0, Kernel::One);
-                memory(&mut terms, p.tau2());
+                memory(&mut terms, "tau2");
             }
             Kind::Neutral => {
                 // λ − γ λ e^{−λτ1} + a_j + α b φ(τ2)
@@ -584,16 +600,31 @@ impl Model {
                     &mut terms,
                     vec![neg(&gamma)],
                     1,
-                    Kernel::Exp {
-                        tau: p.tau1().cloned().unwrap_or_else(zero),
-                    },
+                    Self::delay_kernel(p, pbox, "tau1", false),
                 );
                 push_term(&mut terms, vec![aj], 0, Kernel::One);
-                memory(&mut terms, p.tau2());
+                memory(&mut terms, "tau2");
             }
             Kind::Quasipolynomial => self.quasipolynomial_terms(c, &aj, pbox, &mut terms),
         }
         CharFn { terms }
+    }
+
+    /// `e^{−λτ}` (`window`: `(1 − e^{−λτ})/λ`) with τ the parameter `name`: over its interval
+    /// when `pbox` gives it a proper one, else exact (0 when the model lacks it).
+    fn delay_kernel(params: &Params, pbox: &ParamBox, name: &str, window: bool) -> Kernel {
+        let tau = param_over(params, pbox, name).unwrap_or_else(|| point(&zero()));
+        Self::kernel_over(tau, window)
+    }
+
+    /// The kernel for a delay enclosed by `tau`: exact when `tau` is a point.
+    fn kernel_over(tau: RatInterval, window: bool) -> Kernel {
+        match (tau.lo == tau.hi, window) {
+            (true, false) => Kernel::Exp { tau: tau.lo },
+            (true, true) => Kernel::Phi { tau: tau.lo },
+            (false, false) => Kernel::ExpOver { tau },
+            (false, true) => Kernel::PhiOver { tau },
+        }
     }
 
     /// The listed terms of a quasipolynomial component (its own, else the file's), with `mu`
@@ -627,7 +658,16 @@ impl Model {
                     CoeffSpec::AJ { negate: false } => aj.clone(),
                 })
                 .collect();
-            push_term(terms, coeff, t.power, t.kernel.clone());
+            let kernel = match &t.tau_param {
+                Some((negate, name)) if pbox.contains_key(name) => {
+                    let tau =
+                        param_over(&self.params, pbox, name).unwrap_or_else(|| point(&zero()));
+                    let tau = if *negate { neg(&tau) } else { tau };
+                    Self::kernel_over(tau, matches!(t.kernel, Kernel::Phi { .. }))
+                }
+                _ => t.kernel.clone(),
+            };
+            push_term(terms, coeff, t.power, kernel);
         }
     }
 
@@ -652,10 +692,9 @@ impl Model {
         let mut m = zero();
         for c in &self.components {
             for t in &self.charfn(c).terms {
-                if let Kernel::Exp { tau } | Kernel::Phi { tau } = &t.kernel {
-                    if *tau > m {
-                        m = tau.clone();
-                    }
+                let tau = t.kernel.tau_sup();
+                if tau > m {
+                    m = tau;
                 }
             }
         }
@@ -717,6 +756,10 @@ pub fn exact_string(q: &Rational) -> String {
     number::exact_decimal(q).unwrap_or_else(|| q.to_string())
 }
 
+fn range_text(tau: &RatInterval) -> String {
+    format!("[{}, {}]", exact_string(&tau.lo), exact_string(&tau.hi))
+}
+
 fn tau_text(tau: &Rational) -> String {
     if *tau == 1 {
         String::new()
@@ -769,6 +812,8 @@ pub fn format_charfn(f: &CharFn) -> String {
             Kernel::One => String::new(),
             Kernel::Exp { tau } => format!("e^(−{}λ)", tau_text(tau)),
             Kernel::Phi { tau } => format!("(1 − e^(−{}λ))/λ", tau_text(tau)),
+            Kernel::ExpOver { tau } => format!("e^(−τλ), τ ∈ {}", range_text(tau)),
+            Kernel::PhiOver { tau } => format!("(1 − e^(−τλ))/λ, τ ∈ {}", range_text(tau)),
         };
         let factors: Vec<&str> = [lam.as_str(), ker.as_str()]
             .into_iter()

@@ -801,7 +801,7 @@ fn parse_term(cx: &Ctx, key: &str, node: &Node, params: &Params) -> R<TermSpec> 
     };
     let tkey = join(key, "tau");
     let tau_param = t.get("tau").and_then(|tn| match &tn.value {
-        Value::Str(s) => reference(s).map(|(_, name)| name.to_owned()),
+        Value::Str(s) => reference(s).map(|(neg, name)| (neg, name.to_owned())),
         _ => None,
     });
     let tau = match t.get("tau") {

@@ -109,7 +109,7 @@ pub enum PrincipalError {
 pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, PrincipalError> {
     let eff = |t: &Term| -> i64 {
         t.power as i64
-            - if matches!(t.kernel, Kernel::Phi { .. }) {
+            - if matches!(t.kernel, Kernel::Phi { .. } | Kernel::PhiOver { .. }) {
                 1
             } else {
                 0
@@ -120,7 +120,10 @@ pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, PrincipalError> {
     };
     let mut c0 = RatInterval::point(Rational::new());
     let mut delayed: Vec<(Rational, RatInterval)> = Vec::new();
-    let mut put = |tau: &Rational, c: RatInterval, c0: &mut RatInterval| {
+    let put = |delayed: &mut Vec<(Rational, RatInterval)>,
+               tau: &Rational,
+               c: RatInterval,
+               c0: &mut RatInterval| {
         if *tau == 0 {
             *c0 = add(c0, &c);
             return;
@@ -140,11 +143,18 @@ pub fn principal_part(f: &CharFn) -> Result<PrincipalPart, PrincipalError> {
         };
         match &t.kernel {
             Kernel::One => c0 = add(&c0, &c),
-            Kernel::Exp { tau } => put(tau, c, &mut c0),
+            Kernel::Exp { tau } => put(&mut delayed, tau, c, &mut c0),
             Kernel::Phi { tau } => {
                 // λ^d (1 − e^{−λτ}) c
                 c0 = add(&c0, &c);
-                put(tau, neg(&c), &mut c0);
+                put(&mut delayed, tau, neg(&c), &mut c0);
+            }
+            // a delay over an interval: its own entry (never merged with another delay's
+            // coefficient, which could cancel), listed at the interval's upper end
+            Kernel::ExpOver { tau } => delayed.push((tau.hi.clone(), c)),
+            Kernel::PhiOver { tau } => {
+                c0 = add(&c0, &c);
+                delayed.push((tau.hi.clone(), neg(&c)));
             }
         }
     }

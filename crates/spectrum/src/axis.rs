@@ -197,25 +197,33 @@ fn ci_scale(z: &Ci, r: Iv) -> Ci {
 impl FastAxis {
     /// Prepares the fast evaluator of `split`.
     pub fn new(split: &AffineSplit) -> FastAxis {
-        let mut taus: Vec<Rational> = Vec::new();
+        let mut taus: Vec<RatInterval> = Vec::new();
         let mut phi_tau_min = f64::INFINITY;
         let mut conv = |f: &CharFn| -> Vec<FastTerm> {
             let mut out = Vec::new();
             for t in &f.terms {
                 let c = <Iv as RealScalar>::from_rat(&t.coeff[0], 53);
-                let mut idx = |tau: &Rational| match taus.iter().position(|q| q == tau) {
+                // a delay over an interval is one more enclosure: every formula of the fast
+                // evaluation is a product of enclosures
+                let mut idx = |tau: RatInterval| match taus.iter().position(|q| *q == tau) {
                     Some(i) => i,
                     None => {
-                        taus.push(tau.clone());
+                        taus.push(tau);
                         taus.len() - 1
                     }
                 };
+                let pt = |tau: &Rational| RatInterval::point(tau.clone());
                 let kern = match &t.kernel {
                     Kernel::One => None,
-                    Kernel::Exp { tau } => Some((false, idx(tau))),
+                    Kernel::Exp { tau } => Some((false, idx(pt(tau)))),
+                    Kernel::ExpOver { tau } => Some((false, idx(tau.clone()))),
                     Kernel::Phi { tau } => {
                         phi_tau_min = phi_tau_min.min(tau.to_f64());
-                        Some((true, idx(tau)))
+                        Some((true, idx(pt(tau))))
+                    }
+                    Kernel::PhiOver { tau } => {
+                        phi_tau_min = phi_tau_min.min(tau.lo.to_f64());
+                        Some((true, idx(tau.clone())))
                     }
                 };
                 out.push(FastTerm {
@@ -233,7 +241,7 @@ impl FastAxis {
             r,
             taus: taus
                 .iter()
-                .map(|t| <Iv as RealScalar>::from_rational(t, 53))
+                .map(|t| <Iv as RealScalar>::from_rat(t, 53))
                 .collect(),
             beta_min: if phi_tau_min.is_finite() {
                 if phi_tau_min > 0.0 {

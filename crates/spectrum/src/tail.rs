@@ -85,7 +85,8 @@ impl TailEval {
         }
         let g = delay_gcd(p)
             .ok_or_else(|| nc("no delay: there is no periodic tail (finitely many roots)"))?;
-        let tf = tail_functions(&split.q, &split.r);
+        let tf = tail_functions(&split.q, &split.r)
+            .ok_or_else(|| nc("a delay ranges over an interval"))?;
         let sc = |s: &hopfcert_charfn::axis_series::AxisSeries, what: &str| {
             s.scaled()
                 .ok_or_else(|| nc(format!("{what} vanishes identically on the axis")))

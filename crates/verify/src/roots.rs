@@ -561,7 +561,7 @@ pub fn winding_steps(labels: &[Label]) -> Result<i64, WindingError> {
 struct Part {
     deg: i64,
     konst: Interval,
-    exps: Vec<(Rational, Interval)>,
+    exps: Vec<(RatInterval, Interval)>,
     bound: Interval,
 }
 
@@ -570,7 +570,7 @@ struct Part {
 fn term_part(
     t: &hopfcert_charfn::Term,
     alpha: &Interval,
-    exp_bound: &dyn Fn(&Rational) -> Interval,
+    exp_bound: &dyn Fn(&RatInterval) -> Interval,
 ) -> Result<Option<Part>, MarginError> {
     use hopfcert_charfn::Kernel;
     let mut c = ZERO;
@@ -588,15 +588,32 @@ fn term_part(
         exps: vec![],
         bound: cmag,
     };
+    let pt = |tau: &Rational| RatInterval::point(tau.clone());
     let part = match &t.kernel {
         Kernel::One => undelayed,
+        Kernel::ExpOver { tau } | Kernel::PhiOver { tau } if tau.lo < 0 || tau.lo > tau.hi => {
+            return Err(MarginError::NegativeDelay(tau.lo.clone()))
+        }
+        // a delay over an interval: |e^{−λτ}| ≤ sup_τ e^{−sτ} (never merged with another)
+        Kernel::ExpOver { tau } => Part {
+            deg: k,
+            konst: ZERO,
+            exps: vec![(tau.clone(), c)],
+            bound: cmag * exp_bound(tau),
+        },
+        Kernel::PhiOver { tau } => Part {
+            deg: k - 1,
+            konst: c,
+            exps: vec![(tau.clone(), -c)],
+            bound: cmag * (ONE + exp_bound(tau)),
+        },
         Kernel::Exp { tau } if *tau < 0 => return Err(MarginError::NegativeDelay(tau.clone())),
         Kernel::Exp { tau } if *tau == 0 => undelayed,
         Kernel::Exp { tau } => Part {
             deg: k,
             konst: ZERO,
-            exps: vec![(tau.clone(), c)],
-            bound: cmag * exp_bound(tau),
+            exps: vec![(pt(tau), c)],
+            bound: cmag * exp_bound(&pt(tau)),
         },
         Kernel::Phi { tau } if *tau < 0 => return Err(MarginError::NegativeWindow(tau.clone())),
         Kernel::Phi { tau } if *tau == 0 => return Ok(None),
@@ -604,8 +621,8 @@ fn term_part(
         Kernel::Phi { tau } => Part {
             deg: k - 1,
             konst: c,
-            exps: vec![(tau.clone(), -c)],
-            bound: cmag * (ONE + exp_bound(tau)),
+            exps: vec![(pt(tau), -c)],
+            bound: cmag * (ONE + exp_bound(&pt(tau))),
         },
     };
     Ok(Some(part))
@@ -626,11 +643,10 @@ pub fn modulus_margin(
     s: &Rational,
     r: Interval,
 ) -> Result<f64, MarginError> {
-    use std::collections::BTreeMap;
     let s_iv = rational_interval(s);
     let zero = ZERO;
-    // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0.
-    let exp_bound = |tau: &Rational| (-(s_iv * rational_interval(tau))).exp();
+    // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0 (for τ over an interval: the enclosure's sup).
+    let exp_bound = |tau: &RatInterval| (-(s_iv * alpha_interval(tau))).exp();
     let mut parts = Vec::new();
     for t in &f.terms {
         if let Some(part) = term_part(t, alpha, &exp_bound)? {
@@ -646,14 +662,19 @@ pub fn modulus_margin(
         return Err(MarginError::NoNonNegativeDegree);
     }
     let mut konst = zero;
-    let mut exps: BTreeMap<Rational, Interval> = BTreeMap::new();
+    // top-degree exponentials; terms with the same exact delay are merged (their coefficients
+    // may cancel), a delay over a proper interval stays alone (two of them need not be equal)
+    let mut exps: Vec<(RatInterval, Interval)> = Vec::new();
     let mut lower = zero;
     for p in &parts {
         if p.deg == n {
             konst += p.konst;
             for (tau, c) in &p.exps {
-                let e = exps.entry(tau.clone()).or_insert(zero);
-                *e += *c;
+                let same = |(t, _): &&mut (RatInterval, Interval)| tau.lo == tau.hi && t == tau;
+                match exps.iter_mut().find(same) {
+                    Some(e) => e.1 += *c,
+                    None => exps.push((tau.clone(), *c)),
+                }
             }
         } else {
             // B_d r^{d−n} = B_d / r^{n−d}
@@ -661,6 +682,8 @@ pub fn modulus_margin(
             lower += p.bound / r.powi(pw as i32);
         }
     }
+    // in increasing order of the delay (the same rounding as ever for exact delays)
+    exps.sort_by(|x, y| (&x.0.lo, &x.0.hi).cmp(&(&y.0.lo, &y.0.hi)));
     let mut kappa = point(konst.mig());
     for (tau, c) in &exps {
         kappa -= Interval::from_f64_bounds(0.0, c.mag(), 53) * exp_bound(tau);

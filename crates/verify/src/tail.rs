@@ -44,7 +44,7 @@ fn build(p: &CharFn) -> Result<(Fns, Rational), String> {
         return Err("P does not depend on α".into());
     }
     let unit = delay_gcd(p).ok_or("P has no delay")?;
-    let tf = tail_functions(&q, &r);
+    let tf = tail_functions(&q, &r).ok_or("a delay ranges over an interval")?;
     let sc = |s: &hopfcert_charfn::axis_series::AxisSeries| {
         s.scaled()
             .ok_or_else(|| "a tail function vanishes identically".to_string())
