@@ -107,11 +107,11 @@ fn chart_command_writes_certificate_csv_and_svg() {
 fn chart_command_rejects_bad_input() {
     let hayes = common::root("examples/hayes.toml");
     for (args, what) in [
-        (vec!["--x", "tau=0:1:2", "--y", "b=0:1:2"], "delay"),
+        (vec!["--x", "tau=-1:1:2", "--y", "b=0:1:2"], "delay"),
         (vec!["--x", "a=0:1:2", "--y", "b=0:1"], "NAME=LO:HI:N"),
         (
             vec!["--x", "a=0:1:2", "--y", "b=0:1:2", "--what", "double-hopf"],
-            "only `stability`",
+            "double-hopf is not implemented",
         ),
         (
             vec!["--x", "a=0:1:2", "--y", "b=0:1:2", "--component", "V7"],

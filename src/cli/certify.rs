@@ -124,8 +124,18 @@ pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
 /// `-o -` writes the certificate to standard output (and `--json` adds nothing).
 /// The command line (without the program name) is recorded in the certificate's provenance.
 pub fn emit(cert: &Certificate, output: Option<&Path>, json: bool) -> Result<(), i32> {
+    emit_as(cert, output, json, std::env::args().skip(1).collect())
+}
+
+/// [`emit`] with `command` recorded as the provenance's command line.
+pub fn emit_as(
+    cert: &Certificate,
+    output: Option<&Path>,
+    json: bool,
+    command: Vec<String>,
+) -> Result<(), i32> {
     let mut with_command = cert.clone();
-    with_command.provenance.command = std::env::args().skip(1).collect();
+    with_command.provenance.command = command;
     let cert = &with_command;
     let stdout = output.is_some_and(is_stdout);
     if let Some(path) = output.filter(|_| !stdout) {

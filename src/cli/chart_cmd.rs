@@ -1,29 +1,43 @@
-//! `hopfcert chart` (certified stability charts): parse, call the workflow, write and print.
+//! `hopfcert chart` (certified stability charts) and `chart merge` (joining shards): parse,
+//! call the workflow, write and print.
 
 use super::*;
+use hopfcert::certificate::chart::{ChartShard, ChartWhat};
 use hopfcert::model::number::parse_exact;
 use hopfcert::spectrum::chart::{ChartOptions, ChartSpec};
-use hopfcert::workflow::chart::{chart_csv, chart_stability, parse_axis};
+use hopfcert::workflow::chart::{chart_csv, chart_stability, merge_shards, parse_axis};
 
 /// Runs `chart`; exit code 0 when the chart is written (boundary cells claim nothing, so the
 /// certificate verifies with them), 2 on bad input.
 pub fn run(args: ChartArgs) -> i32 {
+    if let Some(ChartSub::Merge(m)) = args.sub {
+        return merge(m);
+    }
     let model = match hopfcert::model::load_or_default(args.model.as_deref()) {
         Ok(m) => m,
         Err(e) => return bad_input(e),
     };
-    if args.what != "stability" {
-        return bad_input(format!(
-            "--what {}: only `stability` is implemented (first-hopf and double-hopf are not yet)",
-            args.what
-        ));
-    }
+    let what = match args.what.as_str() {
+        "stability" => ChartWhat::Stability,
+        "first-hopf" => ChartWhat::FirstHopf,
+        other => {
+            return bad_input(format!(
+                "--what {other}: `stability` or `first-hopf` (double-hopf is not implemented)"
+            ))
+        }
+    };
     let spec = match spec_of(&args) {
         Ok(s) => s,
         Err(code) => return code,
     };
+    let shard = match args.shard.as_deref().map(parse_shard).transpose() {
+        Ok(s) => s,
+        Err(e) => return bad_input(e),
+    };
     let opts = ChartOptions {
         max_depth: args.depth,
+        shard,
+        what,
         ..ChartOptions::default()
     };
     let out = match chart_stability(&model, &spec, &opts) {
@@ -43,7 +57,10 @@ pub fn run(args: ChartArgs) -> i32 {
             return bad_input(format!("cannot plot to {}: {e}", path.display()));
         }
     }
-    if let Err(code) = super::certify::emit(&out.certificate, args.output.as_deref(), false) {
+    let command = canonical_command(&args);
+    if let Err(code) =
+        super::certify::emit_as(&out.certificate, args.output.as_deref(), false, command)
+    {
         return code;
     }
     eprintln!(
@@ -53,9 +70,67 @@ pub fn run(args: ChartArgs) -> i32 {
     EXIT_OK
 }
 
+/// The command recorded in the certificate: what the chart is of, without where its outputs go
+/// and without `--shard` (so the shards of a run, and their merge, record the unsharded run's).
+fn canonical_command(args: &ChartArgs) -> Vec<String> {
+    let mut c = vec!["chart".to_string()];
+    c.extend(args.model.iter().map(|m| m.display().to_string()));
+    for (flag, v) in [("--x", &args.x), ("--y", &args.y), ("--alpha", &args.alpha)] {
+        if let Some(v) = v {
+            c.extend([flag.to_string(), v.clone()]);
+        }
+    }
+    c.extend(["--component".into(), args.component.clone()]);
+    c.extend(["--what".into(), args.what.clone()]);
+    c.extend(["--depth".into(), args.depth.to_string()]);
+    c
+}
+
+/// `I/N` with 1 ≤ I ≤ N.
+fn parse_shard(text: &str) -> Result<ChartShard, String> {
+    let bad = || format!("--shard {text:?}: expected I/N with 1 ≤ I ≤ N");
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let s = ChartShard {
+        index: i.trim().parse().map_err(|_| bad())?,
+        count: n.trim().parse().map_err(|_| bad())?,
+    };
+    s.is_valid().then_some(s).ok_or_else(bad)
+}
+
+/// `chart merge`: read, verify and join the shards; write the joined certificate as is.
+fn merge(m: ChartMergeArgs) -> i32 {
+    let mut shards = Vec::new();
+    for path in &m.shards {
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => return bad_input(format!("cannot read {}: {e}", path.display())),
+        };
+        match hopfcert::verify::parse_certificate(&text) {
+            Ok(c) => shards.push(c),
+            Err(e) => return bad_input(format!("{}: {e}", path.display())),
+        }
+    }
+    let merged = match merge_shards(&shards) {
+        Ok(c) => c,
+        Err(e) => return workflow_error(e),
+    };
+    let command = merged.provenance.command.clone();
+    if let Err(code) = super::certify::emit_as(&merged, Some(&m.output), false, command) {
+        return code;
+    }
+    eprintln!("chart merge: {} shards joined", shards.len());
+    EXIT_OK
+}
+
 fn spec_of(args: &ChartArgs) -> Result<ChartSpec, i32> {
-    let x = parse_axis(&args.x, "--x").map_err(workflow_error)?;
-    let y = parse_axis(&args.y, "--y").map_err(workflow_error)?;
+    let axis = |a: &Option<String>, flag: &str| {
+        let text = a
+            .as_deref()
+            .ok_or_else(|| bad_input(format!("{flag} is required")))?;
+        parse_axis(text, flag).map_err(workflow_error)
+    };
+    let x = axis(&args.x, "--x")?;
+    let y = axis(&args.y, "--y")?;
     let alpha = match &args.alpha {
         Some(a) => Some(parse_exact(a).map_err(|e| bad_input(format!("--alpha: {e}")))?),
         None => None,

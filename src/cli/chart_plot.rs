@@ -1,10 +1,10 @@
-//! The chart as a picture (plotters): cells coloured by the unstable number k, boundary cells
-//! grey, axes with the parameter names, a legend. SVG carries text; the PNG backend is built
+//! The chart as a picture (plotters): cells coloured by the unstable number k (a first-Hopf
+//! chart: by α̂), boundary cells grey, axes with the parameter names, a legend. SVG carries text; the PNG backend is built
 //! without a font renderer, so PNG charts have no labels.
 
 use std::path::Path;
 
-use hopfcert::certificate::chart::ChartClaim;
+use hopfcert::certificate::chart::{ChartClaim, ChartWhat};
 use hopfcert::model::number::parse_exact;
 use plotters::prelude::*;
 
@@ -50,6 +50,42 @@ fn num(s: &str) -> f64 {
     parse_exact(s).map_or(f64::NAN, |q| q.to_f64())
 }
 
+/// Each leaf's colour class (`None`: boundary) and the legend text of a class: k for a
+/// stability chart; for a first-Hopf chart one of 8 equal bins of the enclosures' midpoints.
+fn classes(claim: &ChartClaim) -> (Vec<Option<u64>>, Box<dyn Fn(u64) -> String>) {
+    if claim.what == ChartWhat::Stability {
+        let keys = claim.cells.iter().map(|c| c.unstable).collect();
+        return (keys, Box::new(|k| format!("k = {k}")));
+    }
+    let mids: Vec<Option<f64>> = claim
+        .cells
+        .iter()
+        .map(|c| {
+            c.first_hopf
+                .as_ref()
+                .map(|h| 0.5 * (num(&h.alpha[0]) + num(&h.alpha[1])))
+        })
+        .collect();
+    let lo = mids.iter().flatten().fold(f64::INFINITY, |a, b| a.min(*b));
+    let hi = mids
+        .iter()
+        .flatten()
+        .fold(f64::NEG_INFINITY, |a, b| a.max(*b));
+    let w = ((hi - lo) / BINS as f64).max(f64::MIN_POSITIVE);
+    let keys = mids
+        .iter()
+        .map(|m| m.map(|m| (((m - lo) / w) as u64).min(BINS - 1)))
+        .collect();
+    let label = move |k: u64| {
+        let a = lo + w * k as f64;
+        format!("first Hopf α̂ ≈ {a:.4} to {:.4}", a + w)
+    };
+    (keys, Box::new(label))
+}
+
+/// Colour bins of a first-Hopf chart.
+const BINS: u64 = 8;
+
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -65,8 +101,12 @@ where
     let mut b = ChartBuilder::on(root);
     b.margin(15);
     if text {
+        let what = match claim.what {
+            ChartWhat::Stability => "unstable dimension k",
+            ChartWhat::FirstHopf => "first Hopf value α̂ (cell enclosure midpoints)",
+        };
         let caption = format!(
-            "{title} — unstable dimension k over ({}, {}), the rest as in the file",
+            "{title} — {what} over ({}, {}), the rest as in the file",
             claim.x.name, claim.y.name
         );
         b.caption(caption, ("sans-serif", 18))
@@ -82,23 +122,27 @@ where
             .y_desc(claim.y.name.as_str())
             .draw()?;
     }
-    let mut ks: Vec<Option<u64>> = claim.cells.iter().map(|c| c.unstable).collect();
+    let (keys, label) = classes(claim);
+    let mut ks = keys.clone();
     ks.sort();
     ks.dedup();
     for k in ks {
         let colour = k.map_or(BOUNDARY, |k| PALETTE[(k as usize).min(PALETTE.len() - 1)]);
-        let rects = claim.cells.iter().filter(|c| c.unstable == k).map(|c| {
-            Rectangle::new(
-                [(num(&c.x[0]), num(&c.y[0])), (num(&c.x[1]), num(&c.y[1]))],
-                colour.filled(),
-            )
-        });
-        let label = k.map_or("boundary (not certified)".to_string(), |k| {
-            format!("k = {k}")
-        });
+        let rects = claim
+            .cells
+            .iter()
+            .zip(&keys)
+            .filter(|(_, key)| **key == k)
+            .map(|(c, _)| {
+                Rectangle::new(
+                    [(num(&c.x[0]), num(&c.y[0])), (num(&c.x[1]), num(&c.y[1]))],
+                    colour.filled(),
+                )
+            });
+        let text = k.map_or("boundary (not certified)".to_string(), &label);
         chart
             .draw_series(rects)?
-            .label(label)
+            .label(text)
             .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], colour.filled()));
     }
     if text {

@@ -254,15 +254,23 @@ pub struct AllArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct ChartArgs {
+    /// `chart merge SHARDS… -o FILE` joins the certificates of a sharded run.
+    #[command(subcommand)]
+    pub sub: Option<ChartSub>,
     /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
-    /// The horizontal axis, NAME=LO:HI:N: `alpha` or a model parameter (not a delay), N cells.
-    #[arg(long, allow_hyphen_values = true)]
-    pub x: String,
+    /// The horizontal axis, NAME=LO:HI:N: `alpha` or a model parameter (delays too), N cells.
+    #[arg(long, allow_hyphen_values = true, required = true)]
+    pub x: Option<String>,
     /// The vertical axis, NAME=LO:HI:N.
-    #[arg(long, allow_hyphen_values = true)]
-    pub y: String,
+    #[arg(long, allow_hyphen_values = true, required = true)]
+    pub y: Option<String>,
+    /// Compute share I of N (1 ≤ I ≤ N): the grid cells whose row-major number g has
+    /// g mod N = I − 1. `chart merge` joins the N shard certificates.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
     /// The component to count (as `model show` names it), or `all` (the default: the unstable
     /// dimension sums every component with dim × multiplicity).
     #[arg(long, default_value = "all")]
@@ -285,6 +293,23 @@ pub struct ChartArgs {
     /// Draw the chart to FILE (.svg with axes, labels and a legend; .png without text).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ChartSub {
+    /// Verify shard certificates of one `chart --shard I/N` run and join them into the
+    /// certificate the unsharded run writes (the same bytes).
+    Merge(ChartMergeArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ChartMergeArgs {
+    /// The shard certificates (every share 1..N exactly once, in any order).
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// Write the joined chart certificate to FILE (`-` for standard output).
+    #[arg(short = 'o', long = "output", required = true)]
+    pub output: PathBuf,
 }
 
 #[derive(Args, Debug)]

@@ -1,16 +1,17 @@
 //! `hopfcert chart`: certified stability charts over a parameter plane (issue 11), the CSV form.
 //!
 //! The proofs are in `spectrum::chart` (search) and `verify::chart` (re-check); this file parses
-//! the axis syntax, runs the chart into a certificate and writes the CSV.
+//! the axis syntax, runs the chart into a certificate, writes the CSV, and joins the shard
+//! certificates of a sharded run (`chart --shard I/N`, `chart merge`).
 
 use std::time::Instant;
 
-use hopfcert_certificate::chart::ChartClaim;
+use hopfcert_certificate::chart::{ChartCell, ChartClaim, ChartShard, ChartWhat};
 use hopfcert_certificate::{Certificate, Claim};
 use hopfcert_model::number::parse_exact;
 use hopfcert_model::Model;
 use hopfcert_spectrum::chart::{stability_chart, ChartError, ChartOptions, ChartSpec};
-use hopfcert_verify::chart::Axis;
+use hopfcert_verify::chart::{check_tiling, Axis};
 
 use super::WorkflowError;
 
@@ -80,7 +81,11 @@ pub fn chart_stability(
         ChartError::Model(m) => WorkflowError::BadInput(m.to_string()),
         ChartError::Invalid(m) => WorkflowError::BadInput(m),
     })?;
-    let boundary = claim.cells.iter().filter(|c| c.unstable.is_none()).count();
+    let boundary = claim
+        .cells
+        .iter()
+        .filter(|c| c.unstable.is_none() && c.first_hopf.is_none())
+        .count();
     let counted = claim.cells.len() - boundary;
     let mut certificate = Certificate::new(model);
     certificate.claims.push(Claim::Chart(claim));
@@ -93,21 +98,136 @@ pub fn chart_stability(
 }
 
 /// The chart as CSV: one row per leaf, `x_lo,x_hi,y_lo,y_hi,unstable` with the exact bounds and
-/// `k` or `boundary`.
+/// `k` or `boundary`; a first-Hopf chart: `…,alpha_lo,alpha_hi,component` (empty when not
+/// certified).
 pub fn chart_csv(claim: &ChartClaim) -> String {
+    let hopf = claim.what == ChartWhat::FirstHopf;
+    let tail = if hopf {
+        "alpha_lo,alpha_hi,component"
+    } else {
+        "unstable"
+    };
     let mut s = format!(
-        "{x}_lo,{x}_hi,{y}_lo,{y}_hi,unstable\n",
+        "{x}_lo,{x}_hi,{y}_lo,{y}_hi,{tail}\n",
         x = claim.x.name,
         y = claim.y.name
     );
     for c in &claim.cells {
-        let k = c
-            .unstable
-            .map_or_else(|| "boundary".to_string(), |k| k.to_string());
+        let value = match (&c.first_hopf, hopf) {
+            (Some(h), _) => format!("{},{},{}", h.alpha[0], h.alpha[1], h.component),
+            (None, true) => ",,".to_string(),
+            (None, false) => c
+                .unstable
+                .map_or_else(|| "boundary".to_string(), |k| k.to_string()),
+        };
         s.push_str(&format!(
-            "{},{},{},{},{k}\n",
+            "{},{},{},{},{value}\n",
             c.x[0], c.x[1], c.y[0], c.y[1]
         ));
     }
     s
+}
+
+/// Joins the shard certificates of one sharded chart run into the certificate the unsharded
+/// run writes (byte for byte, through the same writer). Each shard is first verified in full
+/// (`verify_certificate`); then they must agree on everything but their share and cells,
+/// carry every share 1..N of one N exactly once, and the joined leaves must tile the grid.
+/// An error (bad input) names the shard and the disagreement.
+pub fn merge_shards(shards: &[Certificate]) -> Result<Certificate, WorkflowError> {
+    let bad = WorkflowError::BadInput;
+    let first = shards.first().ok_or_else(|| bad("no shard given".into()))?;
+    let claims: Vec<&ChartClaim> = shards
+        .iter()
+        .enumerate()
+        .map(|(i, c)| shard_claim(c).map_err(|m| bad(format!("shard {}: {m}", i + 1))))
+        .collect::<Result<_, _>>()?;
+    let n = claims[0].shard.map_or(0, |s| s.count);
+    let mut by_index: Vec<Option<&ChartClaim>> = vec![None; n as usize];
+    for (i, (cert, claim)) in shards.iter().zip(&claims).enumerate() {
+        let s = claim.shard.unwrap_or(ChartShard { index: 0, count: 0 });
+        if s.count != n || !same_run(first, claims[0], cert, claim) {
+            return Err(bad(format!(
+                "shard {} ({}/{}) is not a share of the same chart run as the first",
+                i + 1,
+                s.index,
+                s.count
+            )));
+        }
+        let slot = &mut by_index[(s.index - 1) as usize];
+        if slot.replace(claim).is_some() {
+            return Err(bad(format!("share {}/{n} is given twice", s.index)));
+        }
+    }
+    let shares: Vec<&ChartClaim> = by_index
+        .iter()
+        .enumerate()
+        .map(|(i, c)| c.ok_or_else(|| bad(format!("share {}/{n} is missing", i + 1))))
+        .collect::<Result<_, _>>()?;
+    let merged = join_cells(claims[0], &shares)?;
+    let mut out = first.clone();
+    out.claims = vec![Claim::Chart(merged)];
+    Ok(out)
+}
+
+/// The one chart claim of a shard certificate, after the certificate verifies.
+fn shard_claim(cert: &Certificate) -> Result<&ChartClaim, String> {
+    let claim = match cert.claims.as_slice() {
+        [Claim::Chart(c)] => c,
+        _ => return Err("not a chart certificate (one chart claim)".into()),
+    };
+    if claim.shard.is_none() {
+        return Err("a whole chart, not a shard".into());
+    }
+    let report = hopfcert_verify::verify_certificate(cert);
+    let failure = report.errors.first().cloned().or_else(|| {
+        report
+            .outcomes
+            .iter()
+            .find_map(|o| o.result.clone().err().map(|e| format!("{}: {e}", o.what)))
+    });
+    match failure {
+        Some(e) => Err(format!("does not verify: {e}")),
+        None => Ok(claim),
+    }
+}
+
+/// Same model, provenance, summary and chart parameters (everything but share and cells).
+fn same_run(c0: &Certificate, k0: &ChartClaim, c: &Certificate, k: &ChartClaim) -> bool {
+    let strip = |k: &ChartClaim| ChartClaim {
+        shard: None,
+        cells: Vec::new(),
+        ..k.clone()
+    };
+    c.model == c0.model
+        && c.provenance == c0.provenance
+        && c.summary == c0.summary
+        && strip(k) == strip(k0)
+}
+
+/// The leaves of every grid cell in row order, each taken from its share; the result's tiling
+/// is re-checked.
+fn join_cells(template: &ChartClaim, shares: &[&ChartClaim]) -> Result<ChartClaim, WorkflowError> {
+    let bad = WorkflowError::BadInput;
+    let n = shares.len() as u64;
+    let mut rest: Vec<&[ChartCell]> = shares.iter().map(|s| s.cells.as_slice()).collect();
+    let mut cells = Vec::new();
+    let nx = template.x.cells;
+    for iy in 0..template.y.cells {
+        for ix in 0..nx {
+            let g = u64::from(iy) * u64::from(nx) + u64::from(ix);
+            let r = &mut rest[(g % n) as usize];
+            let k = r.iter().take_while(|c| c.grid == [ix, iy]).count();
+            cells.extend_from_slice(&r[..k]);
+            *r = &r[k..];
+        }
+    }
+    let merged = ChartClaim {
+        shard: None,
+        cells,
+        ..template.clone()
+    };
+    let x = Axis::read(&merged.x, "x").map_err(bad)?;
+    let y = Axis::read(&merged.y, "y").map_err(bad)?;
+    check_tiling(&merged, &x, &y).map_err(bad)?;
+    Ok(merged)
 }

@@ -1,6 +1,6 @@
 //! Certified stability charts over a parameter plane (issue 11, the `stability` chart).
 //!
-//! Every cell of the plane is a box of parameters (α and/or model coefficients). A cell is
+//! Every cell of the plane is a box of parameters (α, model coefficients, delays). A cell is
 //! counted when, for every listed component, the half-plane count on `Re λ ≥ 0`
 //! ([`count_right_half_plane`]) succeeds with the characteristic function built over the whole
 //! box ([`Model::charfn_over`]) and the cell's α-interval: the contour proof is uniform in the
@@ -11,13 +11,16 @@
 use rayon::prelude::*;
 use rug::Rational;
 
-use hopfcert_certificate::chart::{ChartAxis, ChartCell, ChartClaim};
+use hopfcert_certificate::chart::{
+    ChartAxis, ChartCell, ChartClaim, ChartShard, ChartWhat, FirstHopfCell,
+};
 use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::RatInterval;
 use hopfcert_model::{exact_string, Component, Model, ModelError};
 use hopfcert_verify::chart::{leaf_box, parameter_box, Axis, ALPHA, MAX_DEPTH};
 
 use super::bounds::count_right_half_plane;
+use super::chart_hopf::first_hopf_leaf;
 use super::roots::CountOptions;
 
 /// What to chart: the two axes, α when it is no axis, the components counted.
@@ -40,6 +43,10 @@ pub struct ChartOptions {
     pub count: CountOptions,
     /// Grid cells in parallel (rayon).
     pub parallel: bool,
+    /// Only this share of the grid cells (a sharded run; `chart merge` joins the shares).
+    pub shard: Option<ChartShard>,
+    /// What each leaf certifies.
+    pub what: ChartWhat,
 }
 
 impl Default for ChartOptions {
@@ -52,6 +59,8 @@ impl Default for ChartOptions {
                 parallel: false,
             },
             parallel: true,
+            shard: None,
+            what: ChartWhat::Stability,
         }
     }
 }
@@ -73,8 +82,13 @@ pub fn stability_chart(
     opts: &ChartOptions,
 ) -> Result<ChartClaim, ChartError> {
     let comps = check_spec(model, spec, opts)?;
+    let nx = spec.x.cells;
     let grid: Vec<[u32; 2]> = (0..spec.y.cells)
-        .flat_map(|iy| (0..spec.x.cells).map(move |ix| [ix, iy]))
+        .flat_map(|iy| (0..nx).map(move |ix| [ix, iy]))
+        .filter(|[ix, iy]| {
+            let g = u64::from(*iy) * u64::from(nx) + u64::from(*ix);
+            opts.shard.is_none_or(|s| s.holds(g))
+        })
         .collect();
     let run = |g: &[u32; 2]| -> Vec<ChartCell> {
         let mut out = Vec::new();
@@ -89,14 +103,17 @@ pub fn stability_chart(
     Ok(ChartClaim {
         x: axis_record(&spec.x),
         y: axis_record(&spec.y),
-        alpha: alpha_record(spec),
+        what: opts.what,
+        alpha: alpha_record(spec, opts.what),
         components: comps.iter().map(|c| c.name.clone()).collect(),
         max_depth: opts.max_depth,
+        shard: opts.shard,
         cells: leaves.into_iter().flatten().collect(),
     })
 }
 
-/// The components to count, after checking the axes name α or non-delay parameters.
+/// The components to count, after checking the axes name α or model parameters (a delay axis
+/// within its valid range).
 fn check_spec<'m>(
     model: &'m Model,
     spec: &ChartSpec,
@@ -108,19 +125,29 @@ fn check_spec<'m>(
             spec.x.name
         )));
     }
+    if let Some(s) = opts.shard.filter(|s| !s.is_valid()) {
+        return Err(ChartError::Invalid(format!(
+            "--shard {}/{}: I must be 1 to N",
+            s.index, s.count
+        )));
+    }
+    let on_axis = spec.x.name == ALPHA || spec.y.name == ALPHA;
+    if opts.what == ChartWhat::FirstHopf && (on_axis || spec.alpha.is_some()) {
+        return Err(ChartError::Invalid(
+            "--what first-hopf: α is what is charted; it can be neither an axis nor --alpha".into(),
+        ));
+    }
     if opts.max_depth > MAX_DEPTH {
         return Err(ChartError::Invalid(format!(
             "--depth {} is above {MAX_DEPTH}",
             opts.max_depth
         )));
     }
-    let probe = parameter_box(
-        &spec.x,
-        &spec.y,
-        &RatInterval::point(spec.x.lo.clone()),
-        &RatInterval::point(spec.y.lo.clone()),
-        &None,
-    );
+    let whole = |a: &Axis| RatInterval {
+        lo: a.lo.clone(),
+        hi: a.hi.clone(),
+    };
+    let probe = parameter_box(&spec.x, &spec.y, &whole(&spec.x), &whole(&spec.y), &None);
     model.check_box(&probe.0)?;
     if spec.components.is_empty() {
         return Ok(model.components.iter().collect());
@@ -140,9 +167,9 @@ fn axis_record(a: &Axis) -> ChartAxis {
     }
 }
 
-fn alpha_record(spec: &ChartSpec) -> Option<String> {
+fn alpha_record(spec: &ChartSpec, what: ChartWhat) -> Option<String> {
     let on_axis = spec.x.name == ALPHA || spec.y.name == ALPHA;
-    (!on_axis).then(|| exact_string(&spec.alpha.clone().unwrap_or_default()))
+    (!on_axis && what.is_stability()).then(|| exact_string(&spec.alpha.clone().unwrap_or_default()))
 }
 
 /// Certifies the leaf at `path` or splits it into its four quadrants (depth first).
@@ -158,8 +185,13 @@ fn refine(
     let Some([bx, by]) = leaf_box(&spec.x, &spec.y, grid, path) else {
         return;
     };
-    let counts = count_leaf(model, spec, comps, opts, &bx, &by);
-    if counts.is_none() && (path.len() as u32) < opts.max_depth {
+    let proof = match opts.what {
+        ChartWhat::Stability => count_leaf(model, spec, comps, opts, &bx, &by).map(Proof::Counts),
+        ChartWhat::FirstHopf => {
+            first_hopf_leaf(model, spec, comps, opts, &bx, &by).map(|f| Proof::Hopf(Box::new(f)))
+        }
+    };
+    if proof.is_none() && (path.len() as u32) < opts.max_depth {
         for q in ['0', '1', '2', '3'] {
             path.push(q);
             refine(model, spec, comps, opts, grid, path, out);
@@ -167,20 +199,34 @@ fn refine(
         }
         return;
     }
-    let unstable = counts.as_ref().map(|cs| {
-        cs.iter()
-            .zip(comps)
-            .map(|(c, comp)| c.count * (comp.dim * comp.multiplicity) as u64)
-            .sum()
-    });
-    out.push(ChartCell {
+    let mut cell = ChartCell {
         grid,
         path: path.clone(),
         x: [exact_string(&bx.lo), exact_string(&bx.hi)],
         y: [exact_string(&by.lo), exact_string(&by.hi)],
-        unstable,
-        counts: counts.unwrap_or_default(),
-    });
+        unstable: None,
+        counts: Vec::new(),
+        first_hopf: None,
+    };
+    match proof {
+        Some(Proof::Counts(cs)) => {
+            let k = cs.iter().zip(comps);
+            cell.unstable = Some(
+                k.map(|(c, comp)| c.count * (comp.dim * comp.multiplicity) as u64)
+                    .sum(),
+            );
+            cell.counts = cs;
+        }
+        Some(Proof::Hopf(f)) => cell.first_hopf = Some(*f),
+        None => {}
+    }
+    out.push(cell);
+}
+
+/// A leaf's proof: its counts (stability) or its α̂ enclosure (first Hopf).
+enum Proof {
+    Counts(Vec<RootCountClaim>),
+    Hopf(Box<FirstHopfCell>),
 }
 
 /// One half-plane count per component over the leaf's box, or `None` if one fails.

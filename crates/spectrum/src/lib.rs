@@ -15,6 +15,7 @@
 pub mod axis;
 pub mod bounds;
 pub mod chart;
+pub mod chart_hopf;
 pub mod critical;
 pub mod crossing;
 pub mod krawczyk;

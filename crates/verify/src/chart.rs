@@ -2,7 +2,7 @@
 //! leaf's half-plane root counts over the leaf's parameter box.
 //!
 //! The leaves must be, per grid cell and in order, the leaves of one quadtree of depth at most
-//! `max_depth` (so they tile the chart's rectangle); each box is recomputed exactly from its grid
+//! `max_depth` (so they tile the chart's rectangle, or of a shard its share of the grid cells); each box is recomputed exactly from its grid
 //! index and path. A counted leaf's counts are re-walked by [`check_root_count_charfn`] on the
 //! characteristic function built over the leaf's parameter box ([`Model::charfn_over`]), with
 //! the leaf's α-interval; the unstable number is recomputed from them. No search.
@@ -10,7 +10,8 @@
 use rayon::prelude::*;
 use rug::Rational;
 
-use hopfcert_certificate::chart::{ChartAxis, ChartCell, ChartClaim};
+use hopfcert_certificate::chart::{ChartAxis, ChartCell, ChartClaim, ChartWhat, FirstHopfCell};
+use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::RatInterval;
 use hopfcert_model::number::parse_exact;
 use hopfcert_model::{Component, Model, ParamBox};
@@ -94,14 +95,21 @@ pub fn check_chart(claim: &ChartClaim, model: &Model) -> Result<(), String> {
     let comps = chart_components(claim, model)?;
     check_tiling(claim, &x, &y)?;
     claim.cells.par_iter().try_for_each(|cell| {
-        check_cell(cell, model, &comps, &x, &y, &alpha)
+        check_cell(cell, model, &comps, &x, &y, &alpha, claim.what)
             .map_err(|e| format!("chart cell {:?} path {:?}: {e}", cell.grid, cell.path))
     })
 }
 
-/// α when no axis is α: recorded exactly; absent when an axis is α.
+/// α when no axis is α: recorded exactly; absent when an axis is α (and for a first-Hopf
+/// chart, where α is what is charted and no axis may be α).
 fn chart_alpha(claim: &ChartClaim, x: &Axis, y: &Axis) -> Result<Option<Rational>, String> {
     let on_axis = x.name == ALPHA || y.name == ALPHA;
+    if claim.what == ChartWhat::FirstHopf {
+        return match (&claim.alpha, on_axis) {
+            (None, false) => Ok(None),
+            _ => Err("chart: a first-Hopf chart has no alpha and no alpha axis".into()),
+        };
+    }
     match (&claim.alpha, on_axis) {
         (None, true) => Ok(None),
         (Some(a), false) => parse_exact(a)
@@ -130,12 +138,24 @@ fn chart_components<'m>(
     Ok(out)
 }
 
-/// The leaves are, grid cell by grid cell in row order, exactly the leaves of a quadtree of
-/// depth ≤ `max_depth` in depth-first order.
-fn check_tiling(claim: &ChartClaim, x: &Axis, y: &Axis) -> Result<(), String> {
+/// The leaves are, grid cell by grid cell in row order (of a shard: its grid cells only),
+/// exactly the leaves of a quadtree of depth ≤ `max_depth` in depth-first order.
+pub fn check_tiling(claim: &ChartClaim, x: &Axis, y: &Axis) -> Result<(), String> {
+    if let Some(s) = &claim.shard {
+        if !s.is_valid() {
+            return Err(format!(
+                "chart: shard {}/{} is not a share",
+                s.index, s.count
+            ));
+        }
+    }
     let mut rest = claim.cells.as_slice();
     for iy in 0..y.cells {
         for ix in 0..x.cells {
+            let g = u64::from(iy) * u64::from(x.cells) + u64::from(ix);
+            if claim.shard.is_some_and(|s| !s.holds(g)) {
+                continue;
+            }
             let mut path = String::new();
             rest = take_tree(rest, [ix, iy], &mut path, claim.max_depth)
                 .ok_or_else(|| format!("chart: the leaves of grid cell [{ix}, {iy}] do not form a quadtree of depth ≤ {}", claim.max_depth))?;
@@ -178,10 +198,24 @@ fn check_cell(
     x: &Axis,
     y: &Axis,
     alpha: &Option<Rational>,
+    what: ChartWhat,
 ) -> Result<(), String> {
     let [bx, by] = leaf_box(x, y, cell.grid, &cell.path).ok_or("unreadable path")?;
     same(&cell.x, &bx, "x")?;
     same(&cell.y, &by, "y")?;
+    if what == ChartWhat::FirstHopf {
+        if cell.unstable.is_some() || !cell.counts.is_empty() {
+            return Err("a first-Hopf leaf carries stability counts".into());
+        }
+        let (pbox, _) = parameter_box(x, y, &bx, &by, &None);
+        return match &cell.first_hopf {
+            Some(h) => check_first_hopf(h, model, comps, &pbox),
+            None => Ok(()),
+        };
+    }
+    if cell.first_hopf.is_some() {
+        return Err("a stability leaf carries a first-Hopf enclosure".into());
+    }
     let Some(k) = cell.unstable else {
         return match cell.counts.is_empty() {
             true => Ok(()),
@@ -194,23 +228,7 @@ fn check_cell(
     let (pbox, alpha_iv) = parameter_box(x, y, &bx, &by, alpha);
     let mut total: u64 = 0;
     for (claim, comp) in cell.counts.iter().zip(comps) {
-        if claim.component != comp.name {
-            return Err(format!(
-                "count for {} where {} is due",
-                claim.component, comp.name
-            ));
-        }
-        if claim.half_plane_radius.is_none()
-            || parse_exact(&claim.rect.re_min) != Ok(Rational::new())
-        {
-            return Err("a count must be a half-plane count on Re λ ≥ 0".into());
-        }
-        let a = [parse_exact(&claim.alpha[0]), parse_exact(&claim.alpha[1])];
-        if a != [Ok(alpha_iv.lo.clone()), Ok(alpha_iv.hi.clone())] {
-            return Err("a count's alpha is not the cell's".into());
-        }
-        let f = model.charfn_over(comp, &pbox).map_err(|e| e.to_string())?;
-        check_root_count_charfn(claim, &f).map_err(|e| format!("{}: {e}", comp.name))?;
+        check_half_plane(claim, comp, model, &pbox, &alpha_iv)?;
         let weight = (comp.dim as u64).checked_mul(comp.multiplicity as u64);
         total = weight
             .and_then(|w| w.checked_mul(claim.count))
@@ -219,6 +237,84 @@ fn check_cell(
     }
     if total != k {
         return Err(format!("unstable {k}, the counts give {total}"));
+    }
+    Ok(())
+}
+
+/// `claim` is a half-plane count on `Re λ ≥ 0` of `comp` over `alpha` and the parameter box
+/// `pbox`, and it re-checks (the contour re-walked on P built over the box).
+fn check_half_plane(
+    claim: &RootCountClaim,
+    comp: &Component,
+    model: &Model,
+    pbox: &ParamBox,
+    alpha: &RatInterval,
+) -> Result<(), String> {
+    if claim.component != comp.name {
+        return Err(format!(
+            "count for {} where {} is due",
+            claim.component, comp.name
+        ));
+    }
+    if claim.half_plane_radius.is_none() || parse_exact(&claim.rect.re_min) != Ok(Rational::new()) {
+        return Err("a count must be a half-plane count on Re λ ≥ 0".into());
+    }
+    let a = [parse_exact(&claim.alpha[0]), parse_exact(&claim.alpha[1])];
+    if a != [Ok(alpha.lo.clone()), Ok(alpha.hi.clone())] {
+        return Err("a count's alpha is not the one due".into());
+    }
+    let f = model.charfn_over(comp, pbox).map_err(|e| e.to_string())?;
+    check_root_count_charfn(claim, &f).map_err(|e| format!("{}: {e}", comp.name))
+}
+
+/// A first-Hopf leaf (see [`FirstHopfCell`]): `0 < lo ≤ hi`; `below`, piece by piece of a
+/// cover of [0, lo] read off the counts' α-intervals (consecutive, from 0 to lo), one count 0
+/// per component in order; `above`, the named component's count at α = hi, positive.
+fn check_first_hopf(
+    h: &FirstHopfCell,
+    model: &Model,
+    comps: &[&Component],
+    pbox: &ParamBox,
+) -> Result<(), String> {
+    let q = |s: &str| parse_exact(s).map_err(|e| format!("first_hopf alpha {s:?}: {e}"));
+    let (lo, hi) = (q(&h.alpha[0])?, q(&h.alpha[1])?);
+    if lo <= 0 || lo > hi {
+        return Err("first_hopf: the enclosure must have 0 < lo ≤ hi".into());
+    }
+    if h.below.is_empty() || h.below.len() % comps.len() != 0 {
+        return Err("first_hopf: below needs one count per component per piece".into());
+    }
+    let mut at = Rational::new();
+    for piece in h.below.chunks(comps.len()) {
+        let end = q(&piece[0].alpha[1])?;
+        if end <= at {
+            return Err("first_hopf: the pieces of [0, lo] do not advance".into());
+        }
+        let iv = RatInterval {
+            lo: at.clone(),
+            hi: end.clone(),
+        };
+        for (claim, comp) in piece.iter().zip(comps) {
+            check_half_plane(claim, comp, model, pbox, &iv)?;
+            if claim.count != 0 {
+                return Err(format!(
+                    "first_hopf: {} has roots in Re λ ≥ 0 below lo",
+                    comp.name
+                ));
+            }
+        }
+        at = end;
+    }
+    if at != lo {
+        return Err("first_hopf: the pieces do not end at lo".into());
+    }
+    let comp = comps
+        .iter()
+        .find(|c| c.name == h.component)
+        .ok_or_else(|| format!("first_hopf: {} is not a charted component", h.component))?;
+    check_half_plane(&h.above, comp, model, pbox, &RatInterval::point(hi))?;
+    if h.above.count == 0 {
+        return Err("first_hopf: no root in Re λ ≥ 0 at hi".into());
     }
     Ok(())
 }
