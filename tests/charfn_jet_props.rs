@@ -95,6 +95,9 @@ fn ref_jet(f: &CharFn, alpha: &Float, lam: &Complex) -> [Complex; 6] {
                     Complex::with_val(W, &d[2] * &t3),
                 ]
             }
+            Kernel::ExpOver { .. } | Kernel::PhiOver { .. } => {
+                panic!("the reference evaluates exact delays only")
+            }
         };
         // λ^k and derivatives
         let n = t.power as i32;

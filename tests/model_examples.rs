@@ -48,6 +48,7 @@ fn eval(f: &CharFn, alpha: f64, lambda: Complex64) -> Complex64 {
                     (1.0 - (-lambda * tau).exp()) / lambda
                 }
             }
+            Kernel::ExpOver { .. } | Kernel::PhiOver { .. } => panic!("exact delays only"),
         };
         s += c * lambda.powu(t.power) * k;
     }
@@ -347,6 +348,7 @@ fn eval_mp(f: &CharFn, alpha: &str, re: &str, im: &str) -> f64 {
                 let e = (Complex::with_val(PREC, -&l) * Float::with_val(PREC, tau)).exp();
                 Complex::with_val(PREC, 1 - e) / &l
             }
+            Kernel::ExpOver { .. } | Kernel::PhiOver { .. } => panic!("exact delays only"),
         };
         let mut lp = Complex::with_val(PREC, 1);
         for _ in 0..t.power {

@@ -271,8 +271,10 @@ pub fn zero_mode_sign_beyond(
     ];
     for t in f.terms.iter().filter(|t| t.power == 0) {
         let k0 = match &t.kernel {
-            Kernel::One | Kernel::Exp { .. } => Rational::from(1),
+            Kernel::One | Kernel::Exp { .. } | Kernel::ExpOver { .. } => Rational::from(1),
             Kernel::Phi { tau } => tau.clone(),
+            // a window over an interval: not decided here (point functions only)
+            Kernel::PhiOver { .. } => return ZeroModeSign::Unknown,
         };
         if k0 < 0 {
             return ZeroModeSign::Unknown;

@@ -104,8 +104,8 @@ pub fn tail_alpha_range(
         .component(&claim.component)
         .map_err(|e| e.to_string())?;
     let (q, r) = split(model, comp)?;
-    let tf = tail_functions(&q, &r);
-    let (rv, _) = on_axis(&r);
+    let tf = tail_functions(&q, &r).ok_or("a delay ranges over an interval")?;
+    let (rv, _) = on_axis(&r).ok_or("a delay ranges over an interval")?;
     let (ta, a) = scaled(&tf.a, "Re(Q·conj R)")?;
     let (tn, n) = scaled(&rv.mul(&rv.conj()).re_part(), "|R|²")?;
     let k = ta - tn;
@@ -166,8 +166,8 @@ pub fn tail_cross_exclusion(claim: &TailClaim, model: &Model) -> Result<(), Stri
         .map_err(|e| e.to_string())?;
     let (qj, rj) = split(model, comp)?;
     let unit = delay_gcd(&model.charfn(comp)).ok_or("no delay")?;
-    let (qjv, _) = on_axis(&qj);
-    let (rjv, _) = on_axis(&rj);
+    let (qjv, _) = on_axis(&qj).ok_or("a delay ranges over an interval")?;
+    let (rjv, _) = on_axis(&rj).ok_or("a delay ranges over an interval")?;
     let (boxes, e) = root_boxes(claim)?;
     for other in model.components.iter().filter(|c| c.name != comp.name) {
         let p = model.charfn(other);
@@ -181,8 +181,8 @@ pub fn tail_cross_exclusion(claim: &TailClaim, model: &Model) -> Result<(), Stri
             }
         }
         let (qi, ri) = split(model, other)?;
-        let (qiv, _) = on_axis(&qi);
-        let (riv, _) = on_axis(&ri);
+        let (qiv, _) = on_axis(&qi).ok_or("a delay ranges over an interval")?;
+        let (riv, _) = on_axis(&ri).ok_or("a delay ranges over an interval")?;
         let x = qiv.mul(&rjv).sub(&qjv.mul(&riv));
         let (_, xf) = scaled(
             &x,
