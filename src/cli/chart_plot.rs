@@ -52,7 +52,7 @@ fn num(s: &str) -> f64 {
 
 /// Each leaf's colour class (`None`: boundary) and the legend text of a class: k for a
 /// stability chart; for a first-Hopf chart one of 8 equal bins of the enclosures' midpoints.
-fn classes(claim: &ChartClaim) -> (Vec<Option<u64>>, Box<dyn Fn(u64) -> String>) {
+fn classes(claim: &ChartClaim) -> (Vec<Option<u64>>, Labeller) {
     if claim.what == ChartWhat::Stability {
         let keys = claim.cells.iter().map(|c| c.unstable).collect();
         return (keys, Box::new(|k| format!("k = {k}")));
@@ -82,6 +82,9 @@ fn classes(claim: &ChartClaim) -> (Vec<Option<u64>>, Box<dyn Fn(u64) -> String>)
     };
     (keys, Box::new(label))
 }
+
+/// The legend text of a colour class.
+type Labeller = Box<dyn Fn(u64) -> String>;
 
 /// Colour bins of a first-Hopf chart.
 const BINS: u64 = 8;

@@ -121,7 +121,7 @@ impl ChartWhat {
 /// component in the order of the chart's components), half-plane counts on `Re λ ≥ 0` equal to
 /// 0 over the piece's α-interval and the leaf's box (no root on the axis, all roots left);
 /// `above` is `component`'s half-plane count at α = `alpha[1]` over the leaf's box, positive
-/// (a root has crossed, so α̂_c ≤ alpha[1] by continuity of the roots in α).
+/// (a root has crossed, so α̂_c ≤ `alpha[1]` by continuity of the roots in α).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct FirstHopfCell {

@@ -57,7 +57,7 @@ impl Axis {
     /// from the top, most significant first) at depth `depth`.
     pub fn sub_interval(&self, index: u32, bits: u64, depth: u32) -> RatInterval {
         let width = Rational::from(&self.hi - &self.lo) / self.cells;
-        let leaf = width.clone() / Rational::from(Rational::from(1) << depth);
+        let leaf = width.clone() / (Rational::from(1) << depth);
         let lo = Rational::from(&width * index) + &self.lo + Rational::from(&leaf * bits);
         let hi = Rational::from(&lo + &leaf);
         RatInterval { lo, hi }
