@@ -22,7 +22,53 @@ fn manifest(path: &Path) -> toml::Table {
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
-fn add_package(graph: &mut Graph, m: &toml::Table) {
+/// The features of each workspace crate that some manifest turns on through a normal
+/// `[dependencies]` entry (dev-dependency features are not linked into a library's build).
+type Enabled = BTreeMap<String, BTreeSet<String>>;
+
+fn enabled_features(manifests: &[toml::Table]) -> Enabled {
+    let mut on = Enabled::new();
+    for m in manifests {
+        let Some(deps) = m.get("dependencies").and_then(|d| d.as_table()) else {
+            continue;
+        };
+        for (k, v) in deps {
+            let feats = v.get("features").and_then(|f| f.as_array());
+            for f in feats.into_iter().flatten().filter_map(|f| f.as_str()) {
+                on.entry(k.clone()).or_default().insert(f.to_string());
+            }
+        }
+    }
+    on
+}
+
+/// Whether the optional dependency `dep` of the crate `m` is switched on by a feature in `on`.
+fn optional_enabled(m: &toml::Table, dep: &str, on: Option<&BTreeSet<String>>) -> bool {
+    let feats = m.get("features").and_then(|f| f.as_table());
+    let list_of = |f: &str| -> Vec<String> {
+        let l = feats.and_then(|t| t.get(f)).and_then(|l| l.as_array());
+        l.into_iter()
+            .flatten()
+            .filter_map(|x| x.as_str().map(str::to_string))
+            .collect()
+    };
+    let mut on: BTreeSet<String> = on.cloned().unwrap_or_default();
+    let mut todo: Vec<String> = on.iter().cloned().chain(["default".to_string()]).collect();
+    while let Some(f) = todo.pop() {
+        on.insert(f.clone());
+        todo.extend(list_of(&f).into_iter().filter(|x| !on.contains(x)));
+    }
+    feats.into_iter().flatten().any(|(f, list)| {
+        on.contains(f)
+            && list.as_array().into_iter().flatten().any(|x| {
+                x.as_str().is_some_and(|x| {
+                    x == dep || x == format!("dep:{dep}") || x.starts_with(&format!("{dep}/"))
+                })
+            })
+    })
+}
+
+fn add_package(graph: &mut Graph, m: &toml::Table, on: &Enabled) {
     let name = m["package"]["name"]
         .as_str()
         .expect("package.name")
@@ -31,6 +77,10 @@ fn add_package(graph: &mut Graph, m: &toml::Table) {
     let mut ext = BTreeSet::new();
     if let Some(deps) = m.get("dependencies").and_then(|d| d.as_table()) {
         for (k, v) in deps {
+            let optional = v.get("optional").and_then(|o| o.as_bool()) == Some(true);
+            if optional && !optional_enabled(m, k, on.get(&name)) {
+                continue;
+            }
             let is_path = v.as_table().is_some_and(|t| t.contains_key("path"));
             if is_path {
                 ws.insert(k.clone());
@@ -44,19 +94,21 @@ fn add_package(graph: &mut Graph, m: &toml::Table) {
 
 fn workspace_graph() -> Graph {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut graph = Graph::new();
-    add_package(&mut graph, &manifest(&root.join("Cargo.toml")));
+    let mut manifests = vec![manifest(&root.join("Cargo.toml"))];
     for entry in std::fs::read_dir(root.join("crates")).expect("crates/") {
-        let dir = entry.expect("entry").path();
-        let m = dir.join("Cargo.toml");
+        let m = entry.expect("entry").path().join("Cargo.toml");
         if m.exists() {
-            add_package(&mut graph, &manifest(&m));
+            manifests.push(manifest(&m));
         }
+    }
+    let on = enabled_features(&manifests);
+    let mut graph = Graph::new();
+    for m in &manifests {
+        add_package(&mut graph, m, &on);
     }
     graph
 }
 
-/// Every crate (workspace and external) reachable from `from` through workspace crates.
 fn reach(graph: &Graph, from: &str) -> BTreeSet<String> {
     let mut seen = BTreeSet::new();
     let mut todo = vec![from.to_string()];
@@ -170,6 +222,8 @@ fn the_checker_links_no_search_simulation_plotting_or_cli_crate() {
         "plotters",
         "indicatif",
         "clap",
+        // the JSON Schema generator: feature `schema` of hopfcert-certificate, dev builds only
+        "schemars",
     ] {
         assert!(!got.contains(bad), "hopfcert-verify reaches {bad}");
     }

@@ -11,6 +11,7 @@ pub type DecInterval = [String; 2];
 
 /// Crossing direction of the imaginary pair through a critical point.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct CrossingRecord {
     /// Contains `Re dλ/dα = Re(−P_α/P_λ)` over the whole box.
     pub re_dlambda_dalpha: DecInterval,
@@ -30,6 +31,7 @@ pub struct CrossingRecord {
 /// `α = alpha_minus` (`alpha_plus`), by the `root_count` claims of this certificate with exactly
 /// these α and rectangle; then `(t_minus − t_plus) · m_j = crossing_number`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct RootCountCheck {
     pub alpha_minus: String,
     pub alpha_plus: String,
@@ -43,6 +45,7 @@ pub struct RootCountCheck {
 /// X, preconditioner the inverse of the midpoint Jacobian in double precision); `alpha > 0`,
 /// `beta > 0`. With `crossing`, the recorded enclosure of `Re dλ/dα` holds on the box.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct CriticalPointClaim {
     pub component: String,
     /// Index by increasing β among the critical points of the component, from 1.
@@ -61,6 +64,7 @@ pub struct CriticalPointClaim {
 /// What was proven about one piece `[lo, hi]` of the β-cover. Below,
 /// `P = Q(λ) + α R(λ)`, `g(β) = Im(Q(iβ) · conj R(iβ))`; every critical point has `g(β) = 0`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "proof", rename_all = "snake_case")]
 pub enum PieceProof {
     /// `g ≠ 0` on the piece (enclosure of g excludes 0).
@@ -89,6 +93,7 @@ pub enum PieceProof {
 
 /// One piece `[lo, hi]` of the cover of `[0, beta_max]`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Piece {
     pub lo: String,
     pub hi: String,
@@ -100,6 +105,7 @@ pub struct Piece {
 /// critical-point claims `1..=count` of that component. The pieces are contiguous, start at 0,
 /// end at `beta_max`, and each carries its proof (double-precision intervals).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct CompletenessClaim {
     pub component: String,
     pub beta_max: String,
@@ -109,6 +115,7 @@ pub struct CompletenessClaim {
 
 /// One component's part of the stability proof.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StabilityComponent {
     pub component: String,
     /// Every root λ of `P_j(α, ·)` with `Re λ ≥ 0` and `α ∈ [0, alpha_hat_hi]` has
@@ -127,6 +134,7 @@ pub struct StabilityComponent {
 /// claim), completeness of the critical set up to the frequency bound, and every critical point
 /// there has `α ≥ α̂`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StabilityClaim {
     pub alpha_hat: DecInterval,
     pub first_component: String,

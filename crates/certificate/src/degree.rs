@@ -8,6 +8,7 @@ pub type DecInterval = [String; 2];
 
 /// One twisted orbit type with its coefficient (contract §3 term fields plus fold and maximality).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct DegreeTermRecord {
     pub fold: u32,
     pub coeff: i64,
@@ -25,6 +26,7 @@ pub struct DegreeTermRecord {
 
 /// One Γ-isotypic component at the critical point.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ComponentRecord {
     pub component: String,
     /// Index of the irreducible χ_k ⊗ sign of Γ = Γ0 × Z2 (order of `group characters`).
@@ -42,6 +44,7 @@ pub struct ComponentRecord {
 /// with a non-zero coefficient guarantees a branch of periodic solutions with at least that
 /// symmetry.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct DegreeClaim {
     pub component: String,
     pub n: usize,
@@ -61,6 +64,7 @@ pub struct DegreeClaim {
 
 /// What was proven about one mode k on one component at the critical point (α₀, β₀).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum ModeRecord {
     /// 0 ∉ the interval enclosure of P_i(α, i·k·β) over the box α₀ × β₀.
@@ -72,6 +76,7 @@ pub enum ModeRecord {
 
 /// The modes checked on one component.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ResonanceComponent {
     pub component: String,
     /// Exact: every root with Re λ ≥ 0 of P_i(α, ·), α ∈ α₀, has |λ| < this bound.
@@ -84,6 +89,7 @@ pub struct ResonanceComponent {
 /// point `beta` (with the claim's `alpha`): every component, every mode below its frequency
 /// bound, excluded or matched.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ResonanceRecord {
     pub beta: DecInterval,
     pub components: Vec<ResonanceComponent>,
@@ -91,6 +97,7 @@ pub struct ResonanceRecord {
 
 /// The sign of the zero-mode operator P_j(α₀, 0) on a component.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ZeroModeSign {
     /// Proven positive: the zero-mode factor is the unit.

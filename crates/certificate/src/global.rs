@@ -20,6 +20,7 @@ use crate::critical::DecInterval;
 /// critical α the count changes by `2 · weight · sign` (a Hopf pair, `sign` of Re dλ/dα) or
 /// `weight · sign` (a real root through 0).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowsClaim {
     /// The α range's upper end (exact decimal), not inside any critical α enclosure.
     pub alpha_max: String,
@@ -36,6 +37,7 @@ pub struct WindowsClaim {
 
 /// One component's part of a windows claim.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowComponent {
     pub component: String,
     /// `dim · multiplicity`: how often each root of this component's P_j is a root of the system.
@@ -49,6 +51,7 @@ pub struct WindowComponent {
 /// One critical α: a Hopf point (`n` = its index in the component's critical set) or a
 /// steady state (`n` absent: a real root through λ = 0).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct CriticalAlpha {
     pub component: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -69,6 +72,7 @@ pub struct CriticalAlpha {
 /// it; `alpha` = [FROM, TO] are inner bounds (the upper end of the critical α enclosure before,
 /// the lower end of the one after; 0 and alpha_max at the ends).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Window {
     pub alpha: DecInterval,
     pub unstable_roots: u64,
@@ -76,6 +80,7 @@ pub struct Window {
 
 /// A direct count at `alpha` inside window `window`: Σ weight · (root count of each component).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowCheck {
     pub window: usize,
     pub alpha: String,
@@ -87,6 +92,7 @@ pub struct WindowCheck {
 /// certificate's degree claims at those points (erratum 13: only what the Rabinowitz
 /// alternative gives, summed across components).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct VerdictsClaim {
     pub alpha_max: String,
     pub orbit_types: Vec<OrbitTypeVerdict>,
@@ -94,6 +100,7 @@ pub struct VerdictsClaim {
 
 /// What the degree says about branches of orbit type ≥ (H).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct OrbitTypeVerdict {
     /// The orbit type's canonical name (as in the degree claims' terms).
     pub name: String,
@@ -114,6 +121,7 @@ pub struct OrbitTypeVerdict {
 
 /// The coefficient of one orbit type at one critical point.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PointCoefficient {
     pub component: String,
     pub n: usize,
@@ -122,6 +130,7 @@ pub struct PointCoefficient {
 
 /// Σ c_n over the critical points below window `window` (the window (0, x) for every x in it).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowSum {
     pub window: usize,
     pub sum: i64,

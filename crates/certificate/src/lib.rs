@@ -11,6 +11,8 @@ pub mod critical;
 pub mod degree;
 pub mod global;
 pub mod roots;
+#[cfg(feature = "schema")]
+pub mod schema;
 pub mod summary;
 pub mod tail;
 
@@ -20,9 +22,14 @@ pub use summary::Summary;
 pub const FORMAT: &str = "hopfcert-certificate";
 /// The value of the `version` field (contract §3).
 pub const VERSION: u32 = 1;
+/// The value of the `format_version` field: the revision of the document layout that
+/// `schema/certificate.schema.json` describes (raised whenever a field is added, removed or
+/// changes meaning; `verify` reads this revision only).
+pub const FORMAT_VERSION: u32 = 1;
 
 /// The model a certificate speaks about, recorded verbatim.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ModelRecord {
     pub name: String,
     pub kind: String,
@@ -35,6 +42,7 @@ pub struct ModelRecord {
 
 /// One re-checkable claim. Tagged by `"type"` in JSON.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Claim {
     /// Existence and uniqueness of a critical point in a box, with its crossing direction.
@@ -60,6 +68,7 @@ pub enum Claim {
 /// tool name and the hash against the recorded model text; the rest is provenance for the
 /// reader (it states no mathematical claim).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Provenance {
     /// Always `"hopfcert"`.
@@ -102,6 +111,8 @@ impl Provenance {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Certificate {
     pub format: String,
+    /// The layout revision, [`FORMAT_VERSION`].
+    pub format_version: u32,
     pub version: u32,
     pub model: ModelRecord,
     pub provenance: Provenance,
@@ -115,6 +126,7 @@ pub struct Certificate {
 #[derive(Serialize)]
 struct CertificateOut<'a> {
     format: &'a str,
+    format_version: u32,
     version: u32,
     model: &'a ModelRecord,
     provenance: &'a Provenance,
@@ -127,6 +139,7 @@ struct CertificateOut<'a> {
 #[derive(Deserialize)]
 struct CertificateIn {
     format: String,
+    format_version: u32,
     version: u32,
     model: ModelRecord,
     provenance: Provenance,
@@ -139,6 +152,7 @@ impl Serialize for Certificate {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         CertificateOut {
             format: &self.format,
+            format_version: self.format_version,
             version: self.version,
             model: &self.model,
             provenance: &self.provenance,
@@ -155,6 +169,7 @@ impl<'de> Deserialize<'de> for Certificate {
         let summary = Summary::from_fields(raw.summary).map_err(serde::de::Error::custom)?;
         Ok(Certificate {
             format: raw.format,
+            format_version: raw.format_version,
             version: raw.version,
             model: raw.model,
             provenance: raw.provenance,
@@ -254,6 +269,7 @@ impl Certificate {
     pub fn new(model: &hopfcert_model::Model) -> Certificate {
         Certificate {
             format: FORMAT.to_string(),
+            format_version: FORMAT_VERSION,
             version: VERSION,
             model: ModelRecord {
                 name: model.name.clone(),

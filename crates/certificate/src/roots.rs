@@ -82,6 +82,7 @@ impl Label {
 /// The four sides of the rectangle, traversed counterclockwise: bottom (left to right), right
 /// (upwards), top (right to left), left (downwards).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Side {
     Bottom,
@@ -107,6 +108,7 @@ impl Side {
 
 /// The closed rectangle `[re_min, re_max] × [im_min, im_max]`, exact decimal or rational strings.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct RectRecord {
     pub re_min: String,
     pub re_max: String,
@@ -116,6 +118,7 @@ pub struct RectRecord {
 
 /// The subdivision of one side of the rectangle.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct EdgeRecord {
     pub side: Side,
     /// The fixed coordinate of the side (Im λ for bottom/top, Re λ for right/left), exact.
@@ -137,6 +140,7 @@ pub struct EdgeRecord {
 /// the left side down to Im = 0; the lower half is its mirror image, because every characteristic
 /// function of the term language has real coefficients, so P(α, λ̄) is the conjugate of P(α, λ).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct RootCountClaim {
     /// The component, as the model names it.
     pub component: String,

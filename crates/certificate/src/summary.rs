@@ -40,6 +40,7 @@ impl Default for Summary {
 /// Read through [`Summary::from_fields`], which rejects unknown fields (serde cannot do that
 /// across the flattened stability part).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct SpectrumSummary {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub critical_points: Option<Vec<CriticalPointEntry>>,
@@ -69,6 +70,7 @@ pub struct SpectrumSummary {
 
 /// The stability fields of contract §3 (`certify stability`, `certify all`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StabilitySummary {
     pub stable_for_alpha_below: DecInterval,
     pub first_component: String,
@@ -83,6 +85,7 @@ pub struct StabilitySummary {
 
 /// A summary whose main claim is not certified.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct NotCertifiedSummary {
     /// Always `false`.
@@ -101,6 +104,7 @@ pub struct NotCertifiedSummary {
 /// `certify roots`: `count` roots (with multiplicity) of the component's characteristic function
 /// at `alpha` inside `rect` = [re_min, re_max, im_min, im_max].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct RootCountSummary {
     pub count: u64,
@@ -110,12 +114,11 @@ pub struct RootCountSummary {
     pub rect: [String; 4],
     /// Contour pieces of the proof.
     pub pieces: usize,
-    /// Wall time of the count (informative; not checked).
-    pub seconds: f64,
 }
 
 /// The contract's entry for a critical point (`critical_points[...]`): the claim's own data.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CriticalPointEntry {
     pub component: String,
@@ -129,6 +132,7 @@ pub struct CriticalPointEntry {
 
 /// The crossing part of a [`CriticalPointEntry`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CrossingEntry {
     pub re_dlambda_dalpha: DecInterval,
@@ -156,6 +160,7 @@ impl CriticalPointEntry {
 
 /// The summary entry of a degree claim (`degree[...]`): the claim's own data.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct DegreeEntry {
     pub component: String,
@@ -170,6 +175,7 @@ pub struct DegreeEntry {
 
 /// One crossing number `t` of mode `k` on `component`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ModeCrossing {
     pub component: String,
@@ -179,6 +185,7 @@ pub struct ModeCrossing {
 
 /// One term of the invariant: coefficient `coeff` of the orbit type `name` of fold `fold`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct OrbitTypeEntry {
     pub fold: u32,

@@ -12,6 +12,7 @@ use super::critical::DecInterval;
 
 /// What was proven on one θ-box (for every ε in `[0, eps_max]`).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "proof", rename_all = "snake_case")]
 pub enum TailBoxProof {
     /// `Ĝ ≠ 0`: no zero of g, no critical point.
@@ -37,6 +38,7 @@ pub enum TailBoxProof {
 
 /// One θ-box `[lo, hi]` (exact decimals of doubles) with its proof.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TailBox {
     pub lo: String,
     pub hi: String,
@@ -55,6 +57,7 @@ pub struct TailBox {
 /// `theta_start ≤ from_beta − kT < theta_start + T`) lies in the interior of a box that is not a
 /// `root` box; `from_beta · eps_max ≥ 1`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TailClaim {
     pub component: String,
     /// The largest number of which every delay is an integer multiple (exact).
@@ -85,6 +88,7 @@ pub struct TailClaim {
 /// The contract's `tail` summary entry: a proven tail (the claim's own data plus the head's
 /// signs, so `verify` can compare them), or `certified: false` with the reason.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct TailEntry {
     pub component: String,

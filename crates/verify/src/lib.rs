@@ -18,7 +18,7 @@ pub mod roots;
 pub mod summary;
 pub mod tail;
 
-use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
+use hopfcert_certificate::{Certificate, Claim, FORMAT, FORMAT_VERSION, VERSION};
 use hopfcert_model::Model;
 
 /// What a stage checker sees: the re-parsed model and the whole certificate.
@@ -62,7 +62,8 @@ pub enum ReadError {
     Format(String),
 }
 
-/// Parses certificate JSON; `Err` if it is not JSON of the certificate format.
+/// Parses certificate JSON; `Err` if it is not JSON of the certificate format, or its `format`,
+/// `format_version` or `version` is not the one this checker reads.
 pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
     let cert: Certificate =
         serde_json::from_str(text).map_err(|e| ReadError::Format(e.to_string()))?;
@@ -70,6 +71,12 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
         return Err(ReadError::Format(format!(
             "format is {:?}, expected {FORMAT:?}",
             cert.format
+        )));
+    }
+    if cert.format_version != FORMAT_VERSION {
+        return Err(ReadError::Format(format!(
+            "format_version {} is not supported (this checker reads {FORMAT_VERSION})",
+            cert.format_version
         )));
     }
     if cert.version != VERSION {
