@@ -69,3 +69,85 @@ fn provenance_hash_is_checked_and_certificates_are_reproducible() {
     assert_eq!(code, 1, "{text}");
     assert!(text.contains("model_sha256"), "{text}");
 }
+
+/// Runs `verify` on `cert` and returns its exit code and text.
+fn verify_text(cert: &hopfcert::certificate::Certificate, name: &str) -> (i32, String) {
+    let path = tmp(name);
+    std::fs::write(&path, cert.to_json()).unwrap();
+    let (code, out, err) = run(&["verify", &path.display().to_string()]);
+    (code, format!("{out}{err}"))
+}
+
+#[test]
+fn a_stability_summary_marked_not_certified_fails_verify() {
+    let m = hopfcert::model::default_model();
+    let mut cert = hopfcert::workflow::certify::certify_stability(&m).certificate;
+    let (code, text) = verify_text(&cert, "stability-ok.json");
+    assert_eq!(code, 0, "{text}");
+    if let Some(s) = cert.summary.spectrum_mut() {
+        s.stability.as_mut().unwrap().certified = false;
+    }
+    let (code, text) = verify_text(&cert, "stability-not-certified.json");
+    assert_eq!(code, 1, "{text}");
+    assert!(text.contains("stability is not certified"), "{text}");
+}
+
+/// A root-count summary is its claim's: a count, rectangle, α or certified flag of its own fails.
+#[test]
+fn a_root_count_summary_must_be_its_claims() {
+    use hopfcert::certificate::Summary;
+    let m = hopfcert::model::default_model();
+    let comp = m.component("V2").unwrap().clone();
+    let alpha = rug::Rational::from(20);
+    let rect = hopfcert::spectrum::roots::Rect::new(
+        rug::Rational::from(-1),
+        rug::Rational::from(3),
+        rug::Rational::from(-6),
+        rug::Rational::from(6),
+    )
+    .unwrap();
+    let out = hopfcert::workflow::certify::certify_roots(&m, &comp, &alpha, &rect);
+    let cert = out.result.unwrap().certificate;
+    let (code, text) = verify_text(&cert, "roots-ok.json");
+    assert_eq!(code, 0, "{text}");
+    let edits: [(
+        &str,
+        fn(&mut hopfcert::certificate::summary::RootCountSummary),
+    ); 5] = [
+        ("count", |s| s.count += 1),
+        ("rect", |s| s.rect[1] = "4".into()),
+        ("alpha", |s| s.alpha = "21".into()),
+        ("pieces", |s| s.pieces += 1),
+        ("not certified", |s| s.certified = false),
+    ];
+    for (what, edit) in edits {
+        let mut bad = cert.clone();
+        let Summary::RootCount(s) = &mut bad.summary else {
+            panic!("not a root-count summary")
+        };
+        edit(s);
+        let (code, text) = verify_text(&bad, "roots-bad.json");
+        assert_eq!(code, 1, "{what}: {text}");
+        assert!(text.contains(what), "{what}: {text}");
+        assert!(text.contains("summary or document rejected"), "{text}");
+    }
+}
+
+/// A tail entry marked not certified fails, even beside claims that all hold.
+#[test]
+fn a_tail_entry_marked_not_certified_fails_verify() {
+    let m = hopfcert::model::default_model();
+    let mut cert = hopfcert::workflow::certify::certify_stability(&m).certificate;
+    if let Some(s) = cert.summary.spectrum_mut() {
+        s.tail = Some(hopfcert::certificate::tail::TailEntry::not_certified(
+            "V2",
+            "a reason".into(),
+        ));
+    }
+    let (code, text) = verify_text(&cert, "tail-not-certified.json");
+    assert_eq!(code, 1, "{text}");
+    assert!(
+        text.contains("the tail of V2 is not certified: a reason"),
+        "{text}"
+    );
+}

@@ -11,6 +11,7 @@
 //! its resonance record (every mode k below the a-priori frequency bound excluded by interval
 //! evaluation or matched to a critical point of the certificate) by [`degree`].
 
+pub mod certified;
 pub mod critical;
 pub mod degree;
 pub mod global;
@@ -216,6 +217,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     }
     report.errors.extend(summary::check_summary(&ctx));
     report.errors.extend(check_not_vacuous(cert));
+    report.errors.extend(certified::check_certified_flags(&ctx));
     report.errors.extend(tail::check_tail_summary(&ctx));
     report
 }
