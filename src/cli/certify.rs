@@ -73,50 +73,24 @@ pub fn certain_digits(iv: &[String; 2]) -> String {
     }
 }
 
-/// The human table of one component's run.
-pub fn component_table(run: &ComponentRun, with_crossing: bool) -> String {
-    let mut out = String::new();
-    out.push_str(&format!(
-        "component {} (m_j = {}): {} critical point(s), complete for 0 < β ≤ {}\n",
-        run.component,
-        run.multiplicity,
-        run.points.len(),
-        run.completeness.beta_max
-    ));
-    if with_crossing {
-        out.push_str(&format!(
-            "  {:>4}  {:<26} {:<26} {:<20} {:>4} {:>4}\n",
-            "n", "beta", "alpha", "Re dλ/dα", "sign", "t"
-        ));
-    } else {
-        out.push_str(&format!("  {:>4}  {:<26} {:<26}\n", "n", "beta", "alpha"));
-    }
-    for c in &run.points {
-        let (b, a) = (certain_digits(&c.beta), certain_digits(&c.alpha));
-        if with_crossing {
-            match &c.crossing {
-                Some(x) => out.push_str(&format!(
-                    "  {:>4}  {:<26} {:<26} {:<20} {:>+4} {:>+4}\n",
-                    c.n,
-                    b,
-                    a,
-                    certain_digits(&x.re_dlambda_dalpha),
-                    x.sign,
-                    x.crossing_number
-                )),
-                None => out.push_str(&format!(
-                    "  {:>4}  {:<26} {:<26} not certified\n",
-                    c.n, b, a
-                )),
-            }
-        } else {
-            out.push_str(&format!("  {:>4}  {b:<26} {a:<26}\n", c.n));
-        }
-    }
-    for (n, why) in &run.problems {
-        out.push_str(&format!("  point {n}: {why}\n"));
-    }
-    out
+/// The summary a `certify` command prints about its certificate, through the report's
+/// plain-text renderer (every row, no truncation).
+fn summary_text(cert: &Certificate) -> String {
+    use hopfcert::report::{summary, Format, ReportOptions};
+    Format::Text.render(&summary(cert, &ReportOptions { max_rows: 0 }))
+}
+
+/// The points of a run whose crossing could not be certified, with the reason.
+fn problems_text(run: &ComponentRun) -> String {
+    run.problems
+        .iter()
+        .map(|(n, why)| {
+            format!(
+                "component {} point {n}: not certified: {why}\n",
+                run.component
+            )
+        })
+        .collect()
 }
 
 /// Writes the certificate to `-o FILE` and/or standard output (`--json`); returns an exit code
@@ -167,8 +141,8 @@ fn critical(a: CriticalArgs, with_crossing: bool) -> i32 {
         return code;
     }
     if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
-        println!("model {}", m.name);
-        print!("{}", component_table(&out.run, with_crossing));
+        print!("{}", summary_text(&out.certificate));
+        print!("{}", problems_text(&out.run));
     }
     if out.short {
         eprintln!(
@@ -281,7 +255,7 @@ fn all(a: AllArgs) -> i32 {
         return c;
     }
     if !a.json && !to_stdout {
-        print!("{}", all_text(&m, &out));
+        print!("{}", all_text(&out));
         if let Some(path) = &path {
             println!(
                 "\ncertificate: {} ({} claims; check with `hopfcert verify {}`)",
@@ -295,98 +269,45 @@ fn all(a: AllArgs) -> i32 {
     exit_code(out.certified())
 }
 
-/// The human text of `certify all`.
-fn all_text(m: &Model, out: &AllOutcome) -> String {
-    let mut text = format!("model {}\n", m.name);
-    match &out.stability {
-        Ok(st) => text.push_str(&stability_text(st)),
-        Err(e) => text.push_str(&format!("stability: {e}\n")),
+/// The human text of `certify all`: the certificate's summary (the report's renderer), then
+/// what could not be certified and is not in the certificate's summary.
+fn all_text(out: &AllOutcome) -> String {
+    let mut text = summary_text(&out.certificate);
+    let mut notes = String::new();
+    if let Err(e) = &out.stability {
+        notes.push_str(&format!("stability: not certified: {e}\n"));
     }
     for (c, e) in &out.run_errors {
-        text.push_str(&format!("component {c}: {e}\n"));
+        notes.push_str(&format!("component {c}: {e}\n"));
     }
-    text.push('\n');
     for run in &out.runs {
-        text.push_str(&component_table(run, true));
+        notes.push_str(&problems_text(run));
     }
-    text.push_str(&degrees_text(&out.degrees));
+    notes.push_str(&degree_notes(&out.degrees));
+    if !notes.is_empty() {
+        text.push_str(&format!("\nNotes\n-----\n{notes}"));
+    }
     text
 }
 
-/// The human text of the degree part of `certify all`.
-fn degrees_text(d: &Degrees) -> String {
-    let (group_order, with_first_hopf, points) = match d {
+/// The degree stage's failures (and a model without a network), one line each.
+fn degree_notes(d: &Degrees) -> String {
+    match d {
         Degrees::NoNetwork => {
-            return "\ndegree: the model has no [network]; no symmetry classification\n".into()
+            "degree: the model has no [network]; no symmetry classification\n".into()
         }
-        Degrees::Failed(e) => return format!("degree: not certified: {e}\n"),
-        Degrees::Points {
-            group_order,
-            with_first_hopf,
-            points,
-        } => (group_order, with_first_hopf, points),
-    };
-    let mut text = format!(
-        "\ndegree (Γ = Γ0 × Z2 of order {group_order}; ω_G at the first critical point of each component{}):\n",
-        if *with_first_hopf {
-            " and at the first Hopf point"
-        } else {
-            ""
-        }
-    );
-    for p in points {
-        match &p.result {
-            Ok(d) => text.push_str(&point_degree_text(p.first_hopf, &p.component, p.n, d)),
-            Err(e) => text.push_str(&format!(
-                "  {} n = {}: not certified: {e}\n",
-                p.component, p.n
-            )),
-        }
+        Degrees::Failed(e) => format!("degree: not certified: {e}\n"),
+        Degrees::Points { points, .. } => points
+            .iter()
+            .filter_map(|p| p.result.as_ref().err().map(|e| (p, e)))
+            .map(|(p, e)| {
+                format!(
+                    "degree at {} n = {}: not certified: {e}\n",
+                    p.component, p.n
+                )
+            })
+            .collect(),
     }
-    if let Some(e) = d.failure() {
-        text.push_str(&format!("degree: not certified: {e}\n"));
-    }
-    text
-}
-
-fn point_degree_text(
-    is_hopf: bool,
-    component: &str,
-    n: usize,
-    d: &hopfcert::workflow::at_point::PointDegree,
-) -> String {
-    let omega =
-        crate::cli::degree::format_sum(d.claim.invariant.iter().map(|t| (t.coeff, t.name.clone())));
-    let crossings: Vec<String> = d
-        .resonances
-        .crossings()
-        .iter()
-        .map(|(c, k, t)| format!("{c} t = {t:+} (k = {k})"))
-        .collect();
-    let mut text = format!(
-        "  {} n = {}{}: crossings {}; ω_G = {}\n",
-        component,
-        n,
-        if is_hopf { " (first Hopf point)" } else { "" },
-        crossings.join(", "),
-        if d.claim.invariant_known {
-            omega
-        } else {
-            "not determined (a zero-mode sign is unknown)".into()
-        }
-    );
-    if is_hopf {
-        for o in d.classification.orbit_types.iter().filter(|o| o.maximal) {
-            text.push_str(&format!(
-                "      maximal ({}), coefficient {}\n",
-                o.name, o.coeff
-            ));
-            if let Some(pat) = &o.pattern {
-                text.push_str(&format!("        pattern: {}\n", pat.text));
-            }
-        }
-    }
-    text
 }
 
 fn global(a: GlobalArgs) -> i32 {
@@ -411,7 +332,11 @@ fn global(a: GlobalArgs) -> i32 {
         Ok(w) => {
             if !a.json && !a.output.as_deref().is_some_and(is_stdout) {
                 println!("model {}", m.name);
+                print!("{}", tails_text(&out.tails));
                 print!("{}", windows_text(&w.claim));
+                if let Some(r) = &out.global_reason {
+                    println!("verdicts over all critical points: not certified: {r}");
+                }
                 match &out.verdicts {
                     Some(Ok(v)) => print!("{}", verdicts_text(v, &out.patterns)),
                     Some(Err(e)) => println!("orbit-type verdicts: not certified: {e}"),
@@ -477,56 +402,221 @@ fn windows_text(c: &hopfcert::certificate::global::WindowsClaim) -> String {
     out
 }
 
+/// Each component's tail: the period, points per period, head bound, signs and their sum.
+fn tails_text(tails: &[(String, Result<hopfcert::spectrum::tail::TailRun, String>)]) -> String {
+    let mut out =
+        String::from("tails (every critical point beyond the head bound B, per component):\n");
+    for (c, t) in tails {
+        match t {
+            Ok(t) => {
+                let c = &t.claim;
+                let signs: Vec<String> = c.signs.iter().map(|s| format!("{s:+}")).collect();
+                out.push_str(&format!(
+                    "  {}: T = 2π/{}, {} point(s) per period for β > {} (head: {} points); \
+                     signs per period [{}], Σ t = {:+}\n",
+                    c.component,
+                    c.delay_unit,
+                    c.points_per_period,
+                    certain_digits(&[c.from_beta.clone(), c.from_beta.clone()]),
+                    c.head_count,
+                    signs.join(", "),
+                    c.sum_per_period
+                ));
+            }
+            Err(e) => out.push_str(&format!("  {c}: not proven: {e}\n")),
+        }
+    }
+    out
+}
+
 /// The verdict table a paper can quote: orbit type, pattern, components, head coefficients,
-/// verdict, and the windows over which a branch must leave.
+/// tail pattern, the verdict over all critical points, and the windows over which a branch must
+/// leave.
 fn verdicts_text(
     v: &hopfcert::certificate::global::VerdictsClaim,
     patterns: &[(String, String)],
 ) -> String {
+    let scope = if v.tails.is_some() {
+        "over all critical points (heads and proven tails, every component)"
+    } else {
+        "over the critical points with α ≤ alpha_max only (no proven tails)"
+    };
     let mut out = format!(
-        "global verdicts per orbit type (Rabinowitz alternative over the critical points with α ≤ {}; \
-         crossing tails not yet used, so nothing over all α follows):\n",
+        "global verdicts per orbit type (Rabinowitz alternative {scope}; windows up to α = {}):\n",
         v.alpha_max
     );
     for o in &v.orbit_types {
-        let coeffs: Vec<String> = o
-            .head
+        out.push_str(&orbit_type_text(o, patterns));
+    }
+    out.push_str(&verdict_table(v));
+    out
+}
+
+fn orbit_type_text(
+    o: &hopfcert::certificate::global::OrbitTypeVerdict,
+    patterns: &[(String, String)],
+) -> String {
+    let coeffs: Vec<String> = o
+        .head
+        .iter()
+        .filter(|h| h.coeff != 0)
+        .map(|h| format!("{} n={}: {:+}", h.component, h.n, h.coeff))
+        .collect();
+    let mut out = format!(
+        "  ({}){}\n    pattern: {}\n    occurs on: {}; coefficients (α ≤ alpha_max): {}\n",
+        o.name,
+        if o.reduced {
+            " [fixed-point reduced]"
+        } else {
+            ""
+        },
+        patterns
             .iter()
-            .filter(|h| h.coeff != 0)
-            .map(|h| format!("{} n={}: {:+}", h.component, h.n, h.coeff))
-            .collect();
+            .find(|(k, _)| *k == o.name)
+            .map(|(_, t)| t.as_str())
+            .unwrap_or("—"),
+        if o.components.is_empty() {
+            "—".to_string()
+        } else {
+            o.components.join(", ")
+        },
+        if coeffs.is_empty() {
+            "all 0".to_string()
+        } else {
+            coeffs.join(", ")
+        },
+    );
+    if let Some(g) = &o.global {
         out.push_str(&format!(
-            "  ({}){}\n    pattern: {}\n    occurs on: {}; coefficients: {}\n    verdict: {}",
-            o.name,
-            if o.reduced {
-                " [fixed-point reduced]"
-            } else {
-                ""
-            },
-            patterns
-                .iter()
-                .find(|(k, _)| *k == o.name)
-                .map(|(_, t)| t.as_str())
-                .unwrap_or("—"),
-            if o.components.is_empty() {
-                "—".to_string()
-            } else {
-                o.components.join(", ")
-            },
-            if coeffs.is_empty() {
-                "all 0".to_string()
-            } else {
-                coeffs.join(", ")
-            },
-            o.verdict
+            "    all points: head Σ(c > 0) = {}, Σ|c < 0| = {}; tail per period: {}\n    verdict over all α: {}\n",
+            g.head_positive,
+            g.head_negative,
+            tail_pattern(g),
+            global_words(g, &o.name)
         ));
-        if let Some(first) = o.windows.first() {
-            out.push_str(&format!(
-                " — from window {} on (Σ = {:+} there), some branch of type ≥ ({}) from a point below α leaves (0, α) or is unbounded",
-                first.window, first.sum, o.name
-            ));
+    }
+    out.push_str(&format!("    windows: {}", o.verdict));
+    if let Some(first) = o.windows.first() {
+        out.push_str(&format!(
+            " — from window {} on (Σ = {:+} there), some branch of type ≥ ({}) from a point below α leaves (0, α) or is unbounded",
+            first.window, first.sum, o.name
+        ));
+    }
+    out.push('\n');
+    out
+}
+
+/// The tail coefficients per component, e.g. `V0 [-1], V2 [0]`.
+fn tail_pattern(g: &hopfcert::certificate::global::GlobalVerdict) -> String {
+    let mut by: Vec<(String, Vec<i64>)> = Vec::new();
+    for t in &g.tail {
+        match by.iter_mut().find(|(c, _)| *c == t.component) {
+            Some((_, v)) => v.push(t.coeff),
+            None => by.push((t.component.clone(), vec![t.coeff])),
         }
-        out.push('\n');
+    }
+    let signed = |c: &i64| {
+        if *c == 0 {
+            "0".to_string()
+        } else {
+            format!("{c:+}")
+        }
+    };
+    let shown: Vec<String> = by
+        .iter()
+        .filter(|(_, v)| v.iter().any(|c| *c != 0))
+        .map(|(c, v)| {
+            let v: Vec<String> = v.iter().map(signed).collect();
+            format!("{c} [{}]", v.join(", "))
+        })
+        .collect();
+    if shown.is_empty() {
+        "0 on every tail".into()
+    } else {
+        shown.join(", ")
+    }
+}
+
+/// The verdict over all critical points in words (erratum 13: only what follows).
+fn global_words(g: &hopfcert::certificate::global::GlobalVerdict, name: &str) -> String {
+    match g.verdict.as_str() {
+        "every-branch-unbounded" => format!(
+            "every-branch-unbounded — every c_n ≠ 0 has one sign: every branch of type ≥ ({name}) \
+             from a point with c_n ≠ 0 is unbounded"
+        ),
+        "all-but-finitely-many-unbounded" => format!(
+            "all-but-finitely-many-unbounded — the tail has one sign, the head's opposite-sign \
+             weight is W = {}: at most W of the same-sign points lie on bounded branches, \
+             infinitely many branches of type ≥ ({name}) are unbounded",
+            g.weight.unwrap_or(0)
+        ),
+        _ => {
+            let pos = g.tail.iter().any(|t| t.coeff > 0);
+            let neg = g.tail.iter().any(|t| t.coeff < 0);
+            let why = match (pos, neg) {
+                (true, true) => "the tail coefficients have both signs in every period",
+                (false, false) => "the tail coefficients are 0 and the head has both signs",
+                _ => "the head and the tail together give no one-signed weight",
+            };
+            format!(
+                "no-global-claim — {why}: nothing over all α follows from the degree alone; \
+                 see the window statements"
+            )
+        }
+    }
+}
+
+/// One line per orbit type: name, components, head weights, tail pattern, verdict.
+fn verdict_table(v: &hopfcert::certificate::global::VerdictsClaim) -> String {
+    let rows: Vec<[String; 5]> = v
+        .orbit_types
+        .iter()
+        .map(|o| {
+            let (head, tail) = match &o.global {
+                Some(g) => (
+                    format!("{}/{}", g.head_positive, g.head_negative),
+                    tail_pattern(g),
+                ),
+                None => ("—".into(), "—".into()),
+            };
+            let verdict = o.global.as_ref().map_or(&o.verdict, |g| &g.verdict);
+            let reduced = if o.reduced { "yes" } else { "no" };
+            [
+                format!("({})", o.name),
+                reduced.into(),
+                head,
+                tail,
+                verdict.clone(),
+            ]
+        })
+        .collect();
+    let header = [
+        "orbit type",
+        "reduced",
+        "head +/−",
+        "tail per period",
+        "verdict",
+    ]
+    .map(String::from);
+    let width = |k: usize| {
+        std::iter::once(&header)
+            .chain(&rows)
+            .map(|r| r[k].chars().count())
+            .max()
+            .unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..4).map(width).collect();
+    let line = |r: &[String; 5]| {
+        let mut l = String::from(" ");
+        for (k, w) in widths.iter().enumerate() {
+            let pad = w - r[k].chars().count();
+            l.push_str(&format!(" {}{}", r[k], " ".repeat(pad)));
+        }
+        format!("{l} {}\n", r[4])
+    };
+    let mut out = format!("summary:\n{}", line(&header));
+    for r in &rows {
+        out.push_str(&line(r));
     }
     out
 }
