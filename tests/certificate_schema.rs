@@ -165,12 +165,15 @@ fn small_certificate() -> Value {
     serde_json::to_value(&out.certificate).unwrap()
 }
 
+/// A named edit of a certificate document.
+type Edit = (&'static str, fn(&mut Value));
+
 #[test]
 fn the_schema_rejects_what_reading_rejects() {
     let v = validator();
     let good = small_certificate();
     assert_valid(&v, &good, "the library's certificate");
-    let edits: [(&str, fn(&mut Value)); 8] = [
+    let edits: [Edit; 8] = [
         ("an unknown top-level field", |d| d["extra"] = json!(1)),
         ("another format_version", |d| d["format_version"] = json!(2)),
         ("another format", |d| d["format"] = json!("other")),

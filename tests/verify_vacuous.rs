@@ -92,6 +92,12 @@ fn a_stability_summary_marked_not_certified_fails_verify() {
     assert!(text.contains("stability is not certified"), "{text}");
 }
 
+/// A named edit of a root-count summary.
+type Edit = (
+    &'static str,
+    fn(&mut hopfcert::certificate::summary::RootCountSummary),
+);
+
 /// A root-count summary is its claim's: a count, rectangle, α or certified flag of its own fails.
 #[test]
 fn a_root_count_summary_must_be_its_claims() {
@@ -110,10 +116,7 @@ fn a_root_count_summary_must_be_its_claims() {
     let cert = out.result.unwrap().certificate;
     let (code, text) = verify_text(&cert, "roots-ok.json");
     assert_eq!(code, 0, "{text}");
-    let edits: [(
-        &str,
-        fn(&mut hopfcert::certificate::summary::RootCountSummary),
-    ); 5] = [
+    let edits: [Edit; 5] = [
         ("count", |s| s.count += 1),
         ("rect", |s| s.rect[1] = "4".into()),
         ("alpha", |s| s.alpha = "21".into()),
