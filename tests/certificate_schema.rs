@@ -62,7 +62,7 @@ fn committed_certificates_validate() {
 
 /// One command line per way a certificate is written (`{out}`: the output file; commands without
 /// `-o` print the certificate with `--json`), with the exit code it must end with.
-const COMMANDS: [(&str, i32); 11] = [
+const COMMANDS: [(&str, i32); 13] = [
     ("certify critical --component V2 --count 3 -o {out}", 0),
     (
         "certify crossing --component V3 --count 2 --digits 30 -o {out}",
@@ -79,6 +79,8 @@ const COMMANDS: [(&str, i32); 11] = [
     ),
     ("certify global --alpha-max 12 -o {out}", 0),
     ("certify all -o {out}", 0),
+    ("certify all --global -o {out}", 0),
+    ("certify all --digits 30 -o {out}", 0),
     ("certify all examples/markets_momentum.toml -o {out}", 0),
     ("certify all examples/wright.toml -o {out}", 0),
     // not certified (the not-certified shape): Hayes' equation has no α-dependence; the tail of
