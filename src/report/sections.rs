@@ -101,7 +101,10 @@ pub fn header(cert: &Certificate, v: &Verification) -> Section {
         ],
         vec![
             cell("format"),
-            cell(format!("{} version {}", cert.format, cert.version)),
+            cell(format!(
+                "{} format_version {}, version {}",
+                cert.format, cert.format_version, cert.version
+            )),
         ],
         vec![cell("verification"), verdict_line(v)],
         vec![

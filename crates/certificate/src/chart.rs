@@ -12,6 +12,7 @@ use crate::roots::RootCountClaim;
 
 /// One axis of a chart: the parameter, its range (exact strings) and the number of grid cells.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ChartAxis {
     /// `alpha` or the name of a model parameter (a coefficient, a delay or a window).
@@ -26,6 +27,7 @@ pub struct ChartAxis {
 /// root of the listed components lies on the imaginary axis and `k = Σ_j dim_j · m_j · count_j`
 /// roots (with multiplicity) lie in `Re λ > 0`. Leaves with `unstable = None` claim nothing.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ChartClaim {
     pub x: ChartAxis,
@@ -51,6 +53,7 @@ pub struct ChartClaim {
 /// Share `index` of `count` (1 ≤ index ≤ count): the grid cells whose row-major number
 /// `g = iy · x.cells + ix` has `g mod count = index − 1`.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ChartShard {
     pub index: u32,
@@ -72,6 +75,7 @@ impl ChartShard {
 
 /// One leaf of a chart.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ChartCell {
     /// `[ix, iy]`, the grid cell.
@@ -98,6 +102,7 @@ pub struct ChartCell {
 
 /// What a chart certifies per leaf.
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ChartWhat {
     /// The unstable root count `k` (see [`ChartCell::unstable`]).
@@ -123,6 +128,7 @@ impl ChartWhat {
 /// `above` is `component`'s half-plane count at α = `alpha[1]` over the leaf's box, positive
 /// (a root has crossed, so α̂_c ≤ `alpha[1]` by continuity of the roots in α).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct FirstHopfCell {
     /// `[lo, hi]`, exact, `0 < lo ≤ hi`.

@@ -20,6 +20,7 @@ use crate::critical::DecInterval;
 /// critical α the count changes by `2 · weight · sign` (a Hopf pair, `sign` of Re dλ/dα) or
 /// `weight · sign` (a real root through 0).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowsClaim {
     /// The α range's upper end (exact decimal), not inside any critical α enclosure.
     pub alpha_max: String,
@@ -36,6 +37,7 @@ pub struct WindowsClaim {
 
 /// One component's part of a windows claim.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowComponent {
     pub component: String,
     /// `dim · multiplicity`: how often each root of this component's P_j is a root of the system.
@@ -49,6 +51,7 @@ pub struct WindowComponent {
 /// One critical α: a Hopf point (`n` = its index in the component's critical set) or a
 /// steady state (`n` absent: a real root through λ = 0).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct CriticalAlpha {
     pub component: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -69,6 +72,7 @@ pub struct CriticalAlpha {
 /// it; `alpha` = [FROM, TO] are inner bounds (the upper end of the critical α enclosure before,
 /// the lower end of the one after; 0 and alpha_max at the ends).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Window {
     pub alpha: DecInterval,
     pub unstable_roots: u64,
@@ -76,6 +80,7 @@ pub struct Window {
 
 /// A direct count at `alpha` inside window `window`: Σ weight · (root count of each component).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowCheck {
     pub window: usize,
     pub alpha: String,
@@ -87,6 +92,7 @@ pub struct WindowCheck {
 /// certificate's degree claims at those points (erratum 13: only what the Rabinowitz
 /// alternative gives, summed across components).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct VerdictsClaim {
     pub alpha_max: String,
     pub orbit_types: Vec<OrbitTypeVerdict>,
@@ -109,6 +115,7 @@ pub struct VerdictsClaim {
 /// [`alpha_floor`]: TailDegrees::alpha_floor
 /// [`alpha_ceiling`]: TailDegrees::alpha_ceiling
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TailDegrees {
     pub component: String,
     /// Exact decimal: every tail point has α ≥ it.
@@ -124,6 +131,7 @@ pub struct TailDegrees {
 
 /// What the degree says about branches of orbit type ≥ (H).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct OrbitTypeVerdict {
     /// The orbit type's canonical name (as in the degree claims' terms).
     pub name: String,
@@ -149,6 +157,7 @@ pub struct OrbitTypeVerdict {
 
 /// What the Rabinowitz alternative gives over all critical points (erratum 13: no more).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct GlobalVerdict {
     /// Σ c_n over the head points (β ≤ their tail's `from_beta`, every component) with c_n > 0.
     pub head_positive: i64,
@@ -169,6 +178,7 @@ pub struct GlobalVerdict {
 
 /// The coefficient of an orbit type at the tail points of one limit root.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TailCoefficient {
     pub component: String,
     pub l: usize,
@@ -184,6 +194,7 @@ pub struct GlobalInput<'a> {
 
 /// The coefficient of one orbit type at one critical point.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PointCoefficient {
     pub component: String,
     pub n: usize,
@@ -192,6 +203,7 @@ pub struct PointCoefficient {
 
 /// Σ c_n over the critical points below window `window` (the window (0, x) for every x in it).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct WindowSum {
     pub window: usize,
     pub sum: i64,

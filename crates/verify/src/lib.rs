@@ -11,6 +11,7 @@
 //! its resonance record (every mode k below the a-priori frequency bound excluded by interval
 //! evaluation or matched to a critical point of the certificate) by [`degree`].
 
+pub mod certified;
 pub mod chart;
 pub mod critical;
 pub mod degree;
@@ -20,7 +21,7 @@ pub mod summary;
 pub mod tail;
 pub mod tail_degrees;
 
-use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
+use hopfcert_certificate::{Certificate, Claim, FORMAT, FORMAT_VERSION, VERSION};
 use hopfcert_model::Model;
 
 /// What a stage checker sees: the re-parsed model and the whole certificate.
@@ -64,7 +65,8 @@ pub enum ReadError {
     Format(String),
 }
 
-/// Parses certificate JSON; `Err` if it is not JSON of the certificate format.
+/// Parses certificate JSON; `Err` if it is not JSON of the certificate format, or its `format`,
+/// `format_version` or `version` is not the one this checker reads.
 pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
     let cert: Certificate =
         serde_json::from_str(text).map_err(|e| ReadError::Format(e.to_string()))?;
@@ -72,6 +74,12 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
         return Err(ReadError::Format(format!(
             "format is {:?}, expected {FORMAT:?}",
             cert.format
+        )));
+    }
+    if cert.format_version != FORMAT_VERSION {
+        return Err(ReadError::Format(format!(
+            "format_version {} is not supported (this checker reads {FORMAT_VERSION})",
+            cert.format_version
         )));
     }
     if cert.version != VERSION {
@@ -217,6 +225,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     }
     report.errors.extend(summary::check_summary(&ctx));
     report.errors.extend(check_not_vacuous(cert));
+    report.errors.extend(certified::check_certified_flags(&ctx));
     report.errors.extend(tail::check_tail_summary(&ctx));
     report
 }
