@@ -18,10 +18,16 @@ use hopfcert_model::Model;
 use rug::Rational;
 
 fn records(sys: &SymmetricSystem, inv: &Invariant) -> Vec<DegreeTermRecord> {
+    records_of(sys, &inv.terms())
+}
+
+/// The canonical records of the terms (fold, twisted class, coefficient): name, order,
+/// generators, kernel generators, θ, Weyl order and maximality among `terms`, all derived from
+/// the class (what [`check_claim`] compares a recorded list with).
+fn records_of(sys: &SymmetricSystem, terms: &[(u32, usize, i64)]) -> Vec<DegreeTermRecord> {
     let g = &sys.degrees;
     let tl = g.engine.module.lattice();
-    let terms = inv.terms();
-    let maxi = super::invariant::maximal_terms(&sys.degrees, inv);
+    let maxi = super::invariant::maximal_among(&sys.degrees, terms);
     terms
         .iter()
         .map(|&(fold, t, coeff)| {
@@ -208,6 +214,17 @@ pub enum ClaimError {
     /// Two terms at one fold name the same class.
     #[error("class listed twice at fold {0}")]
     DuplicateClass(u32),
+    /// The terms are not the canonical records of the verified element (fields derived from
+    /// each class: order, generators, kernel generators, θ, Weyl order, maximality; the order
+    /// by fold and class; no zero coefficient).
+    #[error("term {name}: {field} is not the class's own (or the terms are out of order)")]
+    TermRecord { name: String, field: &'static str },
+    /// κ = 0: the reduced folds are the odd multiples of κ ≥ 1.
+    #[error("kappa must be at least 1")]
+    ZeroKappa,
+    /// An invariant recorded although a zero-mode sign is undecided.
+    #[error("an invariant is recorded although invariant_known is false")]
+    UnknownInvariantListed,
     /// A twisted mark of the recorded element differs from the one the degree requires.
     #[error(
         "fold {fold}: the twisted mark at class {class} is {mark} but the degree requires {want}"
@@ -272,8 +289,13 @@ pub fn check_claim_in(
     };
     if known {
         check_terms(sys, &cp, &claim.invariant, &folds(&|_| true), true)?;
+    } else if !claim.invariant.is_empty() {
+        return Err(ClaimError::UnknownInvariantListed);
     }
-    let kappa = claim.kappa.max(1);
+    let kappa = claim.kappa;
+    if kappa == 0 {
+        return Err(ClaimError::ZeroKappa);
+    }
     check_terms(
         sys,
         &cp,
@@ -336,6 +358,53 @@ fn check_terms(
                     want,
                 });
             }
+        }
+    }
+    check_records(sys, terms, coeffs)
+}
+
+/// The recorded terms are the canonical records ([`records_of`]) of the located (fold, class,
+/// coefficient) list in the order by fold and class, without zero coefficients.
+fn check_records(
+    sys: &SymmetricSystem,
+    terms: &[DegreeTermRecord],
+    mut located: Vec<(u32, usize, i64)>,
+) -> Result<(), ClaimError> {
+    located.retain(|t| t.2 != 0);
+    located.sort_unstable();
+    let want = records_of(sys, &located);
+    if want.len() != terms.len() {
+        return Err(ClaimError::TermRecord {
+            name: String::new(),
+            field: "the list (a zero coefficient?)",
+        });
+    }
+    for (w, r) in want.iter().zip(terms) {
+        let field = [
+            ("name", w.name == r.name),
+            ("fold", w.fold == r.fold),
+            ("coeff", w.coeff == r.coeff),
+            ("order", w.order == r.order),
+            ("generators", w.generators == r.generators),
+            (
+                "kernel_generators",
+                w.kernel_generators == r.kernel_generators,
+            ),
+            ("image_order", w.image_order == r.image_order),
+            ("theta", w.theta == r.theta),
+            (
+                "weyl_order_over_s1",
+                w.weyl_order_over_s1 == r.weyl_order_over_s1,
+            ),
+            ("maximal", w.maximal == r.maximal),
+        ]
+        .into_iter()
+        .find(|(_, same)| !same);
+        if let Some((field, _)) = field {
+            return Err(ClaimError::TermRecord {
+                name: r.name.clone(),
+                field,
+            });
         }
     }
     Ok(())

@@ -284,7 +284,12 @@ pub fn strictly_below(g: &GroupDegrees, (a, s): (u32, usize), (b, t): (u32, usiz
 
 /// The terms of `inv` that are maximal among its non-zero terms (across folds).
 pub fn maximal_terms(g: &GroupDegrees, inv: &Invariant) -> Vec<(u32, usize)> {
-    let terms = inv.terms();
+    maximal_among(g, &inv.terms())
+}
+
+/// The (fold, class) of the `terms` (fold, twisted class, coefficient) below which no other
+/// term lies ([`strictly_below`], exact).
+pub fn maximal_among(g: &GroupDegrees, terms: &[(u32, usize, i64)]) -> Vec<(u32, usize)> {
     terms
         .iter()
         .filter(|&&(a, s, _)| {

@@ -85,9 +85,10 @@ impl Names {
     /// The name of twisted class `t` at fold `l`: Z_{ml}^{Z_l} ×^{ker θ} K (plus an index if needed).
     pub fn twisted(&self, t: usize, fold: u32) -> String {
         let (m, ker, k, _) = &self.twisted_parts[t];
+        // in u64: m·fold of a recorded fold (untrusted, up to u32::MAX) cannot overflow
         format!(
             "Z{}^{{Z{}}} ×^{{{}}} {}{}",
-            m * fold,
+            u64::from(*m) * u64::from(fold),
             fold,
             ker,
             k,
