@@ -2,7 +2,7 @@
 //! Exit 0: every claim of every file verified; 1: some claim failed; 2: a file is unreadable.
 
 use super::*;
-use hopfcert::verify::{parse_certificate, verify_certificate, Report};
+use hopfcert::verify::{parse_certificate, read_certificate_text, verify_certificate, Report};
 
 fn report_json(file: &str, r: &Report) -> serde_json::Value {
     serde_json::json!({
@@ -51,10 +51,13 @@ pub fn run(args: VerifyArgs) -> i32 {
     let mut docs = Vec::new();
     for path in &args.files {
         let name = path.display().to_string();
+        // at most MAX_CERTIFICATE_BYTES are read (a longer input is refused with the limit)
         let read = if super::certify::is_stdout(path) {
-            std::io::read_to_string(std::io::stdin())
+            read_certificate_text(std::io::stdin())
         } else {
-            std::fs::read_to_string(path)
+            std::fs::File::open(path)
+                .map_err(|e| hopfcert::verify::ReadError::Io(e.to_string()))
+                .and_then(read_certificate_text)
         };
         let text = match read {
             Ok(t) => t,

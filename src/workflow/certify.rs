@@ -142,7 +142,6 @@ pub fn certify_roots(
             alpha: exact_string(alpha),
             rect: rect_strings(rect),
             pieces: count.pieces(),
-            seconds,
         });
         RootsCertified { count, certificate }
     });

@@ -108,10 +108,8 @@ pub struct RootCountSummary {
     pub component: String,
     pub alpha: String,
     pub rect: [String; 4],
-    /// Contour pieces of the proof.
+    /// Contour pieces of the proof (the stored ones).
     pub pieces: usize,
-    /// Wall time of the count (informative; not checked).
-    pub seconds: f64,
 }
 
 /// The contract's entry for a critical point (`critical_points[...]`): the claim's own data.
@@ -332,8 +330,6 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         complete_up_to_beta: Option<String>,
         #[serde(default)]
         complete_up_to_beta_by_component: Option<IndexMap<String, String>>,
-        #[serde(flatten)]
-        stability: Option<StabilitySummary>,
         #[serde(default)]
         degree: Option<Vec<DegreeEntry>>,
         #[serde(default)]
@@ -345,12 +341,28 @@ fn spectrum_from_value(v: serde_json::Value) -> Result<SpectrumSummary, serde_js
         #[serde(default)]
         orbit_types: Option<Vec<OrbitTypeVerdict>>,
     }
+    // serde's flattened `Option` reads a stability part it cannot parse (a negative `first_n`,
+    // say) as absent: parse the present stability fields on their own so the error surfaces
+    let stab_fields: serde_json::Map<String, serde_json::Value> = v
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(k, _)| KNOWN[3..9].contains(&k.as_str()))
+        .map(|(k, x)| (k.clone(), x.clone()))
+        .collect();
+    let stability = if stab_fields.is_empty() {
+        None
+    } else {
+        Some(serde_json::from_value::<StabilitySummary>(
+            serde_json::Value::Object(stab_fields),
+        )?)
+    };
     let r: Raw = serde_json::from_value(v)?;
     Ok(SpectrumSummary {
         critical_points: r.critical_points,
         complete_up_to_beta: r.complete_up_to_beta,
         complete_up_to_beta_by_component: r.complete_up_to_beta_by_component,
-        stability: r.stability,
+        stability,
         degree: r.degree,
         tail: r.tail,
         critical_alphas: r.critical_alphas,

@@ -11,7 +11,7 @@ use super::Context;
 use hopfcert_certificate::critical::{
     CompletenessClaim, CriticalPointClaim, PieceProof, RootCountCheck, StabilityClaim,
 };
-use hopfcert_certificate::{parse_dec, parse_dec_point, Claim};
+use hopfcert_certificate::{parse_dec, parse_dec_point};
 use hopfcert_charfn::{CharFn, Kernel, RatInterval, Term};
 use hopfcert_interval::{CInterval, CRect, ComplexScalar, MpInterval, RealScalar, RigorousReal};
 use hopfcert_model::Component;
@@ -29,6 +29,14 @@ pub enum Rejection {
     Unreadable { field: String, reason: String },
     #[error("n must be ≥ 1")]
     ZeroIndex,
+    /// The index n is proven only by the component's completeness cover (its piece n holds
+    /// this point's β): without one, or beyond its count, "the n-th by β" is not proven.
+    #[error("n = {n} is not backed by a completeness claim of {component} (it holds {count})")]
+    NotInCover {
+        component: String,
+        n: usize,
+        count: usize,
+    },
     #[error("precision_bits {0} < 53")]
     PrecisionTooLow(u32),
     #[error("precision_bits {0} is unreasonable")]
@@ -134,6 +142,8 @@ pub enum PieceRejection {
     NoPointClaim { component: String, n: usize },
     #[error("the β-interval of critical point {n} is not inside the piece")]
     PointOutside { n: usize },
+    #[error("critical point {n} lies beyond beta_max: the claim would count it below beta_max")]
+    PointBeyondBetaMax { n: usize },
     #[error("the box is not inside the piece")]
     BoxOutside,
     #[error("the box's α is not negative")]
@@ -383,16 +393,12 @@ fn check_root_counts(
     ctx: &Context,
 ) -> Result<(), CrossingRejection> {
     let find = |a: &str, n: u64| {
-        ctx.cert.claims.iter().any(|c| match c {
-            Claim::RootCount(r) => {
-                r.component == comp
-                    && r.alpha[0] == a
-                    && r.alpha[1] == a
-                    && r.rect == chk.rect
-                    && r.count == n
-                    && r.half_plane_radius.is_none()
-            }
-            _ => false,
+        ctx.index.root_counts(comp).iter().any(|r| {
+            r.alpha[0] == a
+                && r.alpha[1] == a
+                && r.rect == chk.rect
+                && r.count == n
+                && r.half_plane_radius.is_none()
         })
     };
     if !find(&chk.alpha_minus, chk.t_minus) || !find(&chk.alpha_plus, chk.t_plus) {
@@ -411,7 +417,13 @@ fn check_root_counts(
     if am >= ap {
         return Err(CrossingRejection::CountsOrder);
     }
-    if (chk.t_minus as i64 - chk.t_plus as i64) * m as i64 != t {
+    let diff = i64::try_from(chk.t_minus)
+        .ok()
+        .zip(i64::try_from(chk.t_plus).ok())
+        .and_then(|(a, b)| a.checked_sub(b))
+        .zip(i64::try_from(m).ok())
+        .and_then(|(d, m)| d.checked_mul(m));
+    if diff != Some(t) {
         return Err(CrossingRejection::CountsDisagree);
     }
     Ok(())
@@ -434,6 +446,14 @@ pub fn critical_point(claim: &CriticalPointClaim, ctx: &Context) -> Result<(), R
     let p = ctx.model.charfn(comp);
     if claim.n == 0 {
         return Err(Rejection::ZeroIndex);
+    }
+    let count = ctx.index.cover(&claim.component).map_or(0, |c| c.count);
+    if claim.n > count {
+        return Err(Rejection::NotInCover {
+            component: claim.component.clone(),
+            n: claim.n,
+            count,
+        });
     }
     match claim.precision_bits {
         53 => check_point_at::<Interval>(claim, &p, comp, ctx),
@@ -554,10 +574,7 @@ fn g_at(s: &Split, x: f64) -> Interval {
 }
 
 fn critical_claim<'a>(ctx: &'a Context, comp: &str, n: usize) -> Option<&'a CriticalPointClaim> {
-    ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::CriticalPoint(p) if p.component == comp && p.n == n => Some(p),
-        _ => None,
-    })
+    ctx.index.point(comp, n)
 }
 
 /// Certified iff the completeness claim re-checks (see [`completeness`]); the reason as text
@@ -567,7 +584,8 @@ pub fn check_completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<()
 }
 
 /// Re-checks a completeness claim: `Ok` only if the pieces cover `[0, beta_max]` without gap or
-/// overlap, each piece's proof holds, and the pieces hold exactly `count` critical points.
+/// overlap, each piece's proof holds, and the pieces hold exactly `count` critical points, each
+/// with its β-interval at or below `beta_max`.
 pub fn completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), Rejection> {
     let comp = component(ctx, &claim.component)?;
     let p = ctx.model.charfn(comp);
@@ -586,6 +604,7 @@ pub fn completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), Reje
         comp: &claim.component,
         prev: None,
         next_n: 1,
+        bmax: &bmax,
     };
     for (i, pc) in claim.pieces.iter().enumerate() {
         cover.piece(pc).map_err(|reason| Rejection::Piece {
@@ -629,6 +648,8 @@ struct Cover<'a> {
     comp: &'a str,
     prev: Option<f64>,
     next_n: usize,
+    /// The claim's `beta_max`: every counted point lies at or below it.
+    bmax: &'a Rational,
 }
 
 /// One piece `[lo, hi]` of a cover, its endpoints as doubles and as exact rationals.
@@ -770,6 +791,10 @@ impl Cover<'_> {
         if !self.beta_inside(x, &c.beta)? {
             return Err(PieceRejection::PointOutside { n });
         }
+        let hi = parse_dec_point(&c.beta[1]).map_err(PieceRejection::Unreadable)?;
+        if hi > *self.bmax {
+            return Err(PieceRejection::PointBeyondBetaMax { n });
+        }
         self.monotone(x)
     }
 
@@ -896,16 +921,12 @@ impl StabilityFrame<'_> {
     /// Stage 1: a root count 0 on `Re λ ≥ 0` at the base α (a claim of the certificate).
     fn half_plane_count(&self, name: &str) -> Result<(), StabilityRejection> {
         let base = Some(&self.base);
-        let has_count = self.ctx.cert.claims.iter().any(|c| match c {
-            Claim::RootCount(r) => {
-                r.component == *name
-                    && parse_dec_or_rational(&r.alpha[0]).ok().as_ref() == base
-                    && parse_dec_or_rational(&r.alpha[1]).ok().as_ref() == base
-                    && parse_dec_point(&r.rect.re_min).ok() == Some(Rational::new())
-                    && r.half_plane_radius.is_some()
-                    && r.count == 0
-            }
-            _ => false,
+        let has_count = self.ctx.index.root_counts(name).iter().any(|r| {
+            parse_dec_or_rational(&r.alpha[0]).ok().as_ref() == base
+                && parse_dec_or_rational(&r.alpha[1]).ok().as_ref() == base
+                && parse_dec_point(&r.rect.re_min).ok() == Some(Rational::new())
+                && r.half_plane_radius.is_some()
+                && r.count == 0
         });
         if has_count {
             Ok(())
@@ -930,6 +951,12 @@ impl StabilityFrame<'_> {
                 reason: e.to_string(),
             }
         })?;
+        if b <= 0 {
+            return Err(StabilityRejection::FrequencyBoundUnreadable {
+                component: name.to_owned(),
+                reason: "a frequency bound must be positive".into(),
+            });
+        }
         let bi = <Interval as RealScalar>::from_rational(&b, 53);
         let margin = super::roots::modulus_margin(p, &self.alphas, &Rational::new(), bi).map_err(
             |reason| StabilityRejection::FrequencyBoundFails {
@@ -1075,8 +1102,5 @@ impl StabilityFrame<'_> {
 
 /// The completeness claim of `comp` in the certificate, if any.
 pub(crate) fn completeness_of<'a>(ctx: &'a Context, comp: &str) -> Option<&'a CompletenessClaim> {
-    ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::CriticalSetComplete(p) if p.component == comp => Some(p),
-        _ => None,
-    })
+    ctx.index.cover(comp)
 }

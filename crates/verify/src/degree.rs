@@ -7,12 +7,16 @@ use rug::Rational;
 
 use super::Context;
 use hopfcert_certificate::degree::{DegreeClaim, ModeRecord};
-use hopfcert_certificate::{parse_dec, parse_dec_point, Claim};
+use hopfcert_certificate::{parse_dec, parse_dec_point};
 use hopfcert_interval::{point, CInterval, RealScalar};
 
 /// Why a degree claim's resonance record is not accepted (component and mode where it applies).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ResonanceRejection {
+    #[error(
+        "resonance: no record: the crossing numbers are not proven to be all the resonant ones"
+    )]
+    Missing,
     #[error("resonance: no critical-point claim {component} n={n}")]
     NoPoint { component: String, n: usize },
     #[error("resonance: α/β differ from the critical point's")]
@@ -79,11 +83,11 @@ pub fn check_resonance(c: &DegreeClaim, ctx: &Context) -> Result<(), String> {
 /// component the frequency bound B is proven on α₀ (a-priori modulus bound, Re λ ≥ 0), every
 /// k ≤ B / inf β₀ is listed, each excluded mode has 0 ∉ P_i(α₀, i k β₀) (interval evaluation), each
 /// matched mode names a critical point of the certificate whose box meets α₀ × k β₀ with that
-/// crossing number, and the claim's crossings are exactly the matched (k, t). `Ok` without a
-/// record (crossing numbers given by hand).
+/// crossing number, and the claim's crossings are exactly the matched (k, t). `Err` without a
+/// record: a certificate's degree claim must prove its crossing numbers.
 pub fn resonance(c: &DegreeClaim, ctx: &Context) -> Result<(), ResonanceRejection> {
     let Some(r) = &c.resonance else {
-        return Ok(());
+        return Err(ResonanceRejection::Missing);
     };
     let point = find_point(ctx, &c.component, c.n).ok_or_else(|| ResonanceRejection::NoPoint {
         component: c.component.clone(),
@@ -154,6 +158,13 @@ fn check_component(
             reason,
         }
     })?;
+    if b <= 0 {
+        // a bound must be positive: nothing is proven by a negative one
+        return Err(ResonanceRejection::BoundNotProven {
+            component: name.clone(),
+            bound: rc.frequency_bound.clone(),
+        });
+    }
     let bi = <Interval as RealScalar>::from_rational(&b, 53);
     let margin =
         super::roots::modulus_margin(&p, &at.alpha, &Rational::new(), bi).map_err(|reason| {
@@ -259,8 +270,5 @@ fn find_point<'a>(
     comp: &str,
     n: usize,
 ) -> Option<&'a hopfcert_certificate::critical::CriticalPointClaim> {
-    ctx.cert.claims.iter().find_map(|x| match x {
-        Claim::CriticalPoint(p) if p.component == comp && p.n == n => Some(p),
-        _ => None,
-    })
+    ctx.index.point(comp, n)
 }

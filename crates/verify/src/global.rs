@@ -68,6 +68,9 @@ fn component_alphas(
     let p = ctx.model.charfn(comp);
     let b = hopfcert_model::number::parse_exact(&wc.frequency_bound)
         .map_err(|e| format!("{name}: frequency_bound: {e}"))?;
+    if b <= 0 {
+        return Err(format!("{name}: frequency_bound must be positive"));
+    }
     let range = RatInterval::new(Rational::new(), amax.clone());
     let ai = crate::roots::alpha_interval(&range);
     let bi = <Interval as RealScalar>::from_rational(&b, 53);
@@ -239,17 +242,12 @@ fn check_list(
 
 /// The right-half-plane count of `comp` at the point α = `alpha` among the root-count claims.
 fn rhp_count(ctx: &Context, comp: &str, alpha: &Rational) -> Option<u64> {
-    ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::RootCount(r)
-            if r.component == comp
-                && q(&r.alpha[0]).ok().as_ref() == Some(alpha)
-                && q(&r.alpha[1]).ok().as_ref() == Some(alpha)
-                && q(&r.rect.re_min).ok() == Some(Rational::new())
-                && r.half_plane_radius.is_some() =>
-        {
-            Some(r.count)
-        }
-        _ => None,
+    ctx.index.root_counts(comp).iter().find_map(|r| {
+        let here = q(&r.alpha[0]).ok().as_ref() == Some(alpha)
+            && q(&r.alpha[1]).ok().as_ref() == Some(alpha)
+            && q(&r.rect.re_min).ok() == Some(Rational::new())
+            && r.half_plane_radius.is_some();
+        here.then_some(r.count)
     })
 }
 

@@ -14,6 +14,7 @@
 pub mod critical;
 pub mod degree;
 pub mod global;
+pub mod index;
 pub mod roots;
 pub mod summary;
 pub mod tail;
@@ -21,11 +22,17 @@ pub mod tail;
 use hopfcert_certificate::{Certificate, Claim, FORMAT, VERSION};
 use hopfcert_model::Model;
 
-/// What a stage checker sees: the re-parsed model and the whole certificate.
+/// What a stage checker sees: the re-parsed model, the whole certificate and its claims indexed
+/// by key.
 pub struct Context<'a> {
     pub model: &'a Model,
     pub cert: &'a Certificate,
+    pub index: &'a index::Index<'a>,
 }
+
+/// The largest certificate `parse_certificate` reads: 256 MiB (the committed certificates are
+/// about 200 KB; a windows certificate of a ring of 160 agents a few MB).
+pub const MAX_CERTIFICATE_BYTES: usize = 256 << 20;
 
 /// The outcome of re-checking one claim.
 #[derive(Clone, Debug)]
@@ -63,7 +70,15 @@ pub enum ReadError {
 }
 
 /// Parses certificate JSON; `Err` if it is not JSON of the certificate format.
+/// `Err` also for a text longer than [`MAX_CERTIFICATE_BYTES`] (read nothing of it).
 pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
+    if text.len() > MAX_CERTIFICATE_BYTES {
+        return Err(ReadError::Format(format!(
+            "the certificate is {} bytes, more than the limit of {MAX_CERTIFICATE_BYTES} bytes \
+             (256 MiB)",
+            text.len()
+        )));
+    }
     let cert: Certificate =
         serde_json::from_str(text).map_err(|e| ReadError::Format(e.to_string()))?;
     if cert.format != FORMAT {
@@ -79,6 +94,23 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, ReadError> {
         )));
     }
     Ok(cert)
+}
+
+/// Reads a certificate's text from `r`, at most [`MAX_CERTIFICATE_BYTES`]: `Err` naming the
+/// limit for a longer input (without reading beyond it), or for text that is not UTF-8.
+pub fn read_certificate_text(r: impl std::io::Read) -> Result<String, ReadError> {
+    use std::io::Read;
+    let mut buf = Vec::new();
+    let limit = MAX_CERTIFICATE_BYTES as u64 + 1;
+    r.take(limit)
+        .read_to_end(&mut buf)
+        .map_err(|e| ReadError::Io(e.to_string()))?;
+    if buf.len() > MAX_CERTIFICATE_BYTES {
+        return Err(ReadError::Format(format!(
+            "the certificate is longer than the limit of {MAX_CERTIFICATE_BYTES} bytes (256 MiB)"
+        )));
+    }
+    String::from_utf8(buf).map_err(|e| ReadError::Format(format!("not UTF-8 text: {e}")))
 }
 
 fn describe(c: &Claim) -> String {
@@ -107,11 +139,9 @@ fn check_degree_against_points(
     c: &hopfcert_certificate::degree::DegreeClaim,
     ctx: &Context,
 ) -> Result<(), String> {
-    let point = ctx.cert.claims.iter().find_map(|x| match x {
-        Claim::CriticalPoint(p) if p.component == c.component && p.n == c.n => Some(p),
-        _ => None,
-    });
-    let Some(p) = point else { return Ok(()) };
+    let Some(p) = ctx.index.point(&c.component, c.n) else {
+        return Ok(());
+    };
     if p.alpha != c.alpha {
         return Err(format!(
             "α {:?} differs from the critical point's {:?}",
@@ -161,6 +191,30 @@ fn check_not_vacuous(cert: &Certificate) -> Vec<String> {
     errs
 }
 
+/// The model record's copies (`name`, `kind`, `components`) are those of the re-parsed model
+/// text; one message per field that differs.
+fn check_model_record(cert: &Certificate, model: &Model) -> Vec<String> {
+    let r = &cert.model;
+    let mut errs = Vec::new();
+    if r.name != model.name {
+        errs.push(format!(
+            "model.name {:?} is not the model text's name {:?}",
+            r.name, model.name
+        ));
+    }
+    if r.kind != model.kind.as_str() {
+        errs.push(format!(
+            "model.kind {:?} is not the model text's kind {:?}",
+            r.kind,
+            model.kind.as_str()
+        ));
+    }
+    if r.components != model.components_json() {
+        errs.push("model.components differs from the components of the model text".into());
+    }
+    errs
+}
+
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
@@ -175,9 +229,13 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
                 return report;
             }
         };
+    let (index, duplicates) = index::Index::build(&cert.claims);
+    report.errors.extend(duplicates);
+    report.errors.extend(check_model_record(cert, &model));
     let ctx = Context {
         model: &model,
         cert,
+        index: &index,
     };
     // the degree data of Γ, built once for every degree claim
     let system = std::cell::OnceCell::new();

@@ -2,9 +2,11 @@
 //! entry of a claim of the certificate, every completeness bound at most the proven cover, and
 //! the stability fields those of the stability claim.
 
-use hopfcert_certificate::critical::StabilityClaim;
 use hopfcert_certificate::parse_dec_point;
-use hopfcert_certificate::summary::{CriticalPointEntry, DegreeEntry, Summary};
+use hopfcert_certificate::roots::{RectRecord, RootCountClaim};
+use hopfcert_certificate::summary::{
+    CriticalPointEntry, DegreeEntry, RootCountSummary, StabilitySummary, Summary,
+};
 use hopfcert_certificate::Claim;
 
 use crate::critical::completeness_of;
@@ -17,19 +19,10 @@ pub fn check_summary(ctx: &Context) -> Vec<String> {
     let comps = check_points(ctx, s.critical_points(), &mut errs);
     check_completeness(ctx, s, &comps, &mut errs);
     if let Some(st) = s.spectrum().and_then(|x| x.stability.as_ref()) {
-        if st.certified {
-            match stability_claim(ctx) {
-                None => errs.push("certified stability without a stability claim".into()),
-                Some(claim) => {
-                    if st.stable_for_alpha_below != claim.alpha_hat {
-                        errs.push("stable_for_alpha_below differs from the stability claim".into());
-                    }
-                    if st.first_component != claim.first_component {
-                        errs.push("first_component differs from the stability claim".into());
-                    }
-                }
-            }
-        }
+        check_stability(ctx, st, &mut errs);
+    }
+    if let Summary::RootCount(r) = s {
+        check_root_count(ctx, r, &mut errs);
     }
     if let Some(list) = s.degree() {
         check_degrees(ctx, list, &mut errs);
@@ -81,11 +74,7 @@ fn check_points(
     let mut comps: Vec<String> = Vec::new();
     for (i, e) in list.into_iter().flatten().enumerate() {
         let (comp, n) = (&e.component, e.n);
-        let claim = ctx.cert.claims.iter().find_map(|c| match c {
-            Claim::CriticalPoint(p) if p.component == *comp && p.n == n => Some(p),
-            _ => None,
-        });
-        match claim {
+        match ctx.index.point(comp, n) {
             None => errs.push(format!(
                 "critical_points[{i}] ({comp} n={n}) has no critical-point claim"
             )),
@@ -101,11 +90,69 @@ fn check_points(
     comps
 }
 
-fn stability_claim<'a>(ctx: &'a Context) -> Option<&'a StabilityClaim> {
-    ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::Stability(p) => Some(p),
-        _ => None,
-    })
+/// The stability fields are the stability claim's: α̂, the first component and point, the
+/// kind of loss, whether α = 0 is included (no `base_alpha`); `certified` is true (a
+/// not-certified result has the not-certified shape).
+fn check_stability(ctx: &Context, st: &StabilitySummary, errs: &mut Vec<String>) {
+    if !st.certified {
+        errs.push("certified: false in a spectral summary (use the not-certified shape)".into());
+        return;
+    }
+    let Some(claim) = ctx.index.stability() else {
+        errs.push("certified stability without a stability claim".into());
+        return;
+    };
+    let fields = [
+        (
+            "stable_for_alpha_below",
+            st.stable_for_alpha_below == claim.alpha_hat,
+        ),
+        (
+            "first_component",
+            st.first_component == claim.first_component,
+        ),
+        ("first_n", st.first_n == claim.first_n),
+        ("loss", st.loss == claim.loss),
+        (
+            "alpha_zero_included",
+            st.alpha_zero_included == claim.base_alpha.is_none(),
+        ),
+    ];
+    for (name, _) in fields.iter().filter(|(_, same)| !same) {
+        errs.push(format!("{name} differs from the stability claim"));
+    }
+}
+
+/// The root-count summary is the entry of the certificate's root-count claim of its component:
+/// the same α (an exact point), rectangle, count and number of contour pieces.
+fn check_root_count(ctx: &Context, s: &RootCountSummary, errs: &mut Vec<String>) {
+    if !s.certified {
+        errs.push("certified: false in a root-count summary with a count".into());
+    }
+    let rect = |r: &RectRecord| {
+        [
+            r.re_min.clone(),
+            r.re_max.clone(),
+            r.im_min.clone(),
+            r.im_max.clone(),
+        ]
+    };
+    // the stored pieces (the upper half only, with conjugate symmetry)
+    let pieces =
+        |r: &RootCountClaim| -> usize { r.edges.iter().map(|e| e.labels.chars().count()).sum() };
+    let found = ctx.index.root_counts(&s.component).iter().any(|r| {
+        r.alpha[0] == s.alpha
+            && r.alpha[1] == s.alpha
+            && rect(&r.rect) == s.rect
+            && r.count == s.count
+            && pieces(r) == s.pieces
+    });
+    if !found {
+        errs.push(format!(
+            "the root-count summary ({} at α = {}: {} roots, {} pieces) is no root-count claim's",
+            s.component, s.alpha, s.count, s.pieces
+        ));
+    }
 }
 
 /// `b` is at most the proven cover bound of `comp`.
@@ -143,19 +190,16 @@ fn check_completeness(ctx: &Context, s: &Summary, comps: &[String], errs: &mut V
 fn check_degrees(ctx: &Context, list: &[DegreeEntry], errs: &mut Vec<String>) {
     for (i, e) in list.iter().enumerate() {
         let (comp, n, hopf) = (&e.component, e.n, e.first_hopf);
-        let is_first = ctx.cert.claims.iter().any(|x| {
-            matches!(x, Claim::Stability(s) if s.first_component == *comp && s.first_n == Some(n))
-        });
+        let is_first = ctx
+            .index
+            .stability()
+            .is_some_and(|s| s.first_component == *comp && s.first_n == Some(n));
         if hopf != is_first {
             errs.push(format!(
                 "degree[{i}] ({comp} n={n}): first_hopf = {hopf} disagrees with the stability claim"
             ));
         }
-        let claim = ctx.cert.claims.iter().find_map(|x| match x {
-            Claim::Degree(d) if d.component == *comp && d.n == n => Some(d),
-            _ => None,
-        });
-        match claim {
+        match ctx.index.degree(comp, n) {
             None => errs.push(format!("degree[{i}] ({comp} n={n}) has no degree claim")),
             Some(d) if DegreeEntry::of(d, hopf) != *e => {
                 errs.push(format!("degree[{i}] ({comp} n={n}) differs from its claim"))

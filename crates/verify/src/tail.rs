@@ -10,7 +10,7 @@ use rug::Rational;
 
 use super::Context;
 use hopfcert_certificate::tail::{TailBoxProof, TailClaim};
-use hopfcert_certificate::{parse_dec, parse_dec_point, parse_f64_endpoint, Claim};
+use hopfcert_certificate::{parse_dec, parse_dec_point, parse_f64_endpoint};
 use hopfcert_charfn::axis_series::{delay_gcd, tail_functions, CompiledScaled};
 use hopfcert_charfn::{CharFn, Kernel};
 use hopfcert_interval::RealScalar;
@@ -428,13 +428,8 @@ fn check_junction(
     bounds: &[Bound],
 ) -> Result<(), String> {
     let head = ctx
-        .cert
-        .claims
-        .iter()
-        .find_map(|c| match c {
-            Claim::CriticalSetComplete(h) if h.component == claim.component => Some(h),
-            _ => None,
-        })
+        .index
+        .cover(&claim.component)
         .ok_or("no completeness claim for the head")?;
     if head.beta_max != claim.from_beta || head.count != claim.head_count {
         return Err(format!(
@@ -461,18 +456,26 @@ fn check_junction(
 /// The summary's `tail` entry against the tail claim: a certified entry must be the claim's own
 /// entry with the head's signs from the critical-point claims.
 pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
-    use hopfcert_certificate::tail::{head_signs, TailEntry};
+    use hopfcert_certificate::tail::TailEntry;
     let Some(e) = ctx.cert.summary.spectrum().and_then(|s| s.tail.as_ref()) else {
         return Vec::new();
     };
     let comp = &e.component;
-    let claim = ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::Tail(t) if t.component == *comp => Some(t),
-        _ => None,
-    });
-    match (e.certified, claim) {
+    match (e.certified, ctx.index.tail(comp)) {
         (true, Some(t)) => {
-            let want = TailEntry::of(t, head_signs(comp, t.head_count, &ctx.cert.claims));
+            if t.head_count > ctx.index.len {
+                return vec![format!(
+                    "tail ({comp}): head_count exceeds the number of claims"
+                )];
+            }
+            // the head's signs (as `certificate::tail::head_signs`, through the index)
+            let signs = (1..=t.head_count)
+                .map(|n| {
+                    let p = ctx.index.point(comp, n);
+                    p.and_then(|p| p.crossing.as_ref()).map_or(0, |x| x.sign)
+                })
+                .collect();
+            let want = TailEntry::of(t, signs);
             if *e != want {
                 return vec![format!("tail ({comp}) differs from its claim")];
             }
