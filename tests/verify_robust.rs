@@ -99,7 +99,7 @@ fn random_edits_never_panic() {
 
 /// Every kind of integer leaf of the committed UAV certificate set to extreme values (sampled
 /// deterministically over the leaves): `verify` never panics, it rejects (issue 13: a root count
-/// of 2^60 and an overflowing crossing-number sum used to panic).
+/// of 2^60, θ ≥ 2^31, fold = u32::MAX and an overflowing crossing-number sum used to panic).
 #[test]
 fn extreme_integers_never_panic_verify() {
     let text = std::fs::read_to_string(concat!(
@@ -113,7 +113,7 @@ fn extreme_integers_never_panic_verify() {
     assert!(paths.len() > 200, "{} integer leaves", paths.len());
     // the leaves that once panicked, plus a deterministic sample of the rest
     let risky = |p: &Vec<String>| {
-        p.iter().any(|k| k == "crossings")
+        p.iter().any(|k| k == "crossings" || k == "theta")
             || [
                 "count",
                 "fold",
@@ -121,6 +121,9 @@ fn extreme_integers_never_panic_verify() {
                 "crossing_number",
                 "t_minus",
                 "t_plus",
+                "image_order",
+                "weyl_order_over_s1",
+                "head_count",
             ]
             .contains(&p.last().map(String::as_str).unwrap_or(""))
     };
