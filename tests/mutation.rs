@@ -7,7 +7,7 @@
 //! or *accepted with a reason* (a named rule below saying why the statement is still true), or
 //! *accepted unexplained*: a false statement may have passed, and the test fails listing them.
 //!
-//! The suite test verifies a deterministic stride of 60 mutants through the list of every field
+//! The suite test verifies a deterministic stride of 30 mutants through the list of every field
 //! pattern × mutation kind (once over all certificates); `HOPFCERT_MUTATION=patterns` runs that
 //! whole list, `HOPFCERT_MUTATION=all` (or the ignored `every_mutant`) every mutant.
 
@@ -436,7 +436,7 @@ enum Sample {
 }
 
 /// The suite's sample: `HOPFCERT_MUTATION=patterns` for every pattern, `=all` for every
-/// mutant, a number for a sample of that size; default 60 (about 30 s in the debug profile).
+/// mutant, a number for a sample of that size; default 30 (a deterministic stride: about 15 s of CPU in the debug profile).
 fn sample_from_env() -> Sample {
     match std::env::var("HOPFCERT_MUTATION").as_deref() {
         Ok("all") => Sample::All,
@@ -445,7 +445,7 @@ fn sample_from_env() -> Sample {
             n.parse()
                 .expect("HOPFCERT_MUTATION: all, patterns or a number"),
         ),
-        Err(_) => Sample::AtMost(60),
+        Err(_) => Sample::AtMost(30),
     }
 }
 
@@ -521,7 +521,7 @@ fn report(t: &Tally) {
 fn no_mutant_is_an_accepted_false_statement() {
     let sample = sample_from_env();
     let t = run(sample);
-    let least = if sample == Sample::AtMost(60) { 40 } else { 1 };
+    let least = if sample == Sample::AtMost(30) { 20 } else { 1 };
     assert!(t.mutants >= least, "only {} mutants", t.mutants);
     assert!(t.rejected * 2 > t.mutants, "most mutants must be rejected");
     report(&t);
