@@ -68,6 +68,9 @@ fn component_alphas(
     let p = ctx.model.charfn(comp);
     let b = hopfcert_model::number::parse_exact(&wc.frequency_bound)
         .map_err(|e| format!("{name}: frequency_bound: {e}"))?;
+    if b <= 0 {
+        return Err(format!("{name}: frequency_bound must be positive"));
+    }
     let range = RatInterval::new(Rational::new(), amax.clone());
     let ai = crate::roots::alpha_interval(&range);
     let bi = <Interval as RealScalar>::from_rational(&b, 53);
@@ -239,17 +242,12 @@ fn check_list(
 
 /// The right-half-plane count of `comp` at the point α = `alpha` among the root-count claims.
 fn rhp_count(ctx: &Context, comp: &str, alpha: &Rational) -> Option<u64> {
-    ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::RootCount(r)
-            if r.component == comp
-                && q(&r.alpha[0]).ok().as_ref() == Some(alpha)
-                && q(&r.alpha[1]).ok().as_ref() == Some(alpha)
-                && q(&r.rect.re_min).ok() == Some(Rational::new())
-                && r.half_plane_radius.is_some() =>
-        {
-            Some(r.count)
-        }
-        _ => None,
+    ctx.index.root_counts(comp).iter().find_map(|r| {
+        let here = q(&r.alpha[0]).ok().as_ref() == Some(alpha)
+            && q(&r.alpha[1]).ok().as_ref() == Some(alpha)
+            && q(&r.rect.re_min).ok() == Some(Rational::new())
+            && r.half_plane_radius.is_some();
+        here.then_some(r.count)
     })
 }
 
@@ -351,13 +349,7 @@ pub fn check_verdicts(
             _ => None,
         })
         .ok_or("no windows claim with the same alpha_max")?;
-    let mut index = std::collections::HashMap::new();
-    for c in &ctx.cert.claims {
-        if let Claim::Degree(d) = c {
-            index.entry((d.component.as_str(), d.n)).or_insert(d);
-        }
-    }
-    let degree = |comp: &str, n: usize| index.get(&(comp, n)).copied();
+    let degree = |comp: &str, n: usize| ctx.index.degree(comp, n);
     let global = match &claim.tails {
         None => None,
         Some(tails) => Some(global_input(tails, ctx, sys)?),

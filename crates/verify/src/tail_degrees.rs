@@ -12,7 +12,7 @@ use rug::Rational;
 use super::Context;
 use hopfcert_certificate::global::{tail_crossing, TailDegrees};
 use hopfcert_certificate::tail::{TailBoxProof, TailClaim};
-use hopfcert_certificate::{parse_dec_point, parse_f64_endpoint, Claim};
+use hopfcert_certificate::{parse_dec_point, parse_f64_endpoint};
 use hopfcert_charfn::axis_series::{
     delay_gcd, on_axis, tail_functions, AxisSeries, CompiledScaled,
 };
@@ -230,17 +230,12 @@ pub fn check_zero_modes(
     Ok(())
 }
 
-/// The tail claim of `component` in the certificate (exactly one).
+/// The tail claim of `component` in the certificate (a second one is an error of the document,
+/// reported by [`crate::index::Index::build`]).
 pub fn tail_claim<'a>(ctx: &Context<'a>, component: &str) -> Result<&'a TailClaim, String> {
-    let mut it = ctx.cert.claims.iter().filter_map(|c| match c {
-        Claim::Tail(t) if t.component == component => Some(t),
-        _ => None,
-    });
-    let t = it.next().ok_or(format!("{component}: no tail claim"))?;
-    if it.next().is_some() {
-        return Err(format!("{component}: more than one tail claim"));
-    }
-    Ok(t)
+    ctx.index
+        .tail(component)
+        .ok_or(format!("{component}: no tail claim"))
 }
 
 /// Re-checks one component's tail degrees: the recorded α-range is implied by the computed
