@@ -36,6 +36,14 @@ fn ring(n: usize) -> String {
     )
 }
 
+/// The ring sizes: `RINGS=10,80` in the environment picks some (for profiling), else all.
+fn sizes() -> Vec<usize> {
+    std::env::var("RINGS")
+        .ok()
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![10, 20, 40, 80, 160])
+}
+
 fn main() {
     println!("rings: certify all + verify (release, this machine)");
     println!(
@@ -43,7 +51,7 @@ fn main() {
         "N", "claims", "certify (s)", "verify (s)", "total (s)", "× N=10"
     );
     let mut base = None;
-    for n in [10usize, 20, 40, 80, 160] {
+    for n in sizes() {
         let text = ring(n);
         let t0 = Instant::now();
         let model = hopfcert::model::parse_str(&text, "ring").expect("ring model");

@@ -129,19 +129,6 @@ impl SymmetricSystem {
             "no irreducible χ{k} ⊗ sign of Γ0 × Z2"
         )))
     }
-
-    /// ρ(g)v for the state-space action ((g·v)_{g(i)} = s(g) v_i).
-    fn act(&self, g: usize, v: &[Cyclotomic]) -> Vec<Cyclotomic> {
-        let field = &self.degrees.engine.field;
-        let p = self.degrees.group.element(g).images();
-        let n = self.agents;
-        let s = if p[n] == n { 1 } else { -1 };
-        let mut out = vec![field.int(0); n];
-        for i in 0..n {
-            out[p[i]] = field.scale(&v[i], s);
-        }
-        out
-    }
 }
 
 type ClusterKey = (bool, Option<(i64, u64)>, usize, i64);
@@ -234,6 +221,20 @@ fn describe_phase(p: Option<(i64, u64)>, fl: f64) -> String {
     }
 }
 
+/// The j < E with q·ζ^{−j} real and positive (certified), if any: first the j nearest
+/// `turn`·E (q's argument in turns, a float guess), then every j. Such a j is unique (q·ζ^{−j'}
+/// = r·ζ^{j−j'} with r > 0), so the guess changes the cost, never the answer.
+fn exact_phase(field: &CycField, roots: &[Cyclotomic], q: &Cyclotomic, turn: f64) -> Option<u64> {
+    let e = field.n;
+    let positive =
+        |j: u64| field.real_sign(&field.mul(q, &roots[((e - j) % e) as usize])) == Some(1);
+    let guess = ((turn * e as f64).round() as i64).rem_euclid(e as i64) as u64;
+    if positive(guess) {
+        return Some(guess);
+    }
+    (0..e).find(|&j| positive(j))
+}
+
 /// The motion of every agent relative to the reference agent `r` (exact phases and amplitude
 /// classes, informative floats), and the number of distinct amplitudes.
 fn agent_motions(field: &CycField, w: &[Cyclotomic], r: usize) -> (Vec<AgentMotion>, usize) {
@@ -257,12 +258,10 @@ fn agent_motions(field: &CycField, w: &[Cyclotomic], r: usize) -> (Vec<AgentMoti
             continue;
         }
         let q = field.mul(wa, &wr_conj);
-        // the phase j/E: q·ζ^{−j} real and positive (certified)
-        let phase = (0..e)
-            .find(|&j| field.real_sign(&field.mul(&q, &roots[((e - j) % e) as usize])) == Some(1))
-            .map(|j| frac(j, e));
         let (qr, qi) = q.to_f64();
-        let mut pf = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+        let turn = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+        let phase = exact_phase(field, &roots, &q, turn).map(|j| frac(j, e));
+        let mut pf = turn;
         if pf <= -0.5 {
             pf += 1.0;
         }
@@ -387,11 +386,10 @@ impl SymmetricSystem {
     ) -> Result<Option<Vec<Cyclotomic>>, DegreeError> {
         let field = &self.degrees.engine.field;
         let n = self.agents;
-        let mut candidates: Vec<Vec<Cyclotomic>> = vec![(0..n)
-            .map(|i| field.int(1 + (i * i + 3 * i) as i64 % 17))
-            .collect()];
+        let mut candidates: Vec<Vec<i64>> =
+            vec![(0..n).map(|i| 1 + (i * i + 3 * i) as i64 % 17).collect()];
         for i in 0..n {
-            candidates.push((0..n).map(|a| field.int((a == i) as i64)).collect());
+            candidates.push((0..n).map(|a| (a == i) as i64).collect());
         }
         for v in candidates {
             let b = self.project(chi, t, &v)?;
@@ -402,37 +400,47 @@ impl SymmetricSystem {
         Ok(None)
     }
 
-    /// P_θ P_χ v with P_χ = Σ_g conj χ(g) ρ(g) and P_θ = Σ_{γ∈K} θ(γ) ρ(γ) (twisted class `t`).
+    /// P_θ P_χ v with P_χ = Σ_g conj χ(g) ρ(g) and P_θ = Σ_{γ∈K} θ(γ) ρ(γ) (twisted class `t`),
+    /// for an integer vector v: (ρ(g)u)_i = s(g)·u_{g⁻¹(i)}, so every coordinate is one exact
+    /// sum of rotated, integer-scaled values (one reduction modulo Φ_E per coordinate).
     fn project(
         &self,
         chi: &[Cyclotomic],
         t: usize,
-        v: &[Cyclotomic],
+        v: &[i64],
     ) -> Result<Vec<Cyclotomic>, DegreeError> {
         let eng = &self.degrees.engine;
         let field = &eng.field;
         let n = self.agents;
         let c = &eng.module.lattice().classes[t];
-        let k = &eng.lattice.classes[c.subgroup_class].elements;
-        let images: Vec<(Cyclotomic, Vec<Cyclotomic>)> = (0..eng.group.order())
-            .map(|g| (field.conj(&chi[g]), self.act(g, v)))
+        let k: Vec<usize> = eng.lattice.classes[c.subgroup_class]
+            .elements
+            .iter()
             .collect();
+        let conj_chi: Vec<Cyclotomic> = chi.iter().map(|x| field.conj(x)).collect();
+        // g⁻¹(i) and s(g) for every element g
+        let inverse = |g: usize| {
+            let p = eng.group.element(eng.group.inv(g)).images();
+            let s = if p[n] == n { 1 } else { -1 };
+            (p, s)
+        };
+        let all: Vec<(&[usize], i64)> = (0..eng.group.order()).map(inverse).collect();
         let a: Vec<Cyclotomic> = (0..n)
             .map(|i| {
-                images.iter().fold(field.int(0), |acc, (w, img)| {
-                    field.add(&acc, &field.mul(w, &img[i]))
-                })
+                let terms = all
+                    .iter()
+                    .zip(&conj_chi)
+                    .map(|(&(p, s), w)| (w, 0, s * v[p[i]]));
+                field.sum_rotated(terms).ok_or(DegreeError::Overflow)
             })
-            .collect();
-        let rotated: Vec<(u64, Vec<Cyclotomic>)> = k
-            .iter()
-            .map(|x| (c.theta[x] as u64, self.act(x, &a)))
-            .collect();
+            .collect::<Result<_, _>>()?;
         (0..n)
             .map(|i| {
-                field
-                    .sum_rotated(rotated.iter().map(|(r, img)| (&img[i], *r, 1)))
-                    .ok_or(DegreeError::Overflow)
+                let terms = k.iter().map(|&x| {
+                    let (p, s) = all[x];
+                    (&a[p[i]], c.theta[x] as u64, s)
+                });
+                field.sum_rotated(terms).ok_or(DegreeError::Overflow)
             })
             .collect()
     }
