@@ -4,9 +4,9 @@
 
 use crate::certificate::critical::CriticalPointClaim;
 use crate::certificate::degree::{DegreeClaim, ModeRecord, ResonanceComponent, ResonanceRecord};
-use crate::degree::claim::{crossings_of, degree_claim_in};
+use crate::degree::claim::{crossings_of, degree_claim_of, PointInvariants};
 use crate::degree::classify::{Classification, SymmetricSystem};
-use crate::degree::invariant::CriticalPointCrossings;
+use crate::degree::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings};
 use crate::model::Model;
 use crate::spectrum::report::ComponentRun;
 use crate::spectrum::resonance::{resonances, Resonances};
@@ -42,18 +42,19 @@ pub fn degree_at_point(
     }
     let given = res.crossings();
     let cp = crossings_of(model, sys, &point.alpha, &given).map_err(|e| e.to_string())?;
-    let mut claim = degree_claim_in(
-        sys,
-        model,
-        &point.component,
-        point.n,
-        &point.alpha,
-        &given,
+    let omega = local_invariant(&sys.degrees, &cp).map_err(|e| e.to_string())?;
+    let reduced = reduced_invariant(&sys.degrees, &cp, kappa).map_err(|e| e.to_string())?;
+    let at = PointInvariants {
+        crossings: &cp,
+        omega: omega.as_ref(),
+        reduced: &reduced,
         kappa,
-    )
-    .map_err(|e| e.to_string())?;
+    };
+    let mut claim = degree_claim_of(sys, &point.component, point.n, &point.alpha, &at);
     claim.resonance = Some(resonance_record(point, &res));
-    let classification = sys.classify(&cp, kappa).map_err(|e| e.to_string())?;
+    let classification = sys
+        .classify_with(&cp, omega.as_ref(), &reduced, kappa)
+        .map_err(|e| e.to_string())?;
     Ok(PointDegree {
         resonances: res,
         crossings: cp,

@@ -136,7 +136,37 @@ pub fn degree_claim_in(
     let cp = crossings_of(model, sys, alpha, given)?;
     let omega = local_invariant(&sys.degrees, &cp)?;
     let reduced = reduced_invariant(&sys.degrees, &cp, kappa)?;
-    Ok(DegreeClaim {
+    let at = PointInvariants {
+        crossings: &cp,
+        omega: omega.as_ref(),
+        reduced: &reduced,
+        kappa,
+    };
+    Ok(degree_claim_of(sys, component, n, alpha, &at))
+}
+
+/// The crossing input at a critical point with its invariants, computed once by the caller.
+pub struct PointInvariants<'a> {
+    /// From [`crossings_of`].
+    pub crossings: &'a CriticalPointCrossings,
+    /// [`local_invariant`] of `crossings` (None if a zero-mode sign is unknown).
+    pub omega: Option<&'a Invariant>,
+    /// [`reduced_invariant`] of `crossings` at κ = `kappa`.
+    pub reduced: &'a Invariant,
+    pub kappa: u32,
+}
+
+/// The degree claim at the critical point (`component`, `n`), α₀ ∈ `alpha`, from its
+/// invariants `at` (the claim [`degree_claim_in`] writes when `at` holds what it computes).
+pub fn degree_claim_of(
+    sys: &SymmetricSystem,
+    component: &str,
+    n: usize,
+    alpha: &DecInterval,
+    at: &PointInvariants,
+) -> DegreeClaim {
+    let (cp, omega, reduced, kappa) = (at.crossings, at.omega, at.reduced, at.kappa);
+    DegreeClaim {
         component: component.to_string(),
         n,
         alpha: alpha.clone(),
@@ -160,10 +190,10 @@ pub fn degree_claim_in(
             .collect(),
         kappa,
         invariant_known: omega.is_some(),
-        invariant: omega.as_ref().map(|w| records(sys, w)).unwrap_or_default(),
-        reduced: records(sys, &reduced),
+        invariant: omega.map(|w| records(sys, w)).unwrap_or_default(),
+        reduced: records(sys, reduced),
         resonance: None,
-    })
+    }
 }
 
 /// Why a recorded degree claim does not re-check (the first mismatch found).

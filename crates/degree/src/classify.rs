@@ -14,12 +14,13 @@
 //! as floating-point numbers and marked so.
 
 use super::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings, Invariant};
-use super::report::GroupDegrees;
-use super::twisted::twisted_fixed_dim;
+use super::report::{memo, GroupDegrees};
 use super::DegreeError;
 use hopfcert_groups::arith::gcd;
 use hopfcert_groups::{CharacterTable, CycField, Cyclotomic, Perm, PermGroup};
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::Mutex;
 
 /// Γ = Γ0 × Z2 of a network with its degree data and the Γ0 ↔ Γ character correspondence.
 pub struct SymmetricSystem {
@@ -31,6 +32,9 @@ pub struct SymmetricSystem {
     pub gamma0_characters: CharacterTable,
     /// For each irreducible k of Γ0, the irreducible χ_k ⊗ sign of Γ (index in Γ's table).
     pub antipodal_irrep: Vec<usize>,
+    /// The pattern of each (irreducible of Γ, twisted class, fold) once computed (a
+    /// deterministic function of the key; see [`SymmetricSystem::pattern`]).
+    patterns: Mutex<HashMap<(usize, usize, u32), Option<Pattern>>>,
 }
 
 impl SymmetricSystem {
@@ -82,6 +86,7 @@ impl SymmetricSystem {
             gamma0,
             gamma0_characters,
             antipodal_irrep: Vec::new(),
+            patterns: Mutex::default(),
         };
         sys.antipodal_irrep = (0..sys.gamma0_characters.characters.len())
             .map(|k| sys.match_irrep(k))
@@ -201,6 +206,15 @@ pub struct Classification {
     /// The terms of the fixed-point-reduced invariant (κ as given): (fold, name, coeff).
     pub reduced_terms: Vec<(u32, String, i64)>,
     pub kappa: u32,
+}
+
+/// dim_C of the fixed space of twisted class `t` at fold `fold` in U_fold ⊗ V_irrep (exact,
+/// from the cached dimensions of the irreducible); an error for a class that does not exist.
+fn fixed_dim_at(g: &GroupDegrees, irrep: usize, t: usize, fold: u32) -> Result<u64, DegreeError> {
+    g.twisted_fixed_dims(irrep, fold)?
+        .get(t)
+        .copied()
+        .ok_or_else(|| DegreeError::Input(format!("twisted class {t} does not exist")))
 }
 
 fn frac(j: u64, e: u64) -> (i64, u64) {
@@ -353,7 +367,8 @@ fn pattern_text(clusters: &[Cluster], r: usize, amp_classes: usize) -> String {
 
 impl SymmetricSystem {
     /// The pattern of twisted class `t` at fold `fold` on the component of Γ irreducible `irrep`:
-    /// None if the fixed space is zero there.
+    /// None if the fixed space is zero there. Computed once per (`irrep`, `t`, `fold`); only the
+    /// label `component` differs between calls.
     pub fn pattern(
         &self,
         component: &str,
@@ -361,19 +376,35 @@ impl SymmetricSystem {
         t: usize,
         fold: u32,
     ) -> Result<Option<Pattern>, DegreeError> {
-        let eng = &self.degrees.engine;
-        let tl = eng.module.lattice();
-        let chi = eng.character(&self.degrees.characters, irrep)?;
-        let dim = twisted_fixed_dim(tl, &eng.lattice, t, fold, &chi, fold)?;
+        let p = memo(&self.patterns, (irrep, t, fold), || {
+            self.compute_pattern(irrep, t, fold)
+        })?;
+        Ok(p.map(|p| Pattern {
+            component: component.to_string(),
+            ..p
+        }))
+    }
+
+    fn compute_pattern(
+        &self,
+        irrep: usize,
+        t: usize,
+        fold: u32,
+    ) -> Result<Option<Pattern>, DegreeError> {
+        let dim = fixed_dim_at(&self.degrees, irrep, t, fold)?;
         if dim == 0 {
             return Ok(None);
         }
+        let chi = self
+            .degrees
+            .engine
+            .character(&self.degrees.characters, irrep)?;
         let w = self.fixed_vector(&chi, t)?.ok_or_else(|| {
             DegreeError::Lattice(format!(
                 "fixed space of dimension {dim} but every projected vector vanishes"
             ))
         })?;
-        Ok(Some(self.read_pattern(component, fold, dim, &w)?))
+        Ok(Some(self.read_pattern("", fold, dim, &w)?))
     }
 
     /// A non-zero vector w = P_θ P_χ v of the fixed space of twisted class `t` in U ⊗ V_χ, from
@@ -384,7 +415,6 @@ impl SymmetricSystem {
         chi: &[Cyclotomic],
         t: usize,
     ) -> Result<Option<Vec<Cyclotomic>>, DegreeError> {
-        let field = &self.degrees.engine.field;
         let n = self.agents;
         let mut candidates: Vec<Vec<i64>> =
             vec![(0..n).map(|i| 1 + (i * i + 3 * i) as i64 % 17).collect()];
@@ -476,14 +506,26 @@ impl SymmetricSystem {
         cp: &CriticalPointCrossings,
         kappa: u32,
     ) -> Result<Classification, DegreeError> {
+        let omega: Option<Invariant> = local_invariant(&self.degrees, cp)?;
+        let reduced = reduced_invariant(&self.degrees, cp, kappa)?;
+        self.classify_with(cp, omega.as_ref(), &reduced, kappa)
+    }
+
+    /// [`SymmetricSystem::classify`] with ω_G (`omega`, None if a zero-mode sign is unknown)
+    /// and the reduced invariant at κ = `kappa` of `cp` already computed by the caller (they
+    /// must be [`local_invariant`] and [`reduced_invariant`] of `cp`).
+    pub fn classify_with(
+        &self,
+        cp: &CriticalPointCrossings,
+        omega: Option<&Invariant>,
+        reduced: &Invariant,
+        kappa: u32,
+    ) -> Result<Classification, DegreeError> {
         let g = &self.degrees;
-        let omega: Option<Invariant> = local_invariant(g, cp)?;
-        let reduced = reduced_invariant(g, cp, kappa)?;
         let known = omega.is_some();
-        let inv = omega.unwrap_or_else(|| reduced.clone());
-        let tl = g.engine.module.lattice();
+        let inv = omega.unwrap_or(reduced);
         let terms = inv.terms();
-        let maxi = super::invariant::maximal_terms(g, &inv);
+        let maxi = super::invariant::maximal_terms(g, inv);
         let mut out = Vec::new();
         for &(fold, t, coeff) in &terms {
             let maximal = maxi.contains(&(fold, t));
@@ -501,8 +543,7 @@ impl SymmetricSystem {
                 }
                 let mut d_all = 0;
                 for psi in super::invariant::constituents(g, c.irrep) {
-                    let chi = g.engine.character(&g.characters, psi)?;
-                    d_all += twisted_fixed_dim(tl, &g.engine.lattice, t, fold, &chi, fold)?;
+                    d_all += fixed_dim_at(g, psi, t, fold)?;
                 }
                 fixed_dims.push((c.component.clone(), d_all * c.multiplicity as u64));
                 if maximal && pattern.is_none() && d_all > 0 {

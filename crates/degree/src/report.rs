@@ -8,7 +8,9 @@ use super::twisted::TwistedElement;
 use super::DegreeError;
 use hopfcert_groups::{parse_group_spec, CharacterTable, Lattice, PermGroup};
 use serde_json::{json, Value};
-use std::sync::Arc;
+use std::collections::HashMap;
+use std::hash::Hash;
+use std::sync::{Arc, Mutex};
 
 /// A group with everything the degree commands need.
 pub struct GroupDegrees {
@@ -18,6 +20,33 @@ pub struct GroupDegrees {
     pub characters: CharacterTable,
     pub engine: DegreeEngine,
     pub names: Names,
+    /// Results per irreducible (and fold), computed once for the many critical points that
+    /// use them (see [`GroupDegrees::twisted_fixed_dims`]).
+    memo: Memo,
+}
+
+/// Memoised exact results of [`GroupDegrees`]: each a deterministic function of its key, so
+/// a cached value is the value a fresh computation returns (errors are not cached).
+#[derive(Default)]
+struct Memo {
+    fixed: Mutex<HashMap<(usize, u32), Arc<Vec<u64>>>>,
+    twisted: Mutex<HashMap<(usize, u32), TwistedElement>>,
+    basic: Mutex<HashMap<usize, BurnsideElement>>,
+}
+
+/// The value of `key` in `map`, computed by `f` (outside the lock) on the first request.
+pub(crate) fn memo<K: Eq + Hash, V: Clone>(
+    map: &Mutex<HashMap<K, V>>,
+    key: K,
+    f: impl FnOnce() -> Result<V, DegreeError>,
+) -> Result<V, DegreeError> {
+    let lock = || map.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(v) = lock().get(&key) {
+        return Ok(v.clone());
+    }
+    let v = f()?;
+    lock().insert(key, v.clone());
+    Ok(v)
 }
 
 impl GroupDegrees {
@@ -45,6 +74,7 @@ impl GroupDegrees {
             characters,
             engine,
             names,
+            memo: Memo::default(),
         })
     }
 
@@ -64,20 +94,41 @@ impl GroupDegrees {
             .collect()
     }
 
-    /// The basic degree of irreducible `irrep` (exact; the unit for non-real type).
+    /// The basic degree of irreducible `irrep` (exact; the unit for non-real type). Computed
+    /// once per irreducible.
     pub fn basic(&self, irrep: usize) -> Result<BurnsideElement, DegreeError> {
-        let chi = self.engine.character(&self.characters, irrep)?;
-        let ind = self.characters.characters[irrep].indicator as i32;
-        self.engine.basic_degree(&chi, ind)
+        memo(&self.memo.basic, irrep, || {
+            let chi = self.engine.character(&self.characters, irrep)?;
+            let ind = self.characters.characters[irrep].indicator as i32;
+            self.engine.basic_degree(&chi, ind)
+        })
     }
 
-    /// The twisted basic degree of V_{l,χ} = U_l ⊗ V_χ for irreducible `irrep` at `fold` ≥ 1.
+    /// The twisted basic degree of V_{l,χ} = U_l ⊗ V_χ for irreducible `irrep` at `fold` ≥ 1
+    /// (exact). Computed once per (irreducible, fold).
     pub fn twisted(&self, irrep: usize, fold: u32) -> Result<TwistedElement, DegreeError> {
         if fold == 0 {
             return Err(DegreeError::Input("--fold must be at least 1".into()));
         }
-        let chi = self.engine.character(&self.characters, irrep)?;
-        self.engine.twisted_degree(&chi, fold)
+        memo(&self.memo.twisted, (irrep, fold), || {
+            let dims = self.twisted_fixed_dims(irrep, fold)?;
+            self.engine.module.twisted_degree(fold, &dims)
+        })
+    }
+
+    /// dim_C of the fixed space of every twisted class (by index) at fold l in
+    /// V_{l,χ} = U_l ⊗ V_χ for irreducible `irrep` (exactly
+    /// [`DegreeEngine::twisted_fixed_dims`] of its character), computed once per
+    /// (irreducible, fold).
+    pub fn twisted_fixed_dims(
+        &self,
+        irrep: usize,
+        fold: u32,
+    ) -> Result<Arc<Vec<u64>>, DegreeError> {
+        memo(&self.memo.fixed, (irrep, fold), || {
+            let chi = self.engine.character(&self.characters, irrep)?;
+            Ok(Arc::new(self.engine.twisted_fixed_dims(&chi, fold)?))
+        })
     }
 
     /// JSON terms of an element of A(Γ).

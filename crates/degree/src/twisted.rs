@@ -198,6 +198,26 @@ impl TwistedLattice {
     }
 }
 
+/// The first element (in index order) of every coset m·K of K in the normalizer `norm` ⊇ K.
+/// Conjugating a homomorphism θ: K → Z_E by m·k (k ∈ K) gives θ^m (θ^{mk}(y) = θ^m(k y k⁻¹)
+/// = θ^m(y), Z_E being abelian), so these elements give every conjugate θ^m, m ∈ N(K), and each
+/// for the first time at the same m as a walk over all of N(K) in index order.
+fn coset_reps(g: &PermGroup, norm: &Bits, k: &Bits) -> Vec<usize> {
+    let kel: Vec<usize> = k.iter().collect();
+    let mut covered = vec![false; g.order()];
+    let mut reps = Vec::new();
+    for m in norm.iter() {
+        if covered[m] {
+            continue;
+        }
+        reps.push(m);
+        for &x in &kel {
+            covered[g.mul(m, x)] = true;
+        }
+    }
+    reps
+}
+
 /// The twisted classes (K, θ) over the subgroup class `ci`: one per N(K)-orbit of
 /// homomorphisms θ, represented by the least value vector of its orbit.
 fn classes_over(
@@ -207,7 +227,7 @@ fn classes_over(
     e: u32,
 ) -> Result<Vec<TwistedClass>, DegreeError> {
     let class = &lattice.classes[ci];
-    let norm: Vec<usize> = class.normalizer.iter().collect();
+    let norm = coset_reps(g, &class.normalizer, &class.elements);
     let mut done: HashSet<Vec<u32>> = HashSet::new();
     let mut here = Vec::new();
     for th in homomorphisms(g, &class.generators) {
