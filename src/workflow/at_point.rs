@@ -6,7 +6,9 @@ use crate::certificate::critical::CriticalPointClaim;
 use crate::certificate::degree::{DegreeClaim, ModeRecord, ResonanceComponent, ResonanceRecord};
 use crate::degree::claim::{crossings_of, degree_claim_of, PointInvariants};
 use crate::degree::classify::{Classification, SymmetricSystem};
-use crate::degree::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings};
+use crate::degree::invariant::{
+    local_invariant, reduced_invariant, CriticalPointCrossings, Invariant,
+};
 use crate::model::Model;
 use crate::spectrum::report::ComponentRun;
 use crate::spectrum::resonance::{resonances, Resonances};
@@ -30,6 +32,48 @@ pub fn degree_at_point(
     runs: &[ComponentRun],
     kappa: u32,
 ) -> Result<PointDegree, String> {
+    let p = claim_parts(model, sys, point, runs, kappa)?;
+    let classification = sys
+        .classify_with(&p.crossings, p.omega.as_ref(), &p.reduced, kappa)
+        .map_err(|e| e.to_string())?;
+    Ok(PointDegree {
+        resonances: p.resonances,
+        crossings: p.crossings,
+        claim: p.claim,
+        classification,
+    })
+}
+
+/// As [`degree_at_point`] without the classification (patterns in words): the resonances, the
+/// crossing input and the degree claim, with the same guarantees.
+pub fn degree_claim_at_point(
+    model: &Model,
+    sys: &SymmetricSystem,
+    point: &CriticalPointClaim,
+    runs: &[ComponentRun],
+    kappa: u32,
+) -> Result<(Resonances, CriticalPointCrossings, DegreeClaim), String> {
+    let p = claim_parts(model, sys, point, runs, kappa)?;
+    Ok((p.resonances, p.crossings, p.claim))
+}
+
+/// The degree claim at a point with what it was computed from (ω_G and the reduced invariant
+/// computed once, for the claim and the classification).
+struct ClaimParts {
+    resonances: Resonances,
+    crossings: CriticalPointCrossings,
+    omega: Option<Invariant>,
+    reduced: Invariant,
+    claim: DegreeClaim,
+}
+
+fn claim_parts(
+    model: &Model,
+    sys: &SymmetricSystem,
+    point: &CriticalPointClaim,
+    runs: &[ComponentRun],
+    kappa: u32,
+) -> Result<ClaimParts, String> {
     if point.crossing.is_none() {
         return Err(format!(
             "{} n = {}: the crossing is not certified",
@@ -52,14 +96,12 @@ pub fn degree_at_point(
     };
     let mut claim = degree_claim_of(sys, &point.component, point.n, &point.alpha, &at);
     claim.resonance = Some(resonance_record(point, &res));
-    let classification = sys
-        .classify_with(&cp, omega.as_ref(), &reduced, kappa)
-        .map_err(|e| e.to_string())?;
-    Ok(PointDegree {
+    Ok(ClaimParts {
         resonances: res,
         crossings: cp,
+        omega,
+        reduced,
         claim,
-        classification,
     })
 }
 
