@@ -243,7 +243,7 @@ fn component(
         .fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]))
         .as_integer()
         .ok_or_else(|| GroupError::Internal("trace of a projector is not an integer".into()))?;
-    let cp = times_coupling(fld, &coupling.entries, &p);
+    let cp = times_coupling(fld, &coupling.entries, &p)?;
     let tr_cp = (0..n).fold(zero, |acc, i| fld.add(&acc, &cp[i][i]));
     let name = format!("V{irrep}");
     for i in 0..n {
@@ -295,16 +295,28 @@ fn projector(g: &PermGroup, t: &CharacterTable, psi: &[Cyclotomic]) -> Vec<Vec<C
     p
 }
 
-/// C' P' for an integer matrix C' (exact).
-fn times_coupling(fld: &CycField, c: &[Vec<i64>], p: &[Vec<Cyclotomic>]) -> Vec<Vec<Cyclotomic>> {
+/// C' P' for an integer matrix C' (exact: each entry one sum over the non-zero entries of C's
+/// row, reduced once); an error if an intermediate integer leaves the `i64` range.
+fn times_coupling(
+    fld: &CycField,
+    c: &[Vec<i64>],
+    p: &[Vec<Cyclotomic>],
+) -> Result<Vec<Vec<Cyclotomic>>, GroupError> {
     let n = p.len();
-    (0..n)
-        .map(|i| {
+    let overflow =
+        || GroupError::Internal("integer overflow in C·P (coupling times projector)".into());
+    c.iter()
+        .map(|row| {
+            let nz: Vec<(usize, i64)> = row
+                .iter()
+                .copied()
+                .enumerate()
+                .filter(|x| x.1 != 0)
+                .collect();
             (0..n)
                 .map(|j| {
-                    (0..n).filter(|&k| c[i][k] != 0).fold(fld.int(0), |acc, k| {
-                        fld.add(&acc, &fld.scale(&p[k][j], c[i][k]))
-                    })
+                    fld.sum_rotated(nz.iter().map(|&(k, x)| (&p[k][j], 0, x)))
+                        .ok_or_else(overflow)
                 })
                 .collect()
         })
