@@ -14,7 +14,7 @@ use rug::Rational;
 use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::{CharFn, RatInterval};
 use hopfcert_model::exact_string;
-use hopfcert_verify::roots::{alpha_interval, modulus_margin, MarginError};
+use hopfcert_verify::roots::{alpha_interval, Margin, MarginError};
 
 use super::roots::{count_in_rect, CertifiedCount, CountError, CountOptions, Rect};
 
@@ -41,11 +41,13 @@ pub fn modulus_bound(
     s: &Rational,
 ) -> Result<Rational, BoundError> {
     let a = alpha_interval(alpha);
+    // computed once; margin(r) is modulus_margin(f, a, s, r) for every r
+    let data = Margin::new(f, &a, s)?;
     let margin = |r: f64| -> Result<f64, BoundError> {
         if !r.is_finite() {
             return Err(BoundError::Radius(r));
         }
-        Ok(modulus_margin(f, &a, s, hopfcert_interval::point(r))?)
+        Ok(data.at(hopfcert_interval::point(r)))
     };
     // Bracket the smallest proven radius between lo (not proven) and hi (proven).
     let mut hi = 1.0f64;

@@ -626,51 +626,75 @@ pub fn modulus_margin(
     s: &Rational,
     r: Interval,
 ) -> Result<f64, MarginError> {
-    use std::collections::BTreeMap;
-    let s_iv = rational_interval(s);
-    let zero = ZERO;
-    // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0.
-    let exp_bound = |tau: &Rational| (-(s_iv * rational_interval(tau))).exp();
-    let mut parts = Vec::new();
-    for t in &f.terms {
-        if let Some(part) = term_part(t, alpha, &exp_bound)? {
-            parts.push(part);
-        }
-    }
-    let n = parts
-        .iter()
-        .map(|p| p.deg)
-        .max()
-        .ok_or(MarginError::NoTerms)?;
-    if n < 0 {
-        return Err(MarginError::NoNonNegativeDegree);
-    }
-    let mut konst = zero;
-    let mut exps: BTreeMap<Rational, Interval> = BTreeMap::new();
-    let mut lower = zero;
-    for p in &parts {
-        if p.deg == n {
-            konst += p.konst;
-            for (tau, c) in &p.exps {
-                let e = exps.entry(tau.clone()).or_insert(zero);
-                *e += *c;
+    Ok(Margin::new(f, alpha, s)?.at(r))
+}
+
+/// The part of [`modulus_margin`] that does not depend on the radius, computed once for many
+/// radii: the enclosure κ of |D|_min and the lower-order bounds B_d with their powers n − d.
+pub struct Margin {
+    kappa: Interval,
+    lower: Vec<(Interval, i32)>,
+}
+
+impl Margin {
+    /// The radius-independent data of [`modulus_margin`]`(f, alpha, s, ·)`, with its errors.
+    pub fn new(f: &CharFn, alpha: &Interval, s: &Rational) -> Result<Self, MarginError> {
+        use std::collections::BTreeMap;
+        let s_iv = rational_interval(s);
+        let zero = ZERO;
+        // |e^{−λτ}| ≤ e^{−sτ} on Re λ ≥ s, τ ≥ 0.
+        let exp_bound = |tau: &Rational| (-(s_iv * rational_interval(tau))).exp();
+        let mut parts = Vec::new();
+        for t in &f.terms {
+            if let Some(part) = term_part(t, alpha, &exp_bound)? {
+                parts.push(part);
             }
-        } else {
-            // B_d r^{d−n} = B_d / r^{n−d}
-            let pw = u32::try_from(n - p.deg).map_err(|_| MarginError::DegreeOverflow)?;
-            lower += p.bound / r.powi(pw as i32);
         }
+        let n = parts
+            .iter()
+            .map(|p| p.deg)
+            .max()
+            .ok_or(MarginError::NoTerms)?;
+        if n < 0 {
+            return Err(MarginError::NoNonNegativeDegree);
+        }
+        let mut konst = zero;
+        let mut exps: BTreeMap<Rational, Interval> = BTreeMap::new();
+        let mut lower = Vec::new();
+        for p in &parts {
+            if p.deg == n {
+                konst += p.konst;
+                for (tau, c) in &p.exps {
+                    let e = exps.entry(tau.clone()).or_insert(zero);
+                    *e += *c;
+                }
+            } else {
+                let pw = u32::try_from(n - p.deg).map_err(|_| MarginError::DegreeOverflow)?;
+                lower.push((p.bound, pw as i32));
+            }
+        }
+        let mut kappa = point(konst.mig());
+        for (tau, c) in &exps {
+            kappa -= Interval::from_f64_bounds(0.0, c.mag(), 53) * exp_bound(tau);
+        }
+        if kappa.inf().is_nan() || kappa.inf() <= 0.0 {
+            return Err(MarginError::TopNotBounded {
+                degree: n,
+                s: s.clone(),
+                lower: kappa.inf(),
+            });
+        }
+        Ok(Margin { kappa, lower })
     }
-    let mut kappa = point(konst.mig());
-    for (tau, c) in &exps {
-        kappa -= Interval::from_f64_bounds(0.0, c.mag(), 53) * exp_bound(tau);
+
+    /// [`modulus_margin`] at radius `r` (the same interval operations in the same order, so
+    /// the same lower bound): κ − Σ_d B_d / r^{n−d}, rounded outward.
+    pub fn at(&self, r: Interval) -> f64 {
+        let mut lower = ZERO;
+        for &(b, pw) in &self.lower {
+            // B_d r^{d−n} = B_d / r^{n−d}
+            lower += b / r.powi(pw);
+        }
+        (self.kappa - lower).inf()
     }
-    if kappa.inf().is_nan() || kappa.inf() <= 0.0 {
-        return Err(MarginError::TopNotBounded {
-            degree: n,
-            s: s.clone(),
-            lower: kappa.inf(),
-        });
-    }
-    Ok((kappa - lower).inf())
 }
