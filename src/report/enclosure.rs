@@ -100,7 +100,7 @@ fn exponent(x: &Rational) -> i64 {
 
 /// The first `k` significant digits of x at exponent `e` (x·10^(k−1−e)), rounded down or up.
 fn digits_at(x: &Rational, e: i64, k: u32, up: bool) -> Integer {
-    let scaled = Rational::from(x * pow10(k as i64 - 1 - e));
+    let scaled = x * pow10(k as i64 - 1 - e);
     if up {
         Integer::from(scaled.ceil_ref())
     } else {

@@ -472,9 +472,19 @@ fn add_degrees(
     };
     let mut entries = Vec::new();
     let mut out = Vec::new();
-    for p in degree_points(runs, first_hopf) {
+    // the points are independent (the certificate's critical-point claims are only read):
+    // computed in parallel, added in order
+    let points = degree_points(runs, first_hopf);
+    let results: Vec<_> = {
+        use rayon::prelude::*;
+        let cert: &Certificate = cert;
+        points
+            .par_iter()
+            .map(|p| degree_in_certificate(model, &sys, p, runs, cert))
+            .collect()
+    };
+    for (p, result) in points.into_iter().zip(results) {
         let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
-        let result = degree_in_certificate(model, &sys, p, runs, cert);
         if let Ok(d) = &result {
             entries.push(DegreeEntry::of(&d.claim, is_hopf));
             cert.claims.push(Claim::Degree(d.claim.clone()));

@@ -84,9 +84,17 @@ fn point_degrees(
     }
     let mut claims: Vec<DegreeClaim> = Vec::new();
     let mut seen: std::collections::HashSet<String> = std::collections::HashSet::new();
-    for point in points {
-        let (_, cp, claim) = degree_claim_at_point(model, sys, point, &w.runs, 1)
-            .map_err(|e| format!("{} n={}: {e}", point.component, point.n))?;
+    // the points are independent: their claims computed in parallel, used in order
+    let results: Vec<_> = {
+        use rayon::prelude::*;
+        points
+            .par_iter()
+            .map(|point| degree_claim_at_point(model, sys, point, &w.runs, 1))
+            .collect()
+    };
+    for (point, result) in points.into_iter().zip(results) {
+        let (_, cp, claim) =
+            result.map_err(|e| format!("{} n={}: {e}", point.component, point.n))?;
         // the patterns in words depend on the orbit types only: classify a point only when its
         // terms name an orbit type not seen yet
         let mut new = false;

@@ -34,7 +34,7 @@ pub struct SymmetricSystem {
     pub antipodal_irrep: Vec<usize>,
     /// The pattern of each (irreducible of Γ, twisted class, fold) once computed (a
     /// deterministic function of the key; see [`SymmetricSystem::pattern`]).
-    patterns: Mutex<HashMap<(usize, usize, u32), Option<Pattern>>>,
+    patterns: PatternMemo,
 }
 
 impl SymmetricSystem {
@@ -135,6 +135,9 @@ impl SymmetricSystem {
         )))
     }
 }
+
+/// Patterns by (irreducible of Γ, twisted class, fold).
+type PatternMemo = Mutex<HashMap<(usize, usize, u32), Option<Pattern>>>;
 
 type ClusterKey = (bool, Option<(i64, u64)>, usize, i64);
 

@@ -25,13 +25,16 @@ pub struct GroupDegrees {
     memo: Memo,
 }
 
+/// A memo table: the value of each key once computed.
+type Table<K, V> = Mutex<HashMap<K, V>>;
+
 /// Memoised exact results of [`GroupDegrees`]: each a deterministic function of its key, so
 /// a cached value is the value a fresh computation returns (errors are not cached).
 #[derive(Default)]
 struct Memo {
-    fixed: Mutex<HashMap<(usize, u32), Arc<Vec<u64>>>>,
-    twisted: Mutex<HashMap<(usize, u32), TwistedElement>>,
-    basic: Mutex<HashMap<usize, BurnsideElement>>,
+    fixed: Table<(usize, u32), Arc<Vec<u64>>>,
+    twisted: Table<(usize, u32), TwistedElement>,
+    basic: Table<usize, BurnsideElement>,
 }
 
 /// The value of `key` in `map`, computed by `f` (outside the lock) on the first request.
