@@ -32,8 +32,50 @@ pub const EXIT_BAD_INPUT: i32 = 2;
     about = "Certified symmetric Hopf bifurcation in delay-differential multi-agent systems"
 )]
 pub struct Cli {
+    /// Print nothing on standard output except machine output asked for (`--json`, `-o -`);
+    /// errors still go to standard error, the exit code says the result; no progress bars.
+    #[arg(short, long, global = true)]
+    pub quiet: bool,
     #[command(subcommand)]
     pub command: Command,
+}
+
+/// `true` once `-q/--quiet` was given.
+static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether `-q/--quiet` is in force (progress bars check it).
+pub fn quiet() -> bool {
+    QUIET.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Whether the command line asks for machine output on standard output (`--json`, or an
+/// output file `-`).
+fn machine_stdout(args: &[String]) -> bool {
+    args.iter().enumerate().any(|(i, a)| {
+        a == "--json"
+            || a == "-o-"
+            || a == "--output=-"
+            || a == "-o=-"
+            || ((a == "-o" || a == "--output") && args.get(i + 1).is_some_and(|x| x == "-"))
+    })
+}
+
+/// With `-q`, standard output goes to /dev/null unless machine output was asked for there.
+fn apply_quiet(quiet: bool) {
+    QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
+    let args: Vec<String> = std::env::args().collect();
+    if !quiet || machine_stdout(&args) {
+        return;
+    }
+    #[cfg(unix)]
+    if let Ok(null) = std::fs::OpenOptions::new().write(true).open("/dev/null") {
+        use std::os::fd::AsRawFd;
+        // SAFETY: dup2 onto fd 1 before anything is written; `null` stays open until then
+        // and fd 1 keeps its own reference afterwards.
+        unsafe {
+            libc::dup2(null.as_raw_fd(), 1);
+        }
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -262,6 +304,17 @@ pub struct RootsArgs {
 pub struct AllArgs {
     /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// Add the global layer of `certify global`: every component's proven tail, the stability
+    /// windows up to --alpha-max and the verdicts per orbit type over all critical points.
+    #[arg(long)]
+    pub global: bool,
+    /// With --global: the windows' upper end α (exact decimal or rational; implies --global);
+    /// default as for `certify global`.
+    #[arg(long)]
+    pub alpha_max: Option<String>,
+    /// Certify every critical point to D significant digits (MPFR; not with --global).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100000))]
+    pub digits: Option<u32>,
     /// Write the certificate to FILE (`-` for standard output; default hopfcert-certificate.json unless --json).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -440,6 +493,7 @@ pub fn main() -> i32 {
             return code;
         }
     };
+    apply_quiet(cli.quiet);
     run(cli.command)
 }
 
