@@ -542,7 +542,16 @@ fn add_degrees(
         let cert: &Certificate = cert;
         points
             .par_iter()
-            .map(|p| degree_in_certificate(model, &sys, p, runs, cert))
+            .map(|p| {
+                if crate::spectrum::budget::exhausted() {
+                    Err(format!(
+                        "budget exhausted ({}) before this point's degree",
+                        crate::spectrum::budget::budget_text()
+                    ))
+                } else {
+                    degree_in_certificate(model, &sys, p, runs, cert)
+                }
+            })
             .collect()
     };
     for (p, result) in points.into_iter().zip(results) {
