@@ -15,6 +15,8 @@
 pub mod axis;
 pub mod bounds;
 pub mod budget;
+pub mod chart;
+pub mod chart_hopf;
 pub mod critical;
 pub mod crossing;
 pub mod krawczyk;
