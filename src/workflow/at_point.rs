@@ -4,9 +4,11 @@
 
 use crate::certificate::critical::CriticalPointClaim;
 use crate::certificate::degree::{DegreeClaim, ModeRecord, ResonanceComponent, ResonanceRecord};
-use crate::degree::claim::{crossings_of, degree_claim_in};
+use crate::degree::claim::{crossings_of, degree_claim_of, PointInvariants};
 use crate::degree::classify::{Classification, SymmetricSystem};
-use crate::degree::invariant::CriticalPointCrossings;
+use crate::degree::invariant::{
+    local_invariant, reduced_invariant, CriticalPointCrossings, Invariant,
+};
 use crate::model::Model;
 use crate::spectrum::report::ComponentRun;
 use crate::spectrum::resonance::{resonances, Resonances};
@@ -30,12 +32,14 @@ pub fn degree_at_point(
     runs: &[ComponentRun],
     kappa: u32,
 ) -> Result<PointDegree, String> {
-    let (resonances, crossings, claim) = degree_claim_at_point(model, sys, point, runs, kappa)?;
-    let classification = sys.classify(&crossings, kappa).map_err(|e| e.to_string())?;
+    let p = claim_parts(model, sys, point, runs, kappa)?;
+    let classification = sys
+        .classify_with(&p.crossings, p.omega.as_ref(), &p.reduced, kappa)
+        .map_err(|e| e.to_string())?;
     Ok(PointDegree {
-        resonances,
-        crossings,
-        claim,
+        resonances: p.resonances,
+        crossings: p.crossings,
+        claim: p.claim,
         classification,
     })
 }
@@ -49,6 +53,27 @@ pub fn degree_claim_at_point(
     runs: &[ComponentRun],
     kappa: u32,
 ) -> Result<(Resonances, CriticalPointCrossings, DegreeClaim), String> {
+    let p = claim_parts(model, sys, point, runs, kappa)?;
+    Ok((p.resonances, p.crossings, p.claim))
+}
+
+/// The degree claim at a point with what it was computed from (ω_G and the reduced invariant
+/// computed once, for the claim and the classification).
+struct ClaimParts {
+    resonances: Resonances,
+    crossings: CriticalPointCrossings,
+    omega: Option<Invariant>,
+    reduced: Invariant,
+    claim: DegreeClaim,
+}
+
+fn claim_parts(
+    model: &Model,
+    sys: &SymmetricSystem,
+    point: &CriticalPointClaim,
+    runs: &[ComponentRun],
+    kappa: u32,
+) -> Result<ClaimParts, String> {
     if point.crossing.is_none() {
         return Err(format!(
             "{} n = {}: the crossing is not certified",
@@ -61,18 +86,23 @@ pub fn degree_claim_at_point(
     }
     let given = res.crossings();
     let cp = crossings_of(model, sys, &point.alpha, &given).map_err(|e| e.to_string())?;
-    let mut claim = degree_claim_in(
-        sys,
-        model,
-        &point.component,
-        point.n,
-        &point.alpha,
-        &given,
+    let omega = local_invariant(&sys.degrees, &cp).map_err(|e| e.to_string())?;
+    let reduced = reduced_invariant(&sys.degrees, &cp, kappa).map_err(|e| e.to_string())?;
+    let at = PointInvariants {
+        crossings: &cp,
+        omega: omega.as_ref(),
+        reduced: &reduced,
         kappa,
-    )
-    .map_err(|e| e.to_string())?;
+    };
+    let mut claim = degree_claim_of(sys, &point.component, point.n, &point.alpha, &at);
     claim.resonance = Some(resonance_record(point, &res));
-    Ok((res, cp, claim))
+    Ok(ClaimParts {
+        resonances: res,
+        crossings: cp,
+        omega,
+        reduced,
+        claim,
+    })
 }
 
 /// The certificate record of a certified resonance analysis (only excluded and matched modes).

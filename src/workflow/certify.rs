@@ -533,16 +533,28 @@ fn add_degrees(
     };
     let mut entries = Vec::new();
     let mut out = Vec::new();
-    for p in degree_points(runs, first_hopf) {
+    // the points are independent (the certificate's critical-point claims are only read):
+    // computed in parallel, added in order
+    let points = degree_points(runs, first_hopf);
+    let results: Vec<_> = {
+        use rayon::prelude::*;
+        let cert: &Certificate = cert;
+        points
+            .par_iter()
+            .map(|p| {
+                if crate::spectrum::budget::exhausted() {
+                    Err(format!(
+                        "budget exhausted ({}) before this point's degree",
+                        crate::spectrum::budget::budget_text()
+                    ))
+                } else {
+                    degree_in_certificate(model, &sys, p, runs, cert)
+                }
+            })
+            .collect()
+    };
+    for (p, result) in points.into_iter().zip(results) {
         let is_hopf = first_hopf.is_some_and(|(c, n)| *c == p.component && *n == p.n);
-        let result = if crate::spectrum::budget::exhausted() {
-            Err(format!(
-                "budget exhausted ({}) before this point's degree",
-                crate::spectrum::budget::budget_text()
-            ))
-        } else {
-            degree_in_certificate(model, &sys, p, runs, cert)
-        };
         if let Ok(d) = &result {
             entries.push(DegreeEntry::of(&d.claim, is_hopf));
             cert.claims.push(Claim::Degree(d.claim.clone()));

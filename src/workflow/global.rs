@@ -84,17 +84,29 @@ fn point_degrees(
     }
     let mut claims: Vec<DegreeClaim> = Vec::new();
     let mut seen: std::collections::HashSet<String> = std::collections::HashSet::new();
-    for point in points {
-        if crate::spectrum::budget::exhausted() {
+    // the points are independent: their claims computed in parallel (None: the budget ran out
+    // before the point), used in order
+    let results: Vec<_> = {
+        use rayon::prelude::*;
+        points
+            .par_iter()
+            .map(|point| {
+                (!crate::spectrum::budget::exhausted())
+                    .then(|| degree_claim_at_point(model, sys, point, &w.runs, 1))
+            })
+            .collect()
+    };
+    for (point, result) in points.into_iter().zip(results) {
+        let Some(result) = result else {
             return Err(format!(
                 "budget exhausted ({}) at the degree of {} n={} (the verdicts need every point)",
                 crate::spectrum::budget::budget_text(),
                 point.component,
                 point.n
             ));
-        }
-        let (_, cp, claim) = degree_claim_at_point(model, sys, point, &w.runs, 1)
-            .map_err(|e| format!("{} n={}: {e}", point.component, point.n))?;
+        };
+        let (_, cp, claim) =
+            result.map_err(|e| format!("{} n={}: {e}", point.component, point.n))?;
         // the patterns in words depend on the orbit types only: classify a point only when its
         // terms name an orbit type not seen yet
         let mut new = false;

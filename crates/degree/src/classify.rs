@@ -14,12 +14,13 @@
 //! as floating-point numbers and marked so.
 
 use super::invariant::{local_invariant, reduced_invariant, CriticalPointCrossings, Invariant};
-use super::report::GroupDegrees;
-use super::twisted::twisted_fixed_dim;
+use super::report::{memo, GroupDegrees};
 use super::DegreeError;
 use hopfcert_groups::arith::gcd;
 use hopfcert_groups::{CharacterTable, CycField, Cyclotomic, Perm, PermGroup};
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::Mutex;
 
 /// Γ = Γ0 × Z2 of a network with its degree data and the Γ0 ↔ Γ character correspondence.
 pub struct SymmetricSystem {
@@ -31,6 +32,9 @@ pub struct SymmetricSystem {
     pub gamma0_characters: CharacterTable,
     /// For each irreducible k of Γ0, the irreducible χ_k ⊗ sign of Γ (index in Γ's table).
     pub antipodal_irrep: Vec<usize>,
+    /// The pattern of each (irreducible of Γ, twisted class, fold) once computed (a
+    /// deterministic function of the key; see [`SymmetricSystem::pattern`]).
+    patterns: PatternMemo,
 }
 
 impl SymmetricSystem {
@@ -82,6 +86,7 @@ impl SymmetricSystem {
             gamma0,
             gamma0_characters,
             antipodal_irrep: Vec::new(),
+            patterns: Mutex::default(),
         };
         sys.antipodal_irrep = (0..sys.gamma0_characters.characters.len())
             .map(|k| sys.match_irrep(k))
@@ -129,20 +134,10 @@ impl SymmetricSystem {
             "no irreducible χ{k} ⊗ sign of Γ0 × Z2"
         )))
     }
-
-    /// ρ(g)v for the state-space action ((g·v)_{g(i)} = s(g) v_i).
-    fn act(&self, g: usize, v: &[Cyclotomic]) -> Vec<Cyclotomic> {
-        let field = &self.degrees.engine.field;
-        let p = self.degrees.group.element(g).images();
-        let n = self.agents;
-        let s = if p[n] == n { 1 } else { -1 };
-        let mut out = vec![field.int(0); n];
-        for i in 0..n {
-            out[p[i]] = field.scale(&v[i], s);
-        }
-        out
-    }
 }
+
+/// Patterns by (irreducible of Γ, twisted class, fold).
+type PatternMemo = Mutex<HashMap<(usize, usize, u32), Option<Pattern>>>;
 
 type ClusterKey = (bool, Option<(i64, u64)>, usize, i64);
 
@@ -216,6 +211,15 @@ pub struct Classification {
     pub kappa: u32,
 }
 
+/// dim_C of the fixed space of twisted class `t` at fold `fold` in U_fold ⊗ V_irrep (exact,
+/// from the cached dimensions of the irreducible); an error for a class that does not exist.
+fn fixed_dim_at(g: &GroupDegrees, irrep: usize, t: usize, fold: u32) -> Result<u64, DegreeError> {
+    g.twisted_fixed_dims(irrep, fold)?
+        .get(t)
+        .copied()
+        .ok_or_else(|| DegreeError::Input(format!("twisted class {t} does not exist")))
+}
+
 fn frac(j: u64, e: u64) -> (i64, u64) {
     let g = gcd(j, e);
     let (mut p, q) = ((j / g) as i64, e / g);
@@ -232,6 +236,20 @@ fn describe_phase(p: Option<(i64, u64)>, fl: f64) -> String {
         Some((p, q)) => format!("phase shift {p}/{q} period"),
         None => format!("phase shift ≈ {fl:.4} period (not a rational fraction)"),
     }
+}
+
+/// The j < E with q·ζ^{−j} real and positive (certified), if any: first the j nearest
+/// `turn`·E (q's argument in turns, a float guess), then every j. Such a j is unique (q·ζ^{−j'}
+/// = r·ζ^{j−j'} with r > 0), so the guess changes the cost, never the answer.
+fn exact_phase(field: &CycField, roots: &[Cyclotomic], q: &Cyclotomic, turn: f64) -> Option<u64> {
+    let e = field.n;
+    let positive =
+        |j: u64| field.real_sign(&field.mul(q, &roots[((e - j) % e) as usize])) == Some(1);
+    let guess = ((turn * e as f64).round() as i64).rem_euclid(e as i64) as u64;
+    if positive(guess) {
+        return Some(guess);
+    }
+    (0..e).find(|&j| positive(j))
 }
 
 /// The motion of every agent relative to the reference agent `r` (exact phases and amplitude
@@ -257,12 +275,10 @@ fn agent_motions(field: &CycField, w: &[Cyclotomic], r: usize) -> (Vec<AgentMoti
             continue;
         }
         let q = field.mul(wa, &wr_conj);
-        // the phase j/E: q·ζ^{−j} real and positive (certified)
-        let phase = (0..e)
-            .find(|&j| field.real_sign(&field.mul(&q, &roots[((e - j) % e) as usize])) == Some(1))
-            .map(|j| frac(j, e));
         let (qr, qi) = q.to_f64();
-        let mut pf = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+        let turn = qi.atan2(qr) / (2.0 * std::f64::consts::PI);
+        let phase = exact_phase(field, &roots, &q, turn).map(|j| frac(j, e));
+        let mut pf = turn;
         if pf <= -0.5 {
             pf += 1.0;
         }
@@ -354,7 +370,8 @@ fn pattern_text(clusters: &[Cluster], r: usize, amp_classes: usize) -> String {
 
 impl SymmetricSystem {
     /// The pattern of twisted class `t` at fold `fold` on the component of Γ irreducible `irrep`:
-    /// None if the fixed space is zero there.
+    /// None if the fixed space is zero there. Computed once per (`irrep`, `t`, `fold`); only the
+    /// label `component` differs between calls.
     pub fn pattern(
         &self,
         component: &str,
@@ -362,19 +379,35 @@ impl SymmetricSystem {
         t: usize,
         fold: u32,
     ) -> Result<Option<Pattern>, DegreeError> {
-        let eng = &self.degrees.engine;
-        let tl = eng.module.lattice();
-        let chi = eng.character(&self.degrees.characters, irrep)?;
-        let dim = twisted_fixed_dim(tl, &eng.lattice, t, fold, &chi, fold)?;
+        let p = memo(&self.patterns, (irrep, t, fold), || {
+            self.compute_pattern(irrep, t, fold)
+        })?;
+        Ok(p.map(|p| Pattern {
+            component: component.to_string(),
+            ..p
+        }))
+    }
+
+    fn compute_pattern(
+        &self,
+        irrep: usize,
+        t: usize,
+        fold: u32,
+    ) -> Result<Option<Pattern>, DegreeError> {
+        let dim = fixed_dim_at(&self.degrees, irrep, t, fold)?;
         if dim == 0 {
             return Ok(None);
         }
+        let chi = self
+            .degrees
+            .engine
+            .character(&self.degrees.characters, irrep)?;
         let w = self.fixed_vector(&chi, t)?.ok_or_else(|| {
             DegreeError::Lattice(format!(
                 "fixed space of dimension {dim} but every projected vector vanishes"
             ))
         })?;
-        Ok(Some(self.read_pattern(component, fold, dim, &w)?))
+        Ok(Some(self.read_pattern("", fold, dim, &w)?))
     }
 
     /// A non-zero vector w = P_θ P_χ v of the fixed space of twisted class `t` in U ⊗ V_χ, from
@@ -385,13 +418,11 @@ impl SymmetricSystem {
         chi: &[Cyclotomic],
         t: usize,
     ) -> Result<Option<Vec<Cyclotomic>>, DegreeError> {
-        let field = &self.degrees.engine.field;
         let n = self.agents;
-        let mut candidates: Vec<Vec<Cyclotomic>> = vec![(0..n)
-            .map(|i| field.int(1 + (i * i + 3 * i) as i64 % 17))
-            .collect()];
+        let mut candidates: Vec<Vec<i64>> =
+            vec![(0..n).map(|i| 1 + (i * i + 3 * i) as i64 % 17).collect()];
         for i in 0..n {
-            candidates.push((0..n).map(|a| field.int((a == i) as i64)).collect());
+            candidates.push((0..n).map(|a| (a == i) as i64).collect());
         }
         for v in candidates {
             let b = self.project(chi, t, &v)?;
@@ -402,37 +433,47 @@ impl SymmetricSystem {
         Ok(None)
     }
 
-    /// P_θ P_χ v with P_χ = Σ_g conj χ(g) ρ(g) and P_θ = Σ_{γ∈K} θ(γ) ρ(γ) (twisted class `t`).
+    /// P_θ P_χ v with P_χ = Σ_g conj χ(g) ρ(g) and P_θ = Σ_{γ∈K} θ(γ) ρ(γ) (twisted class `t`),
+    /// for an integer vector v: (ρ(g)u)_i = s(g)·u_{g⁻¹(i)}, so every coordinate is one exact
+    /// sum of rotated, integer-scaled values (one reduction modulo Φ_E per coordinate).
     fn project(
         &self,
         chi: &[Cyclotomic],
         t: usize,
-        v: &[Cyclotomic],
+        v: &[i64],
     ) -> Result<Vec<Cyclotomic>, DegreeError> {
         let eng = &self.degrees.engine;
         let field = &eng.field;
         let n = self.agents;
         let c = &eng.module.lattice().classes[t];
-        let k = &eng.lattice.classes[c.subgroup_class].elements;
-        let images: Vec<(Cyclotomic, Vec<Cyclotomic>)> = (0..eng.group.order())
-            .map(|g| (field.conj(&chi[g]), self.act(g, v)))
+        let k: Vec<usize> = eng.lattice.classes[c.subgroup_class]
+            .elements
+            .iter()
             .collect();
+        let conj_chi: Vec<Cyclotomic> = chi.iter().map(|x| field.conj(x)).collect();
+        // g⁻¹(i) and s(g) for every element g
+        let inverse = |g: usize| {
+            let p = eng.group.element(eng.group.inv(g)).images();
+            let s = if p[n] == n { 1 } else { -1 };
+            (p, s)
+        };
+        let all: Vec<(&[usize], i64)> = (0..eng.group.order()).map(inverse).collect();
         let a: Vec<Cyclotomic> = (0..n)
             .map(|i| {
-                images.iter().fold(field.int(0), |acc, (w, img)| {
-                    field.add(&acc, &field.mul(w, &img[i]))
-                })
+                let terms = all
+                    .iter()
+                    .zip(&conj_chi)
+                    .map(|(&(p, s), w)| (w, 0, s * v[p[i]]));
+                field.sum_rotated(terms).ok_or(DegreeError::Overflow)
             })
-            .collect();
-        let rotated: Vec<(u64, Vec<Cyclotomic>)> = k
-            .iter()
-            .map(|x| (c.theta[x] as u64, self.act(x, &a)))
-            .collect();
+            .collect::<Result<_, _>>()?;
         (0..n)
             .map(|i| {
-                field
-                    .sum_rotated(rotated.iter().map(|(r, img)| (&img[i], *r, 1)))
-                    .ok_or(DegreeError::Overflow)
+                let terms = k.iter().map(|&x| {
+                    let (p, s) = all[x];
+                    (&a[p[i]], c.theta[x] as u64, s)
+                });
+                field.sum_rotated(terms).ok_or(DegreeError::Overflow)
             })
             .collect()
     }
@@ -468,14 +509,26 @@ impl SymmetricSystem {
         cp: &CriticalPointCrossings,
         kappa: u32,
     ) -> Result<Classification, DegreeError> {
+        let omega: Option<Invariant> = local_invariant(&self.degrees, cp)?;
+        let reduced = reduced_invariant(&self.degrees, cp, kappa)?;
+        self.classify_with(cp, omega.as_ref(), &reduced, kappa)
+    }
+
+    /// [`SymmetricSystem::classify`] with ω_G (`omega`, None if a zero-mode sign is unknown)
+    /// and the reduced invariant at κ = `kappa` of `cp` already computed by the caller (they
+    /// must be [`local_invariant`] and [`reduced_invariant`] of `cp`).
+    pub fn classify_with(
+        &self,
+        cp: &CriticalPointCrossings,
+        omega: Option<&Invariant>,
+        reduced: &Invariant,
+        kappa: u32,
+    ) -> Result<Classification, DegreeError> {
         let g = &self.degrees;
-        let omega: Option<Invariant> = local_invariant(g, cp)?;
-        let reduced = reduced_invariant(g, cp, kappa)?;
         let known = omega.is_some();
-        let inv = omega.unwrap_or_else(|| reduced.clone());
-        let tl = g.engine.module.lattice();
+        let inv = omega.unwrap_or(reduced);
         let terms = inv.terms();
-        let maxi = super::invariant::maximal_terms(g, &inv);
+        let maxi = super::invariant::maximal_terms(g, inv);
         let mut out = Vec::new();
         for &(fold, t, coeff) in &terms {
             let maximal = maxi.contains(&(fold, t));
@@ -493,8 +546,7 @@ impl SymmetricSystem {
                 }
                 let mut d_all = 0;
                 for psi in super::invariant::constituents(g, c.irrep) {
-                    let chi = g.engine.character(&g.characters, psi)?;
-                    d_all += twisted_fixed_dim(tl, &g.engine.lattice, t, fold, &chi, fold)?;
+                    d_all += fixed_dim_at(g, psi, t, fold)?;
                 }
                 fixed_dims.push((c.component.clone(), d_all * c.multiplicity as u64));
                 if maximal && pattern.is_none() && d_all > 0 {
