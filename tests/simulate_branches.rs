@@ -70,7 +70,7 @@ fn measurement_recognises_synthetic_patterns() {
         let m = measure(&t, &x, 5.0, &pats, &g, 3.0);
         assert_eq!(m.pattern, pats[k].name);
         assert!(m.similarity > 0.999, "{:?}", m);
-        assert!((m.period - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-3);
+        assert!((m.period.unwrap() - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-3);
     }
 }
 
@@ -88,11 +88,8 @@ fn exactly_symmetric_starts_keep_their_pattern() {
     for r in &runs {
         assert_eq!(r.last.pattern, r.start, "{r:?}");
         assert!(r.last.similarity > 0.99);
-        assert!(
-            (r.period_ratio - 1.0).abs() < 0.02,
-            "period ratio {}",
-            r.period_ratio
-        );
+        let ratio = r.period_ratio.unwrap();
+        assert!((ratio - 1.0).abs() < 0.02, "period ratio {ratio}");
     }
 }
 
@@ -105,7 +102,7 @@ fn errata_11_noise_selects_travelling_wave() {
     let t_end: f64 = std::env::var("BR_T")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(1000.0);
+        .unwrap_or(1200.0);
     let runs = run_branches(
         &sys,
         &uav_v2_patterns(),
@@ -116,18 +113,29 @@ fn errata_11_noise_selects_travelling_wave() {
     for r in &runs {
         eprintln!(
             "{} seed {}: {:?} sim {:.4} amp {:.4} period ratio {:.4}",
-            r.start, r.seed, r.last.pattern, r.last.similarity, r.last.amplitude, r.period_ratio
+            r.start,
+            r.seed,
+            r.last.pattern,
+            r.last.similarity,
+            r.last.amplitude,
+            r.period_ratio.unwrap()
         );
         let switch: Vec<String> = r
             .windows
             .iter()
-            .map(|w| format!("{}:{}", w.0, &w.1[..2]))
+            .map(|w| format!("{}:{}", w.end, &w.pattern[..2]))
             .collect();
         eprintln!("   {}", switch.join(" "));
         assert_eq!(r.last.pattern, "travelling", "{r:?}");
+        assert_eq!(
+            r.verdict,
+            hopfcert::workflow::settle::Verdict::Settled {
+                pattern: "travelling".into()
+            }
+        );
         assert!(r.last.similarity > 0.99);
-        assert!((r.period_ratio - 1.0).abs() < 0.02);
+        assert!((r.period_ratio.unwrap() - 1.0).abs() < 0.02);
         // the start pattern is what the solution shows first
-        assert_eq!(r.windows[1].1, r.start);
+        assert_eq!(r.windows[1].pattern, r.start);
     }
 }

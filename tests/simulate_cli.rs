@@ -176,14 +176,22 @@ fn library_rejects_bad_systems() {
 
 #[test]
 fn experiment_branches_command_reports_patterns() {
+    // exactly symmetric starts keep their pattern once the amplitude has settled (t ≈ 600);
+    // at t = 150 it is still growing and no pattern is claimed
+    let out = success(bin().args(words(
+        "experiment branches --component V2 --t-end 600 --noise 0 --window 50",
+    )));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("verdicts: standing 1/3, travelling 1/3, twisted 1/3"),
+        "{text}"
+    );
     let out = success(bin().args(words(
         "experiment branches --component V2 --t-end 150 --noise 0 --window 50",
     )));
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        text.contains("settled: standing 1/3, travelling 1/3, twisted 1/3"),
-        "{text}"
-    );
+    assert!(text.contains("verdicts: not settled 3/3"), "{text}");
+    assert!(text.contains("amplitude still growing"), "{text}");
     let out = bin()
         .args(words(
             "experiment branches --component V2 --t-end 100 --seeds 1 --json",

@@ -88,11 +88,13 @@ pub struct BranchesArgs {
     /// Size of the initial kick along each pattern.
     #[arg(long, default_value = "0.01")]
     pub kick: String,
-    #[arg(long, default_value = "1000")]
-    pub t_end: String,
-    /// Length of the measurement windows.
-    #[arg(long, default_value = "50")]
-    pub window: String,
+    /// Length of each run (default: max(1000, 30 windows)).
+    #[arg(long)]
+    pub t_end: Option<String>,
+    /// Length of the measurement windows (default: 10 periods 2π/β₀, at most t_end/3). The
+    /// verdict reads the last three windows.
+    #[arg(long)]
+    pub window: Option<String>,
     /// NAME=A1@P1,...,An@Pn (amplitude @ phase in degrees), repeatable; default: the degree
     /// stage's patterns of the component (one per maximal orbit type at fold 1).
     #[arg(long = "pattern")]

@@ -6,6 +6,7 @@ use hopfcert::model;
 use hopfcert::simulate::{self, Diagnostics, Method, SimError, SimulateOptions, SimulationRun};
 use hopfcert::simulate::{History, Plan, System};
 use hopfcert::workflow::experiment::{self as exp, BranchRun, BranchSettings, Pattern};
+use hopfcert::workflow::settle::Verdict;
 use std::error::Error;
 use std::io::{IsTerminal, Write};
 
@@ -306,18 +307,33 @@ fn branches_inner(a: BranchesArgs) -> Result<i32, Box<dyn Error>> {
     };
     let group = exp::network_group(&m, sys.n);
     let number = |flag: &'static str, s: &str| exp::parse_number(flag, s);
+    let given = |flag: &'static str, s: &Option<String>| s.as_deref().map(|v| number(flag, v));
+    let span = exp::branch_span(
+        d.beta0,
+        given("t-end", &a.t_end).transpose()?,
+        given("window", &a.window).transpose()?,
+    );
     let settings = BranchSettings::new(
         &sys,
         (alpha, d.beta0),
         (number("kick", &a.kick)?, number("noise", &a.noise)?),
         a.seeds,
-        (number("t-end", &a.t_end)?, number("window", &a.window)?),
+        span,
     )?;
+    let warnings = d.warnings(&a.component, alpha.mid);
+    if a.json {
+        // the table prints them in its header
+        for w in &warnings {
+            eprintln!("warning: {w}");
+        }
+    }
     let runs = exp::run_branches(&sys, &patterns, &group, &settings)?;
     let report = BranchReport {
         model: &m.name,
         component: &a.component,
         alpha_critical: d.alpha_critical,
+        alpha_first: d.alpha_first.clone(),
+        warnings,
         settings: &settings,
         patterns: &patterns,
         group_order: group.len(),
@@ -336,6 +352,8 @@ struct BranchReport<'a> {
     model: &'a str,
     component: &'a str,
     alpha_critical: Option<f64>,
+    alpha_first: Option<(f64, String)>,
+    warnings: Vec<String>,
     settings: &'a BranchSettings,
     patterns: &'a [Pattern],
     group_order: usize,
@@ -349,15 +367,31 @@ impl BranchReport<'_> {
 
     fn json(&self) -> serde_json::Value {
         let s = self.settings;
+        let first = self
+            .alpha_first
+            .as_ref()
+            .map(|(a, c)| serde_json::json!({"alpha": a, "component": c}));
         serde_json::json!({
             "model": self.model, "component": self.component, "alpha": s.alpha.mid,
+            "alpha_critical": self.alpha_critical, "first_hopf": first,
+            "warnings": self.warnings,
             "beta0": s.beta0, "period_reference": self.period0(), "noise": s.noise,
-            "kick": s.kick, "t_end": s.t_end, "patterns": self.patterns,
-            "group_order": self.group_order, "runs": self.runs, "certified": false,
+            "kick": s.kick, "t_end": s.t_end, "window": s.window, "patterns": self.patterns,
+            "group_order": self.group_order, "runs": self.runs,
+            "tally": self.tally(), "certified": false,
         })
     }
 
-    fn print_table(&self) {
+    /// Runs per verdict label, in label order.
+    fn tally(&self) -> std::collections::BTreeMap<String, usize> {
+        let mut tally: std::collections::BTreeMap<String, usize> = Default::default();
+        for r in self.runs {
+            *tally.entry(r.verdict.label()).or_default() += 1;
+        }
+        tally
+    }
+
+    fn print_header(&self) {
         let s = self.settings;
         let (beta0, period0) = (s.beta0, self.period0());
         println!(
@@ -370,34 +404,54 @@ impl BranchReport<'_> {
                 s.alpha.mid / c
             );
         }
+        if let Some((a1, c1)) = &self.alpha_first {
+            println!("first Hopf point of the consensus: alpha ≈ {a1} ({c1})");
+        }
+        for w in &self.warnings {
+            println!("warning: {w}");
+        }
         for p in self.patterns {
             if !p.orbit_type.is_empty() {
                 println!("pattern {}: orbit type {}", p.name, p.orbit_type);
             }
         }
         let (kick, noise, t_end, window) = (s.kick, s.noise, s.t_end, s.window);
-        println!("starts: kick {kick} along each pattern, uniform noise {noise} per agent; t in [0, {t_end}], windows of {window}; floating point, not certified");
+        println!("starts: kick {kick} along each pattern, uniform noise {noise} per agent; t in [0, {t_end:.1}], windows of {window:.3}, the verdict from the last 3; floating point, not certified");
+    }
+
+    fn print_table(&self) {
+        self.print_header();
         println!(
-            "{:<12} {:>4}  {:<12} {:>10} {:>9} {:>8} {:>9}  {:<14} phases (deg, agents 1..n)",
+            "{:<12} {:>4}  {:<20} {:>10} {:>9} {:>8} {:>9}  {:<14} phases (deg, agents 1..n)",
             "start",
             "seed",
-            "settles on",
+            "verdict",
             "similarity",
             "period",
             "ratio",
             "amplitude",
             "start left at"
         );
-        let mut tally: std::collections::BTreeMap<String, usize> = Default::default();
         for r in self.runs {
             print_run(r);
-            *tally.entry(r.last.pattern.clone()).or_default() += 1;
         }
-        let t: Vec<String> = tally
+        let t: Vec<String> = self
+            .tally()
             .iter()
             .map(|(k, v)| format!("{k} {v}/{}", self.runs.len()))
             .collect();
-        println!("settled: {}", t.join(", "));
+        println!("verdicts: {}", t.join(", "));
+        let needed = self
+            .runs
+            .iter()
+            .filter_map(|r| match &r.verdict {
+                Verdict::NotSettled { t_end_needed, .. } => *t_end_needed,
+                _ => None,
+            })
+            .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.max(v))));
+        if let Some(t) = needed {
+            println!("not settled: rerun with --t-end of about {t:.0} or more");
+        }
     }
 }
 
@@ -405,8 +459,8 @@ fn print_run(r: &BranchRun) {
     let left = r
         .windows
         .iter()
-        .find(|w| w.1 != r.start)
-        .map_or("never".to_string(), |w| format!("t ≈ {}", w.0));
+        .find(|w| w.pattern != r.start)
+        .map_or("never".to_string(), |w| format!("t ≈ {:.1}", w.end));
     let ph: Vec<String> = r
         .last
         .phase_deg
@@ -419,16 +473,30 @@ fn print_run(r: &BranchRun) {
             }
         })
         .collect();
+    let opt = |v: Option<f64>, digits: usize| {
+        v.map_or("unmeasured".to_string(), |v| format!("{v:.digits$}"))
+    };
     println!(
-        "{:<12} {:>4}  {:<12} {:>10.4} {:>9.5} {:>8.4} {:>9.4}  {:<14} {}",
+        "{:<12} {:>4}  {:<20} {:>10.4} {:>9} {:>8} {:>9.3e}  {:<14} {}",
         r.start,
         r.seed,
-        r.last.pattern,
+        r.verdict.label(),
         r.last.similarity,
-        r.last.period,
-        r.period_ratio,
+        opt(r.last.period, 5),
+        opt(r.period_ratio, 4),
         r.last.amplitude,
         left,
         ph.join(" ")
     );
+    match &r.verdict {
+        Verdict::NotSettled { reason, .. } => println!("{:<18} not settled: {reason}", ""),
+        Verdict::DecaysToConsensus { rate } => {
+            println!("{:<18} amplitude ∝ e^(-{rate:.4e} t)", "")
+        }
+        Verdict::OtherOscillation { best, similarity } => println!(
+            "{:<18} steady oscillation matching none of the patterns (best {best}, similarity {similarity:.4})",
+            ""
+        ),
+        Verdict::Settled { .. } => {}
+    }
 }

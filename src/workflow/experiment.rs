@@ -14,6 +14,7 @@ use crate::simulate::system::{konst_of, Dde, System};
 use crate::simulate::taylor::{sample, FastOptions};
 use crate::simulate::{Konst, SimError};
 use crate::spectrum::critical::CriticalError;
+use crate::workflow::settle::{verdict, Verdict, WindowMeasure};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -317,8 +318,9 @@ pub struct Measurement {
     pub similarity: f64,
     /// Similarity with each pattern (best over its orbit), in the patterns' order.
     pub similarities: Vec<f64>,
-    /// Mean period of upward zero crossings of the largest agent (NaN if not oscillating).
-    pub period: f64,
+    /// Mean period of upward zero crossings of the largest agent; `None` with fewer than three
+    /// crossings in the window (not oscillating, or the window is shorter than two periods).
+    pub period: Option<f64>,
     /// Largest |x_i| over the window.
     pub amplitude: f64,
     /// Per agent: amplitude of the first harmonic and phase (degrees) relative to agent 1's
@@ -328,8 +330,13 @@ pub struct Measurement {
 }
 
 /// Upward zero crossings of agent `big` over `rows` (linear interpolation) and the mean period
-/// between them (NaN with fewer than three).
-fn upward_crossings(t: &[f64], x: &[Vec<f64>], rows: &[usize], big: usize) -> (Vec<f64>, f64) {
+/// between them (`None` with fewer than three).
+fn upward_crossings(
+    t: &[f64],
+    x: &[Vec<f64>],
+    rows: &[usize],
+    big: usize,
+) -> (Vec<f64>, Option<f64>) {
     let mut ups = vec![];
     for w in rows.windows(2) {
         let (a, b) = (x[w[0]][big], x[w[1]][big]);
@@ -337,11 +344,7 @@ fn upward_crossings(t: &[f64], x: &[Vec<f64>], rows: &[usize], big: usize) -> (V
             ups.push(t[w[0]] + (t[w[1]] - t[w[0]]) * a / (a - b));
         }
     }
-    let period = if ups.len() >= 3 {
-        (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64
-    } else {
-        f64::NAN
-    };
+    let period = (ups.len() >= 3).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64);
     (ups, period)
 }
 
@@ -425,6 +428,31 @@ fn relative_phases(z: &[Complex64], refi: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Largest |x_i| over `rows` (consecutive rows of an equally spaced grid), the largest
+/// sample refined by the parabola through it and its two neighbours (a sampled peak is
+/// otherwise low by up to (1 − cos(π/k)) at k samples per period).
+fn peak_amplitude(x: &[Vec<f64>], rows: &[usize]) -> f64 {
+    let mut best = (0.0f64, 0usize, 0usize);
+    for (k, &r) in rows.iter().enumerate() {
+        for (i, v) in x[r].iter().enumerate() {
+            if v.abs() > best.0 {
+                best = (v.abs(), k, i);
+            }
+        }
+    }
+    let (y1, k, i) = best;
+    if k == 0 || k + 1 >= rows.len() {
+        return y1;
+    }
+    let (y0, y2) = (x[rows[k - 1]][i].abs(), x[rows[k + 1]][i].abs());
+    let curv = y0 - 2.0 * y1 + y2;
+    if curv < 0.0 {
+        y1 - (y0 - y2) * (y0 - y2) / (8.0 * curv)
+    } else {
+        y1
+    }
+}
+
 /// Measures the rows of `(t, x)` with `t ≥ from` against the patterns.
 pub fn measure(
     t: &[f64],
@@ -436,10 +464,7 @@ pub fn measure(
 ) -> Measurement {
     let rows: Vec<usize> = (0..t.len()).filter(|&r| t[r] >= from).collect();
     let n = x[0].len();
-    let amplitude = rows
-        .iter()
-        .flat_map(|&r| x[r].iter())
-        .fold(0.0f64, |m, v| m.max(v.abs()));
+    let amplitude = peak_amplitude(x, &rows);
     let big = (0..n)
         .max_by(|&a, &b| {
             let ma = rows.iter().map(|&r| x[r][a].abs()).fold(0.0, f64::max);
@@ -449,14 +474,9 @@ pub fn measure(
         .unwrap_or(0);
     let (ups, period) = upward_crossings(t, x, &rows, big);
     // first harmonic over whole periods between the first and last upward crossing
-    let (omega, t0, t1) = if period.is_finite() {
-        (
-            2.0 * std::f64::consts::PI / period,
-            ups[0],
-            ups[ups.len() - 1],
-        )
-    } else {
-        (beta_hint, from, t.last().copied().unwrap_or(from))
+    let (omega, t0, t1) = match period {
+        Some(p) => (2.0 * std::f64::consts::PI / p, ups[0], ups[ups.len() - 1]),
+        None => (beta_hint, from, t.last().copied().unwrap_or(from)),
     };
     let z = first_harmonic(t, x, &rows, omega, (t0, t1));
     let nz = norm(&z);
@@ -496,19 +516,52 @@ pub struct BranchSettings {
     pub order: usize,
 }
 
-/// One run: a start pattern and seed, the measured pattern over successive windows, the end.
+/// One run: a start pattern and seed, the measurements of its successive windows, the last
+/// window and the verdict on the last windows ([`verdict`]).
 #[derive(Clone, Debug, Serialize)]
 pub struct BranchRun {
     pub start: String,
     pub seed: u64,
     pub noise: f64,
-    /// (window end, best pattern, similarity, amplitude)
-    pub windows: Vec<(f64, String, f64, f64)>,
+    pub windows: Vec<WindowMeasure>,
     pub last: Measurement,
-    pub period_ratio: f64,
+    /// The last window's period over 2π/β₀ (`None` when the period cannot be measured).
+    pub period_ratio: Option<f64>,
+    pub verdict: Verdict,
 }
 
-/// Runs every (pattern, seed) start; non-rigorous floating-point simulations.
+/// The measurements of the consecutive windows of length `window` of a sampled run
+/// `(t, x)` on [0, t_end].
+fn measure_windows(
+    (t, x): (&[f64], &[Vec<f64>]),
+    patterns: &[Pattern],
+    group: &[Vec<usize>],
+    s: &BranchSettings,
+) -> Vec<WindowMeasure> {
+    let mut windows = vec![];
+    let mut w0 = 0.0;
+    while w0 + s.window <= s.t_end + 1e-9 {
+        let rows: Vec<usize> = (0..t.len())
+            .filter(|&r| t[r] >= w0 && t[r] <= w0 + s.window)
+            .collect();
+        let (tt, xx): (Vec<f64>, Vec<Vec<f64>>) =
+            rows.iter().map(|&r| (t[r], x[r].clone())).unzip();
+        let m = measure(&tt, &xx, w0, patterns, group, s.beta0);
+        windows.push(WindowMeasure {
+            end: w0 + s.window,
+            pattern: m.pattern,
+            similarity: m.similarity,
+            amplitude: m.amplitude,
+            period: m.period,
+        });
+        w0 += s.window;
+    }
+    windows
+}
+
+/// Runs every (pattern, seed) start; non-rigorous floating-point simulations. Each run's
+/// verdict reads its last windows ([`verdict`]): it says "not settled" (with the reason)
+/// rather than name a pattern the windows do not show.
 pub fn run_branches(
     sys: &System,
     patterns: &[Pattern],
@@ -536,6 +589,7 @@ pub fn run_branches(
             ..Default::default()
         },
     )?;
+    let period0 = 2.0 * std::f64::consts::PI / s.beta0;
     let mut out = vec![];
     for p in patterns {
         let amp: Vec<f64> = p.z.iter().map(|&(a, b)| (a * a + b * b).sqrt()).collect();
@@ -548,27 +602,16 @@ pub fn run_branches(
                 h.add_noise(s.noise, seed);
             }
             let tr = sample(&dde, &h, s.t_end, dt, &opts)?;
-            let mut windows = vec![];
-            let mut w0 = 0.0;
-            while w0 + s.window <= s.t_end + 1e-9 {
-                let rows: Vec<usize> = (0..tr.t.len())
-                    .filter(|&r| tr.t[r] >= w0 && tr.t[r] <= w0 + s.window)
-                    .collect();
-                let (tt, xx): (Vec<f64>, Vec<Vec<f64>>) =
-                    rows.iter().map(|&r| (tr.t[r], tr.x[r].clone())).unzip();
-                let m = measure(&tt, &xx, w0, patterns, group, s.beta0);
-                windows.push((w0 + s.window, m.pattern.clone(), m.similarity, m.amplitude));
-                w0 += s.window;
-            }
+            let windows = measure_windows((&tr.t, &tr.x), patterns, group, s);
             let last = measure(&tr.t, &tr.x, s.t_end - s.window, patterns, group, s.beta0);
-            let period_ratio = last.period / (2.0 * std::f64::consts::PI / s.beta0);
             out.push(BranchRun {
                 start: p.name.clone(),
                 seed,
                 noise: s.noise,
+                verdict: verdict(&windows, s.window),
                 windows,
+                period_ratio: last.period.map(|q| q / period0),
                 last,
-                period_ratio,
             });
             if s.noise == 0.0 {
                 break;
@@ -783,17 +826,60 @@ pub fn simulation_history(
 }
 
 /// The defaults of `experiment branches` on `component`: the critical α₀ when known, the run's
-/// α (text), β₀.
+/// α (text), β₀, and the first Hopf point α̂ over all components when it could be found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BranchDefaults {
     pub alpha_critical: Option<f64>,
     pub alpha_text: String,
     pub beta0: f64,
+    /// (α̂, its component): the smallest α over the components' first critical points (by β)
+    /// that the spectral core certifies; `None` when none could be certified.
+    pub alpha_first: Option<(f64, String)>,
+}
+
+/// α / α̂ above which `experiment branches` warns that other components are unstable.
+pub const ALPHA_FAR: f64 = 1.1;
+
+impl BranchDefaults {
+    /// Warnings about the run's α (`alpha`): far above the first Hopf point α̂ of the
+    /// consensus (another component is already unstable, the solution may leave the
+    /// component's patterns), or below the component's critical α₀ (the consensus is stable
+    /// along the component: expect decay).
+    pub fn warnings(&self, component: &str, alpha: f64) -> Vec<String> {
+        let mut out = vec![];
+        if let Some((a1, c1)) = &self.alpha_first {
+            if alpha > ALPHA_FAR * a1 && c1 != component {
+                out.push(format!(
+                    "alpha = {alpha} is {:.2}× the first Hopf point of the consensus (alpha ≈ {a1}, component {c1}): other components are already unstable there and the runs may leave {component}'s patterns; give --alpha just above {a1} to study the first branch",
+                    alpha / a1
+                ));
+            }
+        }
+        if let Some(a0) = self.alpha_critical.filter(|&a0| alpha < a0) {
+            out.push(format!(
+                "alpha = {alpha} is below {component}'s critical alpha ≈ {a0}: the consensus is stable along {component}, runs should decay to it"
+            ));
+        }
+        out
+    }
+}
+
+/// (α̂, component): the smallest α over the first critical points (by β) of the components
+/// of `m` that the spectral core certifies; components it cannot certify are left out.
+pub fn first_hopf_point(m: &Model) -> Option<(f64, String)> {
+    m.components
+        .iter()
+        .filter_map(|c| {
+            first_critical(m, &c.name)
+                .ok()
+                .map(|(a, _)| (a, c.name.clone()))
+        })
+        .min_by(|x, y| x.0.total_cmp(&y.0))
 }
 
 /// Resolves α and β₀ of `experiment branches`: given values win; otherwise the reference point
 /// ([`reference_point`]), else the first critical point certified by the spectral core
-/// (α = α₀·(1 + [`ALPHA_ABOVE`])).
+/// (α = α₀·(1 + [`ALPHA_ABOVE`])). Also finds the first Hopf point α̂ ([`first_hopf_point`]).
 pub fn branch_defaults(
     m: &Model,
     sys: &System,
@@ -805,11 +891,11 @@ pub fn branch_defaults(
     let reference = reference_point(sys, component);
     let (alpha_c, beta_c) = match &reference {
         Some(r) => (Some(r.alpha), Some(r.beta)),
-        None if alpha.is_none() || beta.is_none() => {
-            let (a0, b0) = first_critical(m, component)?;
-            (Some(a0), Some(b0))
-        }
-        None => (None, None),
+        None => match first_critical(m, component) {
+            Ok((a0, b0)) => (Some(a0), Some(b0)),
+            Err(e) if alpha.is_none() || beta.is_none() => return Err(e),
+            Err(_) => (None, None),
+        },
     };
     let alpha_text = match (alpha, &reference, alpha_c) {
         (Some(s), _, _) => s.to_string(),
@@ -826,7 +912,27 @@ pub fn branch_defaults(
         alpha_critical: alpha_c,
         alpha_text,
         beta0,
+        alpha_first: first_hopf_point(m),
     })
+}
+
+/// Periods 2π/β₀ per measurement window by default.
+pub const WINDOW_PERIODS: f64 = 10.0;
+/// Windows per run by default (and at least t = 1000).
+pub const RUN_WINDOWS: f64 = 30.0;
+
+/// (t_end, window) of `experiment branches`: given values win; the window defaults to
+/// [`WINDOW_PERIODS`] periods 2π/β₀ (at most a third of a given t_end), t_end to
+/// max(1000, [`RUN_WINDOWS`] windows). Windows of several periods make the period measurable.
+pub fn branch_span(beta0: f64, t_end: Option<f64>, window: Option<f64>) -> (f64, f64) {
+    let period0 = 2.0 * std::f64::consts::PI / beta0;
+    let window = match (window, t_end) {
+        (Some(w), _) => w,
+        (None, Some(t)) => (WINDOW_PERIODS * period0).min(t / 3.0),
+        (None, None) => WINDOW_PERIODS * period0,
+    };
+    let t_end = t_end.unwrap_or_else(|| (RUN_WINDOWS * window).max(1000.0));
+    (t_end, window)
 }
 
 /// The symmetry group of the model's network by closure (the identity without a network).
