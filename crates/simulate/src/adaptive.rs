@@ -5,17 +5,22 @@
 //! order, not a cubic Hermite interpolant). The delayed argument on the current step is the
 //! stored polynomial of the step containing the delayed interval's midpoint, re-expanded at the
 //! delayed time (the solution is analytic between breaking points, so a slight extrapolation of
-//! a neighbouring polynomial is accurate to the tolerance). Steps end at every breaking point
-//! 0 + Σ k_d τ_d (up to `order + 2` terms for retarded systems, all of them up to t_end for
-//! neutral ones), so no delayed interval straddles a derivative jump. The step size is chosen
-//! from the last two Taylor coefficients (h = 0.9 (tol/|c_k|)^{1/k}), capped by the shortest
-//! delay. Memory integrals are exact piecewise integrals of the stored polynomials. Floating
-//! point: no enclosure is claimed.
+//! a neighbouring polynomial is accurate to the tolerance); that step is found from a cursor
+//! per delay, O(1) per read. Steps end at every breaking point that still matters at the
+//! tolerance ([`super::breaks`]: at most `order + 2` smoothing shifts, and for neutral systems
+//! at most K shifts through the neutral term, ρ^K ≤ tol·10⁻³ with ρ the neutral gain), so no
+//! delayed interval straddles a derivative jump that matters and the step count is linear in
+//! t. The step size is chosen from the last two Taylor coefficients
+//! (h = 0.9 (tol/|c_k|)^{1/k}), capped by the shortest delay. Memory integrals are compensated
+//! running sums of exact piecewise integrals of the stored polynomials, O(1) per step
+//! ([`super::window_sum`]). Floating point: no enclosure is claimed.
 
+use super::breaks::kept_breakpoints;
 use super::history::History;
-use super::series::{Node, StepInputs, Tape};
+use super::series::{StepInputs, Tape};
 use super::system::Dde;
 use super::taylor::{check_t_end, RunStats, StepJet};
+use super::window_sum::CompensatedSum;
 use super::SimError;
 use std::collections::VecDeque;
 
@@ -45,37 +50,6 @@ pub(crate) struct Stored {
     pub(crate) h: f64,
     /// scaled coefficients c[i][k] of σ^k, σ = (t − t0)/h
     pub(crate) c: Vec<Vec<f64>>,
-}
-
-/// Breaking points in (0, t_end]: sums of delays, deduplicated.
-pub(crate) fn breakpoints(delays: &[f64], t_end: f64, levels: usize) -> Vec<f64> {
-    let mut pts = vec![0.0];
-    let mut frontier = vec![0.0];
-    for _ in 0..levels {
-        let mut next = vec![];
-        for &b in &frontier {
-            for &d in delays {
-                let v = b + d;
-                if v <= t_end * (1.0 + 1e-12) {
-                    next.push(v);
-                }
-            }
-        }
-        next.sort_by(f64::total_cmp);
-        next.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
-        if next.is_empty() {
-            break;
-        }
-        pts.extend_from_slice(&next);
-        frontier = next;
-        if pts.len() > 2_000_000 {
-            break;
-        }
-    }
-    pts.sort_by(f64::total_cmp);
-    pts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
-    pts.retain(|&p| p > 0.0);
-    pts
 }
 
 /// Coefficients of q(u) = p(α + βu) from those of p (Taylor shift and scaling), both ascending.
@@ -126,19 +100,40 @@ impl Past<'_> {
         }
         lo
     }
-    /// Unscaled Taylor coefficients of x_i at time s (s + h ≤ current time), for a step of h.
-    fn jet(&self, i: usize, s: f64, h: f64, order: usize, out: &mut [f64]) {
+    /// The index of the stored step containing t (clamped), walking from the index `hint`:
+    /// O(1) when t moved by about a step since the hint was found (as a delayed time does).
+    pub(crate) fn find_from(&self, t: f64, hint: usize) -> usize {
+        let s = self.steps;
+        if s.is_empty() {
+            return 0;
+        }
+        let mut j = hint.min(s.len() - 1);
+        while j + 1 < s.len() && s[j + 1].t0 <= t {
+            j += 1;
+        }
+        while j > 0 && s[j].t0 > t {
+            j -= 1;
+        }
+        j
+    }
+    /// Unscaled Taylor coefficients of x_i at time s (s + h ≤ current time), for a step of h,
+    /// from the stored step `j` (the one containing s + h/2, see [`Past::find_from`]).
+    fn jet_at(&self, i: usize, (s, h): (f64, f64), j: usize, order: usize, out: &mut [f64]) {
         if s + 0.5 * h <= 0.0 || self.steps.is_empty() {
             let c = self.hist.jet(i, s, 1.0, order);
             out[..=order].copy_from_slice(&c);
             return;
         }
-        let j = self.find(s + 0.5 * h);
         let st = &self.steps[j];
         reexpand(&st.c[i], (s - st.t0) / st.h, 1.0 / st.h, out);
     }
     /// ∫_a^b x_i, a ≤ b ≤ current time.
     pub(crate) fn integral(&self, i: usize, a: f64, b: f64) -> f64 {
+        self.integral_from(i, a, b, self.find(a.max(0.0)))
+    }
+    /// ∫_a^b x_i, a ≤ b ≤ current time, the stored steps searched from index `hint`
+    /// ([`Past::find_from`]): exact piecewise integrals of the stored polynomials.
+    pub(crate) fn integral_from(&self, i: usize, a: f64, b: f64, hint: usize) -> f64 {
         let mut acc = 0.0;
         if a < 0.0 {
             let e = b.min(0.0);
@@ -158,7 +153,7 @@ impl Past<'_> {
             return acc;
         }
         let a = a.max(0.0);
-        let mut j = self.find(a);
+        let mut j = self.find_from(a, hint);
         while j < self.steps.len() {
             let st = &self.steps[j];
             let lo = a.max(st.t0);
@@ -210,8 +205,16 @@ struct AdaptiveState<'a> {
     windows: Vec<f64>,
     h_cap: f64,
     steps: VecDeque<Stored>,
+    /// Steps dropped from the front of `steps` so far (cursors are absolute step indices).
+    popped: usize,
+    /// Per delay: the step holding the last delayed read.
+    delay_cursor: Vec<usize>,
+    /// Per window: the step holding the window's trailing end.
+    trail_cursor: Vec<usize>,
     tape: Tape<f64>,
     x: Vec<Vec<f64>>,
+    /// The memory integrals as compensated running sums, and their values.
+    mem_sum: Vec<Vec<CompensatedSum>>,
     mem: Vec<Vec<f64>>,
     delayed: Vec<Vec<Vec<f64>>>,
 }
@@ -227,7 +230,7 @@ impl<'a> AdaptiveState<'a> {
         }
         let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
         let steps = VecDeque::new();
-        let mem = {
+        let mem: Vec<Vec<f64>> = {
             let past = Past {
                 hist,
                 steps: &steps,
@@ -244,8 +247,15 @@ impl<'a> AdaptiveState<'a> {
             tol: opts.tol,
             h_cap: opts.h_max.unwrap_or(f64::INFINITY).min(dmin),
             steps,
+            popped: 0,
+            delay_cursor: vec![0; delays.len()],
+            trail_cursor: vec![0; windows.len()],
             tape: Tape::<f64>::new(&dde.expr, order),
             x,
+            mem_sum: mem
+                .iter()
+                .map(|m| m.iter().map(|&v| CompensatedSum::new(v)).collect())
+                .collect(),
             mem,
             delayed: vec![vec![vec![0.0; order + 2]; n]; delays.len()],
             delays,
@@ -260,9 +270,12 @@ impl<'a> AdaptiveState<'a> {
             hist: self.hist,
             steps: &self.steps,
         };
-        for (dl, &tau) in self.delayed.iter_mut().zip(&self.delays) {
+        for (d, (dl, &tau)) in self.delayed.iter_mut().zip(&self.delays).enumerate() {
+            let hint = self.delay_cursor[d].saturating_sub(self.popped);
+            let j = past.find_from(t - tau + 0.5 * h, hint);
+            self.delay_cursor[d] = j + self.popped;
             for (i, di) in dl.iter_mut().enumerate() {
-                past.jet(i, t - tau, h, self.order, di);
+                past.jet_at(i, (t - tau, h), j, self.order, di);
             }
         }
         let inp = Inputs {
@@ -308,20 +321,32 @@ impl<'a> AdaptiveState<'a> {
         h
     }
 
-    /// Memory at t1: M += ∫_t^{t1} x − ∫_{t−w}^{t1−w} x (recomputed every 512 steps).
-    fn advance_memory(&mut self, k: usize, t: f64, t1: f64) {
+    /// Memory at t1: M += ∫_t^{t1} x − ∫_{t−w}^{t1−w} x, both exact integrals of stored
+    /// polynomials (the new step, the steps under the window's trailing end found from a
+    /// cursor), kept as compensated sums: O(1) per step and agent.
+    fn advance_memory(&mut self, t: f64, t1: f64) {
         let past = Past {
             hist: self.hist,
             steps: &self.steps,
         };
-        for (mw, &win) in self.mem.iter_mut().zip(&self.windows) {
-            for (i, m) in mw.iter_mut().enumerate() {
-                if k % 512 == 511 {
-                    *m = past.integral(i, t1 - win, t1);
-                } else {
-                    *m += past.integral(i, t, t1) - past.integral(i, t - win, t1 - win);
-                }
+        let newest = self.steps.len().saturating_sub(1);
+        for (w, &win) in self.windows.iter().enumerate() {
+            let hint = self.trail_cursor[w].saturating_sub(self.popped);
+            for (i, m) in self.mem_sum[w].iter_mut().enumerate() {
+                m.add(past.integral_from(i, t, t1, newest));
+                m.add(-past.integral_from(i, t - win, t1 - win, hint));
+                self.mem[w][i] = m.value();
             }
+            self.trail_cursor[w] = past.find_from((t1 - win).max(0.0), hint) + self.popped;
+        }
+    }
+
+    /// Drops the stored steps older than the largest delay `dmax` before t1 (keeping a
+    /// margin of one step `h`).
+    fn drop_old(&mut self, t1: f64, dmax: f64, h: f64) {
+        while self.steps.len() > 2 && self.steps[1].t0 + self.steps[1].h < t1 - dmax - h {
+            self.steps.pop_front();
+            self.popped += 1;
         }
     }
 }
@@ -358,13 +383,7 @@ pub fn integrate_adaptive(
     let mut st = AdaptiveState::new(dde, hist, opts);
     let dmin = st.delays.iter().cloned().fold(f64::INFINITY, f64::min);
     let dmax = st.delays.iter().cloned().fold(0.0, f64::max);
-    let neutral = dde.expr.nodes.iter().any(|nd| matches!(nd, Node::Deriv(_)));
-    let levels = if neutral { usize::MAX } else { order + 2 };
-    let bps = if st.delays.is_empty() {
-        vec![]
-    } else {
-        breakpoints(&st.delays, t_end, levels)
-    };
+    let bps = kept_breakpoints(dde, t_end, order + 2, opts.tol);
     let (mut t, mut k, mut bi) = (0.0f64, 0usize, 0usize);
     let mut h_prev = st.h_cap.min(1e-3 * (1.0 + dmin));
     let mut degree_sum = 0usize;
@@ -401,11 +420,8 @@ pub fn integrate_adaptive(
             xi[0] = ci.iter().sum();
         }
         st.steps.push_back(Stored { t0: t, h, c });
-        st.advance_memory(k, t, t1);
-        // drop steps older than the largest delay (keep a margin of one step)
-        while st.steps.len() > 2 && st.steps[1].t0 + st.steps[1].h < t1 - dmax - h {
-            st.steps.pop_front();
-        }
+        st.advance_memory(t, t1);
+        st.drop_old(t1, dmax, h);
         degree_sum += order;
         h_prev = h;
         t = t1;

@@ -27,6 +27,7 @@
 
 pub mod adaptive;
 pub mod affine;
+pub mod breaks;
 pub mod histfn;
 pub mod history;
 pub mod output;
@@ -38,6 +39,7 @@ pub mod series;
 pub mod system;
 pub mod taylor;
 pub mod verified;
+pub mod window_sum;
 
 pub use history::{History, Perturbation};
 pub use run::{

@@ -5,9 +5,10 @@
 //! An independent method to cross-check the Taylor paths, and usable for any positive delays.
 //! Floating point: no enclosure is claimed.
 
-use super::adaptive::{breakpoints, Past, Stored};
+use super::adaptive::{Past, Stored};
+use super::breaks::kept_breakpoints;
 use super::history::History;
-use super::series::{Node, StepInputs, Tape};
+use super::series::{StepInputs, Tape};
 use super::system::Dde;
 use super::taylor::{RunStats, StepJet};
 use super::SimError;
@@ -351,12 +352,7 @@ pub fn integrate_rk(
     let windows: Vec<f64> = dde.windows.iter().map(|w| w.mid).collect();
     let dmin = rhs.delays.iter().cloned().fold(f64::INFINITY, f64::min);
     let dmax = rhs.delays.iter().cloned().fold(0.0, f64::max);
-    let neutral = dde.expr.nodes.iter().any(|nd| matches!(nd, Node::Deriv(_)));
-    let bps = if rhs.delays.is_empty() {
-        vec![]
-    } else {
-        breakpoints(&rhs.delays, t_end, if neutral { usize::MAX } else { 8 })
-    };
+    let bps = kept_breakpoints(dde, t_end, 8, opts.rtol.min(opts.atol));
     let h_cap = opts.h_max.unwrap_or(f64::INFINITY).min(dmin);
     let mut st = RkState::new(&mut rhs, hist, &windows);
     let mut h = st.initial_step(h_cap);
