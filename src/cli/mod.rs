@@ -122,7 +122,9 @@ pub enum ExperimentCommand {
 
 #[derive(Args, Debug)]
 pub struct BranchesArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// The isotypic component whose branch patterns are started (V0, V1, …).
     #[arg(long)]
     pub component: String,
     /// Coupling strength (default α₀·1.03 with α₀ of the component's first critical point by β,
@@ -153,6 +155,7 @@ pub struct BranchesArgs {
     /// stage's patterns of the component (one per maximal orbit type at fold 1).
     #[arg(long = "pattern")]
     pub patterns: Vec<String>,
+    /// Print the runs and verdicts as JSON.
     #[arg(long)]
     pub json: bool,
 }
@@ -485,9 +488,12 @@ pub struct DegreeArgs {
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
+    /// Model file (TOML); the embedded UAV octahedron when left out.
     pub model: Option<PathBuf>,
+    /// Coupling strength α (exact decimal or rational).
     #[arg(long)]
     pub alpha: String,
+    /// End of the integration interval [0, T].
     #[arg(long, value_parser = simulate::number_arg)]
     pub t_end: f64,
     /// Rigorous enclosures (interval Taylor steps); adds x_lo,x_hi columns. Works with every
