@@ -7,9 +7,10 @@
 //! or *accepted with a reason* (a named rule below saying why the statement is still true), or
 //! *accepted unexplained*: a false statement may have passed, and the test fails listing them.
 //!
-//! The suite test verifies a deterministic stride of 30 mutants through the list of every field
-//! pattern × mutation kind (once over all certificates); `HOPFCERT_MUTATION=patterns` runs that
-//! whole list, `HOPFCERT_MUTATION=all` (or the ignored `every_mutant`) every mutant.
+//! The suite test verifies every field pattern × mutation kind once over all certificates (~750
+//! mutants; each mutant is an edit applied only when it is checked); `HOPFCERT_MUTATION=N` a
+//! deterministic stride of N of them, `HOPFCERT_MUTATION=all` (or the ignored `every_mutant`)
+//! every mutant.
 
 mod common;
 
@@ -47,14 +48,53 @@ enum Kind {
     ForeignBox,
 }
 
-/// One mutant: what was done where, and the mutated document.
+/// One mutant: what was done where, and the edit that makes the mutated document (applied
+/// only when the mutant is checked, so listing every candidate copies nothing).
 struct Mutant {
     cert: &'static str,
     kind: Kind,
     /// The path with indices as `*` and a claim's index as its type (`claims/root_count/count`).
     pattern: String,
     path: String,
-    doc: Value,
+    edit: Edit,
+}
+
+/// A change to a certificate document.
+enum Edit {
+    /// The value at the path becomes this one.
+    Set(Vec<Step>, Value),
+    /// The first two entries of the array at the path swap.
+    Swap(Vec<Step>),
+    /// Claim i removed.
+    DeleteClaim(usize),
+    /// This claim appended.
+    PushClaim(Value),
+}
+
+impl Edit {
+    /// `doc` with the edit applied.
+    fn apply(&self, doc: &Value) -> Value {
+        let mut d = doc.clone();
+        match self {
+            Edit::Set(path, v) => *at_mut(&mut d, path) = v.clone(),
+            Edit::Swap(path) => {
+                if let Value::Array(b) = at_mut(&mut d, path) {
+                    b.swap(0, 1);
+                }
+            }
+            Edit::DeleteClaim(i) => {
+                if let Some(c) = d["claims"].as_array_mut() {
+                    c.remove(*i);
+                }
+            }
+            Edit::PushClaim(x) => {
+                if let Some(c) = d["claims"].as_array_mut() {
+                    c.push(x.clone());
+                }
+            }
+        }
+        d
+    }
 }
 
 /// Why an accepted mutant still states only true things (the named rules).
@@ -292,18 +332,16 @@ fn walk(cert: &'static str, doc: &Value, v: &Value, path: &mut Vec<Step>, out: &
         return;
     }
     for (kind, new, end) in leaf_mutations(v) {
-        let mut d = doc.clone();
         let mut full = path.clone();
         if let Some(i) = end {
             full.push(Step::Idx(i));
         }
-        *at_mut(&mut d, &full) = new;
         out.push(Mutant {
             cert,
             kind,
             pattern: pattern(doc, path),
             path: show(&full),
-            doc: d,
+            edit: Edit::Set(full, new),
         });
     }
     match v {
@@ -318,19 +356,13 @@ fn walk(cert: &'static str, doc: &Value, v: &Value, path: &mut Vec<Step>, out: &
             let interval = leaf_mutations(v).iter().any(|m| m.0 == Kind::LoOut);
             let claims = path.len() == 1 && path[0] == Step::Key("claims".into());
             if a.len() >= 2 && a[0] != a[1] && !interval && !claims {
-                {
-                    let mut d = doc.clone();
-                    if let Value::Array(b) = at_mut(&mut d, path) {
-                        b.swap(0, 1);
-                    }
-                    out.push(Mutant {
-                        cert,
-                        kind: Kind::SwapEntries,
-                        pattern: pattern(doc, path),
-                        path: show(path),
-                        doc: d,
-                    });
-                }
+                out.push(Mutant {
+                    cert,
+                    kind: Kind::SwapEntries,
+                    pattern: pattern(doc, path),
+                    path: show(path),
+                    edit: Edit::Swap(path.clone()),
+                });
             }
             for (i, x) in a.iter().enumerate() {
                 path.push(Step::Idx(i));
@@ -344,40 +376,35 @@ fn walk(cert: &'static str, doc: &Value, v: &Value, path: &mut Vec<Step>, out: &
 
 /// Claims deleted, duplicated, swapped, and critical points copied with another point's box.
 fn structural(cert: &'static str, doc: &Value, out: &mut Vec<Mutant>) {
-    let claims = doc["claims"].as_array().cloned().unwrap_or_default();
+    let empty = Vec::new();
+    let claims = doc["claims"].as_array().unwrap_or(&empty);
     let typ = |c: &Value| c["type"].as_str().unwrap_or("?").to_string();
-    let mut push = |kind: Kind, pattern: String, path: String, claims: Vec<Value>| {
-        let mut d = doc.clone();
-        d["claims"] = Value::Array(claims);
+    let mut push = |kind: Kind, pattern: String, path: String, edit: Edit| {
         out.push(Mutant {
             cert,
             kind,
             pattern,
             path,
-            doc: d,
+            edit,
         });
     };
     if claims.len() >= 2 {
-        let mut c = claims.clone();
-        c.swap(0, 1);
-        push(Kind::SwapEntries, "claims".into(), "claims".into(), c);
+        let edit = Edit::Swap(vec![Step::Key("claims".into())]);
+        push(Kind::SwapEntries, "claims".into(), "claims".into(), edit);
     }
     for (i, x) in claims.iter().enumerate() {
-        let mut c = claims.clone();
-        c.remove(i);
+        let (pattern, path) = (format!("claims/{}", typ(x)), format!("claims/{i}"));
         push(
             Kind::DeleteClaim,
-            format!("claims/{}", typ(x)),
-            format!("claims/{i}"),
-            c,
+            pattern.clone(),
+            path.clone(),
+            Edit::DeleteClaim(i),
         );
-        let mut c = claims.clone();
-        c.push(x.clone());
         push(
             Kind::DuplicateClaim,
-            format!("claims/{}", typ(x)),
-            format!("claims/{i}"),
-            c,
+            pattern,
+            path,
+            Edit::PushClaim(x.clone()),
         );
         if typ(x) == "critical_point" {
             let other = claims.iter().find(|y| {
@@ -392,13 +419,11 @@ fn structural(cert: &'static str, doc: &Value, out: &mut Vec<Mutant>) {
                     z["alpha"] = y["alpha"].clone();
                     z["beta"] = y["beta"].clone();
                     z["n"] = n;
-                    let mut c = claims.clone();
-                    c.push(z);
                     push(
                         Kind::ForeignBox,
                         "claims/critical_point".into(),
                         format!("claims/{i}"),
-                        c,
+                        Edit::PushClaim(z),
                     );
                 }
             }
@@ -435,8 +460,9 @@ enum Sample {
     AtMost(usize),
 }
 
-/// The suite's sample: `HOPFCERT_MUTATION=patterns` for every pattern, `=all` for every
-/// mutant, a number for a sample of that size; default 30 (a deterministic stride: about 15 s of CPU in the debug profile).
+/// The suite's sample: `HOPFCERT_MUTATION=patterns` (the default: every field pattern × kind,
+/// ~750 mutants, ~16 s in the debug profile), `=all` for every mutant, a number for a
+/// deterministic stride of that size.
 fn sample_from_env() -> Sample {
     match std::env::var("HOPFCERT_MUTATION").as_deref() {
         Ok("all") => Sample::All,
@@ -445,18 +471,18 @@ fn sample_from_env() -> Sample {
             n.parse()
                 .expect("HOPFCERT_MUTATION: all, patterns or a number"),
         ),
-        Err(_) => Sample::AtMost(30),
+        Err(_) => Sample::Patterns,
     }
 }
 
-/// The mutants of `docs` chosen by `sample`, in a fixed order.
-fn chosen(docs: &[(&'static str, Value)], sample: Sample) -> Vec<Mutant> {
+/// The mutants of `docs` chosen by `sample`, in a fixed order, with the index of their document.
+fn chosen(docs: &[(&'static str, Value)], sample: Sample) -> Vec<(usize, Mutant)> {
     let mut seen: HashSet<(String, Kind)> = HashSet::new();
     let mut out = Vec::new();
-    for (name, d) in docs {
+    for (k, (name, d)) in docs.iter().enumerate() {
         for m in mutants(name, d) {
             if sample == Sample::All || seen.insert((m.pattern.clone(), m.kind)) {
-                out.push(m);
+                out.push((k, m));
             }
         }
     }
@@ -474,9 +500,9 @@ fn run(sample: Sample) -> Tally {
         assert!(accepted(d), "{name} does not verify unmutated");
     }
     let mut tally = Tally::default();
-    for m in chosen(&docs, sample) {
+    for (k, m) in chosen(&docs, sample) {
         tally.mutants += 1;
-        if !accepted(&m.doc) {
+        if !accepted(&m.edit.apply(&docs[k].1)) {
             tally.rejected += 1;
             continue;
         }
@@ -521,7 +547,7 @@ fn report(t: &Tally) {
 fn no_mutant_is_an_accepted_false_statement() {
     let sample = sample_from_env();
     let t = run(sample);
-    let least = if sample == Sample::AtMost(30) { 20 } else { 1 };
+    let least = if sample == Sample::Patterns { 500 } else { 1 };
     assert!(t.mutants >= least, "only {} mutants", t.mutants);
     assert!(t.rejected * 2 > t.mutants, "most mutants must be rejected");
     report(&t);
