@@ -6,6 +6,9 @@
 //! the windows must show a partial restabilisation (a count that decreases), and the degree
 //! must give no verdict over all α (erratum 13), only window statements. Tampering fails `verify`.
 
+mod common;
+
+use common::{run, tmp};
 use hopfcert::certificate::global::VerdictsClaim;
 use hopfcert::certificate::{Certificate, Claim};
 use hopfcert::workflow::global::{certify_global, GlobalOptions, GlobalOutcome};
@@ -173,33 +176,35 @@ fn mixed_tail_signs_give_windows_only_and_a_restabilisation() {
 /// The CLI's JSON carries the contract's verdict enum and the per-type global record.
 #[test]
 fn cli_json_names_the_verdicts() {
-    let dir = std::env::temp_dir().join(format!("hopfcert-gv-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let model = dir.join("m.toml");
-    std::fs::write(&model, MODEL).unwrap();
-    let cert = dir.join("c.json");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
-        .args(["certify", "global"])
-        .arg(&model)
-        .args(["--alpha-max", "60", "--json", "-o"])
-        .arg(&cert)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (model, cert) = (model_file("gv.toml"), tmp("gv.json"));
+    let (m, c) = (model.to_str().unwrap(), cert.to_str().unwrap());
+    let (code, out, err) = run(&[
+        "certify",
+        "global",
+        m,
+        "--alpha-max",
+        "60",
+        "--json",
+        "-o",
+        c,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let types = v["orbit_types"].as_array().expect("orbit_types");
     assert!(!types.is_empty());
     for t in types {
         assert_eq!(t["verdict"], "windows-only", "{t}");
         assert_eq!(t["global"]["verdict"], "no-global-claim", "{t}");
     }
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
-        .arg("verify")
-        .arg(&cert)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
-    std::fs::remove_dir_all(&dir).ok();
+    let (code, out, _) = run(&["verify", c]);
+    assert_eq!(code, 0, "{out}");
+}
+
+/// The mixed-sign model written to a scratch file `name`.
+fn model_file(name: &str) -> std::path::PathBuf {
+    let path = tmp(name);
+    std::fs::write(&path, MODEL).unwrap();
+    path
 }
 
 /// The UAV formation with a = 1/4: a_2 = a + μ_2 = −1/4 < 0, so V2's zero mode P_2(α, 0) =
@@ -272,24 +277,10 @@ fn negative_a_j_zero_mode_changes_before_the_tail() {
 /// has their sections.
 #[test]
 fn certify_all_global_holds_the_global_layer() {
-    let dir = std::env::temp_dir().join(format!("hopfcert-ag-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let model = dir.join("m.toml");
-    std::fs::write(&model, MODEL).unwrap();
-    let cert = dir.join("c.json");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
-        .args(["certify", "all"])
-        .arg(&model)
-        .args(["--alpha-max", "60", "-o"])
-        .arg(&cert)
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&o.stdout);
-    assert!(
-        o.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let (model, cert) = (model_file("ag.toml"), tmp("ag.json"));
+    let (m, c) = (model.to_str().unwrap(), cert.to_str().unwrap());
+    let (code, text, err) = run(&["certify", "all", m, "--alpha-max", "60", "-o", c]);
+    assert_eq!(code, 0, "{text}{err}");
     for title in [
         "Stability\n",
         "Crossing tails",
@@ -318,11 +309,6 @@ fn certify_all_global_holds_the_global_layer() {
     for k in ["stability", "tail", "windows", "verdicts", "degree"] {
         assert!(kinds.contains(&k), "no {k} claim: {kinds:?}");
     }
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hopfcert"))
-        .arg("verify")
-        .arg(&cert)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
-    std::fs::remove_dir_all(&dir).ok();
+    let (code, out, _) = run(&["verify", c]);
+    assert_eq!(code, 0, "{out}");
 }

@@ -91,24 +91,39 @@ pub fn document(cert: &Certificate, v: &Verification, opts: &ReportOptions) -> D
             ))])],
         }),
     }
-    out.extend(sections::result(cert));
-    out.extend(sections::stability(cert));
-    out.extend(sections::critical_points(cert, opts));
-    out.extend(sections::root_counts(cert, opts));
-    out.extend(sections::tail(cert, opts));
-    out.extend(sections::windows(cert, opts));
-    let patterns = model
-        .as_ref()
-        .map(|m| sections::patterns(m, cert))
-        .unwrap_or_default();
-    out.extend(sections::verdicts(cert, &patterns));
-    out.extend(sections::degrees(cert, &patterns));
+    out.extend(results(cert, model.as_ref().ok(), opts, true));
     out.extend(sections::legend(cert));
     out.push(sections::verification(v));
     Document {
         title: format!("hopfcert report: {}", cert.model.name),
         sections: out,
     }
+}
+
+/// The result sections both the report and the summary show, in order (the root-count
+/// section only with `root_counts`): not-certified reason, stability, critical points, tails,
+/// windows, verdicts and degrees (with the patterns re-derived from `model`).
+fn results(
+    cert: &Certificate,
+    model: Option<&crate::model::Model>,
+    opts: &ReportOptions,
+    root_counts: bool,
+) -> Vec<Section> {
+    let mut out = Vec::new();
+    out.extend(sections::result(cert));
+    out.extend(sections::stability(cert));
+    out.extend(sections::critical_points(cert, opts));
+    if root_counts {
+        out.extend(sections::root_counts(cert, opts));
+    }
+    out.extend(sections::tail(cert, opts));
+    out.extend(sections::windows(cert, opts));
+    let patterns = model
+        .map(|m| sections::patterns(m, cert))
+        .unwrap_or_default();
+    out.extend(sections::verdicts(cert, &patterns));
+    out.extend(sections::degrees(cert, &patterns));
+    out
 }
 
 /// The summary a `certify` command prints about the certificate it wrote (no verification, no
@@ -121,17 +136,7 @@ pub fn summary(cert: &Certificate, opts: &ReportOptions) -> Document {
     if let Ok(m) = &model {
         out.push(sections::model(m));
     }
-    out.extend(sections::result(cert));
-    out.extend(sections::stability(cert));
-    out.extend(sections::critical_points(cert, opts));
-    out.extend(sections::tail(cert, opts));
-    out.extend(sections::windows(cert, opts));
-    let patterns = model
-        .as_ref()
-        .map(|m| sections::patterns(m, cert))
-        .unwrap_or_default();
-    out.extend(sections::verdicts(cert, &patterns));
-    out.extend(sections::degrees(cert, &patterns));
+    out.extend(results(cert, model.as_ref().ok(), opts, false));
     Document {
         title: format!("model {}", cert.model.name),
         sections: out,

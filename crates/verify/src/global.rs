@@ -375,18 +375,8 @@ fn global_input<'a>(
     ctx: &Context<'a>,
     sys: &hopfcert_degree::classify::SymmetricSystem,
 ) -> Result<hopfcert_certificate::global::GlobalInput<'a>, String> {
-    let names: Vec<&str> = ctx
-        .model
-        .components
-        .iter()
-        .map(|c| c.name.as_str())
-        .collect();
     let got: Vec<&str> = tails.iter().map(|t| t.component.as_str()).collect();
-    if names != got {
-        return Err(format!(
-            "tails are recorded for {got:?}; the model's components are {names:?}"
-        ));
-    }
+    super::tail::in_model_order(ctx, &got, "the verdicts' tails")?;
     let mut components = Vec::new();
     for td in tails {
         crate::tail_degrees::check_tail_degrees(td, ctx, sys)?;

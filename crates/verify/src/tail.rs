@@ -18,7 +18,7 @@ use hopfcert_interval::RealScalar;
 fn iv(x: f64) -> Interval {
     <Interval as RealScalar>::from_f64(x, 53)
 }
-fn ivb(a: f64, b: f64) -> Interval {
+pub(crate) fn ivb(a: f64, b: f64) -> Interval {
     <Interval as RealScalar>::from_f64_bounds(a, b, 53)
 }
 fn sign(x: &Interval) -> Option<i8> {
@@ -86,7 +86,7 @@ impl Fns {
 }
 
 /// `true` iff `pred` holds on `[lo, hi]` or (up to `depth` halvings) on both halves.
-fn on_box(lo: f64, hi: f64, depth: u32, pred: &dyn Fn(Interval) -> bool) -> bool {
+pub(crate) fn on_box(lo: f64, hi: f64, depth: u32, pred: &dyn Fn(Interval) -> bool) -> bool {
     if pred(ivb(lo, hi)) {
         return true;
     }
@@ -461,18 +461,8 @@ pub fn check_tail_summary(ctx: &Context) -> Vec<String> {
     };
     let mut errs: Vec<String> = s.tail.iter().flat_map(|e| check_entry(e, ctx)).collect();
     if let Some(list) = &s.tails {
-        let names: Vec<&str> = ctx
-            .model
-            .components
-            .iter()
-            .map(|c| c.name.as_str())
-            .collect();
         let got: Vec<&str> = list.iter().map(|e| e.component.as_str()).collect();
-        if names != got {
-            errs.push(format!(
-                "tails lists {got:?}, the model's components are {names:?}"
-            ));
-        }
+        errs.extend(in_model_order(ctx, &got, "tails").err());
         errs.extend(list.iter().flat_map(|e| check_entry(e, ctx)));
     }
     errs
@@ -507,5 +497,22 @@ fn check_entry(e: &hopfcert_certificate::tail::TailEntry, ctx: &Context) -> Vec<
             "tail ({comp}): not certified, yet a tail claim is present"
         )],
         (false, None) => Vec::new(),
+    }
+}
+
+/// `Ok` iff `got` names the model's components, each once, in model order (`what` for the message).
+pub(crate) fn in_model_order(ctx: &Context, got: &[&str], what: &str) -> Result<(), String> {
+    let names: Vec<&str> = ctx
+        .model
+        .components
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    if names == got {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} lists {got:?}, the model's components are {names:?}"
+        ))
     }
 }

@@ -9,6 +9,7 @@
 use inari::Interval;
 use rug::Rational;
 
+use super::tail::{ivb, on_box};
 use super::Context;
 use hopfcert_certificate::global::{tail_crossing, TailDegrees};
 use hopfcert_certificate::tail::{TailBoxProof, TailClaim};
@@ -19,15 +20,10 @@ use hopfcert_charfn::axis_series::{
 use hopfcert_charfn::CharFn;
 use hopfcert_degree::classify::SymmetricSystem;
 use hopfcert_degree::invariant::{zero_mode_sign, zero_mode_sign_beyond};
-use hopfcert_interval::RealScalar;
 use hopfcert_model::{Component, Model};
 
 /// How often a θ-box is halved when an enclosure over the whole box is too wide.
 const DEPTH: u32 = 6;
-
-fn ivb(a: f64, b: f64) -> Interval {
-    <Interval as RealScalar>::from_f64_bounds(a, b, 53)
-}
 
 fn scaled(s: &AxisSeries, what: &str) -> Result<(i32, CompiledScaled<Interval>), String> {
     let sc = s
@@ -76,19 +72,6 @@ fn hull_on(
     let a = hull_on(lo, m, depth - 1, f, ok)?;
     let b = hull_on(m, hi, depth - 1, f, ok)?;
     Some(a.convex_hull(b))
-}
-
-/// `true` iff `pred` holds on `[lo, hi]` or (up to `depth` halvings) on both halves.
-fn all_on(lo: f64, hi: f64, depth: u32, pred: &dyn Fn(Interval) -> bool) -> bool {
-    if pred(ivb(lo, hi)) {
-        return true;
-    }
-    let m = 0.5 * (lo + hi);
-    depth > 0
-        && m > lo
-        && m < hi
-        && all_on(lo, m, depth - 1, pred)
-        && all_on(m, hi, depth - 1, pred)
 }
 
 /// Exact bounds on α over every tail point of `claim`: `(floor, ceiling)`, `ceiling = None` when
@@ -193,7 +176,7 @@ pub fn tail_cross_exclusion(claim: &TailClaim, model: &Model) -> Result<(), Stri
             !(v.re.contains(0.0) && v.im.contains(0.0))
         };
         for &(lo, hi) in &boxes {
-            if !all_on(lo, hi, DEPTH, &nonzero) {
+            if !on_box(lo, hi, DEPTH, &nonzero) {
                 return Err(format!(
                     "component {}: a root of {} at the α of a tail point in [{lo}, {hi}] \
                      (mod T) is not excluded",
