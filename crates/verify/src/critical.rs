@@ -991,7 +991,7 @@ impl StabilityFrame<'_> {
             }
             .into());
         }
-        if cover.count > self.ctx.cert.claims.len() {
+        if cover.count > self.ctx.index.len() {
             return Err(StabilityRejection::CoverCount(name.to_owned()).into());
         }
         let mut cands = Vec::with_capacity(cover.count);

@@ -183,7 +183,7 @@ fn check_component(
     let k_max = kq
         .numer()
         .to_u32()
-        .filter(|&k| k as usize <= 10 * ctx.cert.claims.len() + 10_000)
+        .filter(|&k| k as usize <= 10 * ctx.index.len() + 10_000)
         .ok_or_else(|| ResonanceRejection::TooManyModes(name.clone()))?;
     if rc.modes.len() < k_max as usize {
         return Err(ResonanceRejection::ModesMissing {

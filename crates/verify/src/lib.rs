@@ -18,6 +18,7 @@ pub mod chart_krawczyk;
 pub mod critical;
 pub mod degree;
 pub mod global;
+pub mod incremental;
 pub mod index;
 pub mod roots;
 pub mod summary;
@@ -270,6 +271,29 @@ fn check_model_record(cert: &Certificate, model: &Model) -> Vec<String> {
 /// Re-checks every claim and the summary fields of `cert`. Never panics on bad data: every
 /// problem becomes a failed claim or an error in the report.
 pub fn verify_certificate(cert: &Certificate) -> Report {
+    verify_with(cert, &mut Reuse::default())
+}
+
+/// How [`verify_with`] may skip work: a claim whose earlier outcome `outcome` gives (a claim
+/// known to re-check the same way) is not re-checked, and when `log` is set the keys each
+/// claim's check read from the index are returned in `reads`. `system` and `records` are the
+/// degree data of the model's Γ and the degree records already checked, each a function of
+/// the model text (and the record) only, so they may be carried from certificate to
+/// certificate with the same model text.
+#[derive(Default)]
+pub(crate) struct Reuse<'r> {
+    pub outcome: Option<&'r dyn Fn(usize, &Claim) -> Option<Result<(), String>>>,
+    pub log: bool,
+    pub reads: Vec<Vec<index::Key>>,
+    pub system: std::cell::OnceCell<
+        Result<hopfcert_degree::classify::SymmetricSystem, hopfcert_degree::DegreeError>,
+    >,
+    records: DegreeRecords,
+}
+
+/// [`verify_certificate`] with the short cuts of `reuse`; the same report whenever every
+/// outcome `reuse` gives is the one re-checking that claim of `cert` gives.
+pub(crate) fn verify_with(cert: &Certificate, reuse: &mut Reuse) -> Report {
     let mut report = Report::default();
     let model =
         match hopfcert_model::parse_str(&cert.model.source_toml, "certificate model.source_toml") {
@@ -281,7 +305,10 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
                 return report;
             }
         };
-    let (index, duplicates) = index::Index::build(&cert.claims);
+    let (index, duplicates) = match reuse.log {
+        true => index::Index::build_logged(&cert.claims),
+        false => index::Index::build(&cert.claims),
+    };
     report.errors.extend(duplicates);
     report.errors.extend(check_model_record(cert, &model));
     let ctx = Context {
@@ -289,33 +316,13 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
         cert,
         index: &index,
     };
-    // the degree data of Γ, built once for every degree claim
-    let system = std::cell::OnceCell::new();
-    let mut records = DegreeRecords::default();
-    for (index, claim) in cert.claims.iter().enumerate() {
-        let result = match claim {
-            Claim::CriticalPoint(c) => critical::check_critical_point(c, &ctx),
-            Claim::CriticalSetComplete(c) => critical::check_completeness(c, &ctx),
-            Claim::Stability(c) => critical::check_stability(c, &ctx),
-            Claim::RootCount(c) => roots::check_root_count(c, &model),
-            Claim::Windows(c) => global::check_windows(c, &ctx),
-            Claim::Verdicts(c) => system
-                .get_or_init(|| hopfcert_degree::claim::system_of(&model))
-                .as_ref()
-                .map_err(|e| e.to_string())
-                .and_then(|sys| global::check_verdicts(c, &ctx, sys)),
-            Claim::Degree(c) => system
-                .get_or_init(|| hopfcert_degree::claim::system_of(&model))
-                .as_ref()
-                .map_err(|e| e.to_string())
-                .and_then(|sys| records.check(sys, &model, c))
-                .and_then(|()| check_degree_against_points(c, &ctx))
-                .and_then(|()| degree::check_resonance(c, &ctx)),
-            Claim::Tail(c) => tail::check_tail(c, &ctx),
-            Claim::Chart(c) => chart::check_chart(c, &model),
-        };
+    reuse.reads.clear();
+    for (i, claim) in cert.claims.iter().enumerate() {
+        let known = reuse.outcome.and_then(|f| f(i, claim));
+        let result = known.unwrap_or_else(|| check_claim(claim, &ctx, reuse));
+        reuse.reads.push(index.take_reads());
         report.outcomes.push(ClaimOutcome {
-            index,
+            index: i,
             what: describe(claim),
             result,
         });
@@ -325,4 +332,34 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     report.errors.extend(certified::check_certified_flags(&ctx));
     report.errors.extend(tail::check_tail_summary(&ctx));
     report
+}
+
+/// Re-checks one claim of `ctx.cert` (the degree data from `reuse`'s caches).
+fn check_claim(claim: &Claim, ctx: &Context, reuse: &mut Reuse) -> Result<(), String> {
+    let model = ctx.model;
+    let system = || {
+        reuse
+            .system
+            .get_or_init(|| hopfcert_degree::claim::system_of(model))
+            .as_ref()
+            .map_err(|e| e.to_string())
+    };
+    match claim {
+        Claim::CriticalPoint(c) => critical::check_critical_point(c, ctx),
+        Claim::CriticalSetComplete(c) => critical::check_completeness(c, ctx),
+        Claim::Stability(c) => critical::check_stability(c, ctx),
+        Claim::RootCount(c) => roots::check_root_count(c, model),
+        Claim::Windows(c) => global::check_windows(c, ctx),
+        Claim::Verdicts(c) => system().and_then(|sys| global::check_verdicts(c, ctx, sys)),
+        Claim::Degree(c) => {
+            let sys = system()?;
+            reuse
+                .records
+                .check(sys, model, c)
+                .and_then(|()| check_degree_against_points(c, ctx))
+                .and_then(|()| degree::check_resonance(c, ctx))
+        }
+        Claim::Tail(c) => tail::check_tail(c, ctx),
+        Claim::Chart(c) => chart::check_chart(c, model),
+    }
 }

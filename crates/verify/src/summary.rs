@@ -7,7 +7,6 @@ use hopfcert_certificate::roots::{RectRecord, RootCountClaim};
 use hopfcert_certificate::summary::{
     CriticalPointEntry, DegreeEntry, RootCountSummary, StabilitySummary, Summary,
 };
-use hopfcert_certificate::Claim;
 
 use crate::critical::completeness_of;
 use crate::Context;
@@ -42,11 +41,7 @@ fn check_windows(
     if s.critical_alphas.is_none() && s.windows.is_none() {
         return;
     }
-    let claim = ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::Windows(w) => Some(w),
-        _ => None,
-    });
-    let Some(w) = claim else {
+    let Some(w) = ctx.index.windows() else {
         errs.push("critical_alphas/windows without a windows claim".into());
         return;
     };
@@ -56,10 +51,7 @@ fn check_windows(
     if s.windows.as_ref() != Some(&w.windows) {
         errs.push("windows differs from the windows claim".into());
     }
-    let verdicts = ctx.cert.claims.iter().find_map(|c| match c {
-        Claim::Verdicts(v) => Some(&v.orbit_types),
-        _ => None,
-    });
+    let verdicts = ctx.index.verdicts().map(|v| &v.orbit_types);
     if s.orbit_types.as_ref() != verdicts {
         errs.push("orbit_types differs from the verdicts claim".into());
     }

@@ -474,7 +474,7 @@ fn check_entry(e: &hopfcert_certificate::tail::TailEntry, ctx: &Context) -> Vec<
     let comp = &e.component;
     match (e.certified, ctx.index.tail(comp)) {
         (true, Some(t)) => {
-            if t.head_count > ctx.index.len {
+            if t.head_count > ctx.index.len() {
                 return vec![format!(
                     "tail ({comp}): head_count exceeds the number of claims"
                 )];
