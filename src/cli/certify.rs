@@ -27,7 +27,7 @@ pub fn run(cmd: CertifyCommand) -> i32 {
 }
 
 fn load(path: Option<&Path>) -> Result<Model, i32> {
-    model::load_or_default(path).map_err(bad_input)
+    model::load_or_default(path).map_err(model_error)
 }
 
 /// Parses `--beta-max`/`--count` into a range.

@@ -15,7 +15,7 @@ pub fn run(args: ChartArgs) -> i32 {
     }
     let model = match hopfcert::model::load_or_default(args.model.as_deref()) {
         Ok(m) => m,
-        Err(e) => return bad_input(e),
+        Err(e) => return model_error(e),
     };
     let what = match args.what.as_str() {
         "stability" => ChartWhat::Stability,

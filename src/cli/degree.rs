@@ -67,7 +67,7 @@ fn classify(a: &ClassifyArgs) -> i32 {
     use hopfcert::workflow::classify::symmetric_system;
     let model = match hopfcert::model::load_or_default(a.model.as_deref()) {
         Ok(m) => m,
-        Err(e) => return bad_input(e),
+        Err(e) => return model_error(e),
     };
     if a.kappa == 0 {
         return bad_input("--kappa must be at least 1");

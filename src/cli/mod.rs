@@ -650,6 +650,7 @@ pub fn main() -> i32 {
     }
     let budget = (cli.max_time > 0.0).then(|| std::time::Duration::from_secs_f64(cli.max_time));
     hopfcert::spectrum::budget::set_max_time(budget);
+    hopfcert::groups::watch::set_hook(Some(watch_reading));
     run(cli.command)
 }
 
@@ -701,6 +702,30 @@ pub fn workflow_error(e: hopfcert::workflow::WorkflowError) -> i32 {
 }
 
 /// Prints `hopfcert: <msg>` on standard error and returns [`EXIT_BAD_INPUT`].
+/// A model that could not be read: bad input (exit 2), except when the time budget stopped
+/// the reading (a large network's components), which is "not certified" (exit 1) naming the
+/// step it stopped before and the budget.
+pub fn model_error(e: hopfcert::model::ModelError) -> i32 {
+    match e {
+        hopfcert::model::ModelError::Stopped { .. } => {
+            eprintln!(
+                "hopfcert: not certified: budget exhausted ({}) while reading the input: {e}; \
+                 nothing was proven",
+                hopfcert::spectrum::budget::budget_text()
+            );
+            EXIT_NOT_CERTIFIED
+        }
+        other => bad_input(other),
+    }
+}
+
+/// Stops the group stage's exact computations (reading a large network) once the
+/// `--max-time` budget is exhausted, naming each of their steps as the progress stage.
+fn watch_reading(stage: &str) -> bool {
+    hopfcert::spectrum::budget::set_stage(format!("reading the input: {stage}"));
+    hopfcert::spectrum::budget::exhausted()
+}
+
 pub fn bad_input(msg: impl std::fmt::Display) -> i32 {
     eprintln!("hopfcert: error: {msg}");
     EXIT_BAD_INPUT

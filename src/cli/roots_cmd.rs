@@ -12,7 +12,7 @@ use hopfcert::workflow::certify::{certify_roots, rect_strings, RootsOutcome};
 pub fn run(args: RootsArgs) -> i32 {
     let model = match hopfcert::model::load_or_default(args.model.as_deref()) {
         Ok(m) => m,
-        Err(e) => return bad_input(e),
+        Err(e) => return model_error(e),
     };
     let comp = match model.component(&args.component) {
         Ok(c) => c,

@@ -9,7 +9,7 @@ use hopfcert::spectrum::tail::{certify_tail, TailError, TailRun};
 pub fn run(a: TailArgs) -> i32 {
     let m = match hopfcert::model::load_or_default(a.model.as_deref()) {
         Ok(m) => m,
-        Err(e) => return bad_input(e),
+        Err(e) => return model_error(e),
     };
     let comp = match m.component(&a.component) {
         Ok(c) => c.clone(),

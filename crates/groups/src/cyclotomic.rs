@@ -258,6 +258,17 @@ impl CycField {
             },
         }
     }
+    /// Whether `q · a = b`, exactly (no allocation, no overflow: compared in 128 bits).
+    pub fn is_scaled(&self, a: &Cyclotomic, q: i64, b: &Cyclotomic) -> bool {
+        if q == 0 || a.terms.is_empty() {
+            return b.terms.is_empty();
+        }
+        a.terms.len() == b.terms.len()
+            && a.terms
+                .iter()
+                .zip(b.terms.iter())
+                .all(|(&(i, x), &(j, y))| i == j && i128::from(x) * i128::from(q) == i128::from(y))
+    }
     /// `a · b`.
     pub fn mul(&self, a: &Cyclotomic, b: &Cyclotomic) -> Cyclotomic {
         if let Some(q) = a.as_integer() {

@@ -54,8 +54,10 @@ pub fn decompose_network(
     let n = agents;
     let perms = checked_generators(n, generators, coupling)?;
     check_commutes(&perms, coupling)?;
+    crate::watch::step(|| format!("the symmetry group of the {n}-agent network"))?;
     let g = PermGroup::new(n, perms)
         .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
+    crate::watch::step(|| format!("the character table of its group (order {})", g.order()))?;
     let t = CharacterTable::new(&g)
         .map_err(|e| GroupError::Network(format!("symmetry group of the network: {e}")))?;
     let coupling = IntegerCoupling::new(coupling, g.order())?;
@@ -66,10 +68,19 @@ pub fn decompose_network(
     let mult = t.decompose_integer_class_function(&pi)?;
     let mut out = Vec::new();
     let mut total_dim = 0usize;
-    for w in t.real_irreps() {
+    let irreps = t.real_irreps();
+    let present = irreps.iter().filter(|w| mult[w.irrep] != 0).count();
+    for w in irreps {
         if mult[w.irrep] == 0 {
             continue;
         }
+        crate::watch::step(|| {
+            format!(
+                "isotypic component V{} ({} of {present}) of the {n}-agent network",
+                w.irrep,
+                out.len() + 1
+            )
+        })?;
         let m_c = mult[w.irrep];
         let c = component(&g, &t, &coupling, w, m_c)?;
         total_dim += c.dim * c.multiplicity;
@@ -246,9 +257,15 @@ fn component(
     let cp = times_coupling(fld, &coupling.entries, &p)?;
     let tr_cp = (0..n).fold(zero, |acc, i| fld.add(&acc, &cp[i][i]));
     let name = format!("V{irrep}");
+    // tr(C'P')·P'[i][j] once per distinct entry of P' (few: P' is constant on the orbits of
+    // Γ0 on pairs of agents)
+    let mut products: std::collections::HashMap<&Cyclotomic, Cyclotomic> = Default::default();
     for i in 0..n {
         for j in 0..n {
-            if fld.scale(&cp[i][j], tr_p) != fld.mul(&tr_cp, &p[i][j]) {
+            let want = products
+                .entry(&p[i][j])
+                .or_insert_with(|| fld.mul(&tr_cp, &p[i][j]));
+            if !fld.is_scaled(&cp[i][j], tr_p, want) {
                 return Err(GroupError::Network(format!(
                     "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
                      isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \

@@ -91,6 +91,7 @@ pub mod modp;
 pub mod perm;
 pub mod schreier;
 pub mod subgroups;
+pub mod watch;
 
 pub use bits::Bits;
 pub use catalogue::parse_group_spec;
@@ -139,6 +140,10 @@ pub enum GroupError {
     /// A network whose coupling matrix breaks the symmetry or assumption (C4).
     #[error("network: {0}")]
     Network(String),
+    /// The watch ([`watch::set_hook`]) stopped the computation before this step (a time
+    /// budget ran out); nothing was computed wrongly, there is no result.
+    #[error("stopped (time budget exhausted) before {0}")]
+    Stopped(String),
     /// An internal consistency check failed (a bug; the result is withheld).
     #[error("internal check failed: {0}")]
     Internal(String),

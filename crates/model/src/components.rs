@@ -7,17 +7,24 @@ use rug::Rational;
 ///
 /// Computed exactly by the group stage ([`hopfcert_groups::decompose_network`]): every component
 /// with its irreducible type, dimension, multiplicity and coupling eigenvalue μ_j (exact when
-/// rational, else a rational enclosure). Errors when C breaks the symmetry or assumption (C4).
+/// rational, else a rational enclosure). Errors when C breaks the symmetry or assumption (C4),
+/// and [`ModelError::Stopped`] when the group stage's watch stops it (a time budget).
 pub fn derive_components(network: &Network) -> Result<Vec<Component>, ModelError> {
     let derived =
         hopfcert_groups::decompose_network(network.agents, &network.generators, &network.coupling)
-            .map_err(|e| ModelError::Invalid {
-                at: Location {
+            .map_err(|e| match e {
+                hopfcert_groups::GroupError::Stopped(_) => ModelError::Stopped {
                     origin: String::new(),
-                    key: Some("network".into()),
-                    line_col: None,
+                    message: e.to_string(),
                 },
-                message: e.to_string(),
+                _ => ModelError::Invalid {
+                    at: Location {
+                        origin: String::new(),
+                        key: Some("network".into()),
+                        line_col: None,
+                    },
+                    message: e.to_string(),
+                },
             })?;
     Ok(derived
         .into_iter()

@@ -339,6 +339,11 @@ pub enum ModelError {
     /// The model needs a stage that is not available yet (e.g. deriving components from a network).
     #[error("{at}: {message}")]
     Unsupported { at: Location, message: String },
+    /// Reading stopped before it finished: the watch of the group stage
+    /// (`hopfcert_groups::watch`, a time budget) stopped the derivation of a network's
+    /// components; the message names the step.
+    #[error("{origin}: reading the model stopped: {message}")]
+    Stopped { origin: String, message: String },
     /// `--component NAME` names no component of the model.
     #[error("{origin}: no component named `{name}`; the model's components are: {}", valid.join(", "))]
     UnknownComponent {

@@ -375,6 +375,10 @@ fn with_origin(e: ModelError, cx: &Ctx, node: Option<&Node>) -> ModelError {
             at.origin = cx.origin.to_owned();
             ModelError::Invalid { at, message }
         }
+        ModelError::Stopped { message, .. } => ModelError::Stopped {
+            origin: cx.origin.to_owned(),
+            message,
+        },
         other => other,
     }
 }
