@@ -16,7 +16,9 @@ mod common;
 
 use std::collections::HashSet;
 
-use hopfcert::verify::{parse_certificate, verify_certificate};
+use hopfcert::certificate::{Certificate, Claim, DocumentClaim};
+use hopfcert::verify::incremental::{Baseline, LeafChange};
+use hopfcert::verify::{parse_certificate, verify_certificate, Report};
 use serde_json::Value;
 
 /// One step of a path into the JSON document.
@@ -108,6 +110,7 @@ fn explain(m: &Mutant) -> Option<&'static str> {
         "limit_roots",
         "period",
         "steady_state_alpha",
+        "ratio",
     ];
     let in_field = |f: &str| p.split('/').any(|s| s == f);
     match m.kind {
@@ -147,6 +150,26 @@ fn explain(m: &Mutant) -> Option<&'static str> {
         LoIn | HiIn if p == "claims/tail/boxes/*/limit_root" => {
             Some("re-proven enclosure: the strict sign change of G(., 0) across the narrowed interval is re-checked")
         }
+        LoOut | HiOut | LoIn | HiIn | DecUp | DecDown
+            if p.starts_with("claims/chart/cells/*/surfaces/*/alpha")
+                || p.starts_with("claims/chart/cells/*/surfaces/*/beta")
+                || p.starts_with("claims/chart/double_hopf/*/y")
+                || p.starts_with("claims/chart/double_hopf/*/alpha")
+                || p.starts_with("claims/chart/double_hopf/*/beta") =>
+        {
+            Some("re-proven box: the parametric Krawczyk test K(X) ⊂ int X is re-run on the changed box, so it holds exactly one solution")
+        }
+        DecDown | DecNeg | DecUp if p == "claims/chart/double_hopf/*/ratio/*" => {
+            let lower = m.path.ends_with("/0");
+            let outward = (lower && m.kind != DecUp) || (!lower && m.kind == DecUp);
+            outward.then_some("widened enclosure: the true value is still inside")
+        }
+        SwapEntries if p == "claims/chart/double_hopf" => {
+            Some("reordered set: each double-Hopf box is a statement of its own, re-proven wherever it stands")
+        }
+        IntPlus if p == "claims/chart/max_depth" => {
+            Some("weaker bound: the same leaves still tile as quadtrees of the larger depth bound and each is re-proven from its path")
+        }
         DuplicateClaim if p == "claims/root_count" => {
             Some("duplicate: the same proven root count twice")
         }
@@ -170,21 +193,84 @@ fn committed() -> Vec<(&'static str, Value)> {
         .collect()
 }
 
-/// A small `certify global` and `certify tail` certificate of the embedded UAV model, written
-/// by the binary (generic: whatever claims those commands write today).
+/// A small `certify global` and `certify tail` certificate of the embedded UAV model, and small
+/// charts (a few cells of the UAV (τ, α) chart; momentum first-Hopf, surfaces and double-Hopf
+/// charts on a small window, as `certificates/charts.sh` and `tests/chart_*.rs` make them),
+/// written by the binary (generic: whatever claims those commands write today).
 fn generated() -> Vec<(&'static str, Value)> {
-    let model = common::root("examples/uav_octahedron.toml");
-    let mut out = Vec::new();
-    for (name, args) in [
+    let uav = common::root("examples/uav_octahedron.toml");
+    let momentum = common::root("examples/markets_momentum.toml");
+    let (gamma, tau1) = ("--x=gamma=77/100:39/50:2", "--y=tau1=3/20:19/100:1");
+    let runs: Vec<(&'static str, Vec<&str>)> = vec![
         (
             "uav_global",
-            vec!["certify", "global", &model, "--alpha-max", "50"],
+            vec!["certify", "global", &uav, "--alpha-max", "50"],
         ),
         (
             "uav_tail_V2",
-            vec!["certify", "tail", &model, "--component", "V2"],
+            vec!["certify", "tail", &uav, "--component", "V2"],
         ),
-    ] {
+        (
+            "uav_chart_tau_alpha",
+            vec![
+                "chart",
+                &uav,
+                "--x=tau=1/4:3:2",
+                "--y=alpha=0:9:2",
+                "--depth",
+                "1",
+            ],
+        ),
+        (
+            "momentum_chart_first_hopf",
+            vec![
+                "chart",
+                &momentum,
+                gamma,
+                tau1,
+                "--what",
+                "first-hopf",
+                "--depth",
+                "1",
+            ],
+        ),
+        (
+            "momentum_chart_surfaces",
+            vec![
+                "chart",
+                &momentum,
+                gamma,
+                tau1,
+                "--component",
+                "V1",
+                "--what",
+                "surfaces",
+                "--n-max",
+                "2",
+                "--depth",
+                "1",
+            ],
+        ),
+        (
+            "momentum_chart_double_hopf",
+            vec![
+                "chart",
+                &momentum,
+                gamma,
+                tau1,
+                "--component",
+                "V1",
+                "--what",
+                "double-hopf",
+                "--n-max",
+                "2",
+                "--depth",
+                "4",
+            ],
+        ),
+    ];
+    let mut out = Vec::new();
+    for (name, args) in runs {
         let file = common::tmp(&format!("mutation_{name}.json"));
         let f = file.display().to_string();
         let mut a = args.clone();
@@ -195,6 +281,24 @@ fn generated() -> Vec<(&'static str, Value)> {
         out.push((name, serde_json::from_str(&text).unwrap()));
     }
     out
+}
+
+/// The committed chart certificates (every-mutant mode only: ~600,000 mutants).
+fn committed_charts() -> Vec<(&'static str, Value)> {
+    [
+        "chart_uav_tau_alpha",
+        "chart_chartists_tau1_alpha",
+        "chart_momentum_first_hopf",
+        "chart_momentum_surfaces",
+        "chart_momentum_double_hopf",
+    ]
+    .into_iter()
+    .map(|name| {
+        let path = format!("{}/certificates/{name}.json", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).unwrap();
+        (name, serde_json::from_str(&text).unwrap())
+    })
+    .collect()
 }
 
 // ---------------------------------------------------------------- the mutations
@@ -441,11 +545,147 @@ struct Tally {
     unexplained: Vec<String>,
 }
 
-fn accepted(doc: &Value) -> bool {
+/// The whole check: the mutated document written out, read and verified from scratch.
+fn whole_report(doc: &Value) -> Option<Report> {
     let text = serde_json::to_string(doc).unwrap();
-    match parse_certificate(&text) {
-        Ok(c) => verify_certificate(&c).ok(),
-        Err(_) => false,
+    parse_certificate(&text)
+        .ok()
+        .map(|c| verify_certificate(&c))
+}
+
+/// One certificate under test: its JSON, its typed form, and per chart claim its header
+/// (the claim without leaves and boxes) to read a changed leaf as a chart claim does.
+struct Doc {
+    name: &'static str,
+    value: Value,
+    cert: Certificate,
+    headers: Vec<Option<Value>>,
+}
+
+impl Doc {
+    fn new(name: &'static str, value: Value) -> Doc {
+        let cert = parse_certificate(&serde_json::to_string(&value).unwrap()).unwrap();
+        let headers = value["claims"]
+            .as_array()
+            .map(|cs| {
+                cs.iter()
+                    .map(|c| {
+                        (c["type"] == "chart").then(|| {
+                            let mut h = c.clone();
+                            h["cells"] = Value::Array(Vec::new());
+                            h["double_hopf"] = Value::Array(Vec::new());
+                            h
+                        })
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        Doc {
+            name,
+            value,
+            cert,
+            headers,
+        }
+    }
+}
+
+/// Where a mutant's change lies: in chart leaves (claim, list, position, new value), in one
+/// claim that is not a degree claim (its new JSON), or elsewhere.
+enum Local {
+    Leaves(usize, Vec<(&'static str, usize, Value)>),
+    Claim(usize, Value),
+    Whole,
+}
+
+fn edit_in(v: &mut Value, edit: &Edit, rest: &[Step]) {
+    match edit {
+        Edit::Set(_, x) => *at_mut(v, rest) = x.clone(),
+        Edit::Swap(_) => {
+            if let Value::Array(b) = at_mut(v, rest) {
+                b.swap(0, 1);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Splits a mutant's edit into the part of the document it changes (copying only that part).
+fn locate(doc: &Doc, edit: &Edit) -> Local {
+    let path = match edit {
+        Edit::Set(p, _) | Edit::Swap(p) => p.as_slice(),
+        _ => return Local::Whole,
+    };
+    let [Step::Key(c), Step::Idx(i), rest @ ..] = path else {
+        return Local::Whole;
+    };
+    let claim = &doc.value["claims"][*i];
+    if c != "claims" || rest.is_empty() || claim["type"] == "degree" {
+        return Local::Whole;
+    }
+    if claim["type"] == "chart" {
+        if let [Step::Key(f), tail @ ..] = rest {
+            let list: &'static str = match f.as_str() {
+                "cells" => "cells",
+                "double_hopf" => "double_hopf",
+                _ => "",
+            };
+            match (list, tail) {
+                ("", _) => {}
+                (l, [Step::Idx(k), sub @ ..]) => {
+                    let mut v = claim[l][*k].clone();
+                    edit_in(&mut v, edit, sub);
+                    return Local::Leaves(*i, vec![(l, *k, v)]);
+                }
+                (l, []) if matches!(edit, Edit::Swap(_)) => {
+                    let (a, b) = (claim[l][0].clone(), claim[l][1].clone());
+                    return Local::Leaves(*i, vec![(l, 0, b), (l, 1, a)]);
+                }
+                _ => return Local::Whole,
+            }
+        }
+    }
+    let mut v = claim.clone();
+    edit_in(&mut v, edit, rest);
+    Local::Claim(*i, v)
+}
+
+/// A claim read from its JSON as a document's claim is (`None`: the document would not read).
+fn read_claim(v: &Value) -> Option<Claim> {
+    let c: DocumentClaim = serde_json::from_str(&serde_json::to_string(v).ok()?).ok()?;
+    c.map_degree(|_| Err(())).ok()
+}
+
+/// The report of the mutated document through the incremental checker: the changed leaves or
+/// the changed claim read alone (reading is field by field, so the document reads iff they
+/// do), else the whole document read; then `Baseline`'s report, the one of a whole verify.
+fn fast_report(doc: &Doc, base: &Baseline, edit: &Edit) -> Option<Report> {
+    match locate(doc, edit) {
+        Local::Leaves(i, leaves) => {
+            let header = doc.headers[i].as_ref()?;
+            let mut changes = Vec::new();
+            for (list, k, v) in leaves {
+                let mut h = header.clone();
+                h[list] = Value::Array(vec![v]);
+                let Claim::Chart(mut c) = read_claim(&h)? else {
+                    return None;
+                };
+                changes.push(match list {
+                    "cells" => LeafChange::Cell(k, c.cells.pop()?),
+                    _ => LeafChange::DoubleHopf(k, c.double_hopf.pop()?),
+                });
+            }
+            Some(base.verify_with_leaves(i, &changes))
+        }
+        Local::Claim(i, v) => {
+            let mut cert = doc.cert.clone();
+            cert.claims[i] = read_claim(&v)?;
+            Some(base.verify_changed(&cert))
+        }
+        Local::Whole => {
+            let text = serde_json::to_string(&edit.apply(&doc.value)).unwrap();
+            let cert = parse_certificate(&text).ok()?;
+            Some(base.verify_changed(&cert))
+        }
     }
 }
 
@@ -461,7 +701,7 @@ enum Sample {
 }
 
 /// The suite's sample: `HOPFCERT_MUTATION=patterns` (the default: every field pattern × kind,
-/// ~750 mutants, ~16 s in the debug profile), `=all` for every mutant, a number for a
+/// ~1,000 mutants), `=all` for every mutant (the committed charts included), a number for a
 /// deterministic stride of that size.
 fn sample_from_env() -> Sample {
     match std::env::var("HOPFCERT_MUTATION").as_deref() {
@@ -475,12 +715,27 @@ fn sample_from_env() -> Sample {
     }
 }
 
+/// `HOPFCERT_MUTATION_SHARD=I/N`: this process checks the chosen mutants whose position in
+/// the fixed order is I − 1 mod N (N processes with I = 1..N check each mutant once).
+fn shard_from_env() -> (usize, usize) {
+    let Ok(s) = std::env::var("HOPFCERT_MUTATION_SHARD") else {
+        return (0, 1);
+    };
+    let parsed = s
+        .split_once('/')
+        .and_then(|(i, n)| Some((i.parse::<usize>().ok()?, n.parse::<usize>().ok()?)));
+    match parsed {
+        Some((i, n)) if 1 <= i && i <= n => (i - 1, n),
+        _ => panic!("HOPFCERT_MUTATION_SHARD {s:?}: expected I/N with 1 ≤ I ≤ N"),
+    }
+}
+
 /// The mutants of `docs` chosen by `sample`, in a fixed order, with the index of their document.
-fn chosen(docs: &[(&'static str, Value)], sample: Sample) -> Vec<(usize, Mutant)> {
+fn chosen(docs: &[Doc], sample: Sample) -> Vec<(usize, Mutant)> {
     let mut seen: HashSet<(String, Kind)> = HashSet::new();
     let mut out = Vec::new();
-    for (k, (name, d)) in docs.iter().enumerate() {
-        for m in mutants(name, d) {
+    for (k, d) in docs.iter().enumerate() {
+        for m in mutants(d.name, &d.value) {
             if sample == Sample::All || seen.insert((m.pattern.clone(), m.kind)) {
                 out.push((k, m));
             }
@@ -493,16 +748,39 @@ fn chosen(docs: &[(&'static str, Value)], sample: Sample) -> Vec<(usize, Mutant)
     out
 }
 
-fn run(sample: Sample) -> Tally {
+fn documents(sample: Sample) -> Vec<Doc> {
     let mut docs = committed();
     docs.extend(generated());
-    for (name, d) in &docs {
-        assert!(accepted(d), "{name} does not verify unmutated");
+    if sample == Sample::All {
+        docs.extend(committed_charts());
+    }
+    docs.into_iter().map(|(n, v)| Doc::new(n, v)).collect()
+}
+
+fn run(sample: Sample, (shard, shards): (usize, usize)) -> Tally {
+    let docs = documents(sample);
+    let bases: Vec<Baseline> = docs.iter().map(|d| Baseline::new(&d.cert)).collect();
+    for (d, b) in docs.iter().zip(&bases) {
+        assert!(b.report().ok(), "{} does not verify unmutated", d.name);
     }
     let mut tally = Tally::default();
-    for (k, m) in chosen(&docs, sample) {
+    let started = std::time::Instant::now();
+    let all = chosen(&docs, sample);
+    let total = all.len();
+    for (pos, (k, m)) in all.into_iter().enumerate() {
+        if pos % shards != shard {
+            continue;
+        }
         tally.mutants += 1;
-        if !accepted(&m.edit.apply(&docs[k].1)) {
+        if tally.mutants % 20_000 == 0 {
+            eprintln!(
+                "mutation: {} of ~{} mutants, {:.0} s",
+                tally.mutants,
+                total / shards,
+                started.elapsed().as_secs_f64()
+            );
+        }
+        if !fast_report(&docs[k], &bases[k], &m.edit).is_some_and(|r| r.ok()) {
             tally.rejected += 1;
             continue;
         }
@@ -542,11 +820,12 @@ fn report(t: &Tally) {
 }
 
 /// A deterministic sample of the field patterns × mutation kinds (all of them, or every mutant,
-/// through `HOPFCERT_MUTATION`): 0 accepted false statements.
+/// through `HOPFCERT_MUTATION`, a share of them through `HOPFCERT_MUTATION_SHARD`): 0 accepted
+/// false statements.
 #[test]
 fn no_mutant_is_an_accepted_false_statement() {
     let sample = sample_from_env();
-    let t = run(sample);
+    let t = run(sample, shard_from_env());
     let least = if sample == Sample::Patterns { 500 } else { 1 };
     assert!(t.mutants >= least, "only {} mutants", t.mutants);
     assert!(t.rejected * 2 > t.mutants, "most mutants must be rejected");
@@ -557,5 +836,42 @@ fn no_mutant_is_an_accepted_false_statement() {
 #[test]
 #[ignore]
 fn every_mutant() {
-    report(&run(Sample::All));
+    report(&run(Sample::All, shard_from_env()));
+}
+
+/// Whether each claim and each document-wide check passed (`None`: the document does not read).
+fn verdicts(r: &Option<Report>) -> Option<(Vec<bool>, Vec<String>)> {
+    r.as_ref().map(|r| {
+        let claims = r.outcomes.iter().map(|o| o.result.is_ok()).collect();
+        (claims, r.errors.clone())
+    })
+}
+
+/// The incremental checker the mutation run uses says what a whole read-and-verify says, claim
+/// by claim and error by error, on a stride of the pattern mutants (a third of them rejected
+/// for reasons in other claims than the changed one would show up as a difference).
+#[test]
+fn incremental_check_is_the_whole_check() {
+    let docs = documents(Sample::Patterns);
+    let bases: Vec<Baseline> = docs.iter().map(|d| Baseline::new(&d.cert)).collect();
+    let sample = chosen(&docs, Sample::AtMost(150));
+    let (mut same, mut rejected) = (0, 0);
+    for (k, m) in &sample {
+        let whole = whole_report(&m.edit.apply(&docs[*k].value));
+        let fast = fast_report(&docs[*k], &bases[*k], &m.edit);
+        assert_eq!(
+            verdicts(&fast),
+            verdicts(&whole),
+            "{}: {:?} at {}",
+            m.cert,
+            m.kind,
+            m.path
+        );
+        same += 1;
+        rejected += usize::from(!whole.is_some_and(|r| r.ok()));
+    }
+    assert!(
+        same >= 100 && rejected * 2 > same,
+        "{same} mutants, {rejected} rejected"
+    );
 }
