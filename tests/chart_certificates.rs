@@ -153,7 +153,7 @@ fn momentum_first_hopf_chart_agrees_with_the_point_certificate() {
                 "{:?} misses α̂",
                 h.alpha
             );
-            assert_eq!((h.component.as_str(), h.n), ("V1", Some(1)));
+            assert_eq!(h.component, "V1");
             certified += 1;
         }
     }

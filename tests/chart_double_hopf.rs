@@ -13,6 +13,7 @@
 mod common;
 
 use hopfcert::certificate::chart::{ChartClaim, ChartWhat};
+use hopfcert::certificate::critical::PieceProof;
 use hopfcert::certificate::Claim;
 use hopfcert::model::number::parse_exact;
 use hopfcert::spectrum::chart::{ChartOptions, ChartSpec};
@@ -195,7 +196,8 @@ fn boxes_contain_the_independent_double_hopf_points_and_the_ratio_is_not_two() {
         z = m.solve(&fl(&g), z.clone());
     }
     for b in boxes {
-        assert_eq!((b.components[0].as_str(), b.n), ("V1", [1, 2]));
+        let n: Vec<usize> = b.index.iter().map(|i| i.n).collect();
+        assert_eq!((b.components[0].as_str(), n), ("V1", vec![1, 2]));
         for t in [1u32, 2, 3] {
             let g = (q(&b.x[1]) - q(&b.x[0])) * Rational::from((t, 4u32)) + q(&b.x[0]);
             z = m.solve(&fl(&g), z.clone());
@@ -270,6 +272,22 @@ fn tampered_double_hopf_boxes_fail_verify() {
     assert!(!tamper(&|c| c.double_hopf[0].path.push('0')));
     // the two frequencies swapped
     assert!(!tamper(&|c| c.double_hopf[0].beta.swap(0, 1)));
+    // the indices: each proven by its boxes below and its cover in β
+    assert!(tamper(&|_| {}));
+    assert!(!tamper(&|c| c.double_hopf[0].index[0].n = 2));
+    assert!(!tamper(&|c| {
+        let ix = &mut c.double_hopf[0].index[1];
+        ix.below.clear();
+        ix.n = 1;
+    }));
+    assert!(!tamper(&|c| c.double_hopf[0].index.swap(0, 1)));
+    assert!(!tamper(&|c| {
+        c.double_hopf[0].index.pop();
+    }));
+    assert!(!tamper(&|c| {
+        let cover = &mut c.double_hopf[0].index[1].cover;
+        cover.retain(|p| !matches!(p.proof, PieceProof::CriticalPoint { n: 1 }));
+    }));
 }
 
 /// The critical points (β, α) of V1 at (γ, τ1) with β ≤ 0.35 and α > 0, by increasing β: the
@@ -359,4 +377,47 @@ fn surface_boxes_contain_the_pointwise_critical_points_and_verify() {
         x.cells[0].surfaces[0].alpha[1] = x.cells[0].surfaces[0].alpha[0].clone();
     }
     assert!(!hopfcert::verify::verify_certificate(&bad).ok());
+}
+
+/// The indices n of the surface boxes are proven by each leaf's cover in β: without it, with a
+/// gap in it, or with the piece naming a box re-labelled as an exclusion, verify refuses.
+#[test]
+fn surface_indices_need_their_cover() {
+    let out = chart(
+        ChartWhat::Surfaces,
+        "gamma=9/20:1/2:1",
+        "tau1=3/10:7/20:1",
+        1,
+        2,
+    );
+    assert!(hopfcert::verify::verify_certificate(&out.certificate).ok());
+    assert_eq!(out.boundary, 0);
+    let tamper = |f: &dyn Fn(&mut ChartClaim)| {
+        let mut bad = out.certificate.clone();
+        if let Claim::Chart(x) = &mut bad.claims[0] {
+            f(x);
+        }
+        hopfcert::verify::verify_certificate(&bad).ok()
+    };
+    assert!(!tamper(&|c| c.cells[0].cover.clear()));
+    assert!(!tamper(&|c| {
+        c.cells[0].cover.remove(1);
+    }));
+    assert!(!tamper(&|c| {
+        let named = c.cells[0]
+            .cover
+            .iter_mut()
+            .find(|p| matches!(p.proof, PieceProof::CriticalPoint { .. }))
+            .unwrap();
+        named.proof = PieceProof::MonotoneNoSignChange;
+    }));
+    // a cover that names only the first box, ending below the second
+    assert!(!tamper(&|c| {
+        let cover = &mut c.cells[0].cover;
+        let first = cover
+            .iter()
+            .position(|p| matches!(p.proof, PieceProof::CriticalPoint { .. }))
+            .unwrap();
+        cover.truncate(first + 1);
+    }));
 }

@@ -99,9 +99,10 @@ pub fn chart_stability(
 }
 
 /// The chart as CSV: one row per leaf, `x_lo,x_hi,y_lo,y_hi,unstable` with the exact bounds and
-/// `k` or `boundary`; a first-Hopf chart: `…,alpha_lo,alpha_hi,component,n` (empty when not
+/// `k` or `boundary`; a first-Hopf chart: `…,alpha_lo,alpha_hi,component` (empty when not
 /// certified); a surfaces chart: `…,n,alpha_lo,alpha_hi,beta_lo,beta_hi`, one row per leaf and
-/// n (a boundary leaf: one row with empty fields); a double-Hopf chart: [`double_hopf_csv`].
+/// n, n the proven index by β (a boundary leaf: one row with empty fields); a double-Hopf
+/// chart: [`double_hopf_csv`].
 pub fn chart_csv(claim: &ChartClaim) -> String {
     match claim.what {
         ChartWhat::DoubleHopf => return double_hopf_csv(claim),
@@ -110,7 +111,7 @@ pub fn chart_csv(claim: &ChartClaim) -> String {
     }
     let hopf = claim.what == ChartWhat::FirstHopf;
     let tail = if hopf {
-        "alpha_lo,alpha_hi,component,n"
+        "alpha_lo,alpha_hi,component"
     } else {
         "unstable"
     };
@@ -121,11 +122,8 @@ pub fn chart_csv(claim: &ChartClaim) -> String {
     );
     for c in &claim.cells {
         let value = match (&c.first_hopf, hopf) {
-            (Some(h), _) => {
-                let n = h.n.map_or_else(String::new, |n| n.to_string());
-                format!("{},{},{},{n}", h.alpha[0], h.alpha[1], h.component)
-            }
-            (None, true) => ",,,".to_string(),
+            (Some(h), _) => format!("{},{},{}", h.alpha[0], h.alpha[1], h.component),
+            (None, true) => ",,".to_string(),
             (None, false) => c
                 .unstable
                 .map_or_else(|| "boundary".to_string(), |k| k.to_string()),
@@ -160,7 +158,8 @@ fn surfaces_csv(claim: &ChartClaim) -> String {
 }
 
 /// A double-Hopf chart as CSV: one row per box, the piece's x-interval, the box (y, α, β₁, β₂),
-/// the two critical points (component and n) and the enclosure of β₂/β₁.
+/// the two critical points (component and their proven index n by β, empty when not claimed)
+/// and the enclosure of β₂/β₁.
 pub fn double_hopf_csv(claim: &ChartClaim) -> String {
     let mut s = format!(
         "{x}_lo,{x}_hi,{y}_lo,{y}_hi,alpha_lo,alpha_hi,component_1,n_1,beta_1_lo,beta_1_hi,\
@@ -169,6 +168,8 @@ pub fn double_hopf_csv(claim: &ChartClaim) -> String {
         y = claim.y.name
     );
     for d in &claim.double_hopf {
+        let n = |k: usize| d.index.get(k).map_or_else(String::new, |i| i.n.to_string());
+        let (n1, n2) = (n(0), n(1));
         let fields = [
             &d.x[0],
             &d.x[1],
@@ -177,11 +178,11 @@ pub fn double_hopf_csv(claim: &ChartClaim) -> String {
             &d.alpha[0],
             &d.alpha[1],
             &d.components[0],
-            &d.n[0].to_string(),
+            &n1,
             &d.beta[0][0],
             &d.beta[0][1],
             &d.components[1],
-            &d.n[1].to_string(),
+            &n2,
             &d.beta[1][0],
             &d.beta[1][1],
             &d.ratio[0],

@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::critical::Piece;
 use crate::roots::RootCountClaim;
 
 /// One axis of a chart: the parameter, its range (exact strings) and the number of grid cells.
@@ -113,6 +114,11 @@ pub struct ChartCell {
     /// the chart's one component (see [`SurfaceBox`]); empty: not certified, a boundary leaf.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<SurfaceBox>,
+    /// For a counted leaf of a surfaces chart: a cover of `[0, end]` in β, proven over the
+    /// leaf's box, whose `critical_point` pieces name the boxes of `surfaces` 1, 2, … in order
+    /// (see [`SurfaceBox`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cover: Vec<Piece>,
 }
 
 /// Claim: at every parameter point of the leaf, `P_j(α, iβ) = 0` (j the chart's component)
@@ -120,8 +126,11 @@ pub struct ChartCell {
 /// Krawczyk test on the box, uniform over the leaf (`K(X) ⊂ int X` with P built over the
 /// leaf's parameter box; midpoint and double preconditioner as for critical points); `alpha`,
 /// `beta` > 0, the boxes of a leaf disjoint in β and in increasing order of β. So α_{n,j} is,
-/// over the leaf, a continuous surface enclosed by `alpha`. `n` is the index by β of the
-/// critical point at the leaf's centre as the search found it (a label, not re-checked).
+/// over the leaf, a continuous surface enclosed by `alpha`. `n` is its index by β, the same at
+/// every point of the leaf: the leaf's `cover` of `[0, end]` in β (the proofs of a completeness
+/// cover, see [`Piece`], each holding for every parameter point of the leaf) has no critical
+/// point outside the boxes and at most one in the piece naming box n, so the critical points
+/// with `β ≤ end` are exactly the boxes' and box n holds the n-th by β.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
@@ -141,9 +150,9 @@ pub struct SurfaceBox {
 /// piece's x-interval (midpoint of the box; preconditioner the inverse of the midpoint
 /// Jacobian in doubles; the y-column ∂P/∂y from `Model::charfn_slope`). `alpha`, `beta` > 0; for i = j the two
 /// β-intervals are disjoint, `beta[0]` below. `ratio` contains β₂/β₁ of the solution (the
-/// quotient of the Krawczyk image's β-parts intersected with the box). `n` are the indices by
-/// β of the two critical points at the piece's centre as the search found them (labels, not
-/// re-checked).
+/// quotient of the Krawczyk image's β-parts intersected with the box). With `index` (two
+/// entries, one per critical point, see [`PointIndex`]): the indices by β of the two critical
+/// points that meet, the same along the whole curve over the piece.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
@@ -154,11 +163,31 @@ pub struct DoubleHopfBox {
     /// The piece's x-interval, exact strings (fixed by `grid_x` and `path`).
     pub x: [String; 2],
     pub components: [String; 2],
-    pub n: [usize; 2],
     pub y: [String; 2],
     pub alpha: [String; 2],
     pub beta: [[String; 2]; 2],
     pub ratio: [String; 2],
+    /// Empty (the indices are not claimed) or one [`PointIndex`] per critical point, in the
+    /// order of `components`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub index: Vec<PointIndex>,
+}
+
+/// Claim, for critical point k of a [`DoubleHopfBox`] (component `components[k]`, β in
+/// `beta[k]`): at every point (x, y(x)) of the box's curve it is the component's `n`-th
+/// critical point by β. Proof, over the region R = `x` × `y` of the box: each of the `n − 1`
+/// boxes `below` ([α, β] pairs, increasing and disjoint in β, α > 0) holds exactly one critical
+/// point at every point of R (Krawczyk over R, as for [`SurfaceBox`]); `cover` is a cover of
+/// `[0, end]` in β proven over R (see [`Piece`]) whose named pieces hold `below` 1 … n − 1 and
+/// `beta[k]` as n. So on the curve, where `beta[k]` holds a critical point, the critical points
+/// with β ≤ end are exactly those n.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct PointIndex {
+    pub n: usize,
+    pub below: Vec<[[String; 2]; 2]>,
+    pub cover: Vec<Piece>,
 }
 
 /// What a chart certifies per leaf.
@@ -199,11 +228,6 @@ pub struct FirstHopfCell {
     /// `[lo, hi]`, exact, `0 < lo ≤ hi`.
     pub alpha: [String; 2],
     pub component: String,
-    /// The index by β of `component`'s critical point attaining the least α at the leaf's
-    /// centre, as the search found it (a label of the surface α_{n,j} that is first there; not
-    /// re-checked).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub n: Option<usize>,
     pub below: Vec<RootCountClaim>,
     pub above: RootCountClaim,
 }

@@ -26,7 +26,7 @@ pub const VERSION: u32 = 1;
 /// The value of the `format_version` field: the revision of the document layout that
 /// `schema/certificate.schema.json` describes (raised whenever a field is added, removed or
 /// changes meaning; `verify` reads this revision only).
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 /// The model a certificate speaks about, recorded verbatim.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]

@@ -15,6 +15,7 @@ use hopfcert_certificate::chart::{
     ChartAxis, ChartCell, ChartClaim, ChartShard, ChartWhat, DoubleHopfBox, FirstHopfCell,
     SurfaceBox,
 };
+use hopfcert_certificate::critical::Piece;
 use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::RatInterval;
 use hopfcert_model::{exact_string, Component, Model, ModelError};
@@ -264,6 +265,7 @@ fn refine(
         counts: Vec::new(),
         first_hopf: None,
         surfaces: Vec::new(),
+        cover: Vec::new(),
     };
     match proof {
         Some(Proof::Counts(cs)) => {
@@ -275,7 +277,10 @@ fn refine(
             cell.counts = cs;
         }
         Some(Proof::Hopf(f)) => cell.first_hopf = Some(*f),
-        Some(Proof::Surfaces(b)) => cell.surfaces = b,
+        Some(Proof::Surfaces((b, cover))) => {
+            cell.surfaces = b;
+            cell.cover = cover;
+        }
         None => {}
     }
     out.push(cell);
@@ -285,7 +290,7 @@ fn refine(
 enum Proof {
     Counts(Vec<RootCountClaim>),
     Hopf(Box<FirstHopfCell>),
-    Surfaces(Vec<SurfaceBox>),
+    Surfaces((Vec<SurfaceBox>, Vec<Piece>)),
 }
 
 /// One half-plane count per component over the leaf's box, or `None` if one fails.

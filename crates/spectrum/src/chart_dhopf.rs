@@ -13,7 +13,8 @@
 
 use rug::Rational;
 
-use hopfcert_certificate::chart::{DoubleHopfBox, SurfaceBox};
+use hopfcert_certificate::chart::{DoubleHopfBox, PointIndex, SurfaceBox};
+use hopfcert_certificate::critical::{Piece, PieceProof};
 use hopfcert_charfn::{CharFn, RatInterval};
 use hopfcert_interval::{f64_decimal_directed, CRect, ComplexScalar, Interval};
 use hopfcert_model::{exact_string, Component, Model, ParamBox};
@@ -22,7 +23,8 @@ use hopfcert_verify::chart_dhopf::{piece_interval, read_interval};
 use hopfcert_verify::chart_krawczyk::{beta_ratio, invert, joint_krawczyk, JointBox};
 use rug::float::Round;
 
-use super::critical::{critical_set, Range};
+use super::critical::{critical_set, Proof, Range, Search};
+use super::report::piece_record;
 
 /// Widening factors of the first-order box, tried in turn.
 const FACTORS: [f64; 4] = [1.5, 3.0, 6.0, 12.0];
@@ -198,13 +200,31 @@ fn critical_points(
 }
 
 /// The surfaces α_{n,j}, n ≤ `n_max`, over the leaf `pbox` (x and y over their intervals):
-/// one proven box per n (see [`SurfaceBox`]), or `None` if one fails.
+/// one proven box per n and the cover proving their indices (see [`SurfaceBox`]), or `None`
+/// if a proof fails.
 pub fn surfaces_leaf(
     model: &Model,
     comp: &Component,
     pbox: &ParamBox,
     n_max: usize,
+) -> Option<(Vec<SurfaceBox>, Vec<Piece>)> {
+    let out = boxes_over(model, comp, pbox, n_max)?;
+    let betas: Vec<[String; 2]> = out.iter().map(|b| b.beta.clone()).collect();
+    let cover = proven_cover(model, comp, pbox, &betas)?;
+    Some((out, cover))
+}
+
+/// The first `count` critical points of `comp` (by β at the centre of `pbox`), each in a box
+/// proven over `pbox` (see [`SurfaceBox`]), disjoint and increasing in β; `None` if one fails.
+fn boxes_over(
+    model: &Model,
+    comp: &Component,
+    pbox: &ParamBox,
+    count: usize,
 ) -> Option<Vec<SurfaceBox>> {
+    if count == 0 {
+        return Some(Vec::new());
+    }
     let centre: ParamBox = pbox
         .iter()
         .map(|(k, v)| (k.clone(), RatInterval::point(mid(v))))
@@ -216,7 +236,7 @@ pub fn surfaces_leaf(
         y: None,
     };
     let mut out: Vec<SurfaceBox> = Vec::new();
-    for (n, a, b) in critical_points(model, comp, &centre, n_max)? {
+    for (n, a, b) in critical_points(model, comp, &centre, count)? {
         let z = joint.newton(&centre, vec![a, b])?;
         let m = joint.motion(&centre, &z, &moving)?;
         let (s, bx, _) = joint.prove(pbox, &z, &m)?;
@@ -230,6 +250,72 @@ pub fn surfaces_leaf(
             alpha: s[0].clone(),
             beta: s[1].clone(),
         });
+    }
+    Some(out)
+}
+
+/// A cover over `pbox` naming `betas` in order ([`cover_around`]), re-checked by the checker's
+/// own test before it is returned.
+fn proven_cover(
+    model: &Model,
+    comp: &Component,
+    pbox: &ParamBox,
+    betas: &[[String; 2]],
+) -> Option<Vec<Piece>> {
+    let f = model.charfn_over(comp, pbox).ok()?;
+    let cover = cover_around(&f, betas)?;
+    hopfcert_verify::critical::cover_over(&f, &comp.name, &cover, betas).ok()?;
+    Some(cover)
+}
+
+/// The index proof of a double-Hopf box's critical point (see [`PointIndex`]): the `n − 1`
+/// critical points below it proven over `region`, and the cover naming them and `beta`.
+fn point_index(
+    model: &Model,
+    comp: &Component,
+    region: &ParamBox,
+    n: usize,
+    beta: &[String; 2],
+) -> Option<PointIndex> {
+    let below = boxes_over(model, comp, region, n.checked_sub(1)?)?;
+    let mut betas: Vec<[String; 2]> = below.iter().map(|b| b.beta.clone()).collect();
+    betas.push(beta.clone());
+    let cover = proven_cover(model, comp, region, &betas)?;
+    Some(PointIndex {
+        n,
+        below: below.into_iter().map(|b| [b.alpha, b.beta]).collect(),
+        cover,
+    })
+}
+
+/// A cover of `[0, end]` in β for `f` (P over a parameter box) naming the β-intervals `betas`
+/// in order: around each a piece naming it (the checker tests g′ ≠ 0 there), the gaps covered
+/// by the critical-set search, which must find no critical point in them. `None` if the search
+/// fails or finds one; the caller re-checks the cover with the checker's own test.
+fn cover_around(f: &CharFn, betas: &[[String; 2]]) -> Option<Vec<Piece>> {
+    let search = Search::new(f).ok()?;
+    let mut out: Vec<Piece> = Vec::new();
+    let mut a = 0.0f64;
+    for (i, b) in betas.iter().enumerate() {
+        let beta = read_interval(b, "").ok()?;
+        let (lo, hi) = (beta.lo.to_f64(), beta.hi.to_f64());
+        let pad = (hi - lo).max(1e-9 * hi.max(1.0));
+        let (c_lo, c_hi) = (lo - pad, hi + pad);
+        if !(c_lo > a && rat(c_lo) <= beta.lo && rat(c_hi) >= beta.hi) {
+            return None;
+        }
+        for (pc, _) in search.cover_chunk(a, c_lo).ok()? {
+            if matches!(pc.proof, Proof::Critical(_)) {
+                return None;
+            }
+            out.push(piece_record(&pc));
+        }
+        out.push(Piece {
+            lo: hopfcert_interval::f64_decimal(c_lo),
+            hi: hopfcert_interval::f64_decimal(c_hi),
+            proof: PieceProof::CriticalPoint { n: i + 1 },
+        });
+        a = c_hi;
     }
     Some(out)
 }
@@ -306,12 +392,20 @@ fn follow(
         .filter(|(_, b, _)| inside_y(b, y) && ordered(joint, b));
     if let Some((s, b, image)) = proven {
         if let Some(r) = beta_ratio(&image, &b) {
+            let mut region = over.clone();
+            let index: Option<Vec<PointIndex>> = read_interval(&s[0], "y").ok().and_then(|yv| {
+                region.insert(y.name.clone(), yv);
+                (0..2)
+                    .map(|k| {
+                        point_index(joint.model, joint.comps[k], &region, pair[k].1, &s[2 + k])
+                    })
+                    .collect()
+            });
             out.push(DoubleHopfBox {
                 grid_x: ix,
                 path: path.clone(),
                 x: [exact_string(&piece.lo), exact_string(&piece.hi)],
                 components: [joint.comps[0].name.clone(), joint.comps[1].name.clone()],
-                n: [pair[0].1, pair[1].1],
                 y: s[0].clone(),
                 alpha: s[1].clone(),
                 beta: [s[2].clone(), s[3].clone()],
@@ -319,6 +413,7 @@ fn follow(
                     f64_decimal_directed(r.inf(), Round::Down),
                     f64_decimal_directed(r.sup(), Round::Up),
                 ],
+                index: index.unwrap_or_default(),
             });
             return;
         }

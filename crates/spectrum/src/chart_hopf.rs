@@ -69,11 +69,9 @@ pub fn first_hopf_leaf(
         let below = cover_below(&fs, comps, &lo, opts)?;
         Some((lo, below))
     })?;
-    let centre = guesses[0];
     Some(FirstHopfCell {
         alpha: [exact_string(&lo), exact_string(&hi)],
         component: comps[ci].name.clone(),
-        n: (centre.1 == ci).then_some(centre.2),
         below,
         above,
     })

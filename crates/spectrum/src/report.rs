@@ -269,28 +269,30 @@ fn crosscheck(
     root_claims
 }
 
+/// The certificate's record of one cover piece and its proof (a critical point by its 1-based
+/// index in the list the cover was made for).
+pub fn piece_record(pc: &super::critical::CoverPiece) -> Piece {
+    Piece {
+        lo: f64_decimal(pc.lo),
+        hi: f64_decimal(pc.hi),
+        proof: match &pc.proof {
+            Proof::GNonzero => PieceProof::GNonzero,
+            Proof::AlphaNegative => PieceProof::AlphaNegative,
+            Proof::MonotoneFromZero => PieceProof::MonotoneFromZero,
+            Proof::MonotoneNoSignChange => PieceProof::MonotoneNoSignChange,
+            Proof::RZero(k) => PieceProof::RZero { k: *k },
+            Proof::Critical(i) => PieceProof::CriticalPoint { n: i + 1 },
+            Proof::NegativeAlphaZero(bx) => PieceProof::NegativeAlphaZero {
+                alpha: dec_pair_f64(bx.alpha),
+                beta: dec_pair_f64(bx.beta),
+            },
+        },
+    }
+}
+
 /// The completeness claim of the set: every piece of its cover with the proof's record.
 fn completeness_claim(set: &CriticalSet, name: &str) -> CompletenessClaim {
-    let pieces = set
-        .pieces
-        .iter()
-        .map(|pc| Piece {
-            lo: f64_decimal(pc.lo),
-            hi: f64_decimal(pc.hi),
-            proof: match &pc.proof {
-                Proof::GNonzero => PieceProof::GNonzero,
-                Proof::AlphaNegative => PieceProof::AlphaNegative,
-                Proof::MonotoneFromZero => PieceProof::MonotoneFromZero,
-                Proof::MonotoneNoSignChange => PieceProof::MonotoneNoSignChange,
-                Proof::RZero(k) => PieceProof::RZero { k: *k },
-                Proof::Critical(i) => PieceProof::CriticalPoint { n: i + 1 },
-                Proof::NegativeAlphaZero(bx) => PieceProof::NegativeAlphaZero {
-                    alpha: dec_pair_f64(bx.alpha),
-                    beta: dec_pair_f64(bx.beta),
-                },
-            },
-        })
-        .collect();
+    let pieces = set.pieces.iter().map(piece_record).collect();
     CompletenessClaim {
         component: name.to_owned(),
         beta_max: f64_decimal_directed(set.complete_up_to, rug::float::Round::Down),

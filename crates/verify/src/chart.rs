@@ -240,8 +240,9 @@ fn check_cell(
     same(&cell.x, &bx, "x")?;
     same(&cell.y, &by, "y")?;
     let surfaces = what == ChartWhat::Surfaces;
-    if !cell.surfaces.is_empty() && !surfaces {
-        return Err("a leaf of another chart carries surface boxes".into());
+    let carries = !cell.surfaces.is_empty() || !cell.cover.is_empty();
+    if carries && !surfaces {
+        return Err("a leaf of another chart carries surface boxes or a cover".into());
     }
     if surfaces || what == ChartWhat::FirstHopf {
         if cell.unstable.is_some() || !cell.counts.is_empty() {
@@ -253,7 +254,7 @@ fn check_cell(
         let (pbox, _) = parameter_box(x, y, &bx, &by, &None);
         if surfaces {
             return crate::chart_dhopf::check_surfaces(
-                &cell.surfaces,
+                (&cell.surfaces, &cell.cover),
                 n_max,
                 model,
                 comps[0],

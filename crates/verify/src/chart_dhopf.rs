@@ -5,7 +5,8 @@
 use rayon::prelude::*;
 use rug::Rational;
 
-use hopfcert_certificate::chart::{ChartClaim, DoubleHopfBox, SurfaceBox};
+use hopfcert_certificate::chart::{ChartClaim, DoubleHopfBox, PointIndex, SurfaceBox};
+use hopfcert_certificate::critical::Piece;
 use hopfcert_charfn::RatInterval;
 use hopfcert_model::number::parse_exact;
 use hopfcert_model::{Component, Model, ParamBox};
@@ -34,17 +35,22 @@ fn positive(iv: &RatInterval, field: &str) -> Result<(), String> {
     }
 }
 
-/// A surfaces leaf (see [`SurfaceBox`]): empty (boundary), or `n_max` boxes labelled 1, 2, …
-/// in order, positive, disjoint and increasing in β, each proven by Krawczyk over `pbox`.
+/// A surfaces leaf (see [`SurfaceBox`]): empty (boundary, no cover), or `n_max` boxes labelled
+/// 1, 2, … in order, positive, disjoint and increasing in β, each proven by Krawczyk over
+/// `pbox`, and a cover proving their indices by β ([`crate::critical::cover_over`] on P over
+/// `pbox`).
 pub fn check_surfaces(
-    boxes: &[SurfaceBox],
+    (boxes, cover): (&[SurfaceBox], &[Piece]),
     n_max: Option<usize>,
     model: &Model,
     comp: &Component,
     pbox: &ParamBox,
 ) -> Result<(), String> {
     if boxes.is_empty() {
-        return Ok(());
+        return match cover.is_empty() {
+            true => Ok(()),
+            false => Err("a boundary surfaces leaf carries a cover".into()),
+        };
     }
     if Some(boxes.len()) != n_max {
         return Err("a surfaces leaf needs one box per n ≤ n_max".into());
@@ -69,6 +75,10 @@ pub fn check_surfaces(
         joint_krawczyk(model, &[comp], pbox, &b)
             .ok_or_else(|| format!("surface n = {}: the Krawczyk test fails on the box", s.n))?;
     }
+    let p = model.charfn_over(comp, pbox).map_err(|e| e.to_string())?;
+    let betas: Vec<[String; 2]> = boxes.iter().map(|b| b.beta.clone()).collect();
+    crate::critical::cover_over(&p, &comp.name, cover, &betas)
+        .map_err(|e| format!("the cover of the surface indices: {e}"))?;
     Ok(())
 }
 
@@ -147,9 +157,73 @@ pub fn check_double_hopf(
         Rational::from_f64(ratio.sup()),
     );
     match (lo, hi) {
-        (Some(lo), Some(hi)) if r.lo <= lo && hi <= r.hi => Ok(()),
-        _ => Err("the recorded ratio does not contain the proven β₂/β₁".into()),
+        (Some(lo), Some(hi)) if r.lo <= lo && hi <= r.hi => {}
+        _ => return Err("the recorded ratio does not contain the proven β₂/β₁".into()),
     }
+    check_indices(d, model, &pair, (&x.name, &y.name))
+}
+
+/// The box's `index` (see [`PointIndex`]): empty, or per critical point k the boxes below it
+/// proven over the region `x × y` of the box and a cover naming them and `beta[k]` in order.
+fn check_indices(
+    d: &DoubleHopfBox,
+    model: &Model,
+    pair: &[&Component],
+    (x, y): (&str, &str),
+) -> Result<(), String> {
+    if d.index.is_empty() {
+        return Ok(());
+    }
+    if d.index.len() != 2 {
+        return Err("index: one entry per critical point".into());
+    }
+    let mut region = ParamBox::new();
+    region.insert(x.to_owned(), read_interval(&d.x, "x")?);
+    region.insert(y.to_owned(), read_interval(&d.y, "y")?);
+    for (k, (ix, comp)) in d.index.iter().zip(pair).enumerate() {
+        check_index(ix, &d.beta[k], model, comp, &region)
+            .map_err(|e| format!("index[{k}] (n = {}): {e}", ix.n))?;
+    }
+    Ok(())
+}
+
+/// One [`PointIndex`]: `n = below.len() + 1`; the boxes below positive, increasing and disjoint
+/// in β, each proven by Krawczyk over `region`; the cover over `region` naming them and `beta`.
+fn check_index(
+    ix: &PointIndex,
+    beta: &[String; 2],
+    model: &Model,
+    comp: &Component,
+    region: &ParamBox,
+) -> Result<(), String> {
+    if ix.n != ix.below.len() + 1 {
+        return Err("n must be one more than the boxes below".into());
+    }
+    let mut floor = Rational::new();
+    for (i, [a, b]) in ix.below.iter().enumerate() {
+        let (alpha, bv) = (read_interval(a, "alpha")?, read_interval(b, "beta")?);
+        positive(&alpha, "alpha")?;
+        if bv.lo <= floor {
+            return Err(format!("box {}: β not above the previous box", i + 1));
+        }
+        floor = bv.hi.clone();
+        let jb = JointBox {
+            y: None,
+            alpha,
+            beta: vec![bv],
+        };
+        joint_krawczyk(model, &[comp], region, &jb)
+            .ok_or_else(|| format!("box {}: the Krawczyk test fails", i + 1))?;
+    }
+    if read_interval(beta, "beta")?.lo <= floor {
+        return Err("the point's β is not above the boxes below".into());
+    }
+    let p = model.charfn_over(comp, region).map_err(|e| e.to_string())?;
+    let mut betas: Vec<[String; 2]> = ix.below.iter().map(|b| b[1].clone()).collect();
+    betas.push(beta.clone());
+    crate::critical::cover_over(&p, &comp.name, &ix.cover, &betas)
+        .map(|_| ())
+        .map_err(|e| format!("the cover: {e}"))
 }
 
 /// The box of a double-Hopf record, exact; y within the chart's y-range, α and β positive.

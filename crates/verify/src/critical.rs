@@ -597,14 +597,15 @@ pub fn completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), Reje
     let Some(last_piece) = claim.pieces.last() else {
         return Err(CoverRejection::Empty.into());
     };
+    let lookup = |n: usize| critical_claim(ctx, &claim.component, n).map(|c| c.beta.clone());
     let mut cover = Cover {
         p: &p,
         s: &s,
-        ctx,
+        points: &lookup,
         comp: &claim.component,
         prev: None,
         next_n: 1,
-        bmax: &bmax,
+        bmax: Some(&bmax),
     };
     for (i, pc) in claim.pieces.iter().enumerate() {
         cover.piece(pc).map_err(|reason| Rejection::Piece {
@@ -639,17 +640,70 @@ pub fn completeness(claim: &CompletenessClaim, ctx: &Context) -> Result<(), Reje
     Ok(())
 }
 
+/// Re-checks a cover of `[0, end]` for `p`, a characteristic function at a point or over a
+/// parameter box ([`hopfcert_model::Model::charfn_over`]), whose `critical_point` pieces name
+/// `betas[n − 1]`. `Ok(end)` only if the pieces start at 0, are contiguous, each proof holds for
+/// `p` — for every parameter point of the box: no critical point in an excluded piece, at most
+/// one in a named piece, whose β-interval lies inside it — and the names are 1, 2, …,
+/// `betas.len()` in order. So if the caller proves that each `betas[n − 1]` holds a critical
+/// point at every parameter point, those are exactly the critical points with `0 < β ≤ end`,
+/// the n-th by β in `betas[n − 1]`.
+pub fn cover_over(
+    p: &CharFn,
+    comp: &str,
+    pieces: &[hopfcert_certificate::critical::Piece],
+    betas: &[[String; 2]],
+) -> Result<Rational, String> {
+    let s = split(p).ok_or_else(|| CoverRejection::NotAffine.to_string())?;
+    if s.r.terms.is_empty() {
+        return Err(CoverRejection::NoAlpha.to_string());
+    }
+    let lookup = |n: usize| n.checked_sub(1).and_then(|i| betas.get(i)).cloned();
+    let mut cover = Cover {
+        p,
+        s: &s,
+        points: &lookup,
+        comp,
+        prev: None,
+        next_n: 1,
+        bmax: None,
+    };
+    for (i, pc) in pieces.iter().enumerate() {
+        cover.piece(pc).map_err(|reason| {
+            Rejection::Piece {
+                index: i + 1,
+                lo: pc.lo.clone(),
+                hi: pc.hi.clone(),
+                reason,
+            }
+            .to_string()
+        })?;
+    }
+    if cover.next_n - 1 != betas.len() {
+        return Err(CoverRejection::Count {
+            found: cover.next_n - 1,
+            claimed: betas.len(),
+        }
+        .to_string());
+    }
+    cover
+        .prev
+        .and_then(Rational::from_f64)
+        .ok_or_else(|| CoverRejection::Empty.to_string())
+}
+
 /// The walk along a cover: what every piece's check needs, the previous piece's end and the
 /// number of the next critical point expected.
 struct Cover<'a> {
     p: &'a CharFn,
     s: &'a Split,
-    ctx: &'a Context<'a>,
+    /// The β-interval of the proven critical point `n` (1-based) the cover may name.
+    points: &'a dyn Fn(usize) -> Option<[String; 2]>,
     comp: &'a str,
     prev: Option<f64>,
     next_n: usize,
-    /// The claim's `beta_max`: every counted point lies at or below it.
-    bmax: &'a Rational,
+    /// A completeness claim's `beta_max`: every counted point lies at or below it.
+    bmax: Option<&'a Rational>,
 }
 
 /// One piece `[lo, hi]` of a cover, its endpoints as doubles and as exact rationals.
@@ -783,16 +837,15 @@ impl Cover<'_> {
             });
         }
         self.next_n += 1;
-        let c =
-            critical_claim(self.ctx, self.comp, n).ok_or_else(|| PieceRejection::NoPointClaim {
-                component: self.comp.to_owned(),
-                n,
-            })?;
-        if !self.beta_inside(x, &c.beta)? {
+        let beta = (self.points)(n).ok_or_else(|| PieceRejection::NoPointClaim {
+            component: self.comp.to_owned(),
+            n,
+        })?;
+        if !self.beta_inside(x, &beta)? {
             return Err(PieceRejection::PointOutside { n });
         }
-        let hi = parse_dec_point(&c.beta[1]).map_err(PieceRejection::Unreadable)?;
-        if hi > *self.bmax {
+        let hi = parse_dec_point(&beta[1]).map_err(PieceRejection::Unreadable)?;
+        if self.bmax.is_some_and(|b| hi > *b) {
             return Err(PieceRejection::PointBeyondBetaMax { n });
         }
         self.monotone(x)
