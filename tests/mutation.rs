@@ -155,7 +155,8 @@ fn explain(m: &Mutant) -> Option<&'static str> {
                 || p.starts_with("claims/chart/cells/*/surfaces/*/beta")
                 || p.starts_with("claims/chart/double_hopf/*/y")
                 || p.starts_with("claims/chart/double_hopf/*/alpha")
-                || p.starts_with("claims/chart/double_hopf/*/beta") =>
+                || p.starts_with("claims/chart/double_hopf/*/beta")
+                || p.starts_with("claims/chart/double_hopf/*/index/*/below") =>
         {
             Some("re-proven box: the parametric Krawczyk test K(X) ⊂ int X is re-run on the changed box, so it holds exactly one solution")
         }

@@ -20,11 +20,11 @@
 //! (and the record) only, so they are carried over too.
 //!
 //! A chart claim is one claim of many leaves; [`Baseline::verify_with_leaves`] re-checks only the
-//! grid cells whose leaves changed (see [`chart_leaves_ok`]).
+//! changed leaves and double-Hopf boxes (see [`chart_leaves_ok`]).
 
 use std::collections::HashMap;
 
-use hopfcert_certificate::chart::{ChartCell, ChartClaim, ChartShard, ChartWhat, DoubleHopfBox};
+use hopfcert_certificate::chart::{ChartCell, ChartClaim, ChartWhat, DoubleHopfBox};
 use hopfcert_certificate::{Certificate, Claim};
 
 use crate::index::Key;
@@ -36,6 +36,8 @@ pub struct Baseline<'a> {
     report: Report,
     /// Per claim, the keys its check read.
     reads: Vec<Vec<Key>>,
+    /// The model text parsed once.
+    model: Option<hopfcert_model::Model>,
     /// The degree data and degree records of the model, carried from change to change.
     cache: std::cell::RefCell<Reuse<'static>>,
 }
@@ -76,8 +78,10 @@ impl<'a> Baseline<'a> {
         let report = verify_with(cert, &mut reuse);
         let reads = std::mem::take(&mut reuse.reads);
         reuse.log = false;
+        let model = hopfcert_model::parse_str(&cert.model.source_toml, "model").ok();
         Baseline {
             cert,
+            model,
             report,
             reads,
             cache: std::cell::RefCell::new(reuse),
@@ -132,11 +136,10 @@ impl<'a> Baseline<'a> {
             return self.report.clone();
         };
         let mut report = self.report.clone();
-        let model = hopfcert_model::parse_str(&self.cert.model.source_toml, "model");
-        let result = match (&model, &self.report.outcomes[claim].result) {
-            (Ok(m), Ok(())) => chart_leaves_ok(c, m, changes),
-            (Ok(m), Err(_)) => crate::chart::check_chart(&with_leaves(c, changes), m),
-            (Err(_), _) => return report,
+        let result = match (&self.model, &self.report.outcomes[claim].result) {
+            (Some(m), Ok(())) => chart_leaves_ok(c, m, changes),
+            (Some(m), Err(_)) => crate::chart::check_chart(&with_leaves(c, changes), m),
+            (None, _) => return report,
         };
         report.outcomes[claim] = ClaimOutcome {
             result,
@@ -224,24 +227,22 @@ pub fn with_cells(claim: &ChartClaim, cells: &[(usize, ChartCell)]) -> ChartClai
 /// [`check_chart`](crate::chart::check_chart)`(with_cells(claim, cells), model)` is `Ok` iff this
 /// is `Ok`, given that `check_chart(claim, model)` is `Ok`. Why: the whole check is the header
 /// checks (axes, α, components, `n_max`; unchanged), the tiling (which reads the leaves' grid
-/// cells and paths only) and one check per leaf (a function of the header and that leaf). The
-/// unchanged leaves passed in the base run. Here the tiling is re-checked on the changed
-/// grid indices and paths (when a changed leaf moved), then every grid cell holding a changed
-/// leaf is checked as the one-grid-cell share of the chart (`shard` g+1 of the number of grid
-/// cells): that share's check is the same header checks, the tiling of that grid cell (true
-/// once the whole tiling is) and the leaf check of each of its leaves. A double-Hopf chart, a
-/// shard, or a grid too large for a share is re-checked whole.
+/// cells and paths only) and one check per leaf, a function of the leaf's fields, its box
+/// (exact, from the axes, its grid cell and its path), the axis names, α, the components, the
+/// kind and `n_max`. The unchanged leaves passed in the base run. Here the tiling is re-checked
+/// on the changed grid indices and paths (when a changed leaf moved), then each changed leaf
+/// is checked as the one leaf of a chart whose axes are the leaf's box (one grid cell, path
+/// `""`): that chart's header checks pass as the base's did (same names, α, components, kind,
+/// `n_max`; a box has lo < hi), its tiling is the one leaf, and its leaf check is the leaf's
+/// check on the same box. A shard is re-checked whole.
 pub fn chart_cells_ok(
     claim: &ChartClaim,
     model: &hopfcert_model::Model,
     cells: &[(usize, ChartCell)],
 ) -> Result<(), String> {
-    let grid_cells = u64::from(claim.x.cells) * u64::from(claim.y.cells);
-    let count = u32::try_from(grid_cells).ok();
-    let (Some(count), None, false) = (count, claim.shard, claim.what == ChartWhat::DoubleHopf)
-    else {
+    if claim.shard.is_some() || claim.what == ChartWhat::DoubleHopf {
         return crate::chart::check_chart(&with_cells(claim, cells), model);
-    };
+    }
     let now = |k: usize| cells.iter().rev().find(|(j, _)| *j == k).map(|(_, c)| c);
     let moved = cells.iter().any(|(k, c)| {
         claim
@@ -249,29 +250,43 @@ pub fn chart_cells_ok(
             .get(*k)
             .is_none_or(|b| b.grid != c.grid || b.path != c.path)
     });
+    let x = crate::chart::Axis::read(&claim.x, "x")?;
+    let y = crate::chart::Axis::read(&claim.y, "y")?;
     if moved {
-        let x = crate::chart::Axis::read(&claim.x, "x")?;
-        let y = crate::chart::Axis::read(&claim.y, "y")?;
         crate::chart::check_tiling(&places(claim, &now), &x, &y)?;
     }
-    let mut grids: Vec<[u32; 2]> = cells.iter().map(|(_, c)| c.grid).collect();
-    grids.sort_unstable();
-    grids.dedup();
-    for g in grids {
-        let index = u64::from(g[1]) * u64::from(claim.x.cells) + u64::from(g[0]);
-        let Ok(index) = u32::try_from(index + 1) else {
-            return crate::chart::check_chart(&with_cells(claim, cells), model);
+    for (_, cell) in cells {
+        let [bx, by] = crate::chart::leaf_box(&x, &y, cell.grid, &cell.path).ok_or_else(|| {
+            format!(
+                "chart cell {:?} path {:?}: unreadable path",
+                cell.grid, cell.path
+            )
+        })?;
+        let axis = |a: &hopfcert_certificate::chart::ChartAxis,
+                    iv: &hopfcert_charfn::RatInterval| {
+            hopfcert_certificate::chart::ChartAxis {
+                name: a.name.clone(),
+                lo: iv.lo.to_string(),
+                hi: iv.hi.to_string(),
+                cells: 1,
+            }
         };
-        let leaves = (0..claim.cells.len())
-            .map(|k| now(k).unwrap_or(&claim.cells[k]))
-            .filter(|c| c.grid == g)
-            .cloned()
-            .collect();
-        let share = ChartClaim {
-            shard: Some(ChartShard { index, count }),
-            ..header(claim, leaves)
+        let alone = ChartCell {
+            grid: [0, 0],
+            path: String::new(),
+            ..cell.clone()
         };
-        crate::chart::check_chart(&share, model)?;
+        let one = ChartClaim {
+            x: axis(&claim.x, &bx),
+            y: axis(&claim.y, &by),
+            ..header(claim, vec![alone])
+        };
+        crate::chart::check_chart(&one, model).map_err(|e| {
+            e.replace(
+                "[0, 0] path \"\"",
+                &format!("{:?} path {:?}", cell.grid, cell.path),
+            )
+        })?;
     }
     Ok(())
 }
@@ -307,6 +322,7 @@ fn places<'c>(claim: &'c ChartClaim, now: &dyn Fn(usize) -> Option<&'c ChartCell
                 counts: Vec::new(),
                 first_hopf: None,
                 surfaces: Vec::new(),
+                cover: Vec::new(),
             }
         })
         .collect();
