@@ -60,7 +60,9 @@ fn a_tiny_budget_stops_while_reading_the_network() {
     assert!(t0.elapsed().as_secs() < 60, "took {:?}", t0.elapsed());
     assert_eq!(code, 1, "{text}{err}");
     assert!(
-        err.contains("not certified: budget exhausted (--max-time 0.001 s) while reading the input"),
+        err.contains(
+            "not certified: budget exhausted (--max-time 0.001 s) while reading the input"
+        ),
         "{err}"
     );
     assert!(err.contains("200-agent network"), "{err}");

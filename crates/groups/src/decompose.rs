@@ -16,7 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::characters::{CharType, CharacterTable, RealIrrep};
-use super::cyclotomic::{CycField, Cyclotomic};
+use super::cyclotomic::Cyclotomic;
 use super::{GroupError, Perm, PermGroup};
 use hopfcert_interval::{MpInterval, RatInterval, RealScalar};
 use inari::Interval;
@@ -66,6 +66,8 @@ pub fn decompose_network(
         .map(|j| g.element(t.classes.reps[j]).fixed_points() as i64)
         .collect();
     let mult = t.decompose_integer_class_function(&pi)?;
+    crate::watch::step(|| format!("the orbits of its group on pairs of the {n} agents"))?;
+    let orbits = PairOrbits::new(&g, &t);
     let mut out = Vec::new();
     let mut total_dim = 0usize;
     let irreps = t.real_irreps();
@@ -82,7 +84,7 @@ pub fn decompose_network(
             )
         })?;
         let m_c = mult[w.irrep];
-        let c = component(&g, &t, &coupling, w, m_c)?;
+        let c = component(&g, &t, &orbits, &coupling, w, m_c)?;
         total_dim += c.dim * c.multiplicity;
         out.push(c);
     }
@@ -211,11 +213,16 @@ impl IntegerCoupling {
 }
 
 /// The isotypic component of the real irreducible `w` (complex multiplicity `m_c` > 0 in the
-/// permutation representation): its projector P' = Σ_g ψ_W(g) ρ(g), the exact (C4) check
-/// C'P' tr(P') = tr(C'P') P', and μ = tr(C'P') / (tr(P') D).
+/// permutation representation): its projector P' = Σ_g ψ_W(g) ρ(g) (ρ(g) e_b = e_{g(b)}, so
+/// P'[a][b] = Σ_{g(b) = a} ψ_W(g)), the exact (C4) check C'P' tr(P') = tr(C'P') P', and
+/// μ = tr(C'P') / (tr(P') D). Both sides of (C4) are Γ0-invariant matrices
+/// (M[g a][g b] = M[a][b]: for P' because ψ_W is a class function, for C'P' because C' commutes
+/// with every generator, checked before), so every entry is computed, and checked, once per
+/// orbit of Γ0 on pairs of agents ([`PairOrbits`]).
 fn component(
     g: &PermGroup,
     t: &CharacterTable,
+    orbits: &PairOrbits,
     coupling: &IntegerCoupling,
     w: RealIrrep,
     m_c: i64,
@@ -247,34 +254,45 @@ fn component(
             .collect(),
         _ => chi.values.clone(),
     };
-    let p = projector(g, t, &psi);
-    let n = p.len();
+    // P' and C'P' are constant on the orbits of Γ0 on pairs (ψ is a class function and C'
+    // commutes with Γ0), so both are known from one entry per orbit, and (C4) holds everywhere
+    // iff it holds at the representatives
+    let overflow =
+        || GroupError::Internal("integer overflow in the projector of a component".into());
+    let p: Vec<Cyclotomic> = orbits
+        .counts
+        .iter()
+        .map(|cs| fld.sum_rotated(cs.iter().map(|&(c, k)| (&psi[c], 0, k))))
+        .collect::<Option<_>>()
+        .ok_or_else(overflow)?;
+    let n = orbits.n;
     let zero = fld.int(0);
-    let tr_p: i64 = (0..n)
-        .fold(zero.clone(), |acc, i| fld.add(&acc, &p[i][i]))
+    let diag =
+        |v: &[Cyclotomic]| (0..n).fold(zero.clone(), |acc, i| fld.add(&acc, &v[orbits.of(i, i)]));
+    let tr_p: i64 = diag(&p)
         .as_integer()
         .ok_or_else(|| GroupError::Internal("trace of a projector is not an integer".into()))?;
-    let cp = times_coupling(fld, &coupling.entries, &p)?;
-    let tr_cp = (0..n).fold(zero, |acc, i| fld.add(&acc, &cp[i][i]));
+    let cp: Vec<Cyclotomic> = orbits
+        .reps
+        .iter()
+        .map(|&(i, j)| {
+            let row = coupling.entries[i].iter().enumerate().filter(|x| *x.1 != 0);
+            fld.sum_rotated(row.map(|(k, &x)| (&p[orbits.of(k, j)], 0, x)))
+        })
+        .collect::<Option<_>>()
+        .ok_or_else(overflow)?;
+    let tr_cp = diag(&cp);
     let name = format!("V{irrep}");
-    // tr(C'P')·P'[i][j] once per distinct entry of P' (few: P' is constant on the orbits of
-    // Γ0 on pairs of agents)
-    let mut products: std::collections::HashMap<&Cyclotomic, Cyclotomic> = Default::default();
-    for i in 0..n {
-        for j in 0..n {
-            let want = products
-                .entry(&p[i][j])
-                .or_insert_with(|| fld.mul(&tr_cp, &p[i][j]));
-            if !fld.is_scaled(&cp[i][j], tr_p, want) {
-                return Err(GroupError::Network(format!(
-                    "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
-                     isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \
-                     multiplicity {m}); column {} of its projector is not an eigenvector",
-                    chi.degree,
-                    j + 1,
-                    kind_name = kind.name()
-                )));
-            }
+    for (o, &(_, j)) in orbits.reps.iter().enumerate() {
+        if !fld.is_scaled(&cp[o], tr_p, &fld.mul(&tr_cp, &p[o])) {
+            return Err(GroupError::Network(format!(
+                "assumption (C4) fails: the coupling matrix does not act as a scalar on the \
+                 isotypic component {name} (irreducible {irrep} of degree {}, {kind_name}, \
+                 multiplicity {m}); column {} of its projector is not an eigenvector",
+                chi.degree,
+                j + 1,
+                kind_name = kind.name()
+            )));
         }
     }
     let denom = Integer::from(tr_p) * &coupling.den;
@@ -296,48 +314,77 @@ fn component(
     })
 }
 
-/// P' = Σ_g ψ(g) ρ(g) (exact; ρ(g) e_b = e_{g(b)}), ψ a class function on `t`'s classes.
-fn projector(g: &PermGroup, t: &CharacterTable, psi: &[Cyclotomic]) -> Vec<Vec<Cyclotomic>> {
-    let fld = &t.field;
-    let n = g.degree();
-    let mut p = vec![vec![fld.int(0); n]; n];
-    for x in 0..g.order() {
-        let v = &psi[t.classes.class_of[x]];
-        let e = g.element(x);
-        for b in 0..n {
-            let a = e.apply(b);
-            p[a][b] = fld.add(&p[a][b], v);
-        }
-    }
-    p
+/// The orbits of Γ0 on ordered pairs of agents: `id[a·n + b]` the orbit of (a, b), `reps` one
+/// pair per orbit, and per orbit the number of elements of each class with g(b) = a for its
+/// representative (a, b): what the projector's entry there is made of.
+struct PairOrbits {
+    n: usize,
+    id: Vec<usize>,
+    reps: Vec<(usize, usize)>,
+    /// Per orbit, `(class, count)` with count > 0.
+    counts: Vec<Vec<(usize, i64)>>,
 }
 
-/// C' P' for an integer matrix C' (exact: each entry one sum over the non-zero entries of C's
-/// row, reduced once); an error if an intermediate integer leaves the `i64` range.
-fn times_coupling(
-    fld: &CycField,
-    c: &[Vec<i64>],
-    p: &[Vec<Cyclotomic>],
-) -> Result<Vec<Vec<Cyclotomic>>, GroupError> {
-    let n = p.len();
-    let overflow =
-        || GroupError::Internal("integer overflow in C·P (coupling times projector)".into());
-    c.iter()
-        .map(|row| {
-            let nz: Vec<(usize, i64)> = row
-                .iter()
-                .copied()
-                .enumerate()
-                .filter(|x| x.1 != 0)
-                .collect();
-            (0..n)
-                .map(|j| {
-                    fld.sum_rotated(nz.iter().map(|&(k, x)| (&p[k][j], 0, x)))
-                        .ok_or_else(overflow)
-                })
-                .collect()
-        })
-        .collect()
+impl PairOrbits {
+    /// The orbits of ⟨generators⟩ on pairs (union–find over the generators' moves), and the
+    /// class counts of the representatives (one pass over the elements).
+    fn new(g: &PermGroup, t: &CharacterTable) -> PairOrbits {
+        let n = g.degree();
+        let mut parent: Vec<usize> = (0..n * n).collect();
+        fn root(p: &mut [usize], mut x: usize) -> usize {
+            while p[x] != x {
+                p[x] = p[p[x]];
+                x = p[x];
+            }
+            x
+        }
+        for s in g.generators() {
+            for a in 0..n {
+                for b in 0..n {
+                    let (x, y) = (
+                        root(&mut parent, a * n + b),
+                        root(&mut parent, s.apply(a) * n + s.apply(b)),
+                    );
+                    parent[x.max(y)] = x.min(y);
+                }
+            }
+        }
+        let mut id = vec![usize::MAX; n * n];
+        let mut reps = Vec::new();
+        for x in 0..n * n {
+            let r = root(&mut parent, x);
+            if id[r] == usize::MAX {
+                id[r] = reps.len();
+                reps.push((r / n, r % n));
+            }
+            id[x] = id[r];
+        }
+        let mut dense = vec![vec![0i64; t.classes.len()]; reps.len()];
+        for x in 0..g.order() {
+            let e = g.element(x);
+            for b in 0..n {
+                let a = e.apply(b);
+                let o = id[a * n + b];
+                if reps[o] == (a, b) {
+                    dense[o][t.classes.class_of[x]] += 1;
+                }
+            }
+        }
+        let counts = dense
+            .into_iter()
+            .map(|row| row.into_iter().enumerate().filter(|c| c.1 != 0).collect())
+            .collect();
+        PairOrbits {
+            n,
+            id,
+            reps,
+            counts,
+        }
+    }
+
+    fn of(&self, a: usize, b: usize) -> usize {
+        self.id[a * self.n + b]
+    }
 }
 
 /// μ = tr / denom: a rational point when `tr` is an integer, else a rational interval enclosing

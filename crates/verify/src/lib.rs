@@ -274,6 +274,9 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
     verify_with(cert, &mut Reuse::default())
 }
 
+/// The known outcome of claim `i` (`None`: re-check it).
+pub(crate) type KnownOutcome<'r> = dyn Fn(usize, &Claim) -> Option<Result<(), String>> + 'r;
+
 /// How [`verify_with`] may skip work: a claim whose earlier outcome `outcome` gives (a claim
 /// known to re-check the same way) is not re-checked, and when `log` is set the keys each
 /// claim's check read from the index are returned in `reads`. `system` and `records` are the
@@ -282,7 +285,7 @@ pub fn verify_certificate(cert: &Certificate) -> Report {
 /// certificate with the same model text.
 #[derive(Default)]
 pub(crate) struct Reuse<'r> {
-    pub outcome: Option<&'r dyn Fn(usize, &Claim) -> Option<Result<(), String>>>,
+    pub outcome: Option<&'r KnownOutcome<'r>>,
     pub log: bool,
     pub reads: Vec<Vec<index::Key>>,
     pub system: std::cell::OnceCell<
