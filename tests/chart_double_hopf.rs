@@ -12,18 +12,28 @@
 
 mod common;
 
-use hopfcert::certificate::chart::{ChartClaim, ChartWhat};
+use hopfcert::certificate::chart::{ChartClaim, ChartShard, ChartWhat};
 use hopfcert::certificate::critical::PieceProof;
 use hopfcert::certificate::Claim;
 use hopfcert::model::number::parse_exact;
 use hopfcert::spectrum::chart::{ChartOptions, ChartSpec};
-use hopfcert::workflow::chart::{chart_stability, parse_axis, ChartOutcome};
+use hopfcert::workflow::chart::{chart_stability, merge_shards, parse_axis, ChartOutcome};
 use rug::{Complex, Float, Rational};
 use std::sync::OnceLock;
 
 const PREC: u32 = 200;
 
 fn chart(what: ChartWhat, x: &str, y: &str, depth: u32, n_max: usize) -> ChartOutcome {
+    sharded(what, (x, y), depth, n_max, None)
+}
+
+fn sharded(
+    what: ChartWhat,
+    (x, y): (&str, &str),
+    depth: u32,
+    n_max: usize,
+    shard: Option<ChartShard>,
+) -> ChartOutcome {
     let model = common::example_model("markets_momentum.toml");
     let spec = ChartSpec {
         x: parse_axis(x, "--x").unwrap(),
@@ -35,6 +45,7 @@ fn chart(what: ChartWhat, x: &str, y: &str, depth: u32, n_max: usize) -> ChartOu
         max_depth: depth,
         what,
         n_max,
+        shard,
         ..ChartOptions::default()
     };
     chart_stability(&model, &spec, &opts).unwrap()
@@ -420,4 +431,33 @@ fn surface_indices_need_their_cover() {
             .unwrap();
         cover.truncate(first + 1);
     }));
+}
+
+/// A double-Hopf chart sharded by grid column: the shares verify, hold only their columns, and
+/// merged give the unsharded chart byte for byte; a box moved into the other share fails.
+#[test]
+fn double_hopf_shards_merge_to_the_unsharded_chart() {
+    let axes = ("gamma=77/100:39/50:2", "tau1=3/20:19/100:1");
+    let share = |index| {
+        let s = ChartShard { index, count: 2 };
+        sharded(ChartWhat::DoubleHopf, axes, 4, 2, Some(s)).certificate
+    };
+    let shards = [share(1), share(2)];
+    for (i, s) in shards.iter().enumerate() {
+        assert!(hopfcert::verify::verify_certificate(s).ok());
+        let c = match &s.claims[0] {
+            Claim::Chart(c) => c,
+            _ => panic!("not a chart"),
+        };
+        assert!(!c.double_hopf.is_empty(), "share {} has no box", i + 1);
+        assert!(c.double_hopf.iter().all(|b| b.grid_x == i as u32));
+    }
+    let merged = merge_shards(&shards).unwrap();
+    assert_eq!(merged.to_json(), double_hopf().certificate.to_json());
+    let mut bad = shards[0].clone();
+    if let (Claim::Chart(c), Claim::Chart(d)) = (&mut bad.claims[0], &shards[1].claims[0]) {
+        c.double_hopf.push(d.double_hopf[0].clone());
+    }
+    assert!(!hopfcert::verify::verify_certificate(&bad).ok());
+    assert!(merge_shards(&[bad, shards[1].clone()]).is_err());
 }

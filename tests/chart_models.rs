@@ -117,10 +117,10 @@ fn chart_command_rejects_bad_input() {
                 "b=0:1:2",
                 "--what",
                 "double-hopf",
-                "--shard",
-                "1/2",
+                "--n-max",
+                "0",
             ],
-            "--shard is not supported",
+            "--n-max must be 1 to",
         ),
         (
             vec!["--x", "a=0:1:2", "--y", "b=0:1:2", "--component", "V7"],

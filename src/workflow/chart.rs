@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use hopfcert_certificate::chart::{ChartCell, ChartClaim, ChartShard, ChartWhat};
+use hopfcert_certificate::chart::{ChartCell, ChartClaim, ChartShard, ChartWhat, DoubleHopfBox};
 use hopfcert_certificate::{Certificate, Claim};
 use hopfcert_model::number::parse_exact;
 use hopfcert_model::Model;
@@ -263,6 +263,7 @@ fn same_run(c0: &Certificate, k0: &ChartClaim, c: &Certificate, k: &ChartClaim) 
     let strip = |k: &ChartClaim| ChartClaim {
         shard: None,
         cells: Vec::new(),
+        double_hopf: Vec::new(),
         ..k.clone()
     };
     c.model == c0.model
@@ -271,8 +272,8 @@ fn same_run(c0: &Certificate, k0: &ChartClaim, c: &Certificate, k: &ChartClaim) 
         && strip(k) == strip(k0)
 }
 
-/// The leaves of every grid cell in row order, each taken from its share; the result's tiling
-/// is re-checked.
+/// The leaves of every grid cell in row order (the double-Hopf boxes of every column in column
+/// order), each taken from its share; the result's tiling is re-checked.
 fn join_cells(template: &ChartClaim, shares: &[&ChartClaim]) -> Result<ChartClaim, WorkflowError> {
     let bad = WorkflowError::BadInput;
     let n = shares.len() as u64;
@@ -288,13 +289,32 @@ fn join_cells(template: &ChartClaim, shares: &[&ChartClaim]) -> Result<ChartClai
             *r = &r[k..];
         }
     }
+    let mut boxes: Vec<&[DoubleHopfBox]> =
+        shares.iter().map(|s| s.double_hopf.as_slice()).collect();
+    let mut double_hopf = Vec::new();
+    for ix in 0..nx {
+        let r = &mut boxes[(u64::from(ix) % n) as usize];
+        let k = r.iter().take_while(|b| b.grid_x == ix).count();
+        double_hopf.extend_from_slice(&r[..k]);
+        *r = &r[k..];
+    }
+    if cells.len() != shares.iter().map(|s| s.cells.len()).sum::<usize>()
+        || double_hopf.len() != shares.iter().map(|s| s.double_hopf.len()).sum::<usize>()
+    {
+        return Err(bad(
+            "a share holds leaves or boxes outside its grid cells".into()
+        ));
+    }
     let merged = ChartClaim {
         shard: None,
         cells,
+        double_hopf,
         ..template.clone()
     };
     let x = Axis::read(&merged.x, "x").map_err(bad)?;
     let y = Axis::read(&merged.y, "y").map_err(bad)?;
-    check_tiling(&merged, &x, &y).map_err(bad)?;
+    if merged.what != ChartWhat::DoubleHopf {
+        check_tiling(&merged, &x, &y).map_err(bad)?;
+    }
     Ok(merged)
 }

@@ -57,13 +57,15 @@ pub struct ChartClaim {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub cells: Vec<ChartCell>,
     /// For a double-Hopf chart: the boxes of the curves found, by x-piece (see
-    /// [`DoubleHopfBox`]); they need not cover anything.
+    /// [`DoubleHopfBox`]), in column order (in a shard only the shard's columns); they need not
+    /// cover anything.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub double_hopf: Vec<DoubleHopfBox>,
 }
 
 /// Share `index` of `count` (1 ≤ index ≤ count): the grid cells whose row-major number
-/// `g = iy · x.cells + ix` has `g mod count = index − 1`.
+/// `g = iy · x.cells + ix` has `g mod count = index − 1`; of a double-Hopf chart, the grid
+/// columns with `ix mod count = index − 1`.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]

@@ -128,7 +128,8 @@ pub fn stability_chart(
     })
 }
 
-/// The double-Hopf boxes of every grid column, in column order (columns in parallel).
+/// The double-Hopf boxes of every grid column (of a shard: its columns), in column order
+/// (columns in parallel).
 fn double_hopf(
     model: &Model,
     spec: &ChartSpec,
@@ -139,7 +140,9 @@ fn double_hopf(
         let axes = (&spec.x, &spec.y);
         double_hopf_column(model, comps, axes, *ix, opts.n_max, opts.max_depth)
     };
-    let cols: Vec<u32> = (0..spec.x.cells).collect();
+    let cols: Vec<u32> = (0..spec.x.cells)
+        .filter(|ix| opts.shard.is_none_or(|s| s.holds(u64::from(*ix))))
+        .collect();
     let out: Vec<Vec<DoubleHopfBox>> = if opts.parallel {
         cols.par_iter().map(run).collect()
     } else {
@@ -176,11 +179,6 @@ fn check_spec<'m>(
     let curves = matches!(opts.what, ChartWhat::Surfaces | ChartWhat::DoubleHopf);
     if curves && !(1..=MAX_N).contains(&opts.n_max) {
         return Err(ChartError::Invalid(format!("--n-max must be 1 to {MAX_N}")));
-    }
-    if opts.what == ChartWhat::DoubleHopf && opts.shard.is_some() {
-        return Err(ChartError::Invalid(
-            "--what double-hopf: --shard is not supported".into(),
-        ));
     }
     if opts.max_depth > MAX_DEPTH {
         return Err(ChartError::Invalid(format!(

@@ -82,8 +82,9 @@ pub fn check_surfaces(
     Ok(())
 }
 
-/// A double-Hopf chart: no leaves, `n_max` given, every box re-checked (see
-/// [`check_double_hopf`]); the first failure names the box.
+/// A double-Hopf chart: no leaves, `n_max` given, the boxes in column order (of a shard: its
+/// columns only), every box re-checked (see [`check_double_hopf`]); the first failure names the
+/// box.
 pub fn check_double_hopf_chart(
     claim: &ChartClaim,
     model: &Model,
@@ -91,8 +92,21 @@ pub fn check_double_hopf_chart(
     x: &Axis,
     y: &Axis,
 ) -> Result<(), String> {
-    if !claim.cells.is_empty() || claim.shard.is_some() {
-        return Err("chart: a double-Hopf chart has no leaves and no shard".into());
+    if !claim.cells.is_empty() {
+        return Err("chart: a double-Hopf chart has no leaves".into());
+    }
+    if claim.shard.is_some_and(|s| !s.is_valid()) {
+        return Err("chart: the shard is not a share".into());
+    }
+    let cols: Vec<u32> = claim.double_hopf.iter().map(|b| b.grid_x).collect();
+    if cols.windows(2).any(|w| w[0] > w[1]) {
+        return Err("chart: double-Hopf boxes out of column order".into());
+    }
+    if let Some(c) = cols
+        .iter()
+        .find(|c| claim.shard.is_some_and(|s| !s.holds(u64::from(**c))))
+    {
+        return Err(format!("chart: column {c} is not in the shard"));
     }
     claim
         .double_hopf
