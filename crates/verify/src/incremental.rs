@@ -180,8 +180,10 @@ pub fn with_leaves(claim: &ChartClaim, changes: &[LeafChange]) -> ChartClaim {
 
 /// [`check_chart`](crate::chart::check_chart)`(with_leaves(claim, changes), model)` is `Ok` iff
 /// this is `Ok`, given that `check_chart(claim, model)` is `Ok`. A double-Hopf chart is its
-/// header checks and one independent check per box: the changed boxes are checked as a chart
-/// with the same header holding only them. Otherwise see [`chart_cells_ok`].
+/// header checks, the boxes' columns in order (checked here on the changed list) and one
+/// independent check per box (its piece, its share, its Krawczyk test): the changed boxes are
+/// checked as a chart with the same header holding only them, in their order. Otherwise see
+/// [`chart_cells_ok`].
 pub fn chart_leaves_ok(
     claim: &ChartClaim,
     model: &hopfcert_model::Model,
@@ -197,6 +199,19 @@ pub fn chart_leaves_ok(
         }
     }
     if !boxes.is_empty() {
+        // the one condition across boxes: the columns in order (over the changed list)
+        let now = |k: usize| {
+            changes.iter().rev().find_map(|c| match c {
+                LeafChange::DoubleHopf(j, b) if *j == k => Some(b),
+                _ => None,
+            })
+        };
+        let cols: Vec<u32> = (0..claim.double_hopf.len())
+            .map(|k| now(k).unwrap_or(&claim.double_hopf[k]).grid_x)
+            .collect();
+        if cols.windows(2).any(|w| w[0] > w[1]) {
+            return Err("chart: double-Hopf boxes out of column order".into());
+        }
         let only = ChartClaim {
             double_hopf: boxes,
             ..header(claim, Vec::new())
