@@ -118,7 +118,7 @@ fn explain(m: &Mutant) -> Option<&'static str> {
             Some("widened enclosure: the true value is still inside")
         }
         DecUp | DecDown | IntPlus | IntMinus | LoIn | HiIn | LoOut | HiOut
-            if p.contains("root_count/edges/") =>
+            if p.contains("root_count/edges/") || p.contains("/edges/*/") =>
         {
             Some("proof data: a contour subdivision point moved; the count in the same rectangle is re-proven piece by piece")
         }
@@ -129,6 +129,14 @@ fn explain(m: &Mutant) -> Option<&'static str> {
             if last == "frequency_bound" || last == "half_plane_radius" =>
         {
             Some("re-proven bound: the a-priori modulus bound is re-derived from the model at the new value")
+        }
+        DecUp | DecDown
+            if last == "hi"
+                && (p.contains("/cover/*/")
+                    || p == "claims/critical_set_complete/pieces/*/hi"
+                    || p == "claims/tail/boxes/*/hi") =>
+        {
+            Some("re-proven piece: a piece's end moved, its test is re-run on the moved piece and the pieces must still join (a gap is rejected)")
         }
         DecDown | DecNeg if p.starts_with("complete_up_to_beta") => {
             Some("weaker statement: complete up to a smaller bound follows from the cover")
