@@ -50,7 +50,7 @@ fn horner<R: RealScalar>(c: &[R], alpha: &R, prec: u32) -> Option<R> {
     let (last, rest) = c.split_last()?;
     let mut s = last.clone();
     for cm in rest.iter().rev() {
-        s = s * alpha.clone() + cm.clone();
+        s = s.mul_ref(alpha).add_ref(cm);
     }
     let _ = prec;
     Some(s)
@@ -171,7 +171,7 @@ impl<R: RealScalar> Compiled<R> {
                 d.into_iter()
                     .map(|x| {
                         let y = x.scale(&f);
-                        f = f.clone() * tau.clone();
+                        f = f.mul_ref(tau);
                         y
                     })
                     .collect()

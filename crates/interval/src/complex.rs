@@ -64,7 +64,7 @@ impl<R: RealScalar> CRect<R> {
         let p = self.precision();
         let two = R::from_i64(2, p);
         CRect {
-            re: self.re.sqr() - self.im.sqr(),
+            re: self.re.sqr().sub_ref(&self.im.sqr()),
             im: two.mul_ref(&self.re).mul_ref(&self.im),
         }
     }
@@ -93,8 +93,8 @@ impl<R: RealScalar> CRect<R> {
         let e = self.re.exp();
         let (s, c) = self.im.sin_cos();
         CRect {
-            re: e.clone() * c,
-            im: e * s,
+            re: e.mul_ref(&c),
+            im: e.mul_ref(&s),
         }
     }
     /// Contains `sin z = sin x cosh y + i cos x sinh y`.
@@ -115,7 +115,7 @@ impl<R: RealScalar> CRect<R> {
     }
     /// Contains `|z|²`.
     pub fn norm_sqr(&self) -> R {
-        self.re.sqr() + self.im.sqr()
+        self.re.sqr().add_ref(&self.im.sqr())
     }
     /// Contains `|z|`.
     pub fn abs(&self) -> R {
@@ -261,8 +261,8 @@ impl<R: RealScalar> Add for CRect<R> {
     /// Contains `z + w`.
     fn add(self, rhs: Self) -> Self {
         CRect {
-            re: self.re + rhs.re,
-            im: self.im + rhs.im,
+            re: self.re.add_ref(&rhs.re),
+            im: self.im.add_ref(&rhs.im),
         }
     }
 }
@@ -271,8 +271,8 @@ impl<R: RealScalar> Sub for CRect<R> {
     /// Contains `z − w`.
     fn sub(self, rhs: Self) -> Self {
         CRect {
-            re: self.re - rhs.re,
-            im: self.im - rhs.im,
+            re: self.re.sub_ref(&rhs.re),
+            im: self.im.sub_ref(&rhs.im),
         }
     }
 }

@@ -33,6 +33,7 @@ use inari::Interval;
 use rug::float::{Constant, Round};
 use rug::{Float, Integer, Rational};
 
+use super::directed::{add, mul, rad, sub};
 use super::real::{ival, rat_up};
 
 /// The unit roundoff of round-to-nearest doubles, 2⁻⁵³.
@@ -127,15 +128,16 @@ pub(crate) fn ipow(x: Interval, n: u32) -> Interval {
     match n {
         0 => ival(1.0, 1.0),
         1 => x,
-        _ if n % 2 == 0 => Interval::sqr(ipow(x, n / 2)),
-        _ => ipow(x, n - 1) * x,
+        _ if n % 2 == 0 => super::directed::sqr(ipow(x, n / 2)),
+        _ => mul(ipow(x, n - 1), x),
     }
 }
 
 /// `m − k·(c1 + c2 + c3)` as an interval (contains the exact value).
 fn reduce(m: f64, k: f64, c1: f64, c2: f64, c3: Interval) -> Interval {
     let kk = ival(k, k);
-    ival(m, m) - kk * ival(c1, c1) - kk * ival(c2, c2) - kk * c3
+    let r = sub(ival(m, m), mul(kk, ival(c1, c1)));
+    sub(sub(r, mul(kk, ival(c2, c2))), mul(kk, c3))
 }
 
 /// FMA Horner `ŷ = Σ aᵢ xⁱ` (`a[0]` the constant term) with its running error bound: returns
@@ -165,7 +167,7 @@ const TINY: f64 = f64::MIN_POSITIVE / 4.0;
 /// nearest as `e ≥ 0` (see the module doc: `e·(1 + 2⁻⁴⁰) + 2⁻¹⁰²⁴ ≥ E`), outward rounded.
 fn widen(v: f64, e: f64) -> Interval {
     let e = e * (1.0 + 1.0 / (1u64 << 40) as f64) + TINY;
-    ival(v, v) + ival(-e, e)
+    add(ival(v, v), ival(-e, e))
 }
 
 /// The reduction `m = k·π/2 + r` for `|m| ≤ 2^20`: `(k, r)` with `r` an interval containing
@@ -185,7 +187,7 @@ fn reduce_half_pi(m: f64) -> Option<(i64, Interval)> {
 /// 0.009` (sin), `Σ_{j≥1} z^{j−1}/(2j)! ≤ 0.53` and `sup|W′| ≤ 0.045` (cos).
 fn sin_cos_small(r: Interval) -> (Interval, Interval) {
     let c = consts();
-    let (r0, rho) = (r.mid(), r.rad());
+    let (r0, rho) = (r.mid(), rad(r));
     let z = r0 * r0;
     let az = r0.abs();
     // sin r0 = r0 + r0·t, t = z·Q(z)
@@ -236,7 +238,7 @@ pub(crate) fn sin_cos_point(m: f64) -> Option<(Interval, Interval)> {
 /// `Σ_{n≥3} |x|ⁿ/n! ≤ 0.2·|x|³` bounds the coefficient error for |x| ≤ 1/2.
 fn exp_small(r: Interval) -> Interval {
     let c = consts();
-    let (r0, rho) = (r.mid(), r.rad());
+    let (r0, rho) = (r.mid(), rad(r));
     let (e, mu) = horner(&c.exp_a, r0);
     let ar = r0.abs();
     // 1/(1 − |r0|/16) ≤ 1.04 for |r0| ≤ 1/2
@@ -244,8 +246,8 @@ fn exp_small(r: Interval) -> Interval {
     let err = U * (mu + 0.2 * ar * ar * ar) + tail;
     let at_mid = widen(e, err);
     // e^{r} = e^{r0}·e^{r − r0}, |r − r0| ≤ ρ ≤ 1/2: e^{±ρ} ⊆ 1 ± ρ(1 + ρ)
-    let rho = (ival(rho, rho) * ival(1.0 + rho, 1.0 + rho)).sup();
-    at_mid * (ival(1.0, 1.0) + ival(-rho, rho))
+    let rho = mul(ival(rho, rho), ival(1.0 + rho, 1.0 + rho)).sup();
+    mul(at_mid, add(ival(1.0, 1.0), ival(-rho, rho)))
 }
 
 /// Contains `e^m` for the double `m`; `None` when `|m| > 700` or m is not finite (the caller
@@ -262,7 +264,7 @@ pub(crate) fn exp_point(m: f64) -> Option<Interval> {
     }
     // 2^k exactly (|k| ≤ 1010 < 1023)
     let two_k = f64::from_bits(((k as i64 + 1023) as u64) << 52);
-    Some(exp_small(r) * ival(two_k, two_k))
+    Some(mul(exp_small(r), ival(two_k, two_k)))
 }
 
 /// Contains `e^x` for every x in `x`, of any width: e^x is increasing, so the range is

@@ -27,6 +27,7 @@
 //! `RealScalar::recip` returns the whole line instead.
 
 pub mod complex;
+pub mod directed;
 mod elementary;
 pub mod jet;
 pub mod kernel;

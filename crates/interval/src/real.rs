@@ -285,6 +285,18 @@ impl RealScalar for Interval {
     fn prec(&self) -> u32 {
         53
     }
+    /// inari's product, without switching the rounding mode (`directed::mul`).
+    fn mul_ref(&self, y: &Self) -> Self {
+        super::directed::mul(*self, *y)
+    }
+    /// inari's sum, without switching the rounding mode (`directed::add`).
+    fn add_ref(&self, y: &Self) -> Self {
+        super::directed::add(*self, *y)
+    }
+    /// inari's difference, without switching the rounding mode (`directed::sub`).
+    fn sub_ref(&self, y: &Self) -> Self {
+        super::directed::sub(*self, *y)
+    }
     fn inf_f64(&self) -> f64 {
         self.inf()
     }
@@ -299,7 +311,7 @@ impl RealScalar for Interval {
         Interval::mid(*self)
     }
     fn rad_f64(&self) -> f64 {
-        self.rad()
+        super::directed::rad(*self)
     }
     fn mag_f64(&self) -> f64 {
         self.mag()
@@ -340,7 +352,7 @@ impl RealScalar for Interval {
         self.is_singleton()
     }
     fn sqr(&self) -> Self {
-        Interval::sqr(*self)
+        super::directed::sqr(*self)
     }
     fn abs(&self) -> Self {
         Interval::abs(*self)
@@ -492,10 +504,11 @@ fn fast_exp(x: Interval) -> Interval {
 /// Lagrange remainder: `sin(m+h) ∈ sin m + h cos m − (h²/2) sin m + [−r³/6, r³/6]`,
 /// `cos(m+h) ∈ cos m − h sin m − (h²/2) cos m + [−r³/6, r³/6]`, `|h| ≤ r`.
 fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
+    use super::directed::{add, mul, sqr, sub};
     if x.is_empty() {
         return (x, x);
     }
-    let (m, r) = (Interval::mid(x), x.rad());
+    let (m, r) = (Interval::mid(x), super::directed::rad(x));
     if r.is_nan() || r > NARROW {
         return super::elementary::sin_cos_range(x)
             .unwrap_or_else(|| (Interval::sin(x), Interval::cos(x)));
@@ -505,13 +518,13 @@ fn fast_sin_cos(x: Interval) -> (Interval, Interval) {
         return (s, c);
     }
     let h = ival(-r, r);
-    let h2 = Interval::sqr(ival(r, r)) * ival(0.5, 0.5);
+    let h2 = mul(sqr(ival(r, r)), ival(0.5, 0.5));
     let h2 = ival(0.0, h2.sup()); // h²/2 ∈ [0, r²/2]
     let q = (super::elementary::ipow(ival(r, r), 3) / ival(6.0, 6.0)).sup();
     let q = ival(-q, q);
     let unit = ival(-1.0, 1.0);
-    let sin = (s + c * h - s * h2 + q).intersection(unit);
-    let cos = (c - s * h - c * h2 + q).intersection(unit);
+    let sin = add(sub(add(s, mul(c, h)), mul(s, h2)), q).intersection(unit);
+    let cos = add(sub(sub(c, mul(s, h)), mul(c, h2)), q).intersection(unit);
     (sin, cos)
 }
 

@@ -25,6 +25,7 @@ use rug::Rational;
 use hopfcert_certificate::roots::{Label, RootCountClaim, Side};
 use hopfcert_charfn::{CharFn, Compiled, RatInterval};
 use hopfcert_interval::consts::{HALF, ONE, ZERO};
+use hopfcert_interval::directed::{add, mul, sub};
 use hopfcert_interval::{point, CInterval, RealScalar};
 use hopfcert_model::number::{parse_exact, NumberError};
 use hopfcert_model::Model;
@@ -414,7 +415,7 @@ pub fn piece_image(f: &Compiled<Interval>, alpha: &Interval, bx: &CInterval) -> 
 pub fn along(u: (i32, i32), z: &CInterval) -> Interval {
     let p = point(f64::from(u.0));
     let q = point(f64::from(u.1));
-    p * z.re + q * z.im
+    add(mul(p, z.re), mul(q, z.im))
 }
 
 /// Contains Re(conj(u)·a·s) for all a in `a`, s in `s` (linear in the parts of s, so the
@@ -423,9 +424,9 @@ pub fn along_product(u: (i32, i32), a: &CInterval, s: &CInterval) -> Interval {
     let p = point(f64::from(u.0));
     let q = point(f64::from(u.1));
     // w = conj(u)·a = (p − iq)(x + iy) = (px + qy) + i(py − qx)
-    let w_re = p * a.re + q * a.im;
-    let w_im = p * a.im - q * a.re;
-    w_re * s.re - w_im * s.im
+    let w_re = add(mul(p, a.re), mul(q, a.im));
+    let w_im = sub(mul(p, a.im), mul(q, a.re));
+    sub(mul(w_re, s.re), mul(w_im, s.im))
 }
 
 impl PieceImage {
@@ -437,10 +438,12 @@ impl PieceImage {
         let u = l.normal();
         let half = HALF;
         let direct = along(u, &self.v_b);
-        let mean_value = along(u, &self.v_m) + along_product(u, &self.d_b, &self.s);
-        let taylor = along(u, &self.v_m)
-            + along_product(u, &self.d_m, &self.s)
-            + along_product(u, &self.dd_b.scale(&half), &self.s2);
+        let at_m = along(u, &self.v_m);
+        let mean_value = add(at_m, along_product(u, &self.d_b, &self.s));
+        let taylor = add(
+            add(at_m, along_product(u, &self.d_m, &self.s)),
+            along_product(u, &self.dd_b.scale(&half), &self.s2),
+        );
         [direct, mean_value, taylor]
             .iter()
             .filter(|x| !x.is_empty())
