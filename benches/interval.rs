@@ -170,6 +170,37 @@ fn ratios() {
         "ratio eval_jet uav: interval {t_iv:.0} ns / f64 {t_f:.0} ns = {:.1}x (target <= 8x)",
         t_iv / t_f
     );
+    // one complex product: rectangles (inari bounds through `directed`) against Complex64
+    let w = CInterval::new(
+        Interval::from_f64_bounds(0.3 - r, 0.3 + r, 53),
+        Interval::from_f64_bounds(-1.7 - r, -1.7 + r, 53),
+    );
+    let (zf, wf) = (Complex64::new(1e-3, beta0), Complex64::new(0.3, -1.7));
+    let t_cm = ns_per_call(200_000, || {
+        black_box(black_box(lam).mul_rect(black_box(&w)));
+    });
+    let t_fm = ns_per_call(200_000, || {
+        black_box(black_box(zf) * black_box(wf));
+    });
+    // the same product with inari's own operators (what CRect computed before `directed`)
+    let t_cm_inari = ns_per_call(200_000, || {
+        let (z, v) = (black_box(lam), black_box(w));
+        black_box((z.re * v.re - z.im * v.im, z.re * v.im + z.im * v.re));
+    });
+    let (iz, iw) = (black_box(lam.re), black_box(w.re));
+    let t_inari = ns_per_call(200_000, || {
+        black_box(black_box(iz) * black_box(iw));
+    });
+    let t_dir = ns_per_call(200_000, || {
+        black_box(directed::mul(black_box(iz), black_box(iw)));
+    });
+    println!(
+        "ratio complex mul: interval {t_cm:.1} ns / Complex64 {t_fm:.1} ns = {:.1}x (with inari's \
+         own operators {t_cm_inari:.1} ns = {:.1}x); real interval mul: directed {t_dir:.1} ns, \
+         inari's own {t_inari:.1} ns",
+        t_cm / t_fm,
+        t_cm_inari / t_fm
+    );
     let x = black_box(1.6f64);
     let t_fexp = ns_per_call(200_000, || {
         black_box(black_box(x).exp());

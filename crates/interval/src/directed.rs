@@ -23,8 +23,6 @@
 
 use inari::Interval;
 
-use super::real::{next_down, next_up};
-
 /// `2⁻⁹⁶⁰` (a power of two, exactly): products of at least this magnitude have an exactly
 /// representable FMA error (module doc).
 #[inline(always)]
@@ -51,16 +49,17 @@ fn sum_down_up(a: f64, b: f64) -> Option<(f64, f64)> {
     Some(outward(s, e))
 }
 
-/// `(RD, RU)` of `p + e` for the nearest double `p` and the exact error `e`.
+/// `(RD, RU)` of `p + e` for the nearest double `p` and the exact error `e` (`p ≠ 0` whenever
+/// `e ≠ 0`: a sum or product that rounds to 0 here is exact). Without branches (the signs of
+/// the errors are unpredictable): one step of the bit pattern, down for `RD` when `e < 0`, up
+/// for `RU` when `e > 0` (on a negative double "down" is +1 in the bits; `MAX` steps to ∞).
 #[inline(always)]
 fn outward(p: f64, e: f64) -> (f64, f64) {
-    if e < 0.0 {
-        (next_down(p), p)
-    } else if e > 0.0 {
-        (p, next_up(p))
-    } else {
-        (p, p)
-    }
+    let bits = p.to_bits() as i64;
+    let up = if p > 0.0 { 1i64 } else { -1 };
+    let lo = bits.wrapping_sub(i64::from(e < 0.0) * up);
+    let hi = bits.wrapping_add(i64::from(e > 0.0) * up);
+    (f64::from_bits(lo as u64), f64::from_bits(hi as u64))
 }
 
 /// `(RD(a·b), RU(a·b))`, or `None` outside the exact-error conditions (module doc).
@@ -90,41 +89,58 @@ fn make(lo: f64, hi: f64) -> Interval {
 }
 
 /// Contains `x + y` for all x ∈ `x`, y ∈ `y`: the same set as inari's `x + y`.
-#[inline]
+#[inline(always)]
 pub fn add(x: Interval, y: Interval) -> Interval {
-    let fast = || {
-        let ((a, b), (c, d)) = (bounds(x)?, bounds(y)?);
-        Some(make(sum_down_up(a, c)?.0, sum_down_up(b, d)?.1))
-    };
-    fast().unwrap_or_else(|| x + y)
+    let (a, b, c, d) = (x.inf(), x.sup(), y.inf(), y.sup());
+    let (lo, hi) = (a + c, b + d);
+    if lo.is_finite() && hi.is_finite() {
+        // finite sums of finite bounds (an infinite bound gives an infinite sum or NaN)
+        let lo = outward(lo, two_sum_err(a, c, lo)).0;
+        let hi = outward(hi, two_sum_err(b, d, hi)).1;
+        return make(lo, hi);
+    }
+    x + y
 }
 
 /// Contains `x − y` for all x ∈ `x`, y ∈ `y`: the same set as inari's `x − y`.
-#[inline]
+#[inline(always)]
 pub fn sub(x: Interval, y: Interval) -> Interval {
-    let fast = || {
-        let ((a, b), (c, d)) = (bounds(x)?, bounds(y)?);
-        Some(make(sum_down_up(a, -d)?.0, sum_down_up(b, -c)?.1))
-    };
-    fast().unwrap_or_else(|| x - y)
+    let (a, b, c, d) = (x.inf(), x.sup(), -y.sup(), -y.inf());
+    let (lo, hi) = (a + c, b + d);
+    if lo.is_finite() && hi.is_finite() {
+        let lo = outward(lo, two_sum_err(a, c, lo)).0;
+        let hi = outward(hi, two_sum_err(b, d, hi)).1;
+        return make(lo, hi);
+    }
+    x - y
+}
+
+/// `true` when the FMA error of `p = fl(a·b)` is exact and p finite (module doc), for finite
+/// a, b.
+#[inline(always)]
+fn exact_err(p: f64, a: f64, b: f64) -> bool {
+    let m = p.abs();
+    (m >= exact_product_threshold() && m < f64::INFINITY) || a == 0.0 || b == 0.0
 }
 
 /// Contains `x·y` for all x ∈ `x`, y ∈ `y`: the same set as inari's `x * y`.
-#[inline]
+#[inline(always)]
 pub fn mul(x: Interval, y: Interval) -> Interval {
-    let fast = || {
-        let ((a, b), (c, d)) = (bounds(x)?, bounds(y)?);
-        let p = [
-            product_down_up(a, c)?,
-            product_down_up(a, d)?,
-            product_down_up(b, c)?,
-            product_down_up(b, d)?,
-        ];
-        let lo = p.iter().map(|q| q.0).fold(f64::INFINITY, f64::min);
-        let hi = p.iter().map(|q| q.1).fold(f64::NEG_INFINITY, f64::max);
-        Some(make(lo, hi))
-    };
-    fast().unwrap_or_else(|| x * y)
+    let (a, b, c, d) = (x.inf(), x.sup(), y.inf(), y.sup());
+    if a.is_finite() && b.is_finite() && c.is_finite() && d.is_finite() {
+        let (p1, p2, p3, p4) = (a * c, a * d, b * c, b * d);
+        if exact_err(p1, a, c) && exact_err(p2, a, d) && exact_err(p3, b, c) && exact_err(p4, b, d)
+        {
+            let q1 = outward(p1, a.mul_add(c, -p1));
+            let q2 = outward(p2, a.mul_add(d, -p2));
+            let q3 = outward(p3, b.mul_add(c, -p3));
+            let q4 = outward(p4, b.mul_add(d, -p4));
+            let lo = q1.0.min(q2.0).min(q3.0.min(q4.0));
+            let hi = q1.1.max(q2.1).max(q3.1.max(q4.1));
+            return make(lo, hi);
+        }
+    }
+    x * y
 }
 
 /// Contains `x²` for all x ∈ `x`: the same set as inari's `x.sqr()`.
@@ -162,6 +178,7 @@ pub fn rad(x: Interval) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::real::next_up;
 
     fn iv(a: f64, b: f64) -> Interval {
         Interval::try_from((a, b)).unwrap()

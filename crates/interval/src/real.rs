@@ -286,14 +286,17 @@ impl RealScalar for Interval {
         53
     }
     /// inari's product, without switching the rounding mode (`directed::mul`).
+    #[inline]
     fn mul_ref(&self, y: &Self) -> Self {
         super::directed::mul(*self, *y)
     }
     /// inari's sum, without switching the rounding mode (`directed::add`).
+    #[inline]
     fn add_ref(&self, y: &Self) -> Self {
         super::directed::add(*self, *y)
     }
     /// inari's difference, without switching the rounding mode (`directed::sub`).
+    #[inline]
     fn sub_ref(&self, y: &Self) -> Self {
         super::directed::sub(*self, *y)
     }
@@ -438,6 +441,7 @@ fn ulp_hull(v: f64) -> Interval {
 }
 
 /// The next double above `x` (`x` for +∞ and NaN; the least positive subnormal for ±0).
+#[inline]
 pub fn next_up(x: f64) -> f64 {
     if x.is_nan() || x == f64::INFINITY {
         x
@@ -451,6 +455,7 @@ pub fn next_up(x: f64) -> f64 {
 }
 
 /// The next double below `x` (`x` for −∞ and NaN).
+#[inline]
 pub fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }

@@ -23,7 +23,7 @@ use hopfcert_verify::chart_dhopf::MAX_N;
 
 use super::bounds::count_right_half_plane;
 use super::chart_dhopf::{double_hopf_column, surfaces_leaf};
-use super::chart_hopf::first_hopf_leaf;
+use super::chart_hopf::{first_hopf_leaf, GuessCache};
 use super::roots::CountOptions;
 
 /// What to chart: the two axes, α when it is no axis, the components counted.
@@ -102,9 +102,21 @@ pub fn stability_chart(
             opts.shard.is_none_or(|s| s.holds(g)) && opts.what != ChartWhat::DoubleHopf
         })
         .collect();
+    let ctx = Ctx {
+        model,
+        spec,
+        comps: &comps,
+        opts,
+        guesses: GuessCache::default(),
+    };
     let run = |g: &[u32; 2]| -> Vec<ChartCell> {
         let mut out = Vec::new();
-        refine(model, spec, &comps, opts, *g, &mut String::new(), &mut out);
+        let leaf = Leaf {
+            grid: *g,
+            path: String::new(),
+            first: 0,
+        };
+        refine(&ctx, leaf, &mut out);
         out
     };
     let leaves: Vec<Vec<ChartCell>> = if opts.parallel {
@@ -223,23 +235,40 @@ fn alpha_record(spec: &ChartSpec, what: ChartWhat) -> Option<String> {
     (!on_axis && what.is_stability()).then(|| exact_string(&spec.alpha.clone().unwrap_or_default()))
 }
 
-/// Certifies the leaf at `path` or splits it into its four quadrants (depth first).
-fn refine(
-    model: &Model,
-    spec: &ChartSpec,
-    comps: &[&Component],
-    opts: &ChartOptions,
+/// A quadtree leaf to prove: its grid cell, its path, and the component whose count is
+/// tried first (the one whose count failed on the parent; search order only).
+struct Leaf {
     grid: [u32; 2],
-    path: &mut String,
-    out: &mut Vec<ChartCell>,
-) {
-    let Some([bx, by]) = leaf_box(&spec.x, &spec.y, grid, path) else {
+    path: String,
+    first: usize,
+}
+
+/// What every leaf of one chart shares: its input and the first-Hopf guesses found so far.
+struct Ctx<'a> {
+    model: &'a Model,
+    spec: &'a ChartSpec,
+    comps: &'a [&'a Component],
+    opts: &'a ChartOptions,
+    guesses: GuessCache,
+}
+
+/// Certifies the leaf or splits it into its four quadrants (depth first).
+fn refine(ctx: &Ctx, leaf: Leaf, out: &mut Vec<ChartCell>) {
+    let (model, spec, comps, opts) = (ctx.model, ctx.spec, ctx.comps, ctx.opts);
+    let Leaf { grid, path, first } = leaf;
+    let Some([bx, by]) = leaf_box(&spec.x, &spec.y, grid, &path) else {
         return;
     };
+    let mut failed = first;
     let proof = match opts.what {
-        ChartWhat::Stability => count_leaf(model, spec, comps, opts, &bx, &by).map(Proof::Counts),
+        ChartWhat::Stability => count_leaf(model, spec, comps, opts, (&bx, &by), first)
+            .map_err(|c| failed = c)
+            .ok()
+            .map(Proof::Counts),
         ChartWhat::FirstHopf => {
-            first_hopf_leaf(model, spec, comps, opts, &bx, &by).map(|f| Proof::Hopf(Box::new(f)))
+            let leaf = (&bx, &by);
+            first_hopf_leaf(model, spec, comps, opts, leaf, &ctx.guesses)
+                .map(|f| Proof::Hopf(Box::new(f)))
         }
         ChartWhat::Surfaces => {
             let (pbox, _) = parameter_box(&spec.x, &spec.y, &bx, &by, &None);
@@ -249,15 +278,18 @@ fn refine(
     };
     if proof.is_none() && (path.len() as u32) < opts.max_depth {
         for q in ['0', '1', '2', '3'] {
-            path.push(q);
-            refine(model, spec, comps, opts, grid, path, out);
-            path.pop();
+            let child = Leaf {
+                grid,
+                path: format!("{path}{q}"),
+                first: failed,
+            };
+            refine(ctx, child, out);
         }
         return;
     }
     let mut cell = ChartCell {
         grid,
-        path: path.clone(),
+        path,
         x: [exact_string(&bx.lo), exact_string(&bx.hi)],
         y: [exact_string(&by.lo), exact_string(&by.hi)],
         unstable: None,
@@ -288,23 +320,27 @@ enum Proof {
     Surfaces(Vec<SurfaceBox>),
 }
 
-/// One half-plane count per component over the leaf's box, or `None` if one fails.
+/// One half-plane count per component over the leaf's box (in component order), or the
+/// index of a component whose count fails. The component `first` is tried first, then the
+/// others in order: the claims do not depend on that order, a failure ends sooner.
 fn count_leaf(
     model: &Model,
     spec: &ChartSpec,
     comps: &[&Component],
     opts: &ChartOptions,
-    bx: &RatInterval,
-    by: &RatInterval,
-) -> Option<Vec<RootCountClaim>> {
+    (bx, by): (&RatInterval, &RatInterval),
+    first: usize,
+) -> Result<Vec<RootCountClaim>, usize> {
     let alpha = spec.alpha.clone().or(Some(Rational::new()));
     let (pbox, alpha_iv) = parameter_box(&spec.x, &spec.y, bx, by, &alpha);
-    comps
-        .iter()
-        .map(|c| {
-            let f = model.charfn_over(c, &pbox).ok()?;
-            let hp = count_right_half_plane(&f, &alpha_iv, &opts.count).ok()?;
-            Some(hp.to_claim(&c.name))
-        })
-        .collect()
+    let first = first.min(comps.len().saturating_sub(1));
+    let order = std::iter::once(first).chain((0..comps.len()).filter(|&i| i != first));
+    let mut claims: Vec<Option<RootCountClaim>> = vec![None; comps.len()];
+    for i in order {
+        let c = comps[i];
+        let f = model.charfn_over(c, &pbox).map_err(|_| i)?;
+        let hp = count_right_half_plane(&f, &alpha_iv, &opts.count).map_err(|_| i)?;
+        claims[i] = Some(hp.to_claim(&c.name));
+    }
+    Ok(claims.into_iter().flatten().collect())
 }

@@ -9,6 +9,9 @@
 //! parameter point of the cell (see [`FirstHopfCell`]); `lo` and `hi` move away from the
 //! guesses until both proofs succeed.
 
+use std::collections::HashMap;
+use std::sync::Mutex;
+
 use rug::Rational;
 
 use hopfcert_certificate::chart::FirstHopfCell;
@@ -37,15 +40,15 @@ pub fn first_hopf_leaf(
     spec: &ChartSpec,
     comps: &[&Component],
     opts: &ChartOptions,
-    bx: &RatInterval,
-    by: &RatInterval,
+    (bx, by): (&RatInterval, &RatInterval),
+    cache: &GuessCache,
 ) -> Option<FirstHopfCell> {
     let (pbox, _) = parameter_box(&spec.x, &spec.y, bx, by, &None);
     let fs: Vec<CharFn> = comps
         .iter()
         .map(|c| model.charfn_over(c, &pbox).ok())
         .collect::<Option<_>>()?;
-    let guesses = corner_guesses(model, spec, comps, bx, by)?;
+    let guesses = corner_guesses(model, spec, comps, (bx, by), cache)?;
     let (g_lo, g_hi) = guesses
         .iter()
         .fold((f64::INFINITY, 0f64), |(l, h), (a, _, _)| {
@@ -154,8 +157,8 @@ fn corner_guesses(
     model: &Model,
     spec: &ChartSpec,
     comps: &[&Component],
-    bx: &RatInterval,
-    by: &RatInterval,
+    (bx, by): (&RatInterval, &RatInterval),
+    cache: &GuessCache,
 ) -> Option<Vec<(f64, usize, usize)>> {
     let mid = |i: &RatInterval| Rational::from(&i.lo + &i.hi) / 2u32;
     let xs = [mid(bx), bx.lo.clone(), bx.hi.clone()];
@@ -163,11 +166,40 @@ fn corner_guesses(
     let at = [(0, 0), (1, 1), (2, 1), (1, 2), (2, 2)];
     at.iter()
         .map(|&(i, j)| {
-            let px = RatInterval::point(xs[i].clone());
-            let py = RatInterval::point(ys[j].clone());
-            point_guess(model, spec, comps, &px, &py)
+            let key = (xs[i].clone(), ys[j].clone());
+            if let Some(g) = cache.get(&key) {
+                return g;
+            }
+            let px = RatInterval::point(key.0.clone());
+            let py = RatInterval::point(key.1.clone());
+            let g = point_guess(model, spec, comps, &px, &py);
+            cache.put(key, g);
+            g
         })
         .collect()
+}
+
+/// The point guesses of one chart by exact parameter point: neighbouring leaves share
+/// corners, and a quadrant's corners include its parent's corners and centre. Each value is
+/// the deterministic [`point_guess`] of its point, so the chart does not depend on which leaf
+/// computed it first (search only; no claim).
+#[derive(Debug, Default)]
+pub struct GuessCache {
+    known: Mutex<HashMap<(Rational, Rational), Guess>>,
+}
+
+/// A point's guess: least critical α, its component's index and n (`None`: no guess).
+type Guess = Option<(f64, usize, usize)>;
+
+impl GuessCache {
+    fn get(&self, key: &(Rational, Rational)) -> Option<Guess> {
+        self.known.lock().ok()?.get(key).copied()
+    }
+    fn put(&self, key: (Rational, Rational), g: Guess) {
+        if let Ok(mut m) = self.known.lock() {
+            m.insert(key, g);
+        }
+    }
 }
 
 /// The least positive critical α at one parameter point, with its component's index and n.

@@ -527,10 +527,14 @@ pub fn count_in_rect(
         return Err(CountError::Invalid("alpha: LO > HI".into()));
     }
     let symmetric = opts.symmetry && r.is_conj_symmetric();
-    let jobs = edge_jobs(&r, symmetric);
+    // The left side first (the imaginary axis of a half-plane count, where roots cross): a
+    // count that fails there stops before walking the others. The order of the walks changes
+    // no subdivision; the edges are put back in counterclockwise order below.
+    let mut jobs = edge_jobs(&r, symmetric);
+    jobs.reverse();
     let alpha_iv = alpha_interval(alpha);
     let compiled = f.compile::<Interval>(53);
-    let edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
+    let mut edges: Vec<(EdgeSubdivision, usize)> = if opts.parallel {
         jobs.par_iter()
             .map(|j| subdivide_edge(&compiled, &alpha_iv, j, opts))
             .collect::<Result<_, _>>()
@@ -539,6 +543,7 @@ pub fn count_in_rect(
             .map(|j| subdivide_edge(&compiled, &alpha_iv, j, opts))
             .collect::<Result<_, _>>()
     }?;
+    edges.reverse();
     let evaluations = edges.iter().map(|e| e.1).sum();
     let edges: Vec<EdgeSubdivision> = edges.into_iter().map(|e| e.0).collect();
     let mut seq: Vec<Label> = edges
