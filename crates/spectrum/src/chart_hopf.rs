@@ -179,7 +179,7 @@ fn corner_guesses(
 
 /// The point guesses of one chart by exact parameter point: neighbouring leaves share
 /// corners, and a quadrant's corners include its parent's corners and centre. Each value is
-/// the deterministic [`point_guess`] of its point, so the chart does not depend on which leaf
+/// the deterministic `point_guess` of its point, so the chart does not depend on which leaf
 /// computed it first (search only; no claim).
 #[derive(Debug, Default)]
 pub struct GuessCache {
