@@ -5,9 +5,10 @@
 //! hot paths (complex jets, contour pieces) those loads cost more than the arithmetic. Here
 //! each bound is computed in round-to-nearest together with its exact rounding error, and
 //! moved one ulp outward only when the error points outward:
-//! * sums: `s = fl(a + b)` and Knuth's TwoSum error `e = (a + b) − s`, exact for all finite
-//!   a, b whenever s is finite (no underflow issue: sums of doubles are exact multiples of
-//!   the least subnormal);
+//! * sums: `s = fl(a + b)` and Knuth's TwoSum error `e = (a + b) − s`, exact for finite a, b
+//!   when neither s nor a step of TwoSum overflows (such an overflow makes e infinite or NaN,
+//!   and inari is asked instead; underflow is no issue: sums of doubles are exact multiples
+//!   of the least subnormal);
 //! * products: `p = fl(a·b)` and `e = fma(a, b, −p)`, which is exactly `a·b − p` whenever
 //!   `|p| ≥ 2⁻⁹⁶⁰` (then `|a·b| > 2⁻⁹⁶¹`, so the exponents satisfy `e_a + e_b ≥ −962`, above
 //!   Boldo–Muller's condition `e_a + e_b ≥ e_min + 52 = −970` for the error to be a double);
@@ -95,9 +96,11 @@ pub fn add(x: Interval, y: Interval) -> Interval {
     let (lo, hi) = (a + c, b + d);
     if lo.is_finite() && hi.is_finite() {
         // finite sums of finite bounds (an infinite bound gives an infinite sum or NaN)
-        let lo = outward(lo, two_sum_err(a, c, lo)).0;
-        let hi = outward(hi, two_sum_err(b, d, hi)).1;
-        return make(lo, hi);
+        let (e_lo, e_hi) = (two_sum_err(a, c, lo), two_sum_err(b, d, hi));
+        // an intermediate overflow in TwoSum would show as a non-finite error: inari then
+        if e_lo.is_finite() && e_hi.is_finite() {
+            return make(outward(lo, e_lo).0, outward(hi, e_hi).1);
+        }
     }
     x + y
 }
@@ -108,9 +111,11 @@ pub fn sub(x: Interval, y: Interval) -> Interval {
     let (a, b, c, d) = (x.inf(), x.sup(), -y.sup(), -y.inf());
     let (lo, hi) = (a + c, b + d);
     if lo.is_finite() && hi.is_finite() {
-        let lo = outward(lo, two_sum_err(a, c, lo)).0;
-        let hi = outward(hi, two_sum_err(b, d, hi)).1;
-        return make(lo, hi);
+        let (e_lo, e_hi) = (two_sum_err(a, c, lo), two_sum_err(b, d, hi));
+        // an intermediate overflow in TwoSum would show as a non-finite error: inari then
+        if e_lo.is_finite() && e_hi.is_finite() {
+            return make(outward(lo, e_lo).0, outward(hi, e_hi).1);
+        }
     }
     x - y
 }
