@@ -214,6 +214,7 @@ fn verified_figures() {
                 max_order,
                 step: 2.0 / 128.0,
                 pool,
+                normalize: true,
             },
         )
         .unwrap();

@@ -93,6 +93,7 @@ fn check(d: &Dde, spec: &str, exact: impl Fn(f64) -> f64, tols: [f64; 3]) {
             max_order: 0,
             step: 1.0 / 32.0,
             pool: 16,
+            normalize: true,
         },
     )
     .unwrap();
@@ -152,6 +153,7 @@ fn agent_index_and_errors() {
             max_order: 0,
             step: 1.0 / 32.0,
             pool: 16,
+            normalize: true,
         },
     )
     .unwrap_err()

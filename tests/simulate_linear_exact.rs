@@ -239,6 +239,7 @@ fn exact_solution_inside_verified_enclosure() {
         max_order: 0,
         step: 1.0 / 32.0,
         pool: 16,
+        normalize: true,
     };
     let run = enclose(&d, &History::constant(vec![x0]), 10.0, 0.25, &opts).unwrap();
     for (t, b) in run.t.iter().zip(&run.bounds) {
@@ -261,6 +262,7 @@ fn exact_solution_inside_enclosure_as_the_order_rises() {
         max_order: 12,
         step: 1.0 / 32.0,
         pool: 16,
+        normalize: true,
     };
     let run = enclose(&d, &History::constant(vec![x0]), 10.0, 0.125, &opts).unwrap();
     for (t, b) in run.t.iter().zip(&run.bounds) {

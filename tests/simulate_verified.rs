@@ -15,6 +15,7 @@ fn capd_run(order: usize, max_order: usize, pool: usize, dt: f64) -> VerifiedRun
         max_order,
         step: 2.0 / 128.0,
         pool,
+        normalize: true,
     };
     let run = enclose(&d, &hist, 24.0, dt, &opts).unwrap();
     eprintln!(
@@ -95,6 +96,7 @@ fn mackey_glass_a1_reference_inside_enclosure() {
         max_order: 0,
         step: 14.0 / 64.0,
         pool: 12,
+        normalize: true,
     };
     let run = enclose(&d, &History::constant(vec![0.5]), 150.0, 10.0, &opts).unwrap();
     let mut n = 0;
@@ -122,6 +124,7 @@ fn verified_rejects_inexact_grid() {
             max_order: 0,
             step: 0.3,
             pool: 8,
+            normalize: true,
         },
     );
     assert!(e.unwrap_err().to_string().contains("does not divide"));
@@ -144,6 +147,7 @@ fn explore_capd_setting() {
         max_order: env("VER_MAX", 0),
         step: 2.0 / env("VER_P", 128) as f64,
         pool: env("VER_POOL", 0),
+        normalize: true,
     };
     let t = std::time::Instant::now();
     let run = enclose(&d, &hist, 24.0, 0.5, &opts).unwrap();
@@ -180,6 +184,7 @@ fn neutral_and_pseudoneutral_enclosures_contain_fast_solution() {
                 max_order: 12,
                 step,
                 pool: 32,
+                normalize: true,
             },
         )
         .unwrap();

@@ -17,6 +17,7 @@ fn opts() -> VerifiedOptions {
         max_order: 8,
         step: 0.5,
         pool: 8,
+        normalize: true,
     }
 }
 

@@ -79,6 +79,21 @@ impl Aff {
         }
         s
     }
+    /// Replaces every symbol's interval coefficient by its midpoint, moving the radius into the
+    /// private error (sound: (m + δ)e with |δ| ≤ r, |e| ≤ 1 differs from m·e by at most r).
+    pub fn midpoint_terms(&mut self) {
+        let mut e = self.err;
+        for (_, a) in self.terms.iter_mut() {
+            let m = a.mid();
+            e = up_add(e, (*a - pt(m)).mag());
+            *a = pt(m);
+        }
+        self.err = e;
+    }
+    /// An upper bound of the private part: the private error plus the centre's radius.
+    pub fn private_radius(&self) -> f64 {
+        up_add(self.err, (self.c - pt(self.c.mid())).mag())
+    }
     /// An interval containing every value the form represents.
     pub fn range(&self) -> Interval {
         let r = self.radius();
@@ -281,6 +296,32 @@ mod tests {
             v += c.mid() * e[*s as usize];
         }
         v + d * a.err
+    }
+
+    #[test]
+    fn midpoint_terms_keeps_every_value() {
+        // x = 1 + [0.5, 0.75]·e0 − [0.1, 0.3]·e1: every value with a coefficient in its
+        // interval must stay representable once the coefficients are points
+        let mut x = Aff::point(1.0);
+        x.terms = vec![
+            (0, Interval::try_from((0.5, 0.75)).unwrap()),
+            (1, Interval::try_from((-0.3, -0.1)).unwrap()),
+        ];
+        let before = x.range();
+        let mut y = x.clone();
+        y.midpoint_terms();
+        assert!(y.terms.iter().all(|(_, a)| a.wid() == 0.0));
+        assert!((y.err - 0.225).abs() < 1e-15, "private error {}", y.err);
+        assert!(before.subset(y.range()));
+        for (a0, a1, e0, e1) in [
+            (0.5, -0.3, 1.0, 1.0),
+            (0.75, -0.1, -1.0, 1.0),
+            (0.6, -0.2, 0.3, -0.7),
+        ] {
+            let v: f64 = 1.0 + a0 * e0 + a1 * e1;
+            let m = 1.0 + 0.625 * e0 - 0.2 * e1;
+            assert!((v - m).abs() <= y.err + 1e-15, "{v} not within {} of {m}", y.err);
+        }
     }
 
     #[test]

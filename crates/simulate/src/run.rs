@@ -405,6 +405,7 @@ fn verified_options(dde: &Dde, opts: &SimulateOptions) -> Result<VerifiedOptions
         max_order: opts.max_order.unwrap_or(order.max(16)),
         step,
         pool,
+        normalize: true,
     })
 }
 

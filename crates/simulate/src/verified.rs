@@ -11,7 +11,13 @@
 //!    point of the delayed step (Taylor's theorem for each derivative, remainders included);
 //! 4. x(t_{k+1}) ∈ Σ c_j + R, with its private error and R moved into one new shared noise symbol
 //!    per agent (first-order Taylor models: the linearised negative feedback then contracts the
-//!    past errors instead of wrapping them). Memory integrals are exact segment integrals of the
+//!    past errors instead of wrapping them). Every stored form is then normalised as in
+//!    Lohner's method: its symbols' coefficients become points (their radii join the private
+//!    error) and, with a large enough pool, a private part above 1e-3 of the form's radius gets
+//!    a new shared symbol. Interval coefficients and private errors are propagated by the
+//!    absolute values of the linearised map, which can grow where the map contracts (on the
+//!    UAV model at α = 5: ×30 per time unit, the enclosure lost from t ≈ 10, whatever the
+//!    pool); point coefficients on shared symbols follow the map itself. Memory integrals are exact segment integrals of the
 //!    stored enclosures, summed afresh over each window every step (a running sum would keep
 //!    the private errors of steps that left the window). The pool of live symbols is bounded: the least significant are folded
 //!    into private errors.
@@ -55,8 +61,15 @@ pub struct VerifiedOptions {
     pub max_order: usize,
     /// The step h; it must divide every delay exactly in double precision.
     pub step: f64,
-    /// Largest number of live noise symbols.
+    /// Largest number of live noise symbols (0: 4 per agent and stored step).
     pub pool: usize,
+    /// Lohner's normalisation of every stored form (point coefficients; a new shared symbol
+    /// for a private part above 1e-3 of the radius), on by default. `false` is the scheme
+    /// before it (interval coefficients and private errors carried along), kept only as the
+    /// anchor of `benches/verified_wrapping.rs`: on the UAV model at α = 5 its width grows
+    /// ×30 per time unit from t ≈ 10 whatever the pool, while the normalised one stays at the
+    /// truncation error.
+    pub normalize: bool,
 }
 
 impl Default for VerifiedOptions {
@@ -66,6 +79,7 @@ impl Default for VerifiedOptions {
             max_order: 16,
             step: 1.0 / 64.0,
             pool: 0,
+            normalize: true,
         }
     }
 }
@@ -276,6 +290,11 @@ fn history_slot(
     }
     Ok(Slot { coef, rem, integ })
 }
+
+/// A stored form's private part (private error and centre width) gets its own shared symbol
+/// once it exceeds this fraction of the form's radius (see `Stepper::normalize`); below it, it
+/// stays private, so steps do not create symbols for rounding noise.
+const PRIVATE_FRACTION: f64 = 1e-3;
 
 /// The largest Taylor degree of a verified step (history order and `max_order`).
 pub const MAX_ORDER: usize = 40;
@@ -507,6 +526,12 @@ struct Stepper<'a> {
     mem: Vec<Vec<Aff>>,
     x0: Vec<Aff>,
     pool: usize,
+    normalize: bool,
+    /// Whether normalisation gives large private parts their own symbols: only while the
+    /// pool holds at least 2 symbols per agent and stored step, so that a small pool is not
+    /// flooded (measured: CAPD's Mackey–Glass setting with 64 symbols for 129 stored steps
+    /// is better without, the UAV model with the default pool much better with).
+    symbolize_private: bool,
     next_sym: u32,
     live: usize,
     degree: DegreeControl,
@@ -544,6 +569,8 @@ impl<'a> Stepper<'a> {
             mem: vec![],
             x0: vec![],
             pool,
+            normalize: opts.normalize,
+            symbolize_private: opts.normalize && pool >= 2 * n * (pmax + 1),
             next_sym: 0,
             live: 0,
             degree: DegreeControl {
@@ -710,6 +737,9 @@ impl<'a> Stepper<'a> {
                 v = v + xc[i][j].clone();
                 integ = integ + xc[i][j].div_int(j as i64 + 1);
             }
+            if self.normalize {
+                v.midpoint_terms();
+            }
             v.symbolize(self.next_sym);
             self.next_sym += 1;
             self.live += 1;
@@ -719,12 +749,40 @@ impl<'a> Stepper<'a> {
         (new_x0, new_integ)
     }
 
+    /// Lohner's normalisation of a form about to be stored: point coefficients (their radii
+    /// join the private error) and, when the pool is large enough (`symbolize_private`) and
+    /// the private part is more than [`PRIVATE_FRACTION`] of the form's radius, a new shared
+    /// symbol for it. Without it the coefficients' widths and the private errors are carried
+    /// from step to step by the absolute values of the linearised map, which grow (×30 per
+    /// time unit on the UAV model at α = 5) although the map itself contracts; shared symbols
+    /// with point coefficients follow the map itself. Sound: (m + δ)·e with |δ| ≤ r, |e| ≤ 1
+    /// lies within r of m·e, and a new symbol may stand for any value of the private part.
+    fn normalize(&mut self, a: &mut Aff) {
+        if !self.normalize {
+            return;
+        }
+        a.midpoint_terms();
+        if self.symbolize_private && a.private_radius() > PRIVATE_FRACTION * a.radius() {
+            a.symbolize(self.next_sym);
+            self.next_sym += 1;
+            self.live += 1;
+        }
+    }
+
     /// Stores step k's enclosure in its slot and moves to t_{k+1}; returns the largest width of
     /// x(t_{k+1}), failing when it is not finite.
-    fn commit(&mut self, k: usize, enc: StepEnclosure) -> Result<f64, SimError> {
+    fn commit(&mut self, k: usize, mut enc: StepEnclosure) -> Result<f64, SimError> {
         let s_new = self.slot(k as i64);
         let deg = enc.deg;
         let rmax = enc.rem.iter().map(|r| r.wid()).fold(0.0, f64::max);
+        for a in enc
+            .xc
+            .iter_mut()
+            .flat_map(|c| c[1..=deg].iter_mut())
+            .chain(enc.integ.iter_mut())
+        {
+            self.normalize(a);
+        }
         self.ring[s_new] = Slot {
             coef: enc.xc.into_iter().map(|c| c[..=deg].to_vec()).collect(),
             rem: enc.rem,
@@ -760,9 +818,7 @@ impl<'a> Stepper<'a> {
             note(a);
         }
         for s in &self.ring {
-            for ci in &s.coef {
-                note(&ci[0]);
-            }
+            s.coef.iter().flatten().chain(&s.integ).for_each(&mut note);
         }
         let mut v: Vec<(u32, f64)> = mag.into_iter().collect();
         // ties broken by the symbol, so that the run does not depend on the map's order
