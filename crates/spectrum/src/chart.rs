@@ -15,6 +15,7 @@ use hopfcert_certificate::chart::{
     ChartAxis, ChartCell, ChartClaim, ChartShard, ChartWhat, DoubleHopfBox, FirstHopfCell,
     SurfaceBox,
 };
+use hopfcert_certificate::critical::Piece;
 use hopfcert_certificate::roots::RootCountClaim;
 use hopfcert_charfn::RatInterval;
 use hopfcert_model::{exact_string, Component, Model, ModelError};
@@ -127,7 +128,8 @@ pub fn stability_chart(
     })
 }
 
-/// The double-Hopf boxes of every grid column, in column order (columns in parallel).
+/// The double-Hopf boxes of every grid column (of a shard: its columns), in column order
+/// (columns in parallel).
 fn double_hopf(
     model: &Model,
     spec: &ChartSpec,
@@ -138,7 +140,9 @@ fn double_hopf(
         let axes = (&spec.x, &spec.y);
         double_hopf_column(model, comps, axes, *ix, opts.n_max, opts.max_depth)
     };
-    let cols: Vec<u32> = (0..spec.x.cells).collect();
+    let cols: Vec<u32> = (0..spec.x.cells)
+        .filter(|ix| opts.shard.is_none_or(|s| s.holds(u64::from(*ix))))
+        .collect();
     let out: Vec<Vec<DoubleHopfBox>> = if opts.parallel {
         cols.par_iter().map(run).collect()
     } else {
@@ -175,11 +179,6 @@ fn check_spec<'m>(
     let curves = matches!(opts.what, ChartWhat::Surfaces | ChartWhat::DoubleHopf);
     if curves && !(1..=MAX_N).contains(&opts.n_max) {
         return Err(ChartError::Invalid(format!("--n-max must be 1 to {MAX_N}")));
-    }
-    if opts.what == ChartWhat::DoubleHopf && opts.shard.is_some() {
-        return Err(ChartError::Invalid(
-            "--what double-hopf: --shard is not supported".into(),
-        ));
     }
     if opts.max_depth > MAX_DEPTH {
         return Err(ChartError::Invalid(format!(
@@ -264,6 +263,7 @@ fn refine(
         counts: Vec::new(),
         first_hopf: None,
         surfaces: Vec::new(),
+        cover: Vec::new(),
     };
     match proof {
         Some(Proof::Counts(cs)) => {
@@ -275,7 +275,10 @@ fn refine(
             cell.counts = cs;
         }
         Some(Proof::Hopf(f)) => cell.first_hopf = Some(*f),
-        Some(Proof::Surfaces(b)) => cell.surfaces = b,
+        Some(Proof::Surfaces((b, cover))) => {
+            cell.surfaces = b;
+            cell.cover = cover;
+        }
         None => {}
     }
     out.push(cell);
@@ -285,7 +288,7 @@ fn refine(
 enum Proof {
     Counts(Vec<RootCountClaim>),
     Hopf(Box<FirstHopfCell>),
-    Surfaces(Vec<SurfaceBox>),
+    Surfaces((Vec<SurfaceBox>, Vec<Piece>)),
 }
 
 /// One half-plane count per component over the leaf's box, or `None` if one fails.
