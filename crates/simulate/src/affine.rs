@@ -320,7 +320,11 @@ mod tests {
         ] {
             let v: f64 = 1.0 + a0 * e0 + a1 * e1;
             let m = 1.0 + 0.625 * e0 - 0.2 * e1;
-            assert!((v - m).abs() <= y.err + 1e-15, "{v} not within {} of {m}", y.err);
+            assert!(
+                (v - m).abs() <= y.err + 1e-15,
+                "{v} not within {} of {m}",
+                y.err
+            );
         }
     }
 
