@@ -39,7 +39,8 @@ fn two_sum_err(a: f64, b: f64, s: f64) -> f64 {
     (a - (s - bb)) + (b - bb)
 }
 
-/// `(RD(a + b), RU(a + b))`, or `None` if the sum overflows or an argument is not finite.
+/// `(RD(a + b), RU(a + b))`, or `None` if the sum or a TwoSum step overflows or an argument is
+/// not finite.
 #[inline(always)]
 fn sum_down_up(a: f64, b: f64) -> Option<(f64, f64)> {
     let s = a + b;
@@ -47,7 +48,8 @@ fn sum_down_up(a: f64, b: f64) -> Option<(f64, f64)> {
         return None;
     }
     let e = two_sum_err(a, b, s);
-    Some(outward(s, e))
+    // an intermediate overflow in TwoSum shows as a non-finite error: no claim then
+    e.is_finite().then(|| outward(s, e))
 }
 
 /// `(RD, RU)` of `p + e` for the nearest double `p` and the exact error `e` (`p ≠ 0` whenever
