@@ -31,3 +31,10 @@ $H chart examples/markets_momentum.toml --x gamma=1/10:9/10:8 --y tau1=0:3/5:4 -
   --what double-hopf --n-max 3 --depth 8 -o certificates/chart_momentum_double_hopf.json \
   --plot certificates/chart_momentum_double_hopf.svg \
   --plot certificates/chart_momentum_double_hopf.png --csv certificates/chart_momentum_double_hopf.csv
+# The appendix's window for the critical surfaces alpha_{n,1}, n = 1..5 (0 <= gamma < 1,
+# 0 <= tau1 <= tau2 = 60): boundary leaves where the surfaces move too fast for a depth-2 leaf.
+$H chart examples/markets_momentum.toml --x gamma=0:19/20:12 --y tau1=0:60:24 --component V1 \
+  --what surfaces --n-max 5 --depth 2 -o certificates/chart_momentum_surfaces_appendix.json \
+  --plot certificates/chart_momentum_surfaces_appendix.svg \
+  --plot certificates/chart_momentum_surfaces_appendix.png \
+  --csv certificates/chart_momentum_surfaces_appendix.csv

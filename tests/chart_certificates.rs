@@ -193,3 +193,61 @@ fn momentum_double_hopf_chart_holds_the_published_point_without_resonance() {
         .iter()
         .all(|b| q(&b.ratio[1]) < 2 || q(&b.ratio[0]) > 2));
 }
+
+/// The critical point n of V1 at γ = 0, where P = λ + a₁ + αb(1 − e^{−λτ₂})/λ does not depend
+/// on τ1: with θ = τ₂β, Re and Im of λP = 0 give β = −a₁ tan(θ/2) and α = −a₁β/(b sin θ) > 0,
+/// one root per branch τ₂β/2 ∈ (π/2 + (n − 1)π, π + (n − 1)π) (bisection in doubles).
+fn v1_point_at_gamma_zero(n: usize) -> (f64, f64) {
+    let (a1, b, tau2) = (0.5 - 0.31, 0.2, 60.0);
+    let h = |beta: f64| beta + a1 * (tau2 * beta / 2.0).tan();
+    let k = (n - 1) as f64;
+    let pi = std::f64::consts::PI;
+    let (mut lo, mut hi) = (
+        (pi / 2.0 + k * pi) * 2.0 / tau2 + 1e-12,
+        (pi + k * pi) * 2.0 / tau2,
+    );
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if h(mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let beta = 0.5 * (lo + hi);
+    (-a1 * beta / (b * (tau2 * beta).sin()), beta)
+}
+
+/// The appendix's whole window (0 ≤ γ < 1, 0 ≤ τ1 ≤ τ2, n ≤ 5) re-verifies, and on its γ = 0
+/// edge every certified leaf's box n holds the critical point n found in closed form.
+#[test]
+fn momentum_appendix_window_surfaces_hold_the_closed_form_points_at_gamma_zero() {
+    let cert = momentum("chart_momentum_surfaces_appendix.json");
+    let c = chart(&cert);
+    let q = |s: &str| parse_exact(s).unwrap();
+    assert_eq!(
+        (c.y.name.as_str(), q(&c.y.lo), q(&c.y.hi)),
+        ("tau1", q("0"), q("60"))
+    );
+    assert_eq!(c.n_max, Some(5));
+    let inside = |iv: &[String; 2], v: f64| {
+        let slack = 1e-12 * v.abs();
+        q(&iv[0]).to_f64() - slack <= v && v <= q(&iv[1]).to_f64() + slack
+    };
+    let mut seen = 0;
+    for l in c.cells.iter().filter(|l| q(&l.x[0]) == 0) {
+        for s in &l.surfaces {
+            let (alpha, beta) = v1_point_at_gamma_zero(s.n);
+            assert!(
+                inside(&s.alpha, alpha) && inside(&s.beta, beta),
+                "τ1 ∈ {:?}, n = {}: ({alpha}, {beta}) outside {:?} × {:?}",
+                l.y,
+                s.n,
+                s.alpha,
+                s.beta
+            );
+            seen += 1;
+        }
+    }
+    assert!(seen >= 5 * 8, "only {seen} boxes on the γ = 0 edge");
+}
