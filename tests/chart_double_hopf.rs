@@ -292,6 +292,8 @@ fn tampered_double_hopf_boxes_fail_verify() {
         ix.n = 1;
     }));
     assert!(!tamper(&|c| c.double_hopf[0].index.swap(0, 1)));
+    // n_max below a proven index
+    assert!(!tamper(&|c| c.n_max = Some(1)));
     assert!(!tamper(&|c| {
         c.double_hopf[0].index.pop();
     }));

@@ -176,6 +176,14 @@ fn explain(m: &Mutant) -> Option<&'static str> {
         SwapEntries if p == "claims/chart/double_hopf" => {
             Some("reordered set: each double-Hopf box is a statement of its own, re-proven wherever it stands")
         }
+        LoOut | HiOut | LoIn | HiIn | DecUp | DecDown | IntPlus | IntMinus
+            if m.cert.ends_with("double_hopf") && p.starts_with("claims/chart/y/") =>
+        {
+            Some("search window: a double-Hopf chart claims only the boxes it lists (none that they are all), each re-checked to lie in the changed y-range; y's cells only set the density of the search's scan")
+        }
+        IntPlus if m.cert.ends_with("double_hopf") && p == "claims/chart/n_max" => {
+            Some("weaker bound: n_max bounds the boxes' proven indices from above")
+        }
         IntPlus if p == "claims/chart/max_depth" => {
             Some("weaker bound: the same leaves still tile as quadtrees of the larger depth bound and each is re-proven from its path")
         }

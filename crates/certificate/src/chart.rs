@@ -44,8 +44,9 @@ pub struct ChartClaim {
     /// Quadtree depth bound of the refinement of a grid cell (double-Hopf: of the halvings of
     /// a grid column).
     pub max_depth: u32,
-    /// For a surfaces or double-Hopf chart: the largest index n of the critical points
-    /// followed.
+    /// For a surfaces chart: the number of surfaces per leaf; for a double-Hopf chart: the
+    /// largest index n of the critical points the search followed, an upper bound of every
+    /// proven index of its boxes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub n_max: Option<usize>,
     /// For a share of a sharded run: which share (absent for a whole chart).

@@ -113,12 +113,14 @@ pub fn check_double_hopf_chart(
         .par_iter()
         .enumerate()
         .try_for_each(|(i, b)| {
-            check_double_hopf(b, model, comps, (x, y), claim.max_depth).map_err(|e| {
-                format!(
-                    "chart double_hopf[{i}] (column {} path {:?}): {e}",
-                    b.grid_x, b.path
-                )
-            })
+            check_double_hopf(b, model, comps, (x, y), (claim.max_depth, claim.n_max)).map_err(
+                |e| {
+                    format!(
+                        "chart double_hopf[{i}] (column {} path {:?}): {e}",
+                        b.grid_x, b.path
+                    )
+                },
+            )
         })
 }
 
@@ -136,7 +138,8 @@ pub fn piece_interval(x: &Axis, grid_x: u32, path: &str, max_depth: u32) -> Opti
     Some(x.sub_interval(grid_x, bits, depth))
 }
 
-/// One double-Hopf box (see [`DoubleHopfBox`]): its piece, its two charted components, the box
+/// One double-Hopf box (see [`DoubleHopfBox`]): its proven indices at most `n_max`, its piece,
+/// its two charted components, the box
 /// inside the chart's y-range, positive, β-intervals disjoint for one component, Krawczyk on
 /// the joint system over the piece, and the recorded ratio containing the proven one.
 pub fn check_double_hopf(
@@ -144,9 +147,12 @@ pub fn check_double_hopf(
     model: &Model,
     comps: &[&Component],
     (x, y): (&Axis, &Axis),
-    max_depth: u32,
+    (max_depth, n_max): (u32, Option<usize>),
 ) -> Result<(), String> {
     let piece = piece_interval(x, d.grid_x, &d.path, max_depth).ok_or("unreadable piece")?;
+    if let Some(ix) = d.index.iter().find(|ix| Some(ix.n) > n_max) {
+        return Err(format!("index n = {} is above the chart's n_max", ix.n));
+    }
     if read_interval(&d.x, "x")? != piece {
         return Err("the recorded x is not the piece's interval".into());
     }
