@@ -55,31 +55,46 @@ pub fn check_surfaces(
     if Some(boxes.len()) != n_max {
         return Err("a surfaces leaf needs one box per n ≤ n_max".into());
     }
-    let mut below = Rational::new();
-    for (i, s) in boxes.iter().enumerate() {
-        if s.n != i + 1 {
-            return Err(format!("surface box {i}: n = {}, {} is due", s.n, i + 1));
-        }
-        let alpha = read_interval(&s.alpha, "alpha")?;
-        let beta = read_interval(&s.beta, "beta")?;
-        positive(&alpha, "alpha")?;
-        if beta.lo <= below {
-            return Err(format!("surface n = {}: β not above the previous box", s.n));
-        }
-        below = beta.hi.clone();
-        let b = JointBox {
-            y: None,
-            alpha,
-            beta: vec![beta],
-        };
-        joint_krawczyk(model, &[comp], pbox, &b)
-            .ok_or_else(|| format!("surface n = {}: the Krawczyk test fails on the box", s.n))?;
+    if let Some((i, s)) = boxes.iter().enumerate().find(|(i, s)| s.n != i + 1) {
+        return Err(format!("surface box {i}: n = {}, {} is due", s.n, i + 1));
     }
+    let pairs = boxes.iter().map(|b| (&b.alpha, &b.beta));
+    check_point_boxes(pairs, model, comp, pbox).map_err(|e| format!("surface {e}"))?;
     let p = model.charfn_over(comp, pbox).map_err(|e| e.to_string())?;
     let betas: Vec<[String; 2]> = boxes.iter().map(|b| b.beta.clone()).collect();
     crate::critical::cover_over(&p, &comp.name, cover, &betas)
         .map_err(|e| format!("the cover of the surface indices: {e}"))?;
     Ok(())
+}
+
+/// Critical-point boxes `(alpha, beta)` of `comp`, n = 1, 2, … in order: α positive, the
+/// β-intervals increasing and disjoint, each proven by the K = 1 Krawczyk test over `pbox` (so
+/// each holds exactly one critical point at every point of `pbox`). `Ok` gives the top of the
+/// last β-interval (0 for none); an error names the box by its n.
+fn check_point_boxes<'a>(
+    boxes: impl Iterator<Item = (&'a [String; 2], &'a [String; 2])>,
+    model: &Model,
+    comp: &Component,
+    pbox: &ParamBox,
+) -> Result<Rational, String> {
+    let mut floor = Rational::new();
+    for (i, (a, b)) in boxes.enumerate() {
+        let n = i + 1;
+        let (alpha, beta) = (read_interval(a, "alpha")?, read_interval(b, "beta")?);
+        positive(&alpha, "alpha")?;
+        if beta.lo <= floor {
+            return Err(format!("n = {n}: β not above the previous box"));
+        }
+        floor = beta.hi.clone();
+        let jb = JointBox {
+            y: None,
+            alpha,
+            beta: vec![beta],
+        };
+        joint_krawczyk(model, &[comp], pbox, &jb)
+            .ok_or_else(|| format!("n = {n}: the Krawczyk test fails on the box"))?;
+    }
+    Ok(floor)
 }
 
 /// A double-Hopf chart: no leaves, `n_max` given, the boxes in column order (of a shard: its
@@ -219,22 +234,8 @@ fn check_index(
     if ix.n != ix.below.len() + 1 {
         return Err("n must be one more than the boxes below".into());
     }
-    let mut floor = Rational::new();
-    for (i, [a, b]) in ix.below.iter().enumerate() {
-        let (alpha, bv) = (read_interval(a, "alpha")?, read_interval(b, "beta")?);
-        positive(&alpha, "alpha")?;
-        if bv.lo <= floor {
-            return Err(format!("box {}: β not above the previous box", i + 1));
-        }
-        floor = bv.hi.clone();
-        let jb = JointBox {
-            y: None,
-            alpha,
-            beta: vec![bv],
-        };
-        joint_krawczyk(model, &[comp], region, &jb)
-            .ok_or_else(|| format!("box {}: the Krawczyk test fails", i + 1))?;
-    }
+    let pairs = ix.below.iter().map(|[a, b]| (a, b));
+    let floor = check_point_boxes(pairs, model, comp, region)?;
     if read_interval(beta, "beta")?.lo <= floor {
         return Err("the point's β is not above the boxes below".into());
     }
